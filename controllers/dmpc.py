@@ -1,0 +1,208 @@
+"""Follower DMPC of eq. 15-18, a condensed QP solved by OSQP.
+
+The QP's Hessian and constraint matrix do not depend on the state, so they are built and
+factored once; each step only updates the linear cost and the bounds, and warm-starts.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from enum import Enum
+
+import numpy as np
+import osqp
+import scipy.linalg
+import scipy.sparse as sp
+
+from controllers.dynamics import LinearModel, discretize_zoh, follower_model, prediction_matrices
+from controllers.interface import (
+    SOFT_VIOLATION_TOL_M,
+    STATUS_FALLBACK,
+    STATUS_OK,
+    STATUS_SOFTENED,
+    Command,
+    Observation,
+    Plan,
+    interval_mean_accel,
+)
+from controllers.params import DmpcParams, VehicleParams
+
+SLACK_QUADRATIC_WEIGHT = 100.0
+"""Quadratic weight on the spacing slack, beside the exact L1 penalty: it does not change the
+solution while the hard problem is feasible (the slack is then zero) and it makes ADMM converge in
+far fewer iterations when the slack is active."""
+
+
+class SpacingBound(Enum):
+    """Which spacing-error bound of eq. 18 applies."""
+
+    FIRST_FOLLOWER = "first"
+    """-d_m <= error <= first_follower_error_max_m (follower 1, and the DMPC-baseline leader)."""
+    STRING = "string"
+    """|error| <= running max of the predecessor's |error| (followers i > 1)."""
+
+
+def terminal_weight(model: LinearModel, Q: np.ndarray, input_weight: float) -> np.ndarray:
+    """Q_P of eq. 16: the DARE solution with input weight W.
+
+    Eq. 16 prints (Q_P + B'^T Q_P B') inside the inverse; the Riccati equation it cites has
+    (W + B'^T Q_P B'), which is what is solved here.
+    """
+    return scipy.linalg.solve_discrete_are(model.A, model.B, Q, np.array([[input_weight]]))
+
+
+class DmpcFollower:
+    """Local MPC of one truck keeping a constant gap to its predecessor (eq. 15-18).
+
+    Parameters
+    ----------
+    params : controller design (Table II)
+    vehicle : plant parameters (tau)
+    spacing_bound : which bound of eq. 18 applies to this truck
+    """
+
+    def __init__(self, params: DmpcParams | None = None, vehicle: VehicleParams | None = None,
+                 spacing_bound: SpacingBound = SpacingBound.FIRST_FOLLOWER,
+                 osqp_settings: dict | None = None) -> None:
+        self.params = params or DmpcParams()
+        self.vehicle = vehicle or VehicleParams()
+        self.spacing_bound = spacing_bound
+        self.sample_time_s = self.params.sample_time_s
+        p, N = self.params, self.params.horizon_steps
+        self.model = discretize_zoh(follower_model(self.vehicle.tau_s), p.sample_time_s)
+        self.Q = np.diag(p.state_weights)
+        self.terminal_Q = terminal_weight(self.model, self.Q, p.input_weight)
+        self.prediction = prediction_matrices(self.model, N)
+        Gamma = self.prediction.Gamma
+
+        stage_weights = [self.Q] * (N - 1) + [self.Q + self.terminal_Q]
+        self._Qbar = scipy.linalg.block_diag(*stage_weights)
+        hessian_u = 2.0 * (Gamma.T @ self._Qbar @ Gamma + p.input_weight * np.eye(N))
+        self._GtQ2 = 2.0 * Gamma.T @ self._Qbar
+
+        # z = [U (N), slack (N)]; rows: u bounds, a bounds, error lower, error upper, slack >= 0.
+        select_error = Gamma[0::3]
+        select_accel = Gamma[2::3]
+        eye, zero = np.eye(N), np.zeros((N, N))
+        constraint = np.block([
+            [eye, zero],
+            [select_accel, zero],
+            [select_error, eye],
+            [select_error, -eye],
+            [zero, eye],
+        ])
+        hessian = scipy.linalg.block_diag(hessian_u, 2.0 * SLACK_QUADRATIC_WEIGHT * np.eye(N))
+        self._slack_cost = np.full(N, p.spacing_violation_penalty)
+        settings = dict(verbose=False, eps_abs=1e-5, eps_rel=1e-5, polishing=True,
+                        max_iter=4000, warm_starting=True)
+        settings.update(osqp_settings or {})
+        self._solver = osqp.OSQP()
+        self._lower = np.zeros(5 * N)
+        self._upper = np.zeros(5 * N)
+        self._fill_bounds(np.zeros(3), np.zeros(N), -math.inf, math.inf)
+        self._solver.setup(P=sp.csc_matrix(np.triu(hessian)), q=np.zeros(2 * N),
+                           A=sp.csc_matrix(constraint), l=self._lower, u=self._upper, **settings)
+        self._previous_u: np.ndarray | None = None
+        self._predecessor_error_peak_m = 0.0
+
+    def reset(self) -> None:
+        self._previous_u = None
+        self._predecessor_error_peak_m = 0.0
+
+    # --- helpers -------------------------------------------------------------------------
+
+    def _free_response(self, x0: np.ndarray, disturbance: np.ndarray) -> np.ndarray:
+        return self.prediction.Phi @ x0 + self.prediction.Lambda @ disturbance
+
+    def _fill_bounds(self, x0: np.ndarray, disturbance: np.ndarray,
+                     error_min_m: float, error_max_m: float) -> np.ndarray:
+        lim, N = self.params.limits, self.params.horizon_steps
+        free = self._free_response(x0, disturbance)
+        lo, hi = self._lower, self._upper
+        lo[0:N], hi[0:N] = lim.u_min_mps2, lim.u_max_mps2
+        lo[N:2 * N] = lim.a_min_mps2 - free[2::3]
+        hi[N:2 * N] = lim.a_max_mps2 - free[2::3]
+        lo[2 * N:3 * N], hi[2 * N:3 * N] = error_min_m - free[0::3], math.inf
+        lo[3 * N:4 * N], hi[3 * N:4 * N] = -math.inf, error_max_m - free[0::3]
+        lo[4 * N:5 * N], hi[4 * N:5 * N] = 0.0, math.inf
+        return free
+
+    def spacing_error_bounds(self, observation: Observation) -> tuple[float, float]:
+        """Bounds of eq. 18 for this step [m]; updates the predecessor's running peak."""
+        p = self.params
+        if self.spacing_bound is SpacingBound.FIRST_FOLLOWER:
+            return -p.first_follower_error_min_m, p.first_follower_error_max_m
+        measured = observation.predecessor_spacing_error_m
+        if not math.isnan(measured):
+            self._predecessor_error_peak_m = max(self._predecessor_error_peak_m, abs(measured))
+        peak = self._predecessor_error_peak_m
+        plan = observation.predecessor_plan
+        if plan is not None and plan.spacing_error_m is not None:
+            # Eq. 18 includes the predecessor's predicted error at k+1.
+            peak = max(peak, abs(float(plan.spacing_error_m[1])))
+        return -peak, peak
+
+    def state(self, observation: Observation) -> np.ndarray:
+        """x_i = [gap - d_s, v_{i-1} - v_i, a_i] of eq. 7."""
+        return np.array([observation.gap_m - self.params.desired_gap_m,
+                         observation.predecessor_speed_mps - observation.speed_mps,
+                         observation.accel_mps2])
+
+    # --- the step ------------------------------------------------------------------------
+
+    def step(self, observation: Observation) -> Command:
+        p, N = self.params, self.params.horizon_steps
+        x0 = self.state(observation)
+        predecessor_speeds = observation.predecessor_speed_profile(N)
+        disturbance = interval_mean_accel(predecessor_speeds, p.sample_time_s)
+        error_min, error_max = self.spacing_error_bounds(observation)
+
+        started = time.perf_counter()
+        free = self._fill_bounds(x0, disturbance, error_min, error_max)
+        q = np.concatenate([self._GtQ2 @ free, self._slack_cost])
+        self._solver.update(q=q, l=self._lower, u=self._upper)
+        if self._previous_u is not None:
+            shifted = np.concatenate([self._previous_u[1:], self._previous_u[-1:]])
+            self._solver.warm_start(x=np.concatenate([shifted, np.zeros(N)]))
+        result = self._solver.solve()
+        solve_time = time.perf_counter() - started
+
+        solved = result.info.status_val in (osqp.SolverStatus.OSQP_SOLVED,
+                                            osqp.SolverStatus.OSQP_SOLVED_INACCURATE)
+        if solved:
+            u = np.clip(result.x[:N], p.limits.u_min_mps2, p.limits.u_max_mps2)
+            violation = float(max(0.0, result.x[N:].max()))
+            status = STATUS_SOFTENED if violation > SOFT_VIOLATION_TOL_M else STATUS_OK
+        else:
+            u = self._fallback_inputs(x0)
+            violation, status = math.nan, STATUS_FALLBACK
+        self._previous_u = u
+        plan = self._plan(x0, u, free, predecessor_speeds)
+        if not solved:
+            violation = float(max(0.0, error_min - plan.spacing_error_m[1:].min(),
+                                  plan.spacing_error_m[1:].max() - error_max))
+        return Command(float(u[0]), plan, status, solve_time, violation,
+                       int(result.info.iter), {"spacing_error_bounds_m": (error_min, error_max)})
+
+    def _fallback_inputs(self, x0: np.ndarray) -> np.ndarray:
+        """Shifted previous plan, else the unconstrained LQR law, clipped to the input bounds."""
+        N, lim = self.params.horizon_steps, self.params.limits
+        if self._previous_u is not None:
+            return np.concatenate([self._previous_u[1:], self._previous_u[-1:]])
+        R = np.array([[self.params.input_weight]])
+        B, A, P = self.model.B, self.model.A, self.terminal_Q
+        gain = np.linalg.solve(R + B.T @ P @ B, B.T @ P @ A)
+        return np.full(N, float(np.clip(-(gain @ x0)[0], lim.u_min_mps2, lim.u_max_mps2)))
+
+    def _plan(self, x0: np.ndarray, u: np.ndarray, free: np.ndarray,
+              predecessor_speeds: np.ndarray) -> Plan:
+        states = np.vstack([x0, (free + self.prediction.Gamma @ u).reshape(-1, 3)])
+        spacing_error = states[:, 0]
+        return Plan(
+            u_mps2=u,
+            accel_mps2=states[:, 2],
+            speed_mps=predecessor_speeds - states[:, 1],
+            gap_m=spacing_error + self.params.desired_gap_m,
+            spacing_error_m=spacing_error,
+        )

@@ -1,0 +1,204 @@
+"""Leader Eco-NMPC of eq. 14: minimum fuel over the horizon given a preview of the HDV's speed.
+
+The non-smooth max(P, 0) of eq. 10 is handled exactly in epigraph form: one variable s_k per
+step with s_k >= P_k and s_k >= 0, and the fuel polynomial evaluated at s_k. The polynomial
+increases for s >= 0, so s_k = max(P_k, 0) at the optimum. The states are affine in the inputs
+(eq. 6), so they are eliminated; the only nonlinear constraints are the epigraph ones.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import casadi as ca
+import numpy as np
+
+from controllers.dynamics import discretize_zoh, leader_model, prediction_matrices
+from controllers.fuel import fuel_polynomial_lps, tractive_power_kw
+from controllers.interface import (
+    SOFT_VIOLATION_TOL_M,
+    STATUS_FALLBACK,
+    STATUS_OK,
+    STATUS_SOFTENED,
+    Command,
+    Observation,
+    Plan,
+    interval_mean_speed,
+)
+from controllers.params import EcoNmpcParams, FuelParams, VehicleParams
+
+MILLILITRES_PER_LITRE = 1000.0
+"""The cost is in mL: fuel rates in L/s are ~1e-3, too small for solver tolerances."""
+
+SQP_OPTIONS = {
+    # An active-set QP solver: the QPs are small and dense, and warm-started duals pay off.
+    "qpsol": "qpoases",
+    "qpsol_options": {"printLevel": "none", "error_on_fail": False},
+    "print_header": False,
+    "print_iteration": False,
+    "print_status": False,
+    "print_time": False,
+    "error_on_fail": False,
+    # The exact Lagrangian Hessian is indefinite (the a*v term of P): clip its eigenvalues.
+    "convexify_strategy": "eigen-clip",
+    "tol_pr": 1e-7,
+    "tol_du": 1e-7,
+}
+
+IPOPT_OPTIONS = {
+    "print_time": False,
+    "error_on_fail": False,
+    "ipopt": {"print_level": 0, "sb": "yes", "tol": 1e-10, "acceptable_tol": 1e-9,
+              "max_iter": 3000},
+}
+
+
+class EcoNmpcLeader:
+    """Fuel-optimal leader (eq. 14), built once and stepped at every control instant.
+
+    Parameters
+    ----------
+    params : controller design (Table II)
+    vehicle : plant parameters (tau)
+    fuel : fuel model (Table I); the leader's drag coefficient is the nominal one (eq. 13)
+    solver : ``"sqpmethod"`` (SQP, the paper's choice) or ``"ipopt"`` (reference)
+    solver_options : overrides of the CasADi solver options
+    """
+
+    def __init__(self, params: EcoNmpcParams | None = None, vehicle: VehicleParams | None = None,
+                 fuel: FuelParams | None = None, solver: str = "sqpmethod",
+                 solver_options: dict | None = None) -> None:
+        self.params = params or EcoNmpcParams()
+        self.vehicle = vehicle or VehicleParams()
+        self.fuel = fuel or FuelParams()
+        self.sample_time_s = self.params.sample_time_s
+        p, N = self.params, self.params.horizon_steps
+        self.model = discretize_zoh(leader_model(self.vehicle.tau_s), p.sample_time_s)
+        self.prediction = prediction_matrices(self.model, N)
+
+        u = ca.SX.sym("u", N)
+        power_slack = ca.SX.sym("s", N)
+        gap_slack = ca.SX.sym("eps_d", N)
+        speed_slack = ca.SX.sym("eps_v", N)
+        x0 = ca.SX.sym("x0", 3)
+        hdv_speed = ca.SX.sym("v_hdv", N)
+        states = (ca.DM(self.prediction.Phi) @ x0 + ca.DM(self.prediction.Gamma) @ u
+                  + ca.DM(self.prediction.Lambda) @ hdv_speed)
+        gap, speed, accel = states[0::3], states[1::3], states[2::3]
+        power = tractive_power_kw(speed, accel, self.fuel.nominal_drag_coeff, 0.0, self.fuel)
+
+        fuel_ml = MILLILITRES_PER_LITRE * ca.sum1(fuel_polynomial_lps(power_slack, self.fuel))
+        penalty = p.state_violation_penalty * (ca.sum1(gap_slack) + ca.sum1(speed_slack))
+        penalty += p.input_tiebreak_weight * ca.sumsqr(u)
+        constraints = ca.vertcat(power_slack - power, gap + gap_slack, gap - gap_slack,
+                                 speed + speed_slack, speed - speed_slack, accel)
+        decision = ca.vertcat(u, power_slack, gap_slack, speed_slack)
+        nlp = {"x": decision, "p": ca.vertcat(x0, hdv_speed), "f": fuel_ml + penalty,
+               "g": constraints}
+        options = dict(IPOPT_OPTIONS if solver == "ipopt" else SQP_OPTIONS)
+        if solver == "sqpmethod":
+            options["max_iter"] = p.max_sqp_iterations
+        options.update(solver_options or {})
+        self.solver_name = solver
+        self._solver = ca.nlpsol("eco_nmpc", solver, nlp, options)
+        self._power = ca.Function("power", [decision, x0, hdv_speed], [power])
+
+        inf, lim = math.inf, p.limits
+        self._lbx = np.concatenate([np.full(N, lim.u_min_mps2), np.zeros(3 * N)])
+        self._ubx = np.concatenate([np.full(N, lim.u_max_mps2), np.full(3 * N, inf)])
+        self._lbg = np.concatenate([np.zeros(N), np.full(N, p.gap_min_m), np.full(N, -inf),
+                                    np.full(N, p.speed_min_mps), np.full(N, -inf),
+                                    np.full(N, lim.a_min_mps2)])
+        self._ubg = np.concatenate([np.full(N, inf), np.full(N, inf), np.full(N, p.gap_max_m),
+                                    np.full(N, inf), np.full(N, p.speed_max_mps),
+                                    np.full(N, lim.a_max_mps2)])
+        self.reset()
+
+    def reset(self) -> None:
+        self._warm: dict | None = None
+        self._previous_u: np.ndarray | None = None
+
+    def state(self, observation: Observation) -> np.ndarray:
+        """x_0 = [d_0, v_0, a_0] of eq. 5."""
+        return np.array([observation.gap_m, observation.speed_mps, observation.accel_mps2])
+
+    def _initial_guess(self, x0: np.ndarray, hdv_speed: np.ndarray) -> dict:
+        N = self.params.horizon_steps
+        if self._warm is None:
+            u = np.zeros(N)
+        else:
+            # Shift the previous inputs by one step; repeat the last one.
+            previous = self._warm["x"][:N]
+            u = np.concatenate([previous[1:], previous[-1:]])
+        return {"x0": self._feasible_slacks(u, x0, hdv_speed)}
+
+    def _feasible_slacks(self, u: np.ndarray, x0: np.ndarray, hdv_speed: np.ndarray) -> np.ndarray:
+        """Complete inputs u with the slacks that make the guess feasible."""
+        p = self.params
+        states = self.prediction.Phi @ x0 + self.prediction.Gamma @ u + self.prediction.Lambda @ hdv_speed
+        gap, speed = states[0::3], states[1::3]
+        power = tractive_power_kw(speed, states[2::3], self.fuel.nominal_drag_coeff, 0.0, self.fuel)
+        gap_slack = np.maximum(0.0, np.maximum(p.gap_min_m - gap, gap - p.gap_max_m))
+        speed_slack = np.maximum(0.0, np.maximum(p.speed_min_mps - speed, speed - p.speed_max_mps))
+        return np.concatenate([u, np.maximum(power, 0.0), gap_slack, speed_slack])
+
+    def step(self, observation: Observation) -> Command:
+        if observation.preview_speed_mps is None:
+            raise ValueError("EcoNmpcLeader.step needs observation.preview_speed_mps "
+                             "(the HDV speed at k..k+N)")
+        p, N = self.params, self.params.horizon_steps
+        x0 = self.state(observation)
+        hdv_speed = interval_mean_speed(observation.predecessor_speed_profile(N))
+        started = time.perf_counter()
+        guess = self._initial_guess(x0, hdv_speed)
+        result = self._solver(p=np.concatenate([x0, hdv_speed]), lbx=self._lbx, ubx=self._ubx,
+                              lbg=self._lbg, ubg=self._ubg, **guess)
+        solve_time = time.perf_counter() - started
+        stats = self._solver.stats()
+        solution = np.asarray(result["x"]).ravel()
+        if self._converged(stats, result, solution):
+            # Primal warm start only: sqpmethod tests convergence with the multipliers it is
+            # given, and shifted ones can declare a new problem solved at iteration 0.
+            self._warm = {"x": solution}
+            u = np.clip(solution[:N], p.limits.u_min_mps2, p.limits.u_max_mps2)
+            violation = float(solution[2 * N:].max(initial=0.0))
+            status = STATUS_SOFTENED if violation > SOFT_VIOLATION_TOL_M else STATUS_OK
+        else:
+            self._warm = None
+            u = self._fallback_inputs(x0, hdv_speed)
+            violation = float(self._feasible_slacks(u, x0, hdv_speed)[2 * N:].max(initial=0.0))
+            status = STATUS_FALLBACK
+        self._previous_u = u
+        return Command(float(u[0]), self._plan(x0, u, hdv_speed), status, solve_time, violation,
+                       int(stats.get("iter_count", 0)),
+                       {"return_status": stats.get("return_status", ""),
+                        "fuel_ml": float(result["f"]) if status != STATUS_FALLBACK else math.nan})
+
+    def _converged(self, stats: dict, result: dict, solution: np.ndarray) -> bool:
+        if not np.all(np.isfinite(solution)):
+            return False
+        if stats["success"]:
+            return True
+        # A vanishing SQP step means the convexified QP's solution is d = 0: a KKT point,
+        # provided the iterate is feasible.
+        if stats.get("return_status") != "Search_Direction_Becomes_Too_Small":
+            return False
+        g = np.asarray(result["g"]).ravel()
+        tol = 1e-6
+        return bool(np.all(g >= self._lbg - tol) and np.all(g <= self._ubg + tol)
+                    and np.all(solution >= self._lbx - tol) and np.all(solution <= self._ubx + tol))
+
+    def _fallback_inputs(self, x0: np.ndarray, hdv_speed: np.ndarray) -> np.ndarray:
+        """Shifted previous inputs, else a gap-keeping law toward mid-range, clipped."""
+        lim, N, p = self.params.limits, self.params.horizon_steps, self.params
+        if self._previous_u is not None:
+            return np.concatenate([self._previous_u[1:], self._previous_u[-1:]])
+        gap_target = 0.5 * (p.gap_min_m + p.gap_max_m)
+        u = 0.2 * (x0[0] - gap_target) + 0.8 * (hdv_speed[0] - x0[1]) - 0.5 * x0[2]
+        return np.full(N, float(np.clip(u, lim.a_min_mps2, lim.a_max_mps2)))
+
+    def _plan(self, x0: np.ndarray, u: np.ndarray, hdv_speed: np.ndarray) -> Plan:
+        future = self.prediction.Phi @ x0 + self.prediction.Gamma @ u + self.prediction.Lambda @ hdv_speed
+        states = np.vstack([x0, future.reshape(-1, 3)])
+        return Plan(u_mps2=u, accel_mps2=states[:, 2], speed_mps=states[:, 1], gap_m=states[:, 0])

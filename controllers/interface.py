@@ -1,0 +1,130 @@
+"""The one controller interface: built once, then ``step(observation) -> Command``.
+
+Every controller (Eco-NMPC, DMPC, IDM, and any future one) takes an :class:`Observation` of its
+own truck and its predecessor, and returns the input to hold over the next control period with
+the trajectory it predicts for itself, which its follower receives over V2V (Algorithm 1).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+
+STATUS_OK = "ok"
+"""Solved; every constraint of the original problem holds."""
+STATUS_SOFTENED = "softened"
+"""Solved, but a softened state constraint is violated (see ``constraint_violation_m``)."""
+STATUS_FALLBACK = "fallback"
+"""The solver failed; the command comes from the fallback law. Counts as a solver failure."""
+
+SOFT_VIOLATION_TOL_M = 1e-3
+"""Violations below this [m or m/s] are solver tolerance, not a softened constraint."""
+
+
+@dataclass(frozen=True)
+class Plan:
+    """A controller's predicted trajectory over its horizon N, from the current instant."""
+
+    u_mps2: np.ndarray
+    """Predicted inputs u_k .. u_{k+N-1} [m/s^2], shape (N,)."""
+    accel_mps2: np.ndarray
+    """Predicted accelerations a_k .. a_{k+N} [m/s^2], shape (N+1,)."""
+    speed_mps: np.ndarray
+    """Predicted speeds v_k .. v_{k+N} [m/s], shape (N+1,)."""
+    gap_m: np.ndarray
+    """Predicted gaps to the predecessor d_k .. d_{k+N} [m], shape (N+1,)."""
+    spacing_error_m: np.ndarray | None = None
+    """Predicted spacing errors (followers only) [m], shape (N+1,)."""
+
+
+@dataclass(frozen=True)
+class Observation:
+    """What a truck knows at a control instant: its own state and its predecessor's."""
+
+    gap_m: float
+    """Bumper-to-bumper gap to the predecessor [m]."""
+    speed_mps: float
+    """Own speed [m/s]."""
+    accel_mps2: float
+    """Own acceleration [m/s^2]."""
+    predecessor_speed_mps: float
+    """Predecessor's speed [m/s]."""
+    predecessor_plan: Plan | None = None
+    """The predecessor's plan of this instant (a controlled truck), received over V2V."""
+    preview_speed_mps: np.ndarray | None = None
+    """Preview of the HDV's speed at k, k+1, .., k+N [m/s] (trucks following the HDV)."""
+    predecessor_spacing_error_m: float = math.nan
+    """The predecessor's measured spacing error [m] (for the L-infinity bound of eq. 18)."""
+
+    def predecessor_speed_profile(self, horizon_steps: int) -> np.ndarray:
+        """Predecessor speeds at k..k+N [m/s]: its V2V plan, else the HDV preview.
+
+        Without either, the predecessor is assumed to hold its speed.
+        """
+        if self.predecessor_plan is not None:
+            profile = self.predecessor_plan.speed_mps
+        elif self.preview_speed_mps is not None:
+            profile = np.asarray(self.preview_speed_mps, dtype=float)
+        else:
+            return np.full(horizon_steps + 1, self.predecessor_speed_mps)
+        if profile.shape[0] < horizon_steps + 1:
+            raise ValueError(f"predecessor profile has {profile.shape[0]} samples, "
+                             f"the horizon needs {horizon_steps + 1}")
+        # The measured speed replaces the first sample: the profile is a forecast from k.
+        out = np.array(profile[: horizon_steps + 1], dtype=float)
+        out[0] = self.predecessor_speed_mps
+        return out
+
+
+@dataclass(frozen=True)
+class Command:
+    """A controller's answer at one control instant."""
+
+    u_mps2: float
+    """Input to hold over the next control period [m/s^2]."""
+    plan: Plan
+    """Predicted trajectory (sent to the follower)."""
+    status: str = STATUS_OK
+    """One of ``STATUS_OK``, ``STATUS_SOFTENED``, ``STATUS_FALLBACK``."""
+    solve_time_s: float = 0.0
+    """Wall time of the solve [s]."""
+    constraint_violation_m: float = 0.0
+    """Largest violation of a softened state bound [m or m/s]."""
+    iterations: int = 0
+    """Solver iterations (SQP iterations or QP iterations)."""
+    info: dict = field(default_factory=dict)
+    """Solver-specific diagnostics."""
+
+
+class Controller(Protocol):
+    """Anything that can drive one truck."""
+
+    sample_time_s: float
+    """Control period [s]: the command is held this long."""
+
+    def step(self, observation: Observation) -> Command: ...
+
+    def reset(self) -> None:
+        """Forget warm starts and running maxima (a new trip)."""
+        ...
+
+
+def interval_mean_accel(speed_profile_mps: np.ndarray, sample_time_s: float) -> np.ndarray:
+    """Mean acceleration over each sample interval [m/s^2], shape (len - 1,).
+
+    Used as the held disturbance a_{i-1} of eq. 9: it makes the predicted speed difference exact
+    at every sample instant, whatever the predecessor's acceleration does inside the interval.
+    """
+    return np.diff(speed_profile_mps) / sample_time_s
+
+
+def interval_mean_speed(speed_profile_mps: np.ndarray) -> np.ndarray:
+    """Mean speed over each sample interval (trapezoid) [m/s], shape (len - 1,).
+
+    Used as the held v_HDV of eq. 6: exact distance for a piecewise-linear speed such as a 1 Hz
+    drive cycle.
+    """
+    return 0.5 * (speed_profile_mps[1:] + speed_profile_mps[:-1])

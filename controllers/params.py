@@ -1,0 +1,253 @@
+"""Parameters of the platoon models and controllers, one frozen dataclass per concern.
+
+Defaults equal Table I (vehicle and fuel model) and Table II (controller design) of Ozkan and Ma.
+Values the paper leaves open are marked ``OPEN CHOICE`` and explained in
+``../shared/paper/NOTES.md``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, fields
+
+
+def _require(condition: bool, message: str) -> None:
+    if not condition:
+        raise ValueError(message)
+
+
+def _require_positive(obj: object, *names: str) -> None:
+    for name in names:
+        value = getattr(obj, name)
+        _require(value > 0, f"{type(obj).__name__}.{name} must be > 0, got {value!r}")
+
+
+def _require_ordered(obj: object, low: str, high: str) -> None:
+    lo, hi = getattr(obj, low), getattr(obj, high)
+    _require(lo < hi, f"{type(obj).__name__}: {low} ({lo!r}) must be < {high} ({hi!r})")
+
+
+def _require_finite(obj: object) -> None:
+    for f in fields(obj):  # type: ignore[arg-type]
+        value = getattr(obj, f.name)
+        if isinstance(value, float) and math.isnan(value):
+            raise ValueError(f"{type(obj).__name__}.{f.name} is NaN")
+
+
+@dataclass(frozen=True)
+class VehicleParams:
+    """Longitudinal plant of one truck (eq. 4). Mass and frontal area live in ``FuelParams``:
+    the feedback-linearised plant does not depend on them."""
+
+    tau_s: float = 0.5
+    """Actuation time lag tau of eq. 4 [s]. OPEN CHOICE: not given in the paper; 0.5 s is common
+    for heavy trucks."""
+    length_m: float = 16.5
+    """Bumper-to-bumper length [m], used for gaps in SUMO. OPEN CHOICE: a tractor-semitrailer."""
+
+    def __post_init__(self) -> None:
+        _require_finite(self)
+        _require_positive(self, "tau_s", "length_m")
+
+
+@dataclass(frozen=True)
+class DragReductionFit:
+    """Coefficients of the gap-dependent drag ratio of eq. 12: Cd/Cn = g1 * d**g2 + g3."""
+
+    gamma1: float
+    """Scale of the power-law term [m^-gamma2]."""
+    gamma2: float
+    """Exponent of the gap [-]."""
+    gamma3: float
+    """Ratio at zero gap [-]."""
+
+    def __post_init__(self) -> None:
+        _require_finite(self)
+        _require(self.gamma2 > 0, f"DragReductionFit.gamma2 must be > 0, got {self.gamma2!r}")
+        _require(0 < self.gamma3 <= 1, f"DragReductionFit.gamma3 must be in (0, 1], got {self.gamma3!r}")
+
+
+@dataclass(frozen=True)
+class FuelParams:
+    """Wang & Rakha heavy-duty VT-CPFM fuel model (eq. 10-13, Table I).
+
+    In eq. 11 the speed is in km/h, forces in N, mass in kg and acceleration in m/s^2; the power
+    comes out in kW and the fuel rate in L/s.
+    """
+
+    air_density_kgpm3: float = 1.2256
+    """Air density rho [kg/m^3]."""
+    height_correction: float = 0.977
+    """Altitude correction factor C_a [-]."""
+    nominal_drag_coeff: float = 0.570
+    """Nominal (isolated-vehicle) drag coefficient C_n [-]."""
+    frontal_area_m2: float = 10.7
+    """Cross-sectional area A_F [m^2]."""
+    mass_kg: float = 29400.0
+    """Vehicle mass m [kg]."""
+    driveline_efficiency: float = 0.94
+    """Driveline efficiency eta [-]."""
+    psi0_lps: float = 1.56e-3
+    """Idle fuel rate psi_0 [L/s]."""
+    psi1_lpkj: float = 8.10e-5
+    """Linear fuel coefficient psi_1 [L/s per kW]."""
+    psi2_lpkj2: float = 1.00e-8
+    """Quadratic fuel coefficient psi_2 [L/s per kW^2]. Table I prints it as "psi_3"."""
+    rolling_lambda0: float = 1.25
+    """Rolling-resistance constant lambda_0 [-]. OPEN CHOICE: the model family's default."""
+    rolling_lambda1_hpkmh: float = 0.0328
+    """Rolling-resistance constant lambda_1 [per km/h]. OPEN CHOICE: the model family's default."""
+    rolling_lambda2: float = 4.575
+    """Rolling-resistance constant lambda_2 [-]. OPEN CHOICE: the model family's default."""
+    gravity_mps2: float = 9.8066
+    """Gravitational acceleration as printed in eq. 11 [m/s^2]."""
+    rotating_mass_factor: float = 1.04
+    """Inertia factor of the acceleration term of eq. 11 [-]."""
+    drag_fit_first_follower: DragReductionFit = field(
+        default_factory=lambda: DragReductionFit(0.1522, 0.2111, 0.5260)
+    )
+    """gamma_{1,2,3} of the first follower (Table I)."""
+    drag_fit_later_followers: DragReductionFit = field(
+        default_factory=lambda: DragReductionFit(0.0726, 0.2842, 0.5794)
+    )
+    """gamma_{1,2,3} of followers 2, 3, ... (Table I)."""
+
+    def __post_init__(self) -> None:
+        _require_finite(self)
+        _require_positive(
+            self, "air_density_kgpm3", "height_correction", "nominal_drag_coeff",
+            "frontal_area_m2", "mass_kg", "driveline_efficiency", "gravity_mps2",
+            "rotating_mass_factor",
+        )
+        _require(self.driveline_efficiency <= 1, "FuelParams.driveline_efficiency must be <= 1")
+        for name in ("psi0_lps", "psi1_lpkj", "psi2_lpkj2", "rolling_lambda0",
+                     "rolling_lambda1_hpkmh", "rolling_lambda2"):
+            _require(getattr(self, name) >= 0, f"FuelParams.{name} must be >= 0")
+
+
+@dataclass(frozen=True)
+class ActuationLimits:
+    """Bounds on the control input and the acceleration (Table II), shared by all trucks."""
+
+    u_min_mps2: float = -4.0
+    """Lower bound of the control input u [m/s^2]."""
+    u_max_mps2: float = 4.0
+    """Upper bound of the control input u [m/s^2]."""
+    a_min_mps2: float = -3.0
+    """Lower bound of the acceleration a [m/s^2]."""
+    a_max_mps2: float = 3.0
+    """Upper bound of the acceleration a [m/s^2]."""
+
+    def __post_init__(self) -> None:
+        _require_finite(self)
+        _require_ordered(self, "u_min_mps2", "u_max_mps2")
+        _require_ordered(self, "a_min_mps2", "a_max_mps2")
+        _require(self.a_min_mps2 < 0 < self.a_max_mps2,
+                 "ActuationLimits: zero acceleration must lie inside [a_min_mps2, a_max_mps2]")
+        _require(self.u_min_mps2 <= self.a_min_mps2 and self.a_max_mps2 <= self.u_max_mps2,
+                 "ActuationLimits: the input bounds must contain the acceleration bounds")
+
+
+@dataclass(frozen=True)
+class EcoNmpcParams:
+    """Leader Eco-NMPC of eq. 14 (Table II)."""
+
+    sample_time_s: float = 1.0
+    """Control period T_s [s]."""
+    horizon_steps: int = 10
+    """Prediction horizon T_P [steps]."""
+    gap_min_m: float = 5.0
+    """Minimum gap to the HDV d_0,min [m]."""
+    gap_max_m: float = 45.0
+    """Maximum gap to the HDV d_0,max [m] (connectivity range)."""
+    speed_min_mps: float = 0.0
+    """Minimum speed v_0,min [m/s]."""
+    speed_max_mps: float = 36.0
+    """Maximum speed v_0,max [m/s]."""
+    limits: ActuationLimits = field(default_factory=ActuationLimits)
+    """Input and acceleration bounds."""
+    state_violation_penalty: float = 1.0e3
+    """Exact L1 penalty on violating the gap and speed bounds [mL per m or per m/s]. OPEN CHOICE:
+    the bounds are softened so that the problem is always feasible; large enough to be exact."""
+    max_sqp_iterations: int = 50
+    """Iteration cap of the SQP solver [-]."""
+    input_tiebreak_weight: float = 1e-3
+    """Weight on u^2 added to the fuel cost [mL per (m/s^2)^2 per step]. OPEN CHOICE: eq. 14 is
+    flat wherever P <= 0 (every coasting plan burns psi_0), so its minimiser is not unique; this
+    picks the smoothest one and changes the fuel by far less than 0.1 %."""
+
+    def __post_init__(self) -> None:
+        _require_finite(self)
+        _require_positive(self, "sample_time_s", "horizon_steps", "state_violation_penalty",
+                          "max_sqp_iterations")
+        _require_ordered(self, "gap_min_m", "gap_max_m")
+        _require_ordered(self, "speed_min_mps", "speed_max_mps")
+        _require(self.gap_min_m >= 0, "EcoNmpcParams.gap_min_m must be >= 0")
+        _require(self.input_tiebreak_weight >= 0, "EcoNmpcParams.input_tiebreak_weight must be >= 0")
+
+
+@dataclass(frozen=True)
+class DmpcParams:
+    """Follower DMPC of eq. 15-18 (Table II)."""
+
+    sample_time_s: float = 1.0
+    """Control period T_s [s]."""
+    horizon_steps: int = 10
+    """Prediction horizon T_P [steps]."""
+    desired_gap_m: float = 5.0
+    """Desired bumper-to-bumper gap d_s [m]."""
+    first_follower_error_min_m: float = 3.0
+    """d_m: follower 1 keeps its spacing error >= -d_m [m]."""
+    first_follower_error_max_m: float = math.inf
+    """Upper spacing-error bound of follower 1 [m]. OPEN CHOICE: eq. 18 gives none."""
+    state_weights: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    """beta_1..3: diagonal of Q on (spacing error [m], speed error [m/s], acceleration [m/s^2])."""
+    input_weight: float = 2.0
+    """W: weight on u^2 [(m/s^2)^-2]."""
+    limits: ActuationLimits = field(default_factory=ActuationLimits)
+    """Input and acceleration bounds."""
+    spacing_violation_penalty: float = 1.0e4
+    """Exact L1 penalty on the spacing-error bounds of eq. 17-18 [cost per m]. OPEN CHOICE: the
+    bounds are softened (the hard eq. 18 is infeasible at the start of a trip)."""
+
+    def __post_init__(self) -> None:
+        _require_finite(self)
+        _require_positive(self, "sample_time_s", "horizon_steps", "input_weight",
+                          "spacing_violation_penalty")
+        _require(self.desired_gap_m >= 0, f"DmpcParams.desired_gap_m must be >= 0, got {self.desired_gap_m!r}")
+        _require(self.first_follower_error_min_m >= 0,
+                 "DmpcParams.first_follower_error_min_m (d_m) must be >= 0")
+        _require(self.first_follower_error_max_m > -self.first_follower_error_min_m,
+                 "DmpcParams: first_follower_error_max_m must be > -first_follower_error_min_m")
+        _require(len(self.state_weights) == 3 and all(w > 0 for w in self.state_weights),
+                 "DmpcParams.state_weights must be three positive numbers")
+
+
+@dataclass(frozen=True)
+class IdmParams:
+    """Intelligent Driver Model of eq. 21-22 with the paper's truck parameters."""
+
+    max_accel_mps2: float = 1.14
+    """Maximum acceleration a [m/s^2]."""
+    comfortable_decel_mps2: float = 2.29
+    """Comfortable deceleration b [m/s^2]."""
+    time_headway_s: float = 2.0
+    """Desired time headway T [s]."""
+    jam_distance_m: float = 13.6
+    """Jam distance s_0 [m]."""
+    accel_exponent: float = 4.0
+    """Acceleration exponent delta [-]."""
+    desired_speed_mps: float = 35.897312
+    """Cruising speed v_s [m/s]: the maximum HDV speed over the trip (US06 by default)."""
+    sample_time_s: float = 1.0
+    """Period at which the driver updates the command [s] (the platoon's control period)."""
+    max_decel_mps2: float = 9.0
+    """Physical braking limit applied to the IDM output [m/s^2]. OPEN CHOICE: IDM itself is
+    unbounded below."""
+
+    def __post_init__(self) -> None:
+        _require_finite(self)
+        _require_positive(self, "max_accel_mps2", "comfortable_decel_mps2", "time_headway_s",
+                          "accel_exponent", "desired_speed_mps", "max_decel_mps2",
+                          "sample_time_s")
+        _require(self.jam_distance_m >= 0, "IdmParams.jam_distance_m must be >= 0")

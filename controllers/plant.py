@@ -1,0 +1,38 @@
+"""The truck plant of eq. 4 at the simulation step: the input is held, the lag is integrated."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from controllers.dynamics import discretize_zoh, vehicle_model
+from controllers.params import VehicleParams
+
+
+@dataclass(frozen=True)
+class PlantState:
+    """Longitudinal state of one truck."""
+
+    speed_mps: float
+    accel_mps2: float
+    distance_m: float = 0.0
+    """Distance travelled during the last step [m]."""
+
+
+class TruckPlant:
+    """Exact ZOH integration of s' = v, v' = a, a' = (u - a)/tau over one simulation step.
+
+    A truck cannot reverse: when the speed would drop below zero it stops and holds (a = 0).
+    """
+
+    def __init__(self, vehicle: VehicleParams, step_length_s: float) -> None:
+        self.step_length_s = step_length_s
+        self.model = discretize_zoh(vehicle_model(vehicle.tau_s), step_length_s)
+
+    def step(self, speed_mps: float, accel_mps2: float, u_mps2: float) -> PlantState:
+        A, B = self.model.A, self.model.B[:, 0]
+        distance = A[0, 1] * speed_mps + A[0, 2] * accel_mps2 + B[0] * u_mps2
+        speed = A[1, 1] * speed_mps + A[1, 2] * accel_mps2 + B[1] * u_mps2
+        accel = A[2, 2] * accel_mps2 + B[2] * u_mps2
+        if speed < 0.0:
+            return PlantState(0.0, 0.0, max(0.0, 0.5 * speed_mps * self.step_length_s))
+        return PlantState(float(speed), float(accel), float(distance))
