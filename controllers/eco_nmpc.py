@@ -8,8 +8,13 @@ increases for s >= 0, so s_k = max(P_k, 0) at the optimum. The states are affine
 
 from __future__ import annotations
 
+import contextlib
+import ctypes
 import math
+import os
+import sys
 import time
+from collections.abc import Iterator
 
 import casadi as ca
 import numpy as np
@@ -52,6 +57,22 @@ IPOPT_OPTIONS = {
     "ipopt": {"print_level": 0, "sb": "yes", "tol": 1e-10, "acceptable_tol": 1e-9,
               "max_iter": 3000},
 }
+
+
+@contextlib.contextmanager
+def _stdout_silenced() -> Iterator[None]:
+    """Silence file descriptor 1: qpOASES prints a licence banner from C++ when it first runs."""
+    sys.stdout.flush()
+    libc = ctypes.CDLL(None)
+    saved = os.dup(1)
+    try:
+        with open(os.devnull, "w") as devnull:
+            os.dup2(devnull.fileno(), 1)
+            yield
+            libc.fflush(None)  # the banner sits in C's stdio buffer until flushed
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
 
 
 class EcoNmpcLeader:
@@ -101,7 +122,8 @@ class EcoNmpcLeader:
             options["max_iter"] = p.max_sqp_iterations
         options.update(solver_options or {})
         self.solver_name = solver
-        self._solver = ca.nlpsol("eco_nmpc", solver, nlp, options)
+        with _stdout_silenced():
+            self._solver = ca.nlpsol("eco_nmpc", solver, nlp, options)
         self._power = ca.Function("power", [decision, x0, hdv_speed], [power])
 
         inf, lim = math.inf, p.limits
@@ -113,6 +135,12 @@ class EcoNmpcLeader:
         self._ubg = np.concatenate([np.full(N, inf), np.full(N, inf), np.full(N, p.gap_max_m),
                                     np.full(N, inf), np.full(N, p.speed_max_mps),
                                     np.full(N, lim.a_max_mps2)])
+        with _stdout_silenced():
+            # A solve that needs QP iterations, so that qpOASES is instantiated here.
+            warm_up = np.concatenate([[0.5 * (p.gap_min_m + p.gap_max_m), 10.0, 0.0],
+                                      np.full(N, 15.0)])
+            self._solver(x0=np.zeros(4 * N), p=warm_up, lbx=self._lbx, ubx=self._ubx,
+                         lbg=self._lbg, ubg=self._ubg)
         self.reset()
 
     def reset(self) -> None:

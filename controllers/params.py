@@ -206,7 +206,7 @@ class DmpcParams:
     """W: weight on u^2 [(m/s^2)^-2]."""
     limits: ActuationLimits = field(default_factory=ActuationLimits)
     """Input and acceleration bounds."""
-    spacing_violation_penalty: float = 1.0e4
+    spacing_violation_penalty: float = 1.0e3
     """Exact L1 penalty on the spacing-error bounds of eq. 17-18 [cost per m]. OPEN CHOICE: the
     bounds are softened (the hard eq. 18 is infeasible at the start of a trip)."""
 

@@ -65,14 +65,21 @@ def run_scenario(scenario: ScenarioParams, params: PlatoonParams, out_dir: Path,
         raise InputError(f"unknown world {world_kind!r}; choose one of {', '.join(WORLDS)}")
     cycle = DriveCycle.from_csv(scenario.cycle_path)
     params = with_idm_cruise_speed(params, cycle)
-    steps_per_control(params.dmpc.sample_time_s, scenario.step_length_s)
+    try:
+        steps_per_control(params.dmpc.sample_time_s, scenario.step_length_s)
+    except ValueError as exc:
+        raise InputError(str(exc)) from None
     platoon = (None if scenario.strategy == SUMO_STRATEGY
                else build_platoon(scenario.strategy, scenario.n_trucks, params))
     n_steps = scenario.steps_for(cycle.duration_s)
-    prepare_out_dir(out_dir)
 
     started = time.perf_counter()
     world = make_world(world_kind, scenario, params)
+    try:
+        prepare_out_dir(out_dir)
+    except BaseException:
+        world.close()
+        raise
     bar = tqdm(total=n_steps, unit="step", desc=f"{scenario.strategy}", leave=False,
                disable=True if quiet else None, mininterval=0.5)
     try:

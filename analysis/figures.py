@@ -1,0 +1,178 @@
+"""The paper's figures as headless PNG files (matplotlib's Agg canvas, no pyplot state).
+
+Each ``plot_*`` function takes runs (or a sweep table), writes one PNG and returns its path.
+Figures are built on ``matplotlib.figure.Figure`` with an explicit ``FigureCanvasAgg``, so nothing
+here needs a display, touches the global backend, or leaks open figures.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from os import PathLike
+from pathlib import Path
+
+import pandas as pd
+from matplotlib.axes import Axes
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from analysis import paper, signals
+from analysis.runs import Run, load_runs
+
+STRATEGY_COLORS = {"eco": "tab:green", "dmpc": "tab:blue", "idm": "tab:red"}
+FOLLOWER_COLORS = ("tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown")
+DPI = 120
+SWEEP_COLUMNS = ("desired_gap_m", "total_fuel_l")
+"""Columns of the desired-gap sweep CSV of Fig. 2."""
+SENSITIVITY_COLUMNS = ("parameter", "value", "total_fuel_l")
+"""Columns a sensitivity CSV needs to be plotted (an optional ``strategy`` column splits lines)."""
+
+
+def _figure(rows: int, height_per_row: float = 2.3) -> tuple[Figure, list[Axes]]:
+    fig = Figure(figsize=(8.0, 0.6 + height_per_row * rows), layout="constrained")
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(rows, 1, sharex=True, squeeze=False)[:, 0]
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+    return fig, list(axes)
+
+
+def _save(fig: Figure, path: str | PathLike[str]) -> Path:
+    out = Path(path)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=DPI)
+    return out
+
+
+def _color(key: str, i: int) -> str:
+    return STRATEGY_COLORS.get(key, FOLLOWER_COLORS[i % len(FOLLOWER_COLORS)])
+
+
+def plot_leader_comparison(runs: Mapping[str, Run | str | PathLike[str]],
+                           path: str | PathLike[str]) -> Path:
+    """Fig. 3: the leader truck's speed, acceleration and gap to the HDV over time, one line per
+    strategy; the HDV's speed (from the first run) is drawn for reference."""
+    loaded = load_runs(runs)
+    if not loaded:
+        raise ValueError("Fig. 3 needs at least one run")
+    fig, (ax_v, ax_a, ax_d) = _figure(3)
+    for i, (key, run) in enumerate(loaded.items()):
+        frame = run.trajectories
+        if i == 0:
+            hdv = frame[frame["index"] == -1].sort_values("time_s")
+            if len(hdv):
+                ax_v.plot(hdv["time_s"], hdv["speed_mps"], color="0.55", lw=0.8, ls="--",
+                          label="HDV")
+        leader = frame[frame["index"] == 0].sort_values("time_s")
+        style = {"color": _color(key, i), "lw": 1.0, "label": paper.strategy_label(key)}
+        ax_v.plot(leader["time_s"], leader["speed_mps"], **style)
+        ax_a.plot(leader["time_s"], leader["accel_mps2"], **style)
+        ax_d.plot(leader["time_s"], leader["gap_m"], **style)
+    ax_v.set_ylabel("speed [m/s]")
+    ax_a.set_ylabel("acceleration [m/s²]")
+    ax_d.set_ylabel("gap to HDV [m]")
+    ax_d.set_xlabel("time [s]")
+    ax_v.legend(loc="upper right", ncol=4, fontsize="small")
+    ax_v.set_title("Leader truck (Fig. 3)")
+    return _save(fig, path)
+
+
+def plot_follower_errors(run: Run | str | PathLike[str], path: str | PathLike[str],
+                         title: str = "Followers under Eco-DMPC (Fig. 4)") -> Path:
+    """Fig. 4: each follower's speed error (predecessor speed minus own speed), spacing error
+    (gap minus d_s) and acceleration over time."""
+    (loaded,) = load_runs({"run": run}).values()
+    frame = loaded.trajectories
+    speed_error = signals.speed_error_mps(frame)
+    spacing = signals.by_vehicle(frame, "spacing_error_m")
+    accel = signals.by_vehicle(frame, "accel_mps2")
+    followers = [i for i in spacing.columns if i >= 1]
+    if not followers:
+        raise ValueError(f"{loaded.path}: Fig. 4 needs at least one follower truck")
+    fig, (ax_e, ax_s, ax_a) = _figure(3)
+    for j, i in enumerate(followers):
+        style = {"color": FOLLOWER_COLORS[j % len(FOLLOWER_COLORS)], "lw": 0.9,
+                 "label": paper.truck_label(f"truck{i}")}
+        if i in speed_error.columns:
+            ax_e.plot(speed_error.index, speed_error[i], **style)
+        ax_s.plot(spacing.index, spacing[i], **style)
+        ax_a.plot(accel.index, accel[i], **style)
+    ax_e.set_ylabel("speed error [m/s]")
+    ax_s.set_ylabel("spacing error [m]")
+    ax_a.set_ylabel("acceleration [m/s²]")
+    ax_a.set_xlabel("time [s]")
+    ax_e.legend(loc="upper right", ncol=len(followers), fontsize="small")
+    ax_e.set_title(title)
+    return _save(fig, path)
+
+
+def plot_cumulative_fuel(runs: Mapping[str, Run | str | PathLike[str]],
+                         path: str | PathLike[str]) -> Path:
+    """Cumulative fuel of the whole platoon over time, one line per strategy."""
+    loaded = load_runs(runs)
+    if not loaded:
+        raise ValueError("the fuel figure needs at least one run")
+    fig, (ax,) = _figure(1, height_per_row=3.2)
+    for i, (key, run) in enumerate(loaded.items()):
+        fuel = signals.platoon_fuel_l(run.trajectories)
+        ax.plot(fuel.index, fuel.to_numpy(), color=_color(key, i), lw=1.2,
+                label=paper.strategy_label(key))
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("platoon fuel [L]")
+    ax.set_title("Cumulative platoon fuel")
+    ax.legend(loc="upper left", fontsize="small")
+    return _save(fig, path)
+
+
+def read_sweep(sweep: pd.DataFrame | str | PathLike[str]) -> pd.DataFrame:
+    """The desired-gap sweep (columns ``desired_gap_m``, ``total_fuel_l``), sorted by gap."""
+    frame = sweep.copy() if isinstance(sweep, pd.DataFrame) else pd.read_csv(sweep)
+    missing = [c for c in SWEEP_COLUMNS if c not in frame.columns]
+    if missing:
+        raise ValueError(f"sweep table lacks column(s) {', '.join(missing)}; "
+                         f"expected {', '.join(SWEEP_COLUMNS)}")
+    for c in SWEEP_COLUMNS:
+        frame[c] = pd.to_numeric(frame[c], errors="raise")
+    return frame.sort_values("desired_gap_m").reset_index(drop=True)
+
+
+def plot_fuel_vs_gap(sweep: pd.DataFrame | str | PathLike[str], path: str | PathLike[str]) -> Path:
+    """Fig. 2: total platoon fuel against the desired gap d_s (Eco-DMPC)."""
+    frame = read_sweep(sweep)
+    fig, (ax,) = _figure(1, height_per_row=3.2)
+    ax.plot(frame["desired_gap_m"], frame["total_fuel_l"], marker="o", color="tab:green")
+    ax.set_xlabel("desired gap $d_s$ [m]")
+    ax.set_ylabel("platoon fuel [L]")
+    ax.set_title("Total fuel vs desired gap (Fig. 2)")
+    return _save(fig, path)
+
+
+def can_plot_sensitivity(frame: pd.DataFrame) -> bool:
+    """True when a sensitivity table has the columns ``plot_sensitivity`` needs."""
+    return all(c in frame.columns for c in SENSITIVITY_COLUMNS)
+
+
+def plot_sensitivity(frame: pd.DataFrame, path: str | PathLike[str]) -> Path:
+    """Total fuel against each varied parameter, one panel per ``parameter`` and, when the table
+    has a ``strategy`` column, one line per strategy."""
+    if not can_plot_sensitivity(frame):
+        raise ValueError(f"sensitivity table needs columns {', '.join(SENSITIVITY_COLUMNS)}")
+    parameters = list(dict.fromkeys(frame["parameter"]))
+    fig = Figure(figsize=(8.0, 0.6 + 2.6 * len(parameters)), layout="constrained")
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(len(parameters), 1, squeeze=False)[:, 0]
+    for ax, name in zip(axes, parameters, strict=True):
+        part = frame[frame["parameter"] == name]
+        groups = part.groupby("strategy", sort=False) if "strategy" in part.columns else [
+            ("", part)]
+        for i, (key, group) in enumerate(groups):
+            group = group.sort_values("value")
+            ax.plot(pd.to_numeric(group["value"]), group["total_fuel_l"], marker="o",
+                    color=_color(str(key), i), label=paper.strategy_label(str(key)) or None)
+        ax.set_xlabel(str(name))
+        ax.set_ylabel("platoon fuel [L]")
+        ax.grid(True, alpha=0.3)
+        if "strategy" in part.columns:
+            ax.legend(fontsize="small")
+    axes[0].set_title("Sensitivity of the platoon fuel")
+    return _save(fig, path)

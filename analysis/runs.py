@@ -1,0 +1,165 @@
+"""Reading run folders: ``summary.json`` at once, ``trajectories.csv`` when first needed.
+
+The formats are documented in ``docs/outputs.md``. This module reads files only; it never imports
+the simulator or the controllers, so any run folder, from any machine, can be analysed.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Mapping
+from os import PathLike
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+SUMMARY = "summary.json"
+TRAJECTORIES = "trajectories.csv"
+
+REQUIRED_SUMMARY_KEYS = ("fuel_l", "avg_gap_m", "linf_spacing_error_m")
+"""Summary keys every table needs."""
+
+REQUIRED_COLUMNS = ("time_s", "vehicle_id", "index", "speed_mps", "accel_mps2", "gap_m",
+                    "spacing_error_m", "fuel_l")
+"""Trajectory columns the figures need."""
+
+_TEXT_COLUMNS = {"vehicle_id": str, "role": str, "edge_id": str, "solver_status": str}
+
+
+class RunFormatError(ValueError):
+    """A run folder is missing a file, or a file does not follow ``docs/outputs.md``."""
+
+
+def number(value: Any) -> float:
+    """A summary number as a float: JSON ``null`` is NaN, ``"inf"``/``"-inf"`` are infinite."""
+    if value is None:
+        return math.nan
+    return float(value)
+
+
+class Run:
+    """One run folder: its summary (read at construction) and its trajectories (read lazily).
+
+    Parameters
+    ----------
+    path
+        The run folder.
+    summary
+        The parsed ``summary.json``.
+    """
+
+    def __init__(self, path: Path, summary: dict[str, Any]) -> None:
+        self.path = path
+        self.summary = summary
+        self._trajectories: pd.DataFrame | None = None
+
+    def __repr__(self) -> str:
+        return f"Run({str(self.path)!r}, strategy={self.strategy!r})"
+
+    @property
+    def trajectories(self) -> pd.DataFrame:
+        """``trajectories.csv`` as a DataFrame, read on first access and then cached."""
+        if self._trajectories is None:
+            self._trajectories = read_trajectories(self.path / TRAJECTORIES)
+        return self._trajectories
+
+    @property
+    def config(self) -> dict[str, Any]:
+        return self.summary.get("config") or {}
+
+    @property
+    def strategy(self) -> str | None:
+        """The strategy recorded in the run's configuration, None if absent."""
+        return (self.config.get("scenario") or {}).get("strategy")
+
+    @property
+    def world(self) -> str | None:
+        """``sumo`` or ``ideal``, as recorded in the configuration; None if absent."""
+        return self.config.get("world")
+
+    @property
+    def fuel_l(self) -> dict[str, float]:
+        """Trip fuel per truck and ``total`` [L]."""
+        return {k: number(v) for k, v in self.summary["fuel_l"].items()}
+
+    @property
+    def trucks(self) -> tuple[str, ...]:
+        """Truck keys of the fuel summary, leader first (``total`` excluded)."""
+        keys = [k for k in self.summary["fuel_l"] if k != "total"]
+        return tuple(sorted(keys, key=_truck_order))
+
+    @property
+    def avg_gap_m(self) -> float:
+        return number(self.summary["avg_gap_m"])
+
+    @property
+    def linf_spacing_error_m(self) -> dict[str, float]:
+        values = self.summary["linf_spacing_error_m"]
+        return {k: number(values[k]) for k in sorted(values, key=_truck_order)}
+
+    def metric(self, key: str) -> float:
+        """A scalar summary entry as a float, NaN when the run did not record it."""
+        value = self.summary.get(key)
+        if isinstance(value, bool):
+            return float(value)
+        return number(value) if value is None or isinstance(value, (int, float, str)) else math.nan
+
+
+def _truck_order(key: str) -> tuple[int, str]:
+    digits = "".join(ch for ch in key if ch.isdigit())
+    return (int(digits) if digits else 10**9, key)
+
+
+def load_run(path: str | PathLike[str]) -> Run:
+    """Read ``path/summary.json`` and check that it has the keys the tables need.
+
+    ``trajectories.csv`` is read only when ``Run.trajectories`` is first used.
+
+    Raises
+    ------
+    RunFormatError
+        When the folder or its summary is missing or malformed.
+    """
+    folder = Path(path)
+    summary_path = folder / SUMMARY
+    if not summary_path.is_file():
+        raise RunFormatError(f"{folder} is not a run folder: no {SUMMARY} in it")
+    try:
+        summary = json.loads(summary_path.read_text())
+    except json.JSONDecodeError as exc:
+        raise RunFormatError(f"{summary_path} is not valid JSON: {exc}") from None
+    if not isinstance(summary, dict):
+        raise RunFormatError(f"{summary_path} must hold a JSON object")
+    missing = [k for k in REQUIRED_SUMMARY_KEYS if k not in summary]
+    if missing:
+        raise RunFormatError(f"{summary_path} lacks {', '.join(missing)} (see docs/outputs.md)")
+    if "total" not in summary["fuel_l"]:
+        raise RunFormatError(f"{summary_path}: fuel_l has no 'total'")
+    return Run(folder, summary)
+
+
+def load_runs(runs: Mapping[str, str | PathLike[str] | Run]) -> dict[str, Run]:
+    """``load_run`` on each value that is not already a ``Run``; keys are kept in order."""
+    return {key: value if isinstance(value, Run) else load_run(value)
+            for key, value in runs.items()}
+
+
+def read_trajectories(path: Path) -> pd.DataFrame:
+    """Read a ``trajectories.csv`` and check the columns the figures use."""
+    if not path.is_file():
+        raise RunFormatError(f"no {path.name} in {path.parent} (a failed run writes none)")
+    try:
+        frame = pd.read_csv(path, dtype=_TEXT_COLUMNS)
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, ValueError) as exc:
+        raise RunFormatError(f"cannot read {path}: {exc}") from None
+    missing = [c for c in REQUIRED_COLUMNS if c not in frame.columns]
+    if missing:
+        raise RunFormatError(f"{path} lacks column(s) {', '.join(missing)} (see docs/outputs.md)")
+    for column in frame.columns:
+        if column in _TEXT_COLUMNS:
+            frame[column] = frame[column].fillna("")
+        elif frame[column].dtype == object:
+            raise RunFormatError(f"{path}: column {column} is not numeric")
+    return frame
