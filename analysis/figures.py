@@ -72,8 +72,9 @@ def plot_leader_comparison(runs: Mapping[str, Run | str | PathLike[str]],
     ax_a.set_ylabel("acceleration [m/s²]")
     ax_d.set_ylabel("gap to HDV [m]")
     ax_d.set_xlabel("time [s]")
-    ax_v.legend(loc="upper right", ncol=4, fontsize="small")
-    ax_v.set_title("Leader truck (Fig. 3)")
+    fig.suptitle("Leader truck (Fig. 3)")
+    fig.legend(*ax_v.get_legend_handles_labels(), loc="outside upper center", ncol=4,
+               fontsize="small")
     return _save(fig, path)
 
 
@@ -101,8 +102,9 @@ def plot_follower_errors(run: Run | str | PathLike[str], path: str | PathLike[st
     ax_s.set_ylabel("spacing error [m]")
     ax_a.set_ylabel("acceleration [m/s²]")
     ax_a.set_xlabel("time [s]")
-    ax_e.legend(loc="upper right", ncol=len(followers), fontsize="small")
-    ax_e.set_title(title)
+    fig.suptitle(title)
+    fig.legend(*ax_e.get_legend_handles_labels(), loc="outside upper center",
+               ncol=len(followers), fontsize="small")
     return _save(fig, path)
 
 

@@ -102,3 +102,6 @@ LINF_STRATEGY = "eco"
 
 DESIRED_GAP_M = 5.0
 """d_s of Table II [m]."""
+
+CYCLE_DURATION_S = 600.0
+"""Length of the US06 trip the paper simulates [s]."""

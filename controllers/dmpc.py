@@ -165,7 +165,7 @@ class DmpcFollower:
         if self._previous_u is not None:
             shifted = np.concatenate([self._previous_u[1:], self._previous_u[-1:]])
             self._solver.warm_start(x=np.concatenate([shifted, np.zeros(N)]))
-        result = self._solver.solve()
+        result = self._solver.solve(raise_error=False)
         solve_time = time.perf_counter() - started
 
         solved = result.info.status_val in (osqp.SolverStatus.OSQP_SOLVED,

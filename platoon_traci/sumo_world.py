@@ -21,7 +21,7 @@ from platoon_traci.world import VehicleSnapshot
 
 HDV_TYPE = "platoon_hdv"
 TRUCK_TYPE = "platoon_truck"
-ROUTE_ID = "platoon_route"
+ROUTE_ID = "platoon_traci_route"
 SPEED_MODE_ALL_CHECKS_OFF = 32
 LANE_CHANGE_MODE_NONE = 0
 LEADER_LOOKAHEAD_M = 500.0

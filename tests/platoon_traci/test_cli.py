@@ -1,0 +1,80 @@
+"""The user's view of `platoon run`: bad input gets one line on stderr and no output."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from platoon_traci.cli import main
+from sumo_scenarios import paths
+
+HIGHWAY = str(paths.default_network())
+
+
+def _write(path: Path, text: str) -> str:
+    path.write_text(text)
+    return str(path)
+
+
+def bad_inputs(tmp: Path) -> dict[str, list[str]]:
+    broken_net = _write(tmp / "broken.net.xml", "<net><edge id='x'")
+    return {
+        "missing cycle": ["--cycle", str(tmp / "nope.csv")],
+        "NaN in cycle": ["--cycle", _write(tmp / "nan.csv", "time_s,speed_mps\n0,0\n1,nan\n")],
+        "negative speed": ["--cycle", _write(tmp / "neg.csv", "time_s,speed_mps\n0,0\n1,-1\n")],
+        "time not increasing": ["--cycle", _write(tmp / "t.csv", "time_s,speed_mps\n0,0\n0,1\n")],
+        "missing network": ["--net", str(tmp / "nope.net.xml"), "--route-edges", "e0"],
+        "broken network": ["--net", broken_net, "--route-edges", "e0"],
+        "unknown edge": ["--net", HIGHWAY, "--route-edges", "e0 e9"],
+        "disconnected route": ["--net", HIGHWAY, "--route-edges", "e0 e2"],
+        "negative gap": ["--gap", "-1"],
+        "zero duration": ["--duration", "0"],
+        "unknown strategy": ["--strategy", "cruise"],
+    }
+
+
+@pytest.mark.parametrize("case", list(bad_inputs(Path("/tmp"))))
+def test_bad_input_one_line_nonzero_exit_no_output(tmp_path, capsys, case):
+    out = tmp_path / "out"
+    args = bad_inputs(tmp_path)[case]
+    with pytest.raises(SystemExit) if case == "unknown strategy" else _no_exit() as raised:
+        code = main(["run", "--quiet", "--out", str(out), *args])
+    if raised is not None and hasattr(raised, "value"):
+        code = raised.value.code
+    captured = capsys.readouterr()
+    assert code != 0
+    lines = captured.err.strip().splitlines()
+    assert len(lines) == 1, captured.err
+    assert "error" in lines[0] and "Traceback" not in captured.err
+    assert not (out / "trajectories.csv").exists()
+    assert not (out / "summary.json").exists()
+
+
+class _no_exit:
+    def __enter__(self):
+        return None
+
+    def __exit__(self, *exc):
+        return False
+
+
+def test_unwritable_output_folder(tmp_path, capsys):
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    code = main(["run", "--quiet", "--duration", "1", "--world", "ideal",
+                 "--out", str(blocker / "sub")])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code != 0 and len(err) == 1 and "cannot write" in err[0]
+
+
+@pytest.mark.sumo
+def test_entry_point_runs_and_reports(tmp_path):
+    """The installed console script, as a user runs it (a separate process)."""
+    exe = Path(sys.executable).with_name("platoon")
+    result = subprocess.run([str(exe), "run", "--duration", "20", "--quiet", "--out",
+                             str(tmp_path)], capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, result.stderr
+    assert result.stderr == ""
+    assert "total" in result.stdout and "qpOASES" not in result.stdout
+    assert (tmp_path / "trajectories.csv").is_file() and (tmp_path / "summary.json").is_file()

@@ -1,0 +1,43 @@
+"""The step loop on the SUMO-free ideal road: bookkeeping checks that need no SUMO."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from controllers.platoon import PlatoonParams
+from platoon_traci.records import COLUMNS
+from platoon_traci.run import run_scenario
+from platoon_traci.scenario import ScenarioParams
+
+
+@pytest.fixture(scope="module", params=["eco", "dmpc", "idm"])
+def ideal_run(request, tmp_path_factory):
+    out = tmp_path_factory.mktemp(f"ideal_{request.param}")
+    outcome = run_scenario(ScenarioParams(strategy=request.param, duration_s=60.0),
+                           PlatoonParams(), out, world_kind="ideal", quiet=True)
+    return outcome.summary, pd.read_csv(out / "trajectories.csv")
+
+
+def test_columns_and_row_count(ideal_run):
+    summary, frame = ideal_run
+    assert tuple(frame.columns) == COLUMNS
+    assert len(frame) == 600 * 5
+    assert summary["duration_s"] == pytest.approx(60.0)
+
+
+def test_fuel_is_the_integral_of_the_rate(ideal_run):
+    summary, frame = ideal_run
+    for vid, truck in frame[frame["index"] >= 0].groupby("vehicle_id"):
+        integral = np.cumsum(truck["fuel_rate_lps"].to_numpy() * 0.1)
+        np.testing.assert_allclose(truck["fuel_l"], integral, rtol=1e-6)
+        assert summary["fuel_l"][vid] == pytest.approx(integral[-1], rel=1e-6)
+
+
+def test_control_instants_every_second(ideal_run):
+    _, frame = ideal_run
+    leader = frame[frame["index"] == 0]
+    solved_at = leader.loc[leader["solver_status"].notna(), "time_s"].to_numpy()
+    np.testing.assert_allclose(solved_at, np.arange(60.0))
+    # The input is held between control instants.
+    u = leader["u_mps2"].to_numpy().reshape(60, 10)
+    assert np.all(u == u[:, :1])
