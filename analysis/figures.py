@@ -73,7 +73,7 @@ def plot_leader_comparison(runs: Mapping[str, Run | str | PathLike[str]],
     ax_d.set_ylabel("gap to HDV [m]")
     ax_d.set_xlabel("time [s]")
     fig.suptitle("Leader truck (Fig. 3)")
-    fig.legend(*ax_v.get_legend_handles_labels(), loc="outside upper center", ncol=4,
+    fig.legend(*ax_v.get_legend_handles_labels(), loc="outside lower center", ncol=4,
                fontsize="small")
     return _save(fig, path)
 
@@ -103,7 +103,7 @@ def plot_follower_errors(run: Run | str | PathLike[str], path: str | PathLike[st
     ax_a.set_ylabel("acceleration [m/s²]")
     ax_a.set_xlabel("time [s]")
     fig.suptitle(title)
-    fig.legend(*ax_e.get_legend_handles_labels(), loc="outside upper center",
+    fig.legend(*ax_e.get_legend_handles_labels(), loc="outside lower center",
                ncol=len(followers), fontsize="small")
     return _save(fig, path)
 

@@ -23,6 +23,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 import tempfile
 from collections.abc import Mapping
 from os import PathLike
@@ -368,4 +369,5 @@ def _markdown(title: str, health: pd.DataFrame, fuel: pd.DataFrame, improvement:
     if sensitivity is not None:
         out += ["\n## Sensitivity\n", tables.markdown_table(sensitivity, headers=_HEADERS,
                                                             default_format="{:.4g}")]
-    return "\n".join(part.rstrip("\n") + "\n" for part in out)
+    text = "\n".join(part.strip("\n") + "\n" for part in out)
+    return re.sub(r"\n{3,}", "\n\n", text)

@@ -37,7 +37,7 @@ MILLILITRES_PER_LITRE = 1000.0
 """The cost is in mL: fuel rates in L/s are ~1e-3, too small for solver tolerances."""
 
 SQP_OPTIONS = {
-    # An active-set QP solver: the QPs are small and dense, and warm-started duals pay off.
+    # An active-set QP solver for these small dense QPs (qrqp and OSQP stalled on them).
     "qpsol": "qpoases",
     "qpsol_options": {"printLevel": "none", "error_on_fail": False},
     "print_header": False,
@@ -83,18 +83,20 @@ class EcoNmpcLeader:
     params : controller design (Table II)
     vehicle : plant parameters (tau)
     fuel : fuel model (Table I); the leader's drag coefficient is the nominal one (eq. 13)
-    solver : ``"sqpmethod"`` (SQP, the paper's choice) or ``"ipopt"`` (reference)
+    solver : overrides ``params.solver``: ``"sqpmethod"`` (SQP, the paper's choice) or
+        ``"ipopt"`` (reference)
     solver_options : overrides of the CasADi solver options
     """
 
     def __init__(self, params: EcoNmpcParams | None = None, vehicle: VehicleParams | None = None,
-                 fuel: FuelParams | None = None, solver: str = "sqpmethod",
+                 fuel: FuelParams | None = None, solver: str | None = None,
                  solver_options: dict | None = None) -> None:
         self.params = params or EcoNmpcParams()
         self.vehicle = vehicle or VehicleParams()
         self.fuel = fuel or FuelParams()
         self.sample_time_s = self.params.sample_time_s
         p, N = self.params, self.params.horizon_steps
+        solver = solver or p.solver
         self.model = discretize_zoh(leader_model(self.vehicle.tau_s), p.sample_time_s)
         self.prediction = prediction_matrices(self.model, N)
 

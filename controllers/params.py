@@ -169,6 +169,9 @@ class EcoNmpcParams:
     state_violation_penalty: float = 1.0e3
     """Exact L1 penalty on violating the gap and speed bounds [mL per m or per m/s]. OPEN CHOICE:
     the bounds are softened so that the problem is always feasible; large enough to be exact."""
+    solver: str = "sqpmethod"
+    """NLP solver: "sqpmethod" (CasADi SQP with qpOASES, the paper's SQP) or "ipopt"
+    (interior point, the reference)."""
     max_sqp_iterations: int = 50
     """Iteration cap of the SQP solver [-]."""
     input_tiebreak_weight: float = 1e-3
@@ -184,6 +187,8 @@ class EcoNmpcParams:
         _require_ordered(self, "speed_min_mps", "speed_max_mps")
         _require(self.gap_min_m >= 0, "EcoNmpcParams.gap_min_m must be >= 0")
         _require(self.input_tiebreak_weight >= 0, "EcoNmpcParams.input_tiebreak_weight must be >= 0")
+        _require(self.solver in ("sqpmethod", "ipopt"),
+                 f"EcoNmpcParams.solver must be 'sqpmethod' or 'ipopt', got {self.solver!r}")
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,206 @@
+"""Benchmarks: controller timing, fuel against an IPOPT reference, SUMO overhead, long platoons.
+
+    .venv/bin/python benchmarks/run_benchmarks.py [--quick] [--only NAME ...]
+
+Prints a table of figures and writes ``benchmarks/results.json``. Nothing here is asserted:
+tests check correctness, this script measures speed on the machine it runs on.
+"""
+
+from __future__ import annotations
+
+import argparse
+import cProfile
+import io
+import json
+import platform
+import pstats
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from controllers.platoon import PlatoonParams
+from platoon_traci.records import jsonable
+from platoon_traci.run import run_scenario
+from platoon_traci.scenario import ScenarioParams
+
+RESULTS = Path(__file__).with_name("results.json")
+
+
+def _run(strategy: str, world: str, params: PlatoonParams | None = None, **scenario) -> tuple[dict, pd.DataFrame]:
+    with tempfile.TemporaryDirectory() as tmp:
+        outcome = run_scenario(ScenarioParams(strategy=strategy, **scenario),
+                               params or PlatoonParams(), Path(tmp), world, quiet=True)
+        frame = pd.read_csv(Path(tmp) / "trajectories.csv")
+    return outcome.summary, frame
+
+
+def _solve_times_ms(frame: pd.DataFrame, index_filter) -> np.ndarray:
+    rows = frame[index_filter(frame["index"]) & frame["solver_status"].notna()]
+    return rows["solve_time_ms"].to_numpy()
+
+
+def controller_loop(results: dict) -> None:
+    """Controller-only closed loop over US06 (ideal road, no SUMO) for eco and dmpc."""
+    for strategy in ("eco", "dmpc"):
+        summary, frame = _run(strategy, "ideal")
+        leader = _solve_times_ms(frame, lambda i: i == 0)
+        followers = _solve_times_ms(frame, lambda i: i >= 1)
+        results[f"loop_{strategy}"] = {
+            "leader_solve_ms_median": float(np.median(leader)),
+            "leader_solve_ms_p99": float(np.percentile(leader, 99)),
+            "follower_qp_us_median": float(1e3 * np.median(followers)),
+            "follower_qp_us_p99": float(1e3 * np.percentile(followers, 99)),
+            "fuel_l": summary["fuel_l"],
+            "linf_spacing_error_m": summary["linf_spacing_error_m"],
+            "solver_failures": summary["solver_failures"],
+        }
+
+
+def ipopt_reference(results: dict) -> None:
+    """Closed-loop fuel of the SQP leader against a tightly converged IPOPT leader."""
+    base = PlatoonParams()
+    out = {}
+    for solver in ("sqpmethod", "ipopt"):
+        params = replace(base, eco=replace(base.eco, solver=solver))
+        summary, frame = _run("eco", "ideal", params)
+        leader = _solve_times_ms(frame, lambda i: i == 0)
+        out[solver] = {"leader_fuel_l": summary["fuel_l"]["truck0"],
+                       "total_fuel_l": summary["fuel_l"]["total"],
+                       "leader_solve_ms_median": float(np.median(leader)),
+                       "leader_solve_ms_p99": float(np.percentile(leader, 99))}
+    out["leader_fuel_ratio_sqp_over_ipopt"] = (out["sqpmethod"]["leader_fuel_l"]
+                                               / out["ipopt"]["leader_fuel_l"])
+    out["total_fuel_ratio_sqp_over_ipopt"] = (out["sqpmethod"]["total_fuel_l"]
+                                              / out["ipopt"]["total_fuel_l"])
+    results["ipopt_reference"] = out
+
+
+def sumo_overhead(results: dict) -> None:
+    """Whole default run (US06, background traffic, 0.1 s): eco against the sumo strategy."""
+    walls = {}
+    for strategy in ("sumo", "eco"):
+        summary, _ = _run(strategy, "sumo")
+        walls[strategy] = summary["wall_time_s"]
+    profiler = cProfile.Profile()
+    profiler.enable()
+    _run("eco", "sumo")
+    profiler.disable()
+    stream = io.StringIO()
+    pstats.Stats(profiler, stream=stream).sort_stats("tottime").print_stats(12)
+    results["sumo_overhead"] = {"wall_s": walls, "ratio_eco_over_sumo": walls["eco"] / walls["sumo"],
+                                "profile_top_tottime": stream.getvalue().splitlines()[:40]}
+
+
+def long_platoons(results: dict, sizes: tuple[int, ...], duration_s: float) -> None:
+    """Time per control step and string stability for long platoons (ideal road)."""
+    rows = {}
+    for n in sizes:
+        summary, frame = _run("eco", "ideal", n_trucks=n, duration_s=duration_s)
+        solved = frame[(frame["index"] >= 0) & frame["solver_status"].notna()]
+        per_instant = solved.groupby("time_s")["solve_time_ms"].sum()
+        linf = list(summary["linf_spacing_error_m"].values())
+        rows[n] = {"control_step_ms_median": float(per_instant.median()),
+                   "control_step_ms_max": float(per_instant.max()),
+                   "linf_nonincreasing": bool(np.all(np.diff(linf) <= 1e-6)),
+                   "linf_max_m": float(max(linf)) if linf else 0.0}
+        if n == 25:
+            rows[n]["linf_spacing_error_m"] = summary["linf_spacing_error_m"]
+    results["long_platoons"] = rows
+
+
+def memory(results: dict) -> None:
+    """Peak RSS of the default `platoon run` in a child process."""
+    exe = Path(sys.executable).with_name("platoon")
+    with tempfile.TemporaryDirectory() as tmp:
+        subprocess.run([str(exe), "run", "--quiet", "--out", tmp], check=True,
+                       capture_output=True)
+    peak_kb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    results["memory"] = {"default_run_peak_rss_mb": peak_kb / 1024.0}
+
+
+def _print_table(results: dict) -> None:
+    def line(name: str, value: str) -> None:
+        print(f"  {name:<58} {value}")
+
+    print(f"machine: {results['machine']}")
+    for strategy in ("eco", "dmpc"):
+        r = results.get(f"loop_{strategy}")
+        if r:
+            print(f"controller-only closed loop, US06, strategy {strategy}:")
+            line("leader solve median / p99 [ms]",
+                 f"{r['leader_solve_ms_median']:.3f} / {r['leader_solve_ms_p99']:.3f}")
+            line("follower QP median / p99 [us]",
+                 f"{r['follower_qp_us_median']:.0f} / {r['follower_qp_us_p99']:.0f}")
+            line("fuel per truck [L]", ", ".join(f"{k} {v:.3f}" for k, v in r["fuel_l"].items()))
+            line("follower L-inf spacing error [m]",
+                 ", ".join(f"{k} {v:.3f}" for k, v in r["linf_spacing_error_m"].items()))
+            line("solver failures", str(r["solver_failures"]))
+    r = results.get("ipopt_reference")
+    if r:
+        print("Eco-NMPC SQP against IPOPT (tol 1e-10), closed loop on US06:")
+        for solver in ("sqpmethod", "ipopt"):
+            line(f"{solver}: leader fuel [L], solve median / p99 [ms]",
+                 f"{r[solver]['leader_fuel_l']:.4f}, {r[solver]['leader_solve_ms_median']:.3f} / "
+                 f"{r[solver]['leader_solve_ms_p99']:.3f}")
+        line("leader fuel ratio SQP / IPOPT", f"{r['leader_fuel_ratio_sqp_over_ipopt']:.5f}")
+        line("platoon fuel ratio SQP / IPOPT", f"{r['total_fuel_ratio_sqp_over_ipopt']:.5f}")
+    r = results.get("sumo_overhead")
+    if r:
+        print("whole default run in SUMO (US06, background traffic, step 0.1 s):")
+        line("wall time sumo / eco [s]", f"{r['wall_s']['sumo']:.2f} / {r['wall_s']['eco']:.2f}")
+        line("ratio eco / sumo", f"{r['ratio_eco_over_sumo']:.2f}")
+    r = results.get("long_platoons")
+    if r:
+        print("long platoons (eco, ideal road):")
+        for n, row in r.items():
+            line(f"N = {n}: control step median / max [ms], L-inf non-increasing",
+                 f"{row['control_step_ms_median']:.1f} / {row['control_step_ms_max']:.1f}, "
+                 f"{row['linf_nonincreasing']}")
+        if 25 in r:
+            values = list(r[25]["linf_spacing_error_m"].values())
+            line("N = 25: L-inf per follower [m]", " ".join(f"{v:.3f}" for v in values))
+    r = results.get("memory")
+    if r:
+        line("default run peak RSS [MB]", f"{r['default_run_peak_rss_mb']:.0f}")
+
+
+SECTIONS = ("loop", "ipopt", "sumo", "long", "memory")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--quick", action="store_true",
+                        help="long platoons up to N = 25 over 120 s only")
+    parser.add_argument("--only", nargs="+", choices=SECTIONS, default=list(SECTIONS))
+    parser.add_argument("--out", type=Path, default=RESULTS)
+    args = parser.parse_args(argv)
+    results: dict = {"machine": f"{platform.node()} {platform.processor() or platform.machine()}, "
+                                f"Python {platform.python_version()}",
+                     "date": time.strftime("%Y-%m-%d %H:%M")}
+    if "loop" in args.only:
+        controller_loop(results)
+    if "ipopt" in args.only:
+        ipopt_reference(results)
+    if "sumo" in args.only:
+        sumo_overhead(results)
+    if "long" in args.only:
+        sizes = (4, 10, 25) if args.quick else (4, 10, 25, 50, 100)
+        long_platoons(results, sizes, 120.0 if args.quick else 600.0)
+    if "memory" in args.only:
+        memory(results)
+    _print_table(results)
+    args.out.write_text(json.dumps(jsonable(results), indent=2) + "\n")
+    print(f"wrote {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,325 @@
+"""Follower DMPC of eq. 15-18: Riccati terminal weight, LQR equivalence, bounds, softening."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import scipy.linalg
+from scipy.optimize import linprog
+
+from controllers.dmpc import DmpcFollower, SpacingBound, terminal_weight
+from controllers.dynamics import discretize_zoh, follower_model
+from controllers.interface import STATUS_FALLBACK, STATUS_OK, STATUS_SOFTENED, Observation, Plan
+from controllers.params import DmpcParams, VehicleParams
+
+TAU, TS, N = 0.5, 1.0, 10
+D_S = 5.0
+V_PRED = 20.0
+BOUND_TOL = 1e-5
+
+
+def predecessor_plan(accel_mps2: float, spacing_error_m: np.ndarray | None = None,
+                     v0: float = V_PRED, horizon: int = N) -> Plan:
+    """A predecessor that accelerates at a constant rate from v0 (and stops at zero)."""
+    speeds = np.maximum(0.0, v0 + accel_mps2 * TS * np.arange(horizon + 1.0))
+    return Plan(u_mps2=np.zeros(horizon), accel_mps2=np.r_[0.0, np.diff(speeds) / TS],
+                speed_mps=speeds, gap_m=np.full(horizon + 1, D_S), spacing_error_m=spacing_error_m)
+
+
+def observation(x0, plan: Plan | None = None, predecessor_error: float = math.nan) -> Observation:
+    """Observation whose error state x_i = [gap - d_s, v_{i-1} - v_i, a_i] is x0."""
+    e, dv, a = x0
+    return Observation(gap_m=D_S + e, speed_mps=V_PRED - dv, accel_mps2=a,
+                       predecessor_speed_mps=V_PRED, predecessor_plan=plan,
+                       predecessor_spacing_error_m=predecessor_error)
+
+
+class IndependentPrediction:
+    """Condensed eq. 9 over the horizon, built from expm and explicit simulation."""
+
+    def __init__(self, discrete_paper_model, horizon: int = N) -> None:
+        self.Ad, self.Bd, self.Dd = discrete_paper_model("follower", TAU, TS)
+        self.N = horizon
+
+    def simulate(self, x0, u, w) -> np.ndarray:
+        x, out = np.asarray(x0, float), []
+        for k in range(self.N):
+            x = self.Ad @ x + self.Bd[:, 0] * u[k] + self.Dd[:, 0] * w[k]
+            out.append(x)
+        return np.array(out)  # (N, 3), states at s = 1..N
+
+    def affine(self, x0, w):
+        free = self.simulate(x0, np.zeros(self.N), w)
+        gain = np.stack([self.simulate(np.zeros(3), np.eye(self.N)[j], np.zeros(self.N))
+                         for j in range(self.N)], axis=-1)  # (N, 3, N)
+        return free, gain
+
+    def hard_margin(self, x0, w, error_min: float, error_max: float) -> float:
+        """Largest t such that the hard eq. 17 holds with the spacing bounds tightened by t.
+
+        t >= 0 means the hard problem (no slack) is feasible; -t is then the smallest possible
+        worst-case violation of the spacing bounds. u and a bounds are never relaxed.
+        """
+        free, gain = self.affine(x0, w)
+        ge, ga = gain[:, 0, :], gain[:, 2, :]
+        zero, one = np.zeros((self.N, 1)), np.ones((self.N, 1))
+        rows = [np.hstack([ga, zero]), np.hstack([-ga, zero]), np.hstack([-ge, one])]
+        rhs = [3.0 - free[:, 2], 3.0 + free[:, 2], free[:, 0] - error_min]
+        if math.isfinite(error_max):
+            rows.append(np.hstack([ge, one]))
+            rhs.append(error_max - free[:, 0])
+        res = linprog(np.r_[np.zeros(self.N), -1.0], A_ub=np.vstack(rows),
+                      b_ub=np.concatenate(rhs), bounds=[(-4.0, 4.0)] * self.N + [(None, 10.0)],
+                      method="highs")
+        assert res.status == 0, res.message
+        return -res.fun
+
+
+# --- eq. 16 ----------------------------------------------------------------------------------
+
+
+def test_terminal_weight_solves_the_dare(discrete_paper_model):
+    Ad, Bd, _ = discrete_paper_model("follower", TAU, TS)
+    Q, W = np.eye(3), 2.0
+    P = terminal_weight(discretize_zoh(follower_model(TAU), TS), Q, W)
+    # The standard DARE with R = W (eq. 16 with its printed Q_P in the inverse corrected to W).
+    gain_term = Ad.T @ P @ Bd @ np.linalg.solve(W + Bd.T @ P @ Bd, Bd.T @ P @ Ad)
+    residual = Q + Ad.T @ P @ Ad - gain_term - P
+    assert np.linalg.norm(residual) / np.linalg.norm(P) < 1e-8
+    np.testing.assert_allclose(P, P.T, atol=1e-10)
+    assert np.linalg.eigvalsh(P).min() > 0
+
+
+def test_follower_uses_the_dare_weight():
+    follower = DmpcFollower()
+    expected = terminal_weight(follower.model, np.eye(3), 2.0)
+    np.testing.assert_allclose(follower.terminal_Q, expected, rtol=1e-12)
+
+
+# --- unconstrained: the DMPC is a finite-horizon LQR -------------------------------------------
+
+
+def finite_horizon_lqr_gain(Ad, Bd, Q, W, QP, horizon):
+    """First-stage gain of min sum_{s=1..N} x_s' Q x_s + W u_{s-1}^2 + x_N' QP x_N."""
+    S = Q + QP
+    for _ in range(horizon):
+        K = np.linalg.solve(W + Bd.T @ S @ Bd, Bd.T @ S @ Ad)
+        S = Q + Ad.T @ S @ Ad - Ad.T @ S @ Bd @ K  # S_{s} from S_{s+1}
+    return K
+
+
+@pytest.mark.parametrize(
+    ("weights", "input_weight", "horizon", "x0"),
+    [
+        ((1.0, 1.0, 1.0), 2.0, 10, (0.1, 0.05, 0.0)),
+        ((1.0, 1.0, 1.0), 2.0, 10, (-0.2, 0.1, 0.05)),
+        ((2.0, 0.5, 1.0), 3.0, 5, (0.1, -0.05, 0.02)),
+    ],
+)
+def test_inactive_constraints_give_the_lqr_input(weights, input_weight, horizon, x0,
+                                                 discrete_paper_model):
+    params = DmpcParams(state_weights=weights, input_weight=input_weight, horizon_steps=horizon)
+    follower = DmpcFollower(params, VehicleParams(tau_s=TAU))
+    Ad, Bd, _ = discrete_paper_model("follower", TAU, TS)
+    Q = np.diag(weights)
+    QP = scipy.linalg.solve_discrete_are(Ad, Bd, Q, np.array([[input_weight]]))
+    K = finite_horizon_lqr_gain(Ad, Bd, Q, input_weight, QP, horizon)
+    expected = -(K @ np.asarray(x0))[0]
+    # Predecessor at constant speed: no disturbance.
+    command = follower.step(observation(x0))
+    assert command.status == STATUS_OK
+    assert command.constraint_violation_m <= 1e-6
+    assert command.u_mps2 == pytest.approx(expected, abs=1e-4)
+    assert abs(expected) > 1e-2  # the check is not trivially 0 == 0
+
+
+def test_equilibrium_needs_no_input():
+    command = DmpcFollower().step(observation((0.0, 0.0, 0.0)))
+    assert command.status == STATUS_OK
+    assert command.u_mps2 == pytest.approx(0.0, abs=1e-6)
+    np.testing.assert_allclose(command.plan.spacing_error_m, 0.0, atol=1e-6)
+
+
+# --- the plan --------------------------------------------------------------------------------
+
+
+def test_plan_is_consistent_with_the_model(discrete_paper_model):
+    pred = IndependentPrediction(discrete_paper_model)
+    plan_in = predecessor_plan(-1.0)
+    x0 = np.array([1.0, -0.5, 0.3])
+    command = DmpcFollower().step(observation(x0, plan_in))
+    plan = command.plan
+    w = np.diff(plan_in.speed_mps) / TS  # interval-mean accelerations of the predecessor
+    states = pred.simulate(x0, plan.u_mps2, w)
+    np.testing.assert_allclose(plan.spacing_error_m, np.r_[x0[0], states[:, 0]], atol=1e-9)
+    np.testing.assert_allclose(plan.accel_mps2, np.r_[x0[2], states[:, 2]], atol=1e-9)
+    np.testing.assert_allclose(plan.gap_m, plan.spacing_error_m + D_S, atol=1e-12)
+    np.testing.assert_allclose(plan.speed_mps, plan_in.speed_mps - np.r_[x0[1], states[:, 1]],
+                               atol=1e-9)
+    assert plan.u_mps2[0] == command.u_mps2
+    assert plan.u_mps2.shape == (N,)
+    assert plan.speed_mps.shape == plan.accel_mps2.shape == plan.gap_m.shape == (N + 1,)
+
+
+def test_short_predecessor_plan_is_refused():
+    with pytest.raises(ValueError, match="the horizon needs 11"):
+        DmpcFollower().step(observation((0.0, 0.0, 0.0), predecessor_plan(0.0, horizon=5)))
+
+
+# --- bounds of eq. 17 on random states -------------------------------------------------------
+
+
+def random_states(seed: int, count: int):
+    rng = np.random.default_rng(seed)
+    for _ in range(count):
+        x0 = np.array([rng.uniform(-3.0, 6.0), rng.uniform(-6.0, 3.0), rng.uniform(-3.0, 3.0)])
+        yield x0, rng.uniform(-3.0, 1.0), rng.uniform(0.0, 3.0)
+
+
+@pytest.mark.parametrize("bound", [SpacingBound.FIRST_FOLLOWER, SpacingBound.STRING])
+def test_predicted_inputs_and_accelerations_respect_their_bounds(bound):
+    follower = DmpcFollower(spacing_bound=bound)
+    failures = []
+    for x0, accel_pred, peak in random_states(seed=20240, count=60):
+        follower.reset()
+        command = follower.step(observation(x0, predecessor_plan(accel_pred), peak))
+        u, a = command.plan.u_mps2, command.plan.accel_mps2[1:]
+        if (u.min() < -4 - BOUND_TOL or u.max() > 4 + BOUND_TOL
+                or a.min() < -3 - BOUND_TOL or a.max() > 3 + BOUND_TOL):
+            failures.append((x0, accel_pred, command.status, u.min(), u.max(), a.min(), a.max()))
+    assert not failures, failures
+
+
+@pytest.mark.parametrize("bound", [SpacingBound.FIRST_FOLLOWER, SpacingBound.STRING])
+def test_spacing_slack_is_zero_whenever_the_hard_problem_is_feasible(bound, discrete_paper_model):
+    pred = IndependentPrediction(discrete_paper_model)
+    follower = DmpcFollower(spacing_bound=bound)
+    feasible = infeasible = 0
+    failures = []
+    for x0, accel_pred, peak in random_states(seed=777, count=60):
+        plan_in = predecessor_plan(accel_pred)
+        follower.reset()
+        command = follower.step(observation(x0, plan_in, peak))
+        error_min, error_max = (-3.0, math.inf) if bound is SpacingBound.FIRST_FOLLOWER else (
+            -peak, peak)
+        assert command.info["spacing_error_bounds_m"] == pytest.approx((error_min, error_max))
+        margin = pred.hard_margin(x0, np.diff(plan_in.speed_mps) / TS, error_min, error_max)
+        if margin >= 0.0:
+            feasible += 1
+            if command.status != STATUS_OK or command.constraint_violation_m > 1e-4:
+                failures.append(("feasible", x0, accel_pred, peak, margin, command.status,
+                                 command.constraint_violation_m))
+        else:
+            infeasible += 1
+            # Nobody can violate the bounds by less than the LP's optimum -margin.
+            if command.constraint_violation_m < -margin - 1e-4 or (
+                    -margin > 2e-3 and command.status != STATUS_SOFTENED):
+                failures.append(("infeasible", x0, accel_pred, peak, margin, command.status,
+                                 command.constraint_violation_m))
+    assert not failures, failures
+    assert feasible >= 10 and infeasible >= 10, (feasible, infeasible)  # both cases exercised
+
+
+def test_predicted_errors_respect_the_bounds_when_feasible(discrete_paper_model):
+    # Predecessor faster by 0.3 m/s: unconstrained, the error would overshoot a +-0.5 m bound.
+    pred = IndependentPrediction(discrete_paper_model)
+    x0 = np.array([0.4, 0.3, 0.0])
+    assert pred.hard_margin(x0, np.zeros(N), -0.5, 0.5) >= 0.0
+    free = DmpcFollower().step(observation(x0))
+    assert free.plan.spacing_error_m.max() > 0.5 + 1e-3  # the bound is active below
+    follower = DmpcFollower(spacing_bound=SpacingBound.STRING)
+    command = follower.step(observation(x0, predecessor_plan(0.0), predecessor_error=0.5))
+    assert command.status == STATUS_OK
+    assert command.plan.spacing_error_m[1:].max() <= 0.5 + 1e-4
+    assert command.plan.spacing_error_m[1:].min() >= -0.5 - 1e-4
+
+
+def test_infeasible_start_is_softened_and_reported():
+    # Eq. 18 at the start of a trip: the predecessor's peak is 0, the error is not.
+    follower = DmpcFollower(spacing_bound=SpacingBound.STRING)
+    command = follower.step(observation((0.5, 0.0, 0.0), predecessor_plan(0.0), 0.0))
+    assert command.info["spacing_error_bounds_m"] == (0.0, 0.0)
+    assert command.status == STATUS_SOFTENED
+    assert command.constraint_violation_m >= 0.5 - 1e-4  # x_{k+1} cannot jump to 0
+
+
+# --- eq. 18: the string bound ----------------------------------------------------------------
+
+
+def test_string_bound_is_the_running_max_of_the_predecessor_error():
+    follower = DmpcFollower(spacing_bound=SpacingBound.STRING)
+
+    def bounds(measured: float, predicted_next: float | None):
+        errors = None if predicted_next is None else np.r_[measured, predicted_next,
+                                                          np.zeros(N - 1)]
+        plan = predecessor_plan(0.0, errors)
+        return follower.step(observation((0.0, 0.0, 0.0), plan, measured)
+                             ).info["spacing_error_bounds_m"]
+
+    assert bounds(0.5, 0.8) == pytest.approx((-0.8, 0.8))  # predicted k+1 counts
+    assert bounds(-0.6, -0.2) == pytest.approx((-0.6, 0.6))  # |measured| so far; old forecast not
+    assert bounds(0.3, -1.5) == pytest.approx((-1.5, 1.5))
+    assert bounds(0.1, None) == pytest.approx((-0.6, 0.6))  # no plan: measured history only
+    assert bounds(math.nan, 0.2) == pytest.approx((-0.6, 0.6))  # nan measurement is skipped
+    follower.reset()
+    assert bounds(0.2, 0.1) == pytest.approx((-0.2, 0.2))  # a new trip forgets the peak
+
+
+def test_string_bound_direct_call_matches_the_running_max():
+    follower = DmpcFollower(spacing_bound=SpacingBound.STRING)
+    rng = np.random.default_rng(5)
+    measured = rng.normal(scale=1.0, size=25)
+    predicted = rng.normal(scale=1.0, size=25)
+    for k in range(25):
+        plan = predecessor_plan(0.0, np.r_[measured[k], predicted[k], np.zeros(N - 1)])
+        low, high = follower.spacing_error_bounds(observation((0, 0, 0), plan, measured[k]))
+        expected = max(np.abs(measured[:k + 1]).max(), abs(predicted[k]))
+        assert (low, high) == pytest.approx((-expected, expected), abs=1e-15)
+
+
+def test_first_follower_bound_ignores_the_predecessor_error():
+    follower = DmpcFollower(spacing_bound=SpacingBound.FIRST_FOLLOWER)
+    plan = predecessor_plan(0.0, np.full(N + 1, 2.0))
+    assert follower.spacing_error_bounds(observation((0, 0, 0), plan, 1.7)) == (-3.0, math.inf)
+    custom = DmpcFollower(DmpcParams(first_follower_error_min_m=2.0,
+                                     first_follower_error_max_m=4.0))
+    assert custom.spacing_error_bounds(observation((0, 0, 0))) == (-2.0, 4.0)
+
+
+# --- known defects ---------------------------------------------------------------------------
+
+
+@pytest.mark.xfail(strict=True, reason="OSQP (eps 1e-5, max_iter 4000) hits its iteration cap on "
+                   "a state whose hard problem is feasible with a 0.44 m margin; the follower "
+                   "then reports 'fallback' instead of the optimum")
+def test_feasible_state_is_solved_not_fallback(discrete_paper_model):
+    x0 = np.array([-2.89, -0.07, 2.13])
+    plan_in = predecessor_plan(0.36)
+    margin = IndependentPrediction(discrete_paper_model).hard_margin(
+        x0, np.diff(plan_in.speed_mps) / TS, -3.0, math.inf)
+    assert margin > 0.4
+    command = DmpcFollower().step(observation(x0, plan_in))
+    assert command.status == STATUS_OK, (command.status, command.iterations)
+
+
+@pytest.mark.xfail(strict=True, reason="the fallback law clips u to [u_min, u_max] = [-4, 4] only, "
+                   "so the fallback plan drives a beyond [a_min, a_max] = [-3, 3] (eq. 17)")
+def test_fallback_plan_respects_the_acceleration_bounds():
+    # max_iter = 1 forces the fallback; LQR wants a hard brake (closing at 5 m/s, 3 m short).
+    follower = DmpcFollower(osqp_settings={"max_iter": 1})
+    command = follower.step(observation((-3.0, -5.0, 0.0)))
+    assert command.status == STATUS_FALLBACK
+    assert command.plan.accel_mps2.min() >= -3.0 - BOUND_TOL, command.plan.accel_mps2
+
+
+@pytest.mark.xfail(strict=True, reason="reset() keeps OSQP's internal warm start "
+                   "(warm_starting=True), so a reset follower does not behave like a new one")
+def test_reset_forgets_the_solver_warm_start():
+    fresh = DmpcFollower().step(observation((0.1, 0.05, 0.0)))
+    follower = DmpcFollower()
+    follower.step(observation((3.0, -2.0, 1.0), predecessor_plan(-1.0)))
+    follower.reset()
+    again = follower.step(observation((0.1, 0.05, 0.0)))
+    assert (again.iterations, again.u_mps2) == (fresh.iterations, fresh.u_mps2)
