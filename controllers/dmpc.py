@@ -28,10 +28,49 @@ from controllers.interface import (
 )
 from controllers.params import DmpcParams, VehicleParams
 
-SLACK_QUADRATIC_WEIGHT = 100.0
+SLACK_QUADRATIC_WEIGHT = 1000.0
 """Quadratic weight on the spacing slack, beside the exact L1 penalty: it does not change the
 solution while the hard problem is feasible (the slack is then zero) and it makes ADMM converge in
 far fewer iterations when the slack is active."""
+
+
+class QpKernel:
+    """OSQP reduced to what a step needs: update the vectors, warm-start, solve.
+
+    The compiled solver behind ``osqp.OSQP`` is called directly when it is there: the public
+    wrapper rebuilds an info namespace and clips the bounds on every call, which costs as much
+    as solving this QP. ``use_wrapper=True`` forces the public API (the reference path).
+    """
+
+    def __init__(self, P: sp.csc_matrix, A: sp.csc_matrix, lower: np.ndarray, upper: np.ndarray,
+                 settings: dict, use_wrapper: bool = False) -> None:
+        self.infinity = float(osqp.constant("OSQP_INFTY"))
+        self._public = osqp.OSQP()
+        self._public.setup(P=P, q=np.zeros(P.shape[0]), A=A, l=self.clip(lower),
+                           u=self.clip(upper), **settings)
+        self._raw = None if use_wrapper else getattr(self._public, "_solver", None)
+
+    def clip(self, bounds: np.ndarray) -> np.ndarray:
+        return np.clip(bounds, -self.infinity, self.infinity)
+
+    def solve(self, q: np.ndarray, lower: np.ndarray, upper: np.ndarray,
+              x_warm: np.ndarray | None) -> tuple[np.ndarray, bool, int]:
+        """Solution, whether it solved, iterations. ``lower``/``upper`` must be clipped."""
+        if self._raw is not None:
+            self._raw.update_data_vec(q=q, l=lower, u=upper)
+            if x_warm is not None:
+                self._raw.warm_start(x_warm, None)
+            self._raw.solve()
+            info = self._raw.info
+            x, status, iterations = np.array(self._raw.solution.x), info.status_val, info.iter
+        else:
+            self._public.update(q=q, l=lower, u=upper)
+            if x_warm is not None:
+                self._public.warm_start(x=x_warm)
+            result = self._public.solve(raise_error=False)
+            x, status, iterations = result.x, result.info.status_val, result.info.iter
+        solved = status in (osqp.SolverStatus.OSQP_SOLVED, osqp.SolverStatus.OSQP_SOLVED_INACCURATE)
+        return x, solved, int(iterations)
 
 
 class SpacingBound(Enum):
@@ -64,7 +103,7 @@ class DmpcFollower:
 
     def __init__(self, params: DmpcParams | None = None, vehicle: VehicleParams | None = None,
                  spacing_bound: SpacingBound = SpacingBound.FIRST_FOLLOWER,
-                 osqp_settings: dict | None = None) -> None:
+                 osqp_settings: dict | None = None, use_osqp_wrapper: bool = False) -> None:
         self.params = params or DmpcParams()
         self.vehicle = vehicle or VehicleParams()
         self.spacing_bound = spacing_bound
@@ -93,16 +132,20 @@ class DmpcFollower:
             [zero, eye],
         ])
         hessian = scipy.linalg.block_diag(hessian_u, 2.0 * SLACK_QUADRATIC_WEIGHT * np.eye(N))
-        self._slack_cost = np.full(N, p.spacing_violation_penalty)
         settings = dict(verbose=False, eps_abs=1e-5, eps_rel=1e-5, polishing=True,
                         max_iter=4000, warm_starting=True)
         settings.update(osqp_settings or {})
-        self._solver = osqp.OSQP()
-        self._lower = np.zeros(5 * N)
-        self._upper = np.zeros(5 * N)
-        self._fill_bounds(np.zeros(3), np.zeros(N), -math.inf, math.inf)
-        self._solver.setup(P=sp.csc_matrix(np.triu(hessian)), q=np.zeros(2 * N),
-                           A=sp.csc_matrix(constraint), l=self._lower, u=self._upper, **settings)
+        lim = p.limits
+        self._lower = np.concatenate([np.full(N, lim.u_min_mps2), np.zeros(4 * N)])
+        self._upper = np.concatenate([np.full(N, lim.u_max_mps2), np.zeros(4 * N)])
+        self._qp = QpKernel(sp.csc_matrix(np.triu(hessian)), sp.csc_matrix(constraint),
+                            self._lower, self._upper, settings, use_osqp_wrapper)
+        inf = self._qp.infinity
+        # Rows that never change: u bounds, one-sided error rows, slack >= 0.
+        self._upper[2 * N:3 * N] = inf
+        self._lower[3 * N:4 * N] = -inf
+        self._upper[4 * N:5 * N] = inf
+        self._q = np.concatenate([np.zeros(N), np.full(N, p.spacing_violation_penalty)])
         self._previous_u: np.ndarray | None = None
         self._predecessor_error_peak_m = 0.0
 
@@ -115,18 +158,13 @@ class DmpcFollower:
     def _free_response(self, x0: np.ndarray, disturbance: np.ndarray) -> np.ndarray:
         return self.prediction.Phi @ x0 + self.prediction.Lambda @ disturbance
 
-    def _fill_bounds(self, x0: np.ndarray, disturbance: np.ndarray,
-                     error_min_m: float, error_max_m: float) -> np.ndarray:
-        lim, N = self.params.limits, self.params.horizon_steps
-        free = self._free_response(x0, disturbance)
+    def _fill_bounds(self, free: np.ndarray, error_min_m: float, error_max_m: float) -> None:
+        lim, N, inf = self.params.limits, self.params.horizon_steps, self._qp.infinity
         lo, hi = self._lower, self._upper
-        lo[0:N], hi[0:N] = lim.u_min_mps2, lim.u_max_mps2
         lo[N:2 * N] = lim.a_min_mps2 - free[2::3]
         hi[N:2 * N] = lim.a_max_mps2 - free[2::3]
-        lo[2 * N:3 * N], hi[2 * N:3 * N] = error_min_m - free[0::3], math.inf
-        lo[3 * N:4 * N], hi[3 * N:4 * N] = -math.inf, error_max_m - free[0::3]
-        lo[4 * N:5 * N], hi[4 * N:5 * N] = 0.0, math.inf
-        return free
+        lo[2 * N:3 * N] = max(error_min_m, -inf) - free[0::3]
+        hi[3 * N:4 * N] = min(error_max_m, inf) - free[0::3]
 
     def spacing_error_bounds(self, observation: Observation) -> tuple[float, float]:
         """Bounds of eq. 18 for this step [m]; updates the predecessor's running peak."""
@@ -159,20 +197,18 @@ class DmpcFollower:
         error_min, error_max = self.spacing_error_bounds(observation)
 
         started = time.perf_counter()
-        free = self._fill_bounds(x0, disturbance, error_min, error_max)
-        q = np.concatenate([self._GtQ2 @ free, self._slack_cost])
-        self._solver.update(q=q, l=self._lower, u=self._upper)
+        free = self._free_response(x0, disturbance)
+        self._fill_bounds(free, error_min, error_max)
+        self._q[:N] = self._GtQ2 @ free
+        warm = None
         if self._previous_u is not None:
-            shifted = np.concatenate([self._previous_u[1:], self._previous_u[-1:]])
-            self._solver.warm_start(x=np.concatenate([shifted, np.zeros(N)]))
-        result = self._solver.solve(raise_error=False)
+            warm = np.concatenate([self._previous_u[1:], self._previous_u[-1:], np.zeros(N)])
+        x, solved, iterations = self._qp.solve(self._q, self._lower, self._upper, warm)
         solve_time = time.perf_counter() - started
 
-        solved = result.info.status_val in (osqp.SolverStatus.OSQP_SOLVED,
-                                            osqp.SolverStatus.OSQP_SOLVED_INACCURATE)
         if solved:
-            u = np.clip(result.x[:N], p.limits.u_min_mps2, p.limits.u_max_mps2)
-            violation = float(max(0.0, result.x[N:].max()))
+            u = np.clip(x[:N], p.limits.u_min_mps2, p.limits.u_max_mps2)
+            violation = float(max(0.0, x[N:].max()))
             status = STATUS_SOFTENED if violation > SOFT_VIOLATION_TOL_M else STATUS_OK
         else:
             u = self._fallback_inputs(x0)
@@ -183,7 +219,7 @@ class DmpcFollower:
             violation = float(max(0.0, error_min - plan.spacing_error_m[1:].min(),
                                   plan.spacing_error_m[1:].max() - error_max))
         return Command(float(u[0]), plan, status, solve_time, violation,
-                       int(result.info.iter), {"spacing_error_bounds_m": (error_min, error_max)})
+                       iterations, {"spacing_error_bounds_m": (error_min, error_max)})
 
     def _fallback_inputs(self, x0: np.ndarray) -> np.ndarray:
         """Shifted previous plan, else the unconstrained LQR law, clipped to the input bounds."""

@@ -27,12 +27,18 @@ class TruckPlant:
     def __init__(self, vehicle: VehicleParams, step_length_s: float) -> None:
         self.step_length_s = step_length_s
         self.model = discretize_zoh(vehicle_model(vehicle.tau_s), step_length_s)
+        A, B = self.model.A, self.model.B[:, 0]
+        # Python floats: this runs for every truck at every SUMO step.
+        self._distance = (float(A[0, 1]), float(A[0, 2]), float(B[0]))
+        self._speed = (float(A[1, 1]), float(A[1, 2]), float(B[1]))
+        self._accel = (float(A[2, 2]), float(B[2]))
 
     def step(self, speed_mps: float, accel_mps2: float, u_mps2: float) -> PlantState:
-        A, B = self.model.A, self.model.B[:, 0]
-        distance = A[0, 1] * speed_mps + A[0, 2] * accel_mps2 + B[0] * u_mps2
-        speed = A[1, 1] * speed_mps + A[1, 2] * accel_mps2 + B[1] * u_mps2
-        accel = A[2, 2] * accel_mps2 + B[2] * u_mps2
+        dv, da, du = self._distance
+        sv, sa, su = self._speed
+        aa, au = self._accel
+        speed = sv * speed_mps + sa * accel_mps2 + su * u_mps2
         if speed < 0.0:
             return PlantState(0.0, 0.0, max(0.0, 0.5 * speed_mps * self.step_length_s))
-        return PlantState(float(speed), float(accel), float(distance))
+        return PlantState(speed, aa * accel_mps2 + au * u_mps2,
+                          dv * speed_mps + da * accel_mps2 + du * u_mps2)

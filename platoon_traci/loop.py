@@ -62,7 +62,6 @@ def run_loop(world: World, platoon: PlatoonController | None, cycle: DriveCycle,
 
     held_u = [0.0] * n_trucks
     plant_accel = [0.0] * n_trucks
-    fuel_total = [0.0] * n_trucks
     failures, violation_max, mismatches = 0, 0.0, 0
     truncated = False
     step = 0
@@ -101,21 +100,12 @@ def run_loop(world: World, platoon: PlatoonController | None, cycle: DriveCycle,
                 plant_accel[i] = state.accel_mps2
                 next_speeds.append(state.speed_mps)
 
-        rates = []
-        drags = []
-        for i in range(n_trucks):
-            drag = float(drag_coefficient(i, gaps[i + 1], params.fuel))
-            rate = float(fuel_rate(snaps[i + 1].speed_mps, accel[i], drag, 0.0, params.fuel))
-            fuel_total[i] += rate * dt
-            drags.append(drag)
-            rates.append(rate)
         recorder.record(
             t, snaps, gaps,
             accel=[hdv.accel_mps2, *accel],
             u=[math.nan, *(held_u if platoon is not None else [math.nan] * n_trucks)],
             spacing_error=[math.nan, math.nan, *[g - desired_gap for g in gaps[2:]]],
-            drag=[math.nan, *drags], fuel_rate=[math.nan, *rates],
-            fuel=[math.nan, *fuel_total], solve_ms=[math.nan, *solve_ms], status=["", *status],
+            solve_ms=[math.nan, *solve_ms], status=["", *status],
             cycle_speed=float(cycle.speed_at(t)),
         )
         world.command(float(cycle.speed_at(t + dt)), next_speeds)
@@ -124,8 +114,26 @@ def run_loop(world: World, platoon: PlatoonController | None, cycle: DriveCycle,
             on_step(step)
     else:
         step = n_steps
+    apply_fuel_model(recorder, params, dt)
     return LoopResult(recorder, step, truncated, failures, violation_max, mismatches,
                       time.perf_counter() - started)
+
+
+def apply_fuel_model(recorder: Recorder, params: PlatoonParams, step_length_s: float) -> None:
+    """Drag coefficient (eq. 13), fuel rate (eq. 10-11) and cumulative fuel of every truck.
+
+    Fuel does not feed back into control, so it is evaluated once over the whole record, with
+    the same functions the Eco-NMPC cost uses. ``fuel_l`` is the fuel burnt by the end of each
+    step (left Riemann sum of the rate).
+    """
+    speed, accel, gap = (recorder.column(c) for c in ("speed_mps", "accel_mps2", "gap_m"))
+    drag = recorder.column("drag_coeff")
+    rate = recorder.column("fuel_rate_lps")
+    fuel = recorder.column("fuel_l")
+    for j in range(1, speed.shape[1]):
+        drag[:, j] = drag_coefficient(j - 1, gap[:, j], params.fuel)
+        rate[:, j] = fuel_rate(speed[:, j], accel[:, j], drag[:, j], 0.0, params.fuel)
+        fuel[:, j] = np.cumsum(rate[:, j]) * step_length_s
 
 
 def hdv_tracking_rms_mps(recorder: Recorder) -> float:

@@ -45,8 +45,8 @@ class Recorder:
 
     def record(self, time_s: float, snaps: Sequence[VehicleSnapshot], gaps: Sequence[float], *,
                accel: Sequence[float], u: Sequence[float], spacing_error: Sequence[float],
-               drag: Sequence[float], fuel_rate: Sequence[float], fuel: Sequence[float],
                solve_ms: Sequence[float], status: Sequence[str], cycle_speed: float) -> None:
+        """One step; the fuel columns are filled afterwards over the whole record."""
         k = self.steps
         self._time[k] = time_s
         self._cycle_speed[k] = cycle_speed
@@ -59,9 +59,7 @@ class Recorder:
             self._lane[k, j] = snap.lane_index
             self._edge[k, j] = snap.edge_id
         for name, values in (("accel_mps2", accel), ("u_mps2", u), ("gap_m", gaps),
-                             ("spacing_error_m", spacing_error), ("drag_coeff", drag),
-                             ("fuel_rate_lps", fuel_rate), ("fuel_l", fuel),
-                             ("solve_time_ms", solve_ms)):
+                             ("spacing_error_m", spacing_error), ("solve_time_ms", solve_ms)):
             columns[name][k, :] = values
         self._status[k, :] = status
         self.steps += 1
