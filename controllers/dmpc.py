@@ -42,11 +42,13 @@ class QpKernel:
     as solving this QP. ``use_wrapper=True`` forces the public API (the reference path).
     """
 
-    def __init__(self, P: sp.csc_matrix, A: sp.csc_matrix, lower: np.ndarray, upper: np.ndarray,
-                 settings: dict, use_wrapper: bool = False) -> None:
+    def __init__(self, P: sp.csc_matrix, q: np.ndarray, A: sp.csc_matrix, lower: np.ndarray,
+                 upper: np.ndarray, settings: dict, use_wrapper: bool = False) -> None:
         self.infinity = float(osqp.constant("OSQP_INFTY"))
         self._public = osqp.OSQP()
-        self._public.setup(P=P, q=np.zeros(P.shape[0]), A=A, l=self.clip(lower),
+        # OSQP scales the cost from P and q at setup: q must carry its constant part (the
+        # slack penalty) here, or the scaling is off and ADMM stalls on near-equality bounds.
+        self._public.setup(P=P, q=q, A=A, l=self.clip(lower),
                            u=self.clip(upper), **settings)
         self._raw = None if use_wrapper else getattr(self._public, "_solver", None)
 
@@ -138,14 +140,14 @@ class DmpcFollower:
         lim = p.limits
         self._lower = np.concatenate([np.full(N, lim.u_min_mps2), np.zeros(4 * N)])
         self._upper = np.concatenate([np.full(N, lim.u_max_mps2), np.zeros(4 * N)])
-        self._qp = QpKernel(sp.csc_matrix(np.triu(hessian)), sp.csc_matrix(constraint),
+        self._q = np.concatenate([np.zeros(N), np.full(N, p.spacing_violation_penalty)])
+        self._qp = QpKernel(sp.csc_matrix(np.triu(hessian)), self._q, sp.csc_matrix(constraint),
                             self._lower, self._upper, settings, use_osqp_wrapper)
         inf = self._qp.infinity
         # Rows that never change: u bounds, one-sided error rows, slack >= 0.
         self._upper[2 * N:3 * N] = inf
         self._lower[3 * N:4 * N] = -inf
         self._upper[4 * N:5 * N] = inf
-        self._q = np.concatenate([np.zeros(N), np.full(N, p.spacing_violation_penalty)])
         self._previous_u: np.ndarray | None = None
         self._predecessor_error_peak_m = 0.0
 
@@ -179,6 +181,7 @@ class DmpcFollower:
         if plan is not None and plan.spacing_error_m is not None:
             # Eq. 18 includes the predecessor's predicted error at k+1.
             peak = max(peak, abs(float(plan.spacing_error_m[1])))
+        peak = max(peak, p.string_bound_floor_m)
         return -peak, peak
 
     def state(self, observation: Observation) -> np.ndarray:

@@ -205,6 +205,10 @@ class DmpcParams:
     """d_m: follower 1 keeps its spacing error >= -d_m [m]."""
     first_follower_error_max_m: float = math.inf
     """Upper spacing-error bound of follower 1 [m]. OPEN CHOICE: eq. 18 gives none."""
+    string_bound_floor_m: float = 1e-3
+    """Smallest half-width of the eq. 18 bound of followers i > 1 [m]. OPEN CHOICE: a numerical
+    floor; at the start of a trip the running maximum is 0 and the bound would be an equality,
+    on which ADMM converges slowly."""
     state_weights: tuple[float, float, float] = (1.0, 1.0, 1.0)
     """beta_1..3: diagonal of Q on (spacing error [m], speed error [m/s], acceleration [m/s^2])."""
     input_weight: float = 2.0
@@ -224,6 +228,7 @@ class DmpcParams:
                  "DmpcParams.first_follower_error_min_m (d_m) must be >= 0")
         _require(self.first_follower_error_max_m > -self.first_follower_error_min_m,
                  "DmpcParams: first_follower_error_max_m must be > -first_follower_error_min_m")
+        _require(self.string_bound_floor_m >= 0, "DmpcParams.string_bound_floor_m must be >= 0")
         _require(len(self.state_weights) == 3 and all(w > 0 for w in self.state_weights),
                  "DmpcParams.state_weights must be three positive numbers")
 
