@@ -34,6 +34,10 @@ solution while the hard problem is feasible (the slack is then zero) and it make
 far fewer iterations when the slack is active."""
 
 
+DEFAULT_RHO = 0.1
+"""OSQP's default initial ADMM step size."""
+
+
 class QpKernel:
     """OSQP reduced to what a step needs: update the vectors, warm-start, solve.
 
@@ -51,6 +55,13 @@ class QpKernel:
         self._public.setup(P=P, q=q, A=A, l=self.clip(lower),
                            u=self.clip(upper), **settings)
         self._raw = None if use_wrapper else getattr(self._public, "_solver", None)
+        self._rho0 = float(settings.get("rho", DEFAULT_RHO))
+        self._sizes = (P.shape[0], A.shape[0])
+
+    def reset(self) -> None:
+        """Forget the iterate, the multipliers and the adapted step size."""
+        self._public.update_settings(rho=self._rho0)
+        self._public.warm_start(x=np.zeros(self._sizes[0]), y=np.zeros(self._sizes[1]))
 
     def clip(self, bounds: np.ndarray) -> np.ndarray:
         return np.clip(bounds, -self.infinity, self.infinity)
@@ -71,8 +82,8 @@ class QpKernel:
                 self._public.warm_start(x=x_warm)
             result = self._public.solve(raise_error=False)
             x, status, iterations = result.x, result.info.status_val, result.info.iter
-        solved = status in (osqp.SolverStatus.OSQP_SOLVED, osqp.SolverStatus.OSQP_SOLVED_INACCURATE)
-        return x, solved, int(iterations)
+        # "Solved inaccurate" is not accepted: its iterate may break the hard bounds.
+        return x, status == osqp.SolverStatus.OSQP_SOLVED, int(iterations)
 
 
 class SpacingBound(Enum):
@@ -135,7 +146,7 @@ class DmpcFollower:
         ])
         hessian = scipy.linalg.block_diag(hessian_u, 2.0 * SLACK_QUADRATIC_WEIGHT * np.eye(N))
         settings = dict(verbose=False, eps_abs=1e-5, eps_rel=1e-5, polishing=True,
-                        max_iter=4000, warm_starting=True)
+                        max_iter=10000, warm_starting=True)
         settings.update(osqp_settings or {})
         lim = p.limits
         self._lower = np.concatenate([np.full(N, lim.u_min_mps2), np.zeros(4 * N)])
@@ -154,6 +165,7 @@ class DmpcFollower:
     def reset(self) -> None:
         self._previous_u = None
         self._predecessor_error_peak_m = 0.0
+        self._qp.reset()
 
     # --- helpers -------------------------------------------------------------------------
 
@@ -225,14 +237,20 @@ class DmpcFollower:
                        iterations, {"spacing_error_bounds_m": (error_min, error_max)})
 
     def _fallback_inputs(self, x0: np.ndarray) -> np.ndarray:
-        """Shifted previous plan, else the unconstrained LQR law, clipped to the input bounds."""
+        """Shifted previous plan, else the unconstrained LQR law.
+
+        Clipped to the acceleration bounds: a' = (u - a)/tau moves a monotonically toward a
+        held u, so an input inside [a_min, a_max] keeps a inside too.
+        """
         N, lim = self.params.horizon_steps, self.params.limits
         if self._previous_u is not None:
-            return np.concatenate([self._previous_u[1:], self._previous_u[-1:]])
-        R = np.array([[self.params.input_weight]])
-        B, A, P = self.model.B, self.model.A, self.terminal_Q
-        gain = np.linalg.solve(R + B.T @ P @ B, B.T @ P @ A)
-        return np.full(N, float(np.clip(-(gain @ x0)[0], lim.u_min_mps2, lim.u_max_mps2)))
+            u = np.concatenate([self._previous_u[1:], self._previous_u[-1:]])
+        else:
+            R = np.array([[self.params.input_weight]])
+            B, A, P = self.model.B, self.model.A, self.terminal_Q
+            gain = np.linalg.solve(R + B.T @ P @ B, B.T @ P @ A)
+            u = np.full(N, -(gain @ x0)[0])
+        return np.clip(u, lim.a_min_mps2, lim.a_max_mps2)
 
     def _plan(self, x0: np.ndarray, u: np.ndarray, free: np.ndarray,
               predecessor_speeds: np.ndarray) -> Plan:

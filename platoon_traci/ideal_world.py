@@ -29,6 +29,7 @@ class IdealRoad:
         self._lengths = [float(x) for x in lengths_m]
         self._step = 0
         self._collisions = 0
+        self._in_collision: set[int] = set()
 
     def time_s(self) -> float:
         return self._step * self.step_length_s
@@ -56,8 +57,10 @@ class IdealRoad:
             self._accel[i] = (target - self._speed[i]) / dt
             self._speed[i] = target
         for i in range(1, len(self._pos)):
-            if self._pos[i - 1] - self._lengths[i - 1] - self._pos[i] < 0:
-                self._collisions += 1
+            overlapping = self._pos[i - 1] - self._lengths[i - 1] - self._pos[i] < 0
+            if overlapping and i not in self._in_collision:
+                self._collisions += 1  # count a collision once, not every step it lasts
+            (self._in_collision.add if overlapping else self._in_collision.discard)(i)
         self._target = None
         self._step += 1
 

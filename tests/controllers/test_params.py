@@ -124,8 +124,10 @@ def test_non_positive_sample_time_is_refused(cls):
 @pytest.mark.parametrize(
     ("kwargs", "message"),
     [
-        (dict(u_min_mps2=5.0, u_max_mps2=4.0), r"u_min_mps2 \(5\.0\) must be < u_max_mps2 \(4\.0\)"),
-        (dict(a_min_mps2=2.0, a_max_mps2=-2.0), r"a_min_mps2 \(2\.0\) must be < a_max_mps2 \(-2\.0\)"),
+        (dict(u_min_mps2=5.0, u_max_mps2=4.0),
+         r"u_min_mps2 \(5\.0\) must be < u_max_mps2 \(4\.0\)"),
+        (dict(a_min_mps2=2.0, a_max_mps2=-2.0),
+         r"a_min_mps2 \(2\.0\) must be < a_max_mps2 \(-2\.0\)"),
         (dict(a_min_mps2=-5.0), r"input bounds must contain the acceleration bounds"),
         (dict(a_min_mps2=0.5), r"zero acceleration must lie inside"),
     ],
@@ -138,7 +140,8 @@ def test_inconsistent_actuation_limits_are_refused(kwargs, message):
 @pytest.mark.parametrize(
     ("kwargs", "message"),
     [
-        (dict(gap_min_m=50.0, gap_max_m=45.0), r"gap_min_m \(50\.0\) must be < gap_max_m \(45\.0\)"),
+        (dict(gap_min_m=50.0, gap_max_m=45.0),
+         r"gap_min_m \(50\.0\) must be < gap_max_m \(45\.0\)"),
         (dict(speed_min_mps=40.0), r"speed_min_mps \(40\.0\) must be < speed_max_mps \(36\.0\)"),
         (dict(gap_min_m=-1.0), r"gap_min_m must be >= 0"),
     ],
@@ -177,11 +180,18 @@ def test_unphysical_fuel_params_are_refused(kwargs, message):
 
 
 @pytest.mark.parametrize(
-    ("kwargs", "message"), [(dict(gamma2=0.0), r"gamma2 must be > 0"), (dict(gamma3=1.5), r"gamma3")]
+    ("kwargs", "message"),
+    [(dict(gamma2=0.0), r"gamma2 must be > 0"), (dict(gamma3=1.5), r"gamma3 must be in \(0, 1\]")],
 )
 def test_drag_fit_is_validated(kwargs, message):
     with pytest.raises(ValueError, match=message):
         DragReductionFit(**{**dict(gamma1=0.1, gamma2=0.2, gamma3=0.5), **kwargs})
+
+
+def test_eco_solver_name_is_validated():
+    assert EcoNmpcParams().solver == "sqpmethod"
+    with pytest.raises(ValueError, match=r"EcoNmpcParams\.solver must be 'sqpmethod' or 'ipopt'"):
+        EcoNmpcParams(solver="snopt")
 
 
 def test_idm_rejects_negative_jam_distance():

@@ -1,0 +1,195 @@
+"""Leader Eco-NMPC of eq. 14: closed loops behind an HDV, bounds, and SQP vs an IPOPT reference."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from controllers.eco_nmpc import EcoNmpcLeader
+from controllers.fuel import fuel_rate, tractive_power_kw
+from controllers.interface import STATUS_OK, Observation
+from controllers.params import EcoNmpcParams, VehicleParams
+from controllers.plant import TruckPlant
+
+N, TS, TAU = 10, 1.0, 0.5
+SUBSTEPS = 10  # plant steps of 0.1 s per control period (the input is held)
+GAP_MIN, GAP_MAX = 5.0, 45.0
+BOUND_TOL = 1e-5
+
+
+@pytest.fixture(scope="module")
+def leader() -> EcoNmpcLeader:
+    return EcoNmpcLeader()
+
+
+@pytest.fixture(scope="module")
+def ipopt_leader() -> EcoNmpcLeader:
+    return EcoNmpcLeader(solver="ipopt")
+
+
+def closed_loop(leader: EcoNmpcLeader, hdv_speed, gap0: float, v0: float, a0: float, steps: int):
+    """Leader on a TruckPlant at 0.1 s behind an HDV whose speed is hdv_speed(t) [m/s].
+
+    The HDV's distance is integrated with the trapezoid rule at the plant step, which is exact
+    for the piecewise-linear profiles used here.
+    """
+    plant = TruckPlant(VehicleParams(tau_s=TAU), TS / SUBSTEPS)
+    gap, v, a = gap0, v0, a0
+    log = []
+    leader.reset()
+    for k in range(steps):
+        preview = hdv_speed(k * TS + TS * np.arange(N + 1.0))
+        obs = Observation(gap, v, a, float(preview[0]), preview_speed_mps=preview)
+        command = leader.step(obs)
+        log.append((k, gap, v, a, command, preview))
+        fuel = 0.0
+        for j in range(SUBSTEPS):
+            t = k * TS + j * TS / SUBSTEPS
+            state = plant.step(v, a, command.u_mps2)
+            hdv_distance = 0.5 * (hdv_speed(t) + hdv_speed(t + TS / SUBSTEPS)) * TS / SUBSTEPS
+            gap += float(hdv_distance) - state.distance_m
+            fuel += float(fuel_rate(v, a, 0.57)) * TS / SUBSTEPS
+            v, a = state.speed_mps, state.accel_mps2
+        log[-1] += (fuel,)
+    return log
+
+
+def assert_plan_within_bounds(command) -> None:
+    plan = command.plan
+    assert plan.u_mps2.min() >= -4.0 - BOUND_TOL and plan.u_mps2.max() <= 4.0 + BOUND_TOL
+    a = plan.accel_mps2[1:]
+    assert a.min() >= -3.0 - BOUND_TOL and a.max() <= 3.0 + BOUND_TOL, a
+    v = plan.speed_mps[1:]
+    assert v.min() >= 0.0 - 1e-3 and v.max() <= 36.0 + 1e-3, v
+
+
+def independent_plan_states(discrete_paper_model, x0, u, preview):
+    """Eq. 6 by explicit simulation, v_HDV held at the interval mean (trapezoid) speed."""
+    Ad, Bd, Dd = discrete_paper_model("leader", TAU, TS)
+    v_hdv = 0.5 * (preview[1:] + preview[:-1])
+    x, out = np.asarray(x0, float), [np.asarray(x0, float)]
+    for k in range(N):
+        x = Ad @ x + Bd[:, 0] * u[k] + Dd[:, 0] * v_hdv[k]
+        out.append(x)
+    return np.array(out)
+
+
+# --- closed loops ----------------------------------------------------------------------------
+
+
+def test_cruise_behind_a_constant_speed_hdv(leader):
+    # Observed: the leader coasts (P ~ 0) down to ~18.9 m/s for ~9 s, opening the gap, then
+    # returns to the HDV's speed: |v - 20| < 0.35 m/s from k = 20 and the gap settles near 40 m.
+    log = closed_loop(leader, lambda t: np.full(np.shape(t), 20.0), 25.0, 20.0, 0.0, steps=30)
+    speeds = np.array([row[2] for row in log])
+    gaps = np.array([row[1] for row in log])
+    assert all(row[4].status == STATUS_OK for row in log)
+    assert np.all(np.abs(speeds - 20.0) <= 1.5)
+    assert np.all(np.abs(speeds[20:] - 20.0) <= 0.5), speeds[20:]
+    assert np.all(gaps >= GAP_MIN - 1e-2) and np.all(gaps <= GAP_MAX + 1e-2)
+    for row in log:
+        assert_plan_within_bounds(row[4])
+    # It saves fuel against plain cruising at 20 m/s over the same 30 s.
+    cruise = float(fuel_rate(20.0, 0.0, 0.57)) * 30 * TS
+    eco = sum(row[6] for row in log)
+    assert eco < cruise
+
+
+def test_braking_hdv_keeps_the_predicted_gap(leader, discrete_paper_model):
+    # HDV at 25 m/s brakes at 3 m/s^2 down to 5 m/s; the leader starts 20 m behind at 25 m/s.
+    def hdv(t):
+        return np.maximum(5.0, 25.0 - 3.0 * np.asarray(t, float))
+
+    log = closed_loop(leader, hdv, 20.0, 25.0, 0.0, steps=20)
+    for k, gap, v, a, command, preview, _ in log:
+        assert command.status == STATUS_OK, (k, command.status)  # feasible all along
+        assert command.plan.gap_m[1:].min() >= GAP_MIN - 1e-3, (k, command.plan.gap_m)
+        assert_plan_within_bounds(command)
+        states = independent_plan_states(discrete_paper_model, [gap, v, a], command.plan.u_mps2,
+                                         preview)
+        np.testing.assert_allclose(command.plan.gap_m, states[:, 0], atol=1e-8)
+        np.testing.assert_allclose(command.plan.speed_mps, states[:, 1], atol=1e-8)
+        np.testing.assert_allclose(command.plan.accel_mps2, states[:, 2], atol=1e-8)
+        assert gap >= GAP_MIN - 0.05, (k, gap)  # the real (0.1 s plant) gap as well
+    assert min(row[1] for row in log) < GAP_MIN + 0.5  # the gap bound was actually tested
+
+
+# --- one step against an independent solver --------------------------------------------------
+
+T = np.arange(N + 1.0)
+POWERED_STATES = [
+    # gap [m], speed [m/s], accel [m/s^2], HDV preview [m/s]: the HDV pulls away near 45 m.
+    (43.0, 20.0, 0.5, 20.0 + 0.8 * T),
+    (40.0, 25.0, 0.0, 25.0 + 0.5 * T),
+    (30.0, 20.0, 0.0, np.full(N + 1, 22.0)),
+    (44.5, 30.0, 0.0, np.full(N + 1, 31.0)),
+    (44.0, 15.0, 0.0, 15.0 + 1.0 * T),  # a_max active at k+1
+]
+
+
+@pytest.mark.parametrize(("gap", "speed", "accel", "preview"), POWERED_STATES)
+def test_sqp_agrees_with_ipopt(leader, ipopt_leader, gap, speed, accel, preview):
+    obs = Observation(gap, speed, accel, float(preview[0]), preview_speed_mps=preview)
+    leader.reset()
+    ipopt_leader.reset()
+    sqp, ref = leader.step(obs), ipopt_leader.step(obs)
+    assert sqp.status == ref.status == STATUS_OK
+    power = tractive_power_kw(sqp.plan.speed_mps[1], sqp.plan.accel_mps2[1], 0.57)
+    assert power > 10.0  # non-degenerate: the fuel cost is not flat at psi_0 here
+    assert sqp.u_mps2 == pytest.approx(ref.u_mps2, abs=1e-4)  # observed: < 3e-6
+    np.testing.assert_allclose(sqp.plan.u_mps2, ref.plan.u_mps2, atol=1e-3)
+    assert sqp.info["fuel_ml"] == pytest.approx(ref.info["fuel_ml"], rel=1e-5)
+    assert_plan_within_bounds(sqp)
+    assert_plan_within_bounds(ref)
+
+
+@pytest.mark.parametrize(("gap", "speed", "accel", "preview"), POWERED_STATES[:3])
+def test_epigraph_cost_is_the_fuel_of_eq_10(leader, gap, speed, accel, preview):
+    # At the optimum s_k = max(P_k, 0): the reported cost is the eq. 10 fuel of the plan [mL]
+    # plus the tie-break term, and no state bound is softened.
+    leader.reset()
+    command = leader.step(Observation(gap, speed, accel, float(preview[0]),
+                                      preview_speed_mps=preview))
+    plan = command.plan
+    fuel_ml = 1000.0 * float(np.sum(fuel_rate(plan.speed_mps[1:], plan.accel_mps2[1:], 0.57)))
+    tiebreak = EcoNmpcParams().input_tiebreak_weight * float(np.sum(plan.u_mps2**2))
+    assert command.constraint_violation_m <= 1e-6
+    assert command.info["fuel_ml"] == pytest.approx(fuel_ml + tiebreak, abs=1e-6)
+
+
+def test_plan_starts_at_the_measured_state(leader):
+    leader.reset()
+    preview = np.full(N + 1, 20.0)
+    command = leader.step(Observation(25.0, 19.0, 0.3, 20.0, preview_speed_mps=preview))
+    plan = command.plan
+    assert (plan.gap_m[0], plan.speed_mps[0], plan.accel_mps2[0]) == (25.0, 19.0, 0.3)
+    assert plan.u_mps2.shape == (N,) and plan.gap_m.shape == (N + 1,)
+    assert command.u_mps2 == plan.u_mps2[0]
+    assert plan.spacing_error_m is None
+
+
+def test_stepping_without_preview_is_refused(leader):
+    with pytest.raises(ValueError, match="preview_speed_mps"):
+        leader.step(Observation(25.0, 20.0, 0.0, 20.0))
+
+
+def test_short_preview_is_refused(leader):
+    with pytest.raises(ValueError, match="the horizon needs 11"):
+        leader.step(Observation(25.0, 20.0, 0.0, 20.0, preview_speed_mps=np.full(5, 20.0)))
+
+
+def test_solver_choice_from_params():
+    assert EcoNmpcLeader(EcoNmpcParams(solver="ipopt")).solver_name == "ipopt"
+    assert EcoNmpcLeader().solver_name == "sqpmethod"
+
+
+def test_reset_makes_a_step_reproducible(leader):
+    obs = Observation(43.0, 20.0, 0.5, 20.0, preview_speed_mps=20.0 + 0.8 * T)
+    leader.reset()
+    first = leader.step(obs)
+    leader.step(Observation(10.0, 25.0, -1.0, 20.0, preview_speed_mps=np.full(N + 1, 18.0)))
+    leader.reset()
+    again = leader.step(obs)
+    # qpOASES keeps its own hot-start data across calls: equal up to round-off (seen 2e-15).
+    assert again.iterations == first.iterations
+    np.testing.assert_allclose(again.plan.u_mps2, first.plan.u_mps2, atol=1e-9)

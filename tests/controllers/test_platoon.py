@@ -1,0 +1,195 @@
+"""Serial platoon step (Algorithm 1) and the strategy registry."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from controllers.dmpc import DmpcFollower, SpacingBound
+from controllers.eco_nmpc import EcoNmpcLeader
+from controllers.idm import IdmDriver
+from controllers.interface import STATUS_OK, Command, Observation, Plan
+from controllers.params import DmpcParams, EcoNmpcParams, IdmParams
+from controllers.platoon import (
+    STRATEGIES,
+    PlatoonController,
+    PlatoonParams,
+    TruckMeasurement,
+    build_platoon,
+)
+
+N = 10
+
+
+class RecordingController:
+    """Fake controller: remembers what it observed, answers with a plan of its own."""
+
+    def __init__(self, name: str, calls: list, sample_time_s: float = 1.0) -> None:
+        self.name, self.calls, self.sample_time_s = name, calls, sample_time_s
+        self.observations: list[Observation] = []
+        self.plans: list[Plan] = []
+        self.resets = 0
+
+    def step(self, observation: Observation) -> Command:
+        self.calls.append(self.name)
+        self.observations.append(observation)
+        k = len(self.plans)
+        plan = Plan(u_mps2=np.full(N, k), accel_mps2=np.zeros(N + 1),
+                    speed_mps=np.full(N + 1, 10.0 + k), gap_m=np.full(N + 1, 5.0),
+                    spacing_error_m=np.full(N + 1, 0.1 * k))
+        self.plans.append(plan)
+        return Command(u_mps2=float(k), plan=plan)
+
+    def reset(self) -> None:
+        self.resets += 1
+
+
+def measurements(n: int, leader_gap: float = 25.0, gap: float = 5.0, speed: float = 20.0):
+    return [TruckMeasurement(leader_gap if i == 0 else gap + 0.5 * i, speed - 0.1 * i, 0.01 * i,
+                             speed - 0.1 * (i - 1) if i else speed) for i in range(n)]
+
+
+# --- registry --------------------------------------------------------------------------------
+
+
+def test_registry_names():
+    assert set(STRATEGIES) == {"eco", "dmpc", "idm"}
+
+
+@pytest.mark.parametrize("n_trucks", [1, 2, 4])
+def test_build_eco(n_trucks):
+    platoon = build_platoon("eco", n_trucks)
+    assert len(platoon) == n_trucks
+    assert isinstance(platoon.controllers[0], EcoNmpcLeader)
+    followers = platoon.controllers[1:]
+    assert all(isinstance(c, DmpcFollower) for c in followers)
+    assert [c.spacing_bound for c in followers] == (
+        [SpacingBound.FIRST_FOLLOWER] + [SpacingBound.STRING] * (n_trucks - 2))[:n_trucks - 1]
+    assert platoon.sample_time_s == 1.0
+    assert platoon.desired_gap_m == 5.0
+
+
+@pytest.mark.parametrize("n_trucks", [1, 2, 4])
+def test_build_dmpc(n_trucks):
+    platoon = build_platoon("dmpc", n_trucks)
+    assert len(platoon) == n_trucks
+    assert all(isinstance(c, DmpcFollower) for c in platoon.controllers)
+    # The baseline leader follows the HDV with the follower-1 bound (-d_m).
+    expected = [SpacingBound.FIRST_FOLLOWER] * min(n_trucks, 2) + [SpacingBound.STRING] * (
+        n_trucks - 2)
+    assert [c.spacing_bound for c in platoon.controllers] == expected
+
+
+@pytest.mark.parametrize("n_trucks", [1, 2, 4])
+def test_build_idm(n_trucks):
+    platoon = build_platoon("idm", n_trucks)
+    assert len(platoon) == n_trucks
+    assert all(isinstance(c, IdmDriver) for c in platoon.controllers)
+    assert len({id(c) for c in platoon.controllers}) == n_trucks  # one driver per truck
+
+
+@pytest.mark.parametrize("strategy", ["eco", "dmpc", "idm"])
+@pytest.mark.parametrize("n_trucks", [1, 2, 4])
+def test_built_platoons_step_at_equilibrium(strategy, n_trucks):
+    platoon = build_platoon(strategy, n_trucks)
+    gap = 5.0 if strategy != "idm" else 53.6  # IDM: s0 + vT at 20 m/s
+    ms = [TruckMeasurement(25.0 if i == 0 and strategy == "eco" else gap, 20.0, 0.0, 20.0)
+          for i in range(n_trucks)]
+    commands = platoon.step(ms, np.full(N + 1, 20.0))
+    assert len(commands) == n_trucks
+    assert all(c.status == STATUS_OK for c in commands)
+    assert all(np.isfinite(c.u_mps2) and -4.0 <= c.u_mps2 <= 4.0 for c in commands)
+
+
+def test_params_reach_the_controllers():
+    params = PlatoonParams(dmpc=DmpcParams(desired_gap_m=8.0, input_weight=3.0),
+                           idm=IdmParams(time_headway_s=1.5))
+    dmpc = build_platoon("dmpc", 2, params)
+    assert dmpc.desired_gap_m == 8.0
+    assert all(c.params.input_weight == 3.0 for c in dmpc.controllers)
+    assert build_platoon("idm", 2, params).controllers[1].params.time_headway_s == 1.5
+
+
+def test_unknown_strategy_names_the_choices():
+    with pytest.raises(ValueError, match=r"unknown strategy 'ecoo'.*eco, dmpc, idm"):
+        build_platoon("ecoo", 2)
+
+
+@pytest.mark.parametrize("n_trucks", [0, -1])
+def test_empty_platoon_is_refused(n_trucks):
+    with pytest.raises(ValueError, match="at least one truck"):
+        build_platoon("idm", n_trucks)
+
+
+def test_platoon_params_must_share_period_and_horizon():
+    with pytest.raises(ValueError, match="one control period"):
+        PlatoonParams(idm=IdmParams(sample_time_s=0.5))
+    with pytest.raises(ValueError, match="one horizon"):
+        PlatoonParams(eco=EcoNmpcParams(horizon_steps=8))
+
+
+# --- the serial step -------------------------------------------------------------------------
+
+
+def test_serial_step_passes_each_plan_to_the_next_truck():
+    calls: list[str] = []
+    fakes = [RecordingController(f"truck{i}", calls) for i in range(4)]
+    platoon = PlatoonController(fakes, desired_gap_m=5.0)
+    ms = measurements(4)
+    preview = np.linspace(20.0, 21.0, N + 1)
+    commands = platoon.step(ms, preview)
+
+    assert calls == ["truck0", "truck1", "truck2", "truck3"]  # leader first, then in order
+    assert [c.plan for c in commands] == [f.plans[0] for f in fakes]
+
+    leader_obs = fakes[0].observations[0]
+    assert leader_obs.predecessor_plan is None
+    assert leader_obs.preview_speed_mps is preview
+    assert math.isnan(leader_obs.predecessor_spacing_error_m)
+
+    for i in range(1, 4):
+        obs = fakes[i].observations[0]
+        assert obs.predecessor_plan is commands[i - 1].plan  # follower i-1's plan of this instant
+        assert obs.preview_speed_mps is None
+        assert (obs.gap_m, obs.speed_mps, obs.accel_mps2, obs.predecessor_speed_mps) == (
+            ms[i].gap_m, ms[i].speed_mps, ms[i].accel_mps2, ms[i].predecessor_speed_mps)
+        if i == 1:
+            assert math.isnan(obs.predecessor_spacing_error_m)  # the leader has no spacing error
+        else:
+            assert obs.predecessor_spacing_error_m == pytest.approx(ms[i - 1].gap_m - 5.0)
+
+
+def test_plans_of_the_same_instant_are_used_over_several_steps():
+    calls: list[str] = []
+    fakes = [RecordingController(f"truck{i}", calls) for i in range(3)]
+    platoon = PlatoonController(fakes, desired_gap_m=5.0)
+    for _ in range(3):
+        platoon.step(measurements(3), np.full(N + 1, 20.0))
+    for k in range(3):
+        for i in (1, 2):
+            assert fakes[i].observations[k].predecessor_plan is fakes[i - 1].plans[k]
+
+
+def test_reset_resets_every_truck():
+    fakes = [RecordingController(f"truck{i}", []) for i in range(3)]
+    PlatoonController(fakes, desired_gap_m=5.0).reset()
+    assert [f.resets for f in fakes] == [1, 1, 1]
+
+
+def test_measurement_count_must_match():
+    platoon = PlatoonController([RecordingController("a", []), RecordingController("b", [])], 5.0)
+    with pytest.raises(ValueError, match="3 measurements for 2 trucks"):
+        platoon.step(measurements(3), np.full(N + 1, 20.0))
+
+
+def test_trucks_must_share_the_control_period():
+    with pytest.raises(ValueError, match="one control period"):
+        PlatoonController([RecordingController("a", [], 1.0), RecordingController("b", [], 0.5)],
+                          5.0)
+
+
+def test_empty_controller_list_is_refused():
+    with pytest.raises(ValueError, match="at least one truck"):
+        PlatoonController([], 5.0)
