@@ -415,3 +415,16 @@ def test_reset_follower_solves_like_a_fresh_one(bound, fresh_solutions):
             differences.append(describe("reset", x0, accel_pred, peak, math.nan, again)
                                + f" | fresh: status={fresh.status} u0={fresh.u_mps2:.6f}")
     assert not differences, "\n".join(differences)
+
+
+@pytest.mark.parametrize("bound", BOUNDS)
+def test_direct_osqp_kernel_matches_the_public_wrapper(bound):
+    """The fast path (compiled solver called directly) gives the reference solutions exactly:
+    same iterates, so the tolerance is 1e-12."""
+    fast = DmpcFollower(spacing_bound=bound)
+    reference = DmpcFollower(spacing_bound=bound, use_osqp_wrapper=True)
+    for x0, accel_pred, peak in random_states(seed=99, count=40):
+        obs = observation(x0, predecessor_plan(accel_pred), peak)
+        a, b = fast.step(obs), reference.step(obs)
+        assert a.status == b.status
+        np.testing.assert_allclose(a.plan.u_mps2, b.plan.u_mps2, atol=1e-12)
