@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import shlex
 import sys
 from collections.abc import Sequence
 from dataclasses import replace
@@ -10,8 +11,9 @@ from pathlib import Path
 
 from controllers.params import DmpcParams, VehicleParams
 from controllers.platoon import STRATEGIES, PlatoonParams
+from platoon_traci import experiments
 from platoon_traci.cycle import InputError
-from platoon_traci.run import WORLDS, run_scenario
+from platoon_traci.run import SUMMARY, WORLDS, run_scenario
 from platoon_traci.scenario import SUMO_STRATEGY, ScenarioParams
 
 RUN_STRATEGIES = (*STRATEGIES, SUMO_STRATEGY)
@@ -31,15 +33,17 @@ def _positive_int(text: str) -> int:
     return value
 
 
-def add_scenario_arguments(parser: argparse.ArgumentParser) -> None:
-    """Options shared by `run`, `compare` and `sweep-gap`."""
+def add_scenario_arguments(parser: argparse.ArgumentParser, *, with_gap: bool = True) -> None:
+    """Options shared by `run`, `compare`, `sweep-gap`, `sensitivity` and `reproduce`
+    (`sweep-gap` sets d_s itself: ``with_gap=False``)."""
     defaults = ScenarioParams()
     parser.add_argument("--cycle", default=defaults.cycle_path,
                         help="drive cycle CSV with columns time_s, speed_mps ('#' comments)")
     parser.add_argument("--duration", type=float, default=None,
                         help="simulated time [s] (default: the whole cycle)")
-    parser.add_argument("--gap", type=float, default=DmpcParams().desired_gap_m,
-                        help="desired gap d_s between trucks [m]")
+    if with_gap:
+        parser.add_argument("--gap", type=float, default=DmpcParams().desired_gap_m,
+                            help="desired gap d_s between trucks [m]")
     parser.add_argument("--trucks", type=_positive_int, default=defaults.n_trucks,
                         help="number of trucks (leader + followers)")
     parser.add_argument("--net", default=None,
@@ -70,7 +74,8 @@ def scenario_from_args(args: argparse.Namespace, strategy: str) -> ScenarioParam
     defaults = ScenarioParams()
     if args.net is not None and args.route_edges is None:
         raise InputError("--net needs --route-edges (the edges of the platoon's route)")
-    edges = tuple(args.route_edges.split()) if args.route_edges is not None else defaults.route_edges
+    edges = (tuple(args.route_edges.split()) if args.route_edges is not None
+             else defaults.route_edges)
     if args.no_traffic:
         traffic: tuple[str, ...] = ()
     elif args.traffic is not None:
@@ -86,13 +91,14 @@ def scenario_from_args(args: argparse.Namespace, strategy: str) -> ScenarioParam
 
 
 def controllers_from_args(args: argparse.Namespace) -> PlatoonParams:
-    if not args.gap >= 0:
-        raise InputError(f"--gap must be >= 0 m, got {args.gap:g}")
+    gap = getattr(args, "gap", DmpcParams().desired_gap_m)
+    if not gap >= 0:
+        raise InputError(f"--gap must be >= 0 m, got {gap:g}")
     if not args.tau > 0:
         raise InputError(f"--tau must be > 0 s, got {args.tau:g}")
     base = PlatoonParams()
     return _checked(replace, base, vehicle=replace(base.vehicle, tau_s=args.tau),
-                    dmpc=replace(base.dmpc, desired_gap_m=args.gap))
+                    dmpc=replace(base.dmpc, desired_gap_m=gap))
 
 
 def _checked(build, *args, **kwargs):
@@ -124,6 +130,150 @@ def cmd_run(args: argparse.Namespace) -> int:
     return 0
 
 
+def _experiment_inputs(args: argparse.Namespace) -> tuple[ScenarioParams, PlatoonParams]:
+    if args.gui:
+        raise InputError("--gui is only for `platoon run` (experiments run several "
+                         "simulations at once)")
+    experiments.check_jobs(args.jobs)
+    return scenario_from_args(args, "eco"), controllers_from_args(args)
+
+
+def _echo(args: argparse.Namespace):
+    return (lambda _: None) if args.quiet else (lambda line: print(line, flush=True))
+
+
+def _print_report(report: Path) -> None:
+    print(f"wrote {report}, {report.with_name('comparison.json')} and "
+          f"{report.parent / 'figures'}/")
+
+
+def cmd_compare(args: argparse.Namespace) -> int:
+    scenario, params = _experiment_inputs(args)
+    out = Path(args.out)
+    runs = experiments.compare(scenario, params, out, args.world, args.quiet, args.jobs,
+                               echo=_echo(args))
+    _print_report(experiments.write_report({k: r.out_dir for k, r in runs.items()}, out))
+    return 0
+
+
+def cmd_sweep_gap(args: argparse.Namespace) -> int:
+    from analysis.figures import plot_fuel_vs_gap
+
+    gaps = experiments.parse_gaps(args.gaps)
+    scenario, params = _experiment_inputs(args)
+    out = Path(args.out)
+    frame = experiments.sweep_gap(gaps, scenario, params, out, args.world, args.quiet,
+                                  args.jobs, echo=_echo(args))
+    figure = plot_fuel_vs_gap(frame, out / "fig2_fuel_vs_gap.png")
+    print("d_s [m] -> platoon fuel [L]: " + ", ".join(
+        f"{g:g} -> {f:.2f}" for g, f in zip(frame["desired_gap_m"], frame["total_fuel_l"],
+                                            strict=True)))
+    print(f"wrote {out / experiments.SWEEP_CSV} and {figure}")
+    return 0
+
+
+def cmd_sensitivity(args: argparse.Namespace) -> int:
+    from analysis.figures import plot_sensitivity
+
+    scenario, params = _experiment_inputs(args)
+    out = Path(args.out)
+    table, savings = experiments.sensitivity(scenario, params, out, args.world, args.quiet,
+                                             args.jobs, echo=_echo(args))
+    figure = plot_sensitivity(table, out / "sensitivity.png")
+    for row in savings.to_dict("records"):
+        print(f"{row['parameter']} = {row['value']:g}{' (base)' if row['baseline'] else ''}: "
+              f"Eco vs DMPC {row['eco_vs_dmpc_pct']:+.2f} %, "
+              f"Eco vs IDM {row['eco_vs_idm_pct']:+.2f} %, "
+              f"DMPC vs IDM {row['dmpc_vs_idm_pct']:+.2f} %")
+    print(f"wrote {out / experiments.SENSITIVITY_CSV}, {out / experiments.SAVINGS_CSV} "
+          f"and {figure}")
+    return 0
+
+
+def _runs_by_strategy(folders: Sequence[str]) -> dict[str, Path]:
+    """Run folders keyed by the strategy their ``summary.json`` records; a folder without a
+    summary stands for its sub-folders that have one (the output of `platoon compare`)."""
+    from analysis.paper import STRATEGIES as PAPER_ORDER
+    from analysis.runs import RunFormatError, load_run
+
+    found: dict[str, Path] = {}
+    for name in folders:
+        folder = Path(name)
+        if not folder.is_dir():
+            raise InputError(f"{folder} is not a run folder: no such directory")
+        candidates = ([folder] if (folder / SUMMARY).is_file()
+                      else sorted(p.parent for p in folder.glob(f"*/{SUMMARY}")))
+        if not candidates:
+            raise InputError(f"{folder} is not a run folder: no {SUMMARY} in it or in its "
+                             f"sub-folders")
+        for candidate in candidates:
+            try:
+                run = load_run(candidate)
+            except RunFormatError as exc:
+                raise InputError(str(exc)) from None
+            if run.strategy is None:
+                raise InputError(f"{candidate / SUMMARY} records no strategy "
+                                 f"(config.scenario.strategy)")
+            if run.strategy in found:
+                raise InputError(f"two runs of strategy {run.strategy!r}: "
+                                 f"{found[run.strategy]} and {candidate}")
+            found[run.strategy] = candidate
+    return dict(sorted(found.items(), key=lambda kv: (
+        PAPER_ORDER.index(kv[0]) if kv[0] in PAPER_ORDER else len(PAPER_ORDER), kv[0])))
+
+
+def _table_file(name: str | None, option: str, columns: Sequence[str]) -> Path | None:
+    """A CSV given on the command line, checked to be readable and to have ``columns``."""
+    import pandas as pd
+
+    if name is None:
+        return None
+    path = Path(name)
+    if not path.is_file():
+        raise InputError(f"{option}: no such file {path}")
+    try:
+        header = pd.read_csv(path, nrows=1)
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
+        raise InputError(f"{option} {path}: not a CSV table "
+                         f"({str(exc).splitlines()[0]})") from None
+    missing = [c for c in columns if c not in header.columns]
+    if missing:
+        raise InputError(f"{option} {path}: lacks column(s) {', '.join(missing)}")
+    return path
+
+
+def cmd_report(args: argparse.Namespace) -> int:
+    from analysis.figures import SENSITIVITY_COLUMNS, SWEEP_COLUMNS
+
+    sweep = _table_file(args.sweep, "--sweep", SWEEP_COLUMNS)
+    sens = _table_file(args.sensitivity, "--sensitivity", (*SENSITIVITY_COLUMNS, "strategy"))
+    runs = _runs_by_strategy(args.run_dirs)
+    try:
+        report = experiments.write_report(runs, Path(args.out), sweep, sens)
+    except OSError as exc:
+        raise InputError(f"cannot write the report to {args.out}: {exc.strerror or exc}") from None
+    except ValueError as exc:  # a malformed run, sweep or sensitivity file
+        raise InputError(str(exc).splitlines()[0]) from None
+    _print_report(report)
+    return 0
+
+
+def cmd_reproduce(args: argparse.Namespace) -> int:
+    scenario, params = _experiment_inputs(args)
+    command = "platoon " + " ".join(shlex.quote(a) for a in args.argv)
+    results = experiments.reproduce(scenario, params, Path(args.out), Path(args.docs),
+                                    args.world, args.quiet, args.jobs, command=command,
+                                    echo=_echo(args))
+    print(f"wrote {results} and {results.parent / 'figures'}/ (runs and report under "
+          f"{args.out})")
+    return 0
+
+
+def _add_jobs(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--jobs", type=_positive_int, default=experiments.DEFAULT_JOBS,
+                        help="worker processes (each run in its own process)")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="platoon", description=__doc__,
                      formatter_class=argparse.ArgumentDefaultsHelpFormatter)
@@ -136,19 +286,70 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--out", default="runs/us06-eco", help="output folder")
     add_scenario_arguments(run)
     run.set_defaults(handler=cmd_run)
+
+    def sub(name: str, help_text: str) -> argparse.ArgumentParser:
+        return commands.add_parser(name, help=help_text, description=help_text,
+                                   formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+
+    compare = sub("compare", "run eco, dmpc and idm on one scenario into OUT/<strategy>/, then "
+                             "OUT/report.md, OUT/comparison.json and OUT/figures/")
+    compare.add_argument("--out", default="runs/compare", help="output folder")
+    add_scenario_arguments(compare)
+    _add_jobs(compare)
+    compare.set_defaults(handler=cmd_compare)
+
+    sweep = sub("sweep-gap", "Fig. 2: Eco-DMPC for each desired gap d_s; OUT/sweep.csv and "
+                             "OUT/fig2_fuel_vs_gap.png")
+    sweep.add_argument("--gaps", default=",".join(f"{g:g}" for g in experiments.DEFAULT_GAPS_M),
+                       help="comma-separated desired gaps d_s [m]")
+    sweep.add_argument("--out", default="runs/sweep-gap", help="output folder")
+    add_scenario_arguments(sweep, with_gap=False)
+    _add_jobs(sweep)
+    sweep.set_defaults(handler=cmd_sweep_gap)
+
+    sens = sub("sensitivity", "Table III totals and Table IV savings as tau, lambda_0, the "
+                              "leader's initial gap and the SUMO step move one at a time; "
+                              "OUT/sensitivity.csv, OUT/sensitivity_savings.csv, "
+                              "OUT/sensitivity.png")
+    sens.add_argument("--out", default="runs/sensitivity", help="output folder")
+    add_scenario_arguments(sens)
+    _add_jobs(sens)
+    sens.set_defaults(handler=cmd_sensitivity)
+
+    report = sub("report", "rebuild report.md, comparison.json and figures/ from existing run "
+                           "folders, without simulating")
+    report.add_argument("run_dirs", nargs="+", metavar="RUN_DIR",
+                        help="run folders (recognised by the strategy in their summary.json), "
+                             "or a folder written by `platoon compare`")
+    report.add_argument("--out", required=True, help="output folder of the report")
+    report.add_argument("--sweep", default=None, metavar="CSV",
+                        help="Fig. 2 sweep (sweep.csv of `platoon sweep-gap`)")
+    report.add_argument("--sensitivity", default=None, metavar="CSV",
+                        help="sensitivity.csv of `platoon sensitivity`")
+    report.set_defaults(handler=cmd_report)
+
+    repro = sub("reproduce", "compare + sweep-gap + sensitivity + report on one scenario, then "
+                             "DOCS/results.md and DOCS/figures/")
+    repro.add_argument("--out", default="runs/paper", help="folder of the runs and the report")
+    repro.add_argument("--docs", default="docs", help="folder of results.md and figures/")
+    add_scenario_arguments(repro)
+    _add_jobs(repro)
+    repro.set_defaults(handler=cmd_reproduce)
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
+    argv = list(sys.argv[1:] if argv is None else argv)
     args = parser.parse_args(argv)
+    args.argv = argv
     try:
         return args.handler(args)
     except InputError as exc:
         print(f"platoon: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print("platoon: interrupted; no output was written", file=sys.stderr)
+        print("platoon: interrupted; unfinished runs wrote no output", file=sys.stderr)
         return 130
 
 

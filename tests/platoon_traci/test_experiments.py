@@ -1,0 +1,237 @@
+"""`platoon compare`, `sweep-gap`, `sensitivity`, `report`: outputs on good input, one line on bad.
+
+Short runs on the ideal road (no SUMO) unless marked ``sumo``; each experiment runs its
+simulations in spawned worker processes, as the full reproduction does.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from analysis import paper, tables
+from analysis.report import NOTES_BEGIN
+from controllers.platoon import PlatoonParams
+from platoon_traci import experiments
+from platoon_traci.cli import main
+from platoon_traci.cycle import InputError
+from platoon_traci.scenario import ScenarioParams
+
+SHORT = ["--world", "ideal", "--duration", "30", "--quiet"]
+STRATEGIES = paper.STRATEGIES
+
+
+@pytest.fixture(scope="module")
+def compared(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """`platoon compare` on 30 s of US06, ideal road, two workers."""
+    out = tmp_path_factory.mktemp("compare")
+    assert main(["compare", *SHORT, "--out", str(out)]) == 0
+    return out
+
+
+@pytest.fixture(scope="module")
+def swept(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("sweep")
+    assert main(["sweep-gap", *SHORT, "--gaps", "3,8", "--out", str(out)]) == 0
+    return out
+
+
+def test_compare_writes_three_runs_report_and_comparison(compared):
+    for strategy in STRATEGIES:
+        summary = json.loads((compared / strategy / "summary.json").read_text())
+        assert summary["config"]["scenario"]["strategy"] == strategy
+        assert summary["config"]["world"] == "ideal"
+        assert summary["duration_s"] == pytest.approx(30.0)
+        assert (compared / strategy / "trajectories.csv").is_file()
+    report = (compared / "report.md").read_text()
+    assert "## Table III" in report and NOTES_BEGIN in report
+    assert "What the paper does not state" in report
+    assert "not the paper's 600 s trip" in report  # short runs are not compared in litres
+    comparison = json.loads((compared / "comparison.json").read_text())
+    totals = {row["strategy"]: row["ours_l"] for row in comparison["tables"]["fuel_l"]
+              if row["truck"] == "total"}
+    for strategy in STRATEGIES:
+        summary = json.loads((compared / strategy / "summary.json").read_text())
+        assert totals[strategy] == pytest.approx(summary["fuel_l"]["total"])
+    for name in ("fig3_leader", "fig4_followers", "fuel_cumulative"):
+        assert (compared / "figures" / f"{name}.png").stat().st_size > 0
+
+
+def test_compare_prints_one_line_per_run(tmp_path, capsys):
+    assert main(["compare", "--world", "ideal", "--duration", "5", "--jobs", "1",
+                 "--out", str(tmp_path)]) == 0
+    lines = capsys.readouterr().out.strip().splitlines()
+    progress = [line for line in lines if line.startswith("[")]
+    assert len(progress) == 3
+    assert {line.split(":")[0].split()[1] for line in progress} == set(STRATEGIES)
+    assert lines[-1].startswith("wrote ") and "report.md" in lines[-1]
+
+
+def test_sweep_writes_one_row_per_gap_and_the_figure(swept):
+    frame = pd.read_csv(swept / experiments.SWEEP_CSV)
+    assert list(frame["desired_gap_m"]) == [3.0, 8.0]
+    trucks = [f"fuel_truck{i}_l" for i in range(4)]
+    assert list(frame.columns) == ["desired_gap_m", "total_fuel_l", *trucks, "avg_gap_m"]
+    assert frame[trucks].sum(axis=1).to_numpy() == pytest.approx(frame["total_fuel_l"])
+    for gap in (3, 8):
+        summary = json.loads((swept / f"gap_{gap}m" / "summary.json").read_text())
+        assert summary["config"]["controllers"]["dmpc"]["desired_gap_m"] == gap
+        assert summary["config"]["scenario"]["strategy"] == "eco"
+    # The followers start at gap d_s: the first recorded follower gap is d_s.
+    first = pd.read_csv(swept / "gap_8m" / "trajectories.csv", nrows=5)
+    assert first.loc[first["index"] == 2, "gap_m"].iloc[0] == pytest.approx(8.0)
+    assert (swept / "fig2_fuel_vs_gap.png").stat().st_size > 0
+
+
+def test_report_rebuilds_from_existing_runs_without_simulating(compared, swept, tmp_path,
+                                                               monkeypatch, capsys):
+    def no_simulation(*args, **kwargs):
+        raise AssertionError("`platoon report` must not simulate")
+
+    monkeypatch.setattr(experiments, "run_scenario", no_simulation)
+    monkeypatch.setattr(experiments, "run_all", no_simulation)
+    out = tmp_path / "report"
+    # Run folders in any order, recognised by their summaries.
+    dirs = [str(compared / s) for s in ("idm", "eco", "dmpc")]
+    assert main(["report", *dirs, "--out", str(out), "--sweep",
+                 str(swept / experiments.SWEEP_CSV)]) == 0
+    assert "report.md" in capsys.readouterr().out
+    rebuilt = json.loads((out / "comparison.json").read_text())
+    original = json.loads((compared / "comparison.json").read_text())
+    assert rebuilt["tables"]["fuel_l"] == original["tables"]["fuel_l"]
+    assert [r["strategy"] for r in rebuilt["tables"]["avg_gap_m"]] == list(STRATEGIES)
+    assert rebuilt["tables"]["fuel_vs_desired_gap"] is not None
+    assert (out / "figures" / "fig2_fuel_vs_gap.png").is_file()
+    # The folder `platoon compare` wrote stands for its three runs.
+    assert main(["report", str(compared), "--out", str(tmp_path / "again")]) == 0
+    assert (tmp_path / "again" / "report.md").is_file()
+
+
+def test_publish_report_links_work_from_the_docs_folder(compared, tmp_path):
+    docs = tmp_path / "docs"
+    docs.mkdir()
+    results = experiments.publish_report(compared, docs, "platoon reproduce --out runs/x")
+    text = results.read_text()
+    assert text.startswith("# ") and "Generated by `platoon reproduce --out runs/x`" in text
+    links = [line.split("](")[1].rstrip(")") for line in text.splitlines()
+             if line.startswith("![")]
+    assert links and all((docs / link).is_file() for link in links)
+
+
+def test_sensitivity_moves_one_parameter_and_reuses_the_baseline(tmp_path):
+    tau = replace(experiments.OPEN_PARAMETERS[0], values=(0.3,))
+    step = next(p for p in experiments.OPEN_PARAMETERS if p.name == "step_length_s")
+    table, savings = experiments.sensitivity(
+        ScenarioParams(duration_s=20.0), PlatoonParams(), tmp_path, "ideal", quiet=True,
+        open_parameters=(tau, replace(step, values=(0.2,))))
+    # Baseline once (3 runs) + one other value per parameter (3 runs each).
+    assert sorted(p.name for p in tmp_path.iterdir() if p.is_dir()) == [
+        "baseline", "step_length_s=0.2", "tau_s=0.3"]
+    assert len(table) == 2 * 2 * 3 and set(table["strategy"]) == set(STRATEGIES)
+    assert list(pd.read_csv(tmp_path / experiments.SENSITIVITY_CSV).columns) == [
+        "parameter", "value", "baseline", "strategy", "total_fuel_l", "avg_gap_m"]
+    summary = json.loads((tmp_path / "tau_s=0.3" / "idm" / "summary.json").read_text())
+    assert summary["config"]["controllers"]["vehicle"]["tau_s"] == 0.3
+    base = table[table["baseline"]]
+    assert base.groupby("strategy")["total_fuel_l"].nunique().eq(1).all()  # one baseline run
+    row = savings[(savings["parameter"] == "tau_s") & (savings["value"] == 0.3)].iloc[0]
+    fuel = table[(table["parameter"] == "tau_s") & (table["value"] == 0.3)].set_index(
+        "strategy")["total_fuel_l"]
+    assert row["eco_vs_dmpc_pct"] == pytest.approx(
+        tables.improvement_pct(fuel["eco"], fuel["dmpc"], fuel["dmpc"]))
+    assert row["dmpc_vs_idm_pct"] == pytest.approx(
+        tables.improvement_pct(fuel["dmpc"], fuel["idm"], fuel["dmpc"]))
+
+
+def test_parse_gaps():
+    assert experiments.parse_gaps(" 3, 5 ,8.5") == (3.0, 5.0, 8.5)
+
+
+@pytest.mark.parametrize("text", ["3,x", "-1,5", "", "3,,5", "5,5", "nan", "inf"])
+def test_parse_gaps_rejects(text):
+    with pytest.raises(InputError):
+        experiments.parse_gaps(text)
+
+
+def _bad_inputs(tmp: Path, make: bool = True) -> dict[str, list[str]]:
+    not_a_run, broken = tmp / "empty", tmp / "broken"
+    if make:
+        not_a_run.mkdir()
+        broken.mkdir()
+        (broken / "summary.json").write_text("{not json")
+        (tmp / "other.csv").write_text("a,b\n1,2\n")
+    return {
+        "report: unknown run folder": ["report", str(tmp / "nope"), "--out", str(tmp / "out")],
+        "report: folder without a run": ["report", str(not_a_run), "--out", str(tmp / "out")],
+        "report: broken summary": ["report", str(broken), "--out", str(tmp / "out")],
+        "report: missing sweep": ["report", str(broken), "--out", str(tmp / "out"),
+                                  "--sweep", str(tmp / "nope.csv")],
+        "report: sweep without its columns": ["report", str(broken), "--out", str(tmp / "out"),
+                                              "--sweep", str(tmp / "other.csv")],
+        "report: sensitivity without its columns": [
+            "report", str(broken), "--out", str(tmp / "out"), "--sensitivity",
+            str(tmp / "other.csv")],
+        "sweep-gap: not a number": ["sweep-gap", *SHORT, "--gaps", "3,x", "--out",
+                                    str(tmp / "out")],
+        "sweep-gap: negative gap": ["sweep-gap", *SHORT, "--gaps", "3,-5", "--out",
+                                    str(tmp / "out")],
+        "sweep-gap: empty item": ["sweep-gap", *SHORT, "--gaps", "3,,5", "--out",
+                                  str(tmp / "out")],
+        "compare: zero jobs": ["compare", *SHORT, "--jobs", "0", "--out", str(tmp / "out")],
+        "compare: gui": ["compare", *SHORT, "--gui", "--out", str(tmp / "out")],
+        "compare: missing cycle": ["compare", *SHORT, "--cycle", str(tmp / "nope.csv"),
+                                   "--out", str(tmp / "out")],
+        "sensitivity: negative tau": ["sensitivity", *SHORT, "--tau", "-1", "--out",
+                                      str(tmp / "out")],
+    }
+
+
+@pytest.mark.parametrize("case", list(_bad_inputs(Path("unused"), make=False)))
+def test_bad_input_one_line_nonzero_exit_nothing_run(tmp_path, capsys, case):
+    args = _bad_inputs(tmp_path)[case]
+    try:
+        code = main(args)
+    except SystemExit as exc:  # argparse's own usage errors
+        code = exc.code
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code != 0
+    assert len(err) == 1 and "error" in err[0] and "Traceback" not in err[0], err
+    if "sweep" in case and "report" in case:
+        assert "--sweep" in err[0]
+    if "sensitivity without" in case:
+        assert "--sensitivity" in err[0]
+    out = tmp_path / "out"
+    assert not out.exists() or not any(out.rglob("summary.json"))
+
+
+def test_report_rejects_two_runs_of_one_strategy(compared, tmp_path, capsys):
+    code = main(["report", str(compared / "eco"), str(compared / "eco"), "--out",
+                 str(tmp_path)])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code != 0 and len(err) == 1 and "two runs of strategy 'eco'" in err[0]
+
+
+@pytest.mark.sumo
+def test_compare_in_sumo_runs_each_strategy_in_a_worker(tmp_path):
+    results = experiments.compare(ScenarioParams(duration_s=20.0), PlatoonParams(), tmp_path,
+                                  "sumo", quiet=True, jobs=2)
+    assert set(results) == set(STRATEGIES)
+    for strategy, result in results.items():
+        assert result.summary["collisions"] == 0
+        assert result.summary["config"]["world"] == "sumo"
+        assert (tmp_path / strategy / "trajectories.csv").is_file()
+
+
+@pytest.mark.sumo
+def test_worker_input_error_reaches_the_user_on_one_line(tmp_path, capsys):
+    broken = tmp_path / "broken.net.xml"
+    broken.write_text("<net><edge id='x'")
+    code = main(["compare", "--quiet", "--duration", "5", "--net", str(broken),
+                 "--route-edges", "e0", "--out", str(tmp_path / "out")])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code != 0 and len(err) == 1 and err[0].startswith("platoon: error:"), err
+    assert not any((tmp_path / "out").rglob("summary.json"))
