@@ -48,8 +48,9 @@ def _color(key: str, i: int) -> str:
     return STRATEGY_COLORS.get(key, FOLLOWER_COLORS[i % len(FOLLOWER_COLORS)])
 
 
-def plot_leader_comparison(runs: Mapping[str, Run | str | PathLike[str]],
-                           path: str | PathLike[str]) -> Path:
+def plot_leader_comparison(
+    runs: Mapping[str, Run | str | PathLike[str]], path: str | PathLike[str]
+) -> Path:
     """Fig. 3: the leader truck's speed, acceleration and gap to the HDV over time, one line per
     strategy; the HDV's speed (from the first run) is drawn for reference."""
     loaded = load_runs(runs)
@@ -61,8 +62,9 @@ def plot_leader_comparison(runs: Mapping[str, Run | str | PathLike[str]],
         if i == 0:
             hdv = frame[frame["index"] == -1].sort_values("time_s")
             if len(hdv):
-                ax_v.plot(hdv["time_s"], hdv["speed_mps"], color="0.55", lw=0.8, ls="--",
-                          label="HDV")
+                ax_v.plot(
+                    hdv["time_s"], hdv["speed_mps"], color="0.55", lw=0.8, ls="--", label="HDV"
+                )
         leader = frame[frame["index"] == 0].sort_values("time_s")
         style = {"color": _color(key, i), "lw": 1.0, "label": paper.strategy_label(key)}
         ax_v.plot(leader["time_s"], leader["speed_mps"], **style)
@@ -73,13 +75,17 @@ def plot_leader_comparison(runs: Mapping[str, Run | str | PathLike[str]],
     ax_d.set_ylabel("gap to HDV [m]")
     ax_d.set_xlabel("time [s]")
     fig.suptitle("Leader truck (Fig. 3)")
-    fig.legend(*ax_v.get_legend_handles_labels(), loc="outside lower center", ncol=4,
-               fontsize="small")
+    fig.legend(
+        *ax_v.get_legend_handles_labels(), loc="outside lower center", ncol=4, fontsize="small"
+    )
     return _save(fig, path)
 
 
-def plot_follower_errors(run: Run | str | PathLike[str], path: str | PathLike[str],
-                         title: str = "Followers under Eco-DMPC (Fig. 4)") -> Path:
+def plot_follower_errors(
+    run: Run | str | PathLike[str],
+    path: str | PathLike[str],
+    title: str = "Followers under Eco-DMPC (Fig. 4)",
+) -> Path:
     """Fig. 4: each follower's speed error (predecessor speed minus own speed), spacing error
     (gap minus d_s) and acceleration over time."""
     (loaded,) = load_runs({"run": run}).values()
@@ -92,8 +98,11 @@ def plot_follower_errors(run: Run | str | PathLike[str], path: str | PathLike[st
         raise ValueError(f"{loaded.path}: Fig. 4 needs at least one follower truck")
     fig, (ax_e, ax_s, ax_a) = _figure(3)
     for j, i in enumerate(followers):
-        style = {"color": FOLLOWER_COLORS[j % len(FOLLOWER_COLORS)], "lw": 0.9,
-                 "label": paper.truck_label(f"truck{i}")}
+        style = {
+            "color": FOLLOWER_COLORS[j % len(FOLLOWER_COLORS)],
+            "lw": 0.9,
+            "label": paper.truck_label(f"truck{i}"),
+        }
         if i in speed_error.columns:
             ax_e.plot(speed_error.index, speed_error[i], **style)
         ax_s.plot(spacing.index, spacing[i], **style)
@@ -103,13 +112,18 @@ def plot_follower_errors(run: Run | str | PathLike[str], path: str | PathLike[st
     ax_a.set_ylabel("acceleration [m/s²]")
     ax_a.set_xlabel("time [s]")
     fig.suptitle(title)
-    fig.legend(*ax_e.get_legend_handles_labels(), loc="outside lower center",
-               ncol=len(followers), fontsize="small")
+    fig.legend(
+        *ax_e.get_legend_handles_labels(),
+        loc="outside lower center",
+        ncol=len(followers),
+        fontsize="small",
+    )
     return _save(fig, path)
 
 
-def plot_cumulative_fuel(runs: Mapping[str, Run | str | PathLike[str]],
-                         path: str | PathLike[str]) -> Path:
+def plot_cumulative_fuel(
+    runs: Mapping[str, Run | str | PathLike[str]], path: str | PathLike[str]
+) -> Path:
     """Cumulative fuel of the whole platoon over time, one line per strategy."""
     loaded = load_runs(runs)
     if not loaded:
@@ -117,8 +131,13 @@ def plot_cumulative_fuel(runs: Mapping[str, Run | str | PathLike[str]],
     fig, (ax,) = _figure(1, height_per_row=3.2)
     for i, (key, run) in enumerate(loaded.items()):
         fuel = signals.platoon_fuel_l(run.trajectories)
-        ax.plot(fuel.index, fuel.to_numpy(), color=_color(key, i), lw=1.2,
-                label=paper.strategy_label(key))
+        ax.plot(
+            fuel.index,
+            fuel.to_numpy(),
+            color=_color(key, i),
+            lw=1.2,
+            label=paper.strategy_label(key),
+        )
     ax.set_xlabel("time [s]")
     ax.set_ylabel("platoon fuel [L]")
     ax.set_title("Cumulative platoon fuel")
@@ -131,8 +150,9 @@ def read_sweep(sweep: pd.DataFrame | str | PathLike[str]) -> pd.DataFrame:
     frame = sweep.copy() if isinstance(sweep, pd.DataFrame) else pd.read_csv(sweep)
     missing = [c for c in SWEEP_COLUMNS if c not in frame.columns]
     if missing:
-        raise ValueError(f"sweep table lacks column(s) {', '.join(missing)}; "
-                         f"expected {', '.join(SWEEP_COLUMNS)}")
+        raise ValueError(
+            f"sweep table lacks column(s) {', '.join(missing)}; expected {', '.join(SWEEP_COLUMNS)}"
+        )
     for c in SWEEP_COLUMNS:
         frame[c] = pd.to_numeric(frame[c], errors="raise")
     return frame.sort_values("desired_gap_m").reset_index(drop=True)
@@ -165,12 +185,18 @@ def plot_sensitivity(frame: pd.DataFrame, path: str | PathLike[str]) -> Path:
     axes = fig.subplots(len(parameters), 1, squeeze=False)[:, 0]
     for ax, name in zip(axes, parameters, strict=True):
         part = frame[frame["parameter"] == name]
-        groups = part.groupby("strategy", sort=False) if "strategy" in part.columns else [
-            ("", part)]
+        groups = (
+            part.groupby("strategy", sort=False) if "strategy" in part.columns else [("", part)]
+        )
         for i, (key, group) in enumerate(groups):
             group = group.sort_values("value")
-            ax.plot(pd.to_numeric(group["value"]), group["total_fuel_l"], marker="o",
-                    color=_color(str(key), i), label=paper.strategy_label(str(key)) or None)
+            ax.plot(
+                pd.to_numeric(group["value"]),
+                group["total_fuel_l"],
+                marker="o",
+                color=_color(str(key), i),
+                label=paper.strategy_label(str(key)) or None,
+            )
         ax.set_xlabel(str(name))
         ax.set_ylabel("platoon fuel [L]")
         ax.grid(True, alpha=0.3)

@@ -81,12 +81,27 @@ TABLE_IV_COMPARISONS = (
 """Table IV's columns, in the paper's order."""
 
 TABLE_IV_IMPROVEMENT_PCT: dict[str, dict[str, float]] = {
-    "eco_vs_dmpc": {"truck0": 17.97, "truck1": 15.29, "truck2": 17.24, "truck3": 19.25,
-                    "total": 17.46},
-    "eco_vs_idm": {"truck0": 9.08, "truck1": 12.20, "truck2": 13.71, "truck3": 13.88,
-                   "total": 12.21},
-    "dmpc_vs_idm": {"truck0": -9.79, "truck1": -3.52, "truck2": -4.10, "truck3": -6.23,
-                    "total": -5.98},
+    "eco_vs_dmpc": {
+        "truck0": 17.97,
+        "truck1": 15.29,
+        "truck2": 17.24,
+        "truck3": 19.25,
+        "total": 17.46,
+    },
+    "eco_vs_idm": {
+        "truck0": 9.08,
+        "truck1": 12.20,
+        "truck2": 13.71,
+        "truck3": 13.88,
+        "total": 12.21,
+    },
+    "dmpc_vs_idm": {
+        "truck0": -9.79,
+        "truck1": -3.52,
+        "truck2": -4.10,
+        "truck3": -6.23,
+        "total": -5.98,
+    },
 }
 """Table IV: trip fuel improvement [%], keyed by ``Comparison.key`` then truck."""
 

@@ -43,21 +43,44 @@ NOTES_BEGIN = "<!-- BEGIN CALLER NOTES: text passed as build_report(notes=...) -
 NOTES_END = "<!-- END CALLER NOTES -->"
 
 _HEADERS = {
-    "strategy": "Strategy", "truck": "Truck", "comparison": "Comparison", "world": "World",
-    "path": "Run folder", "ours_l": "Ours [L]", "paper_l": "Paper [L]", "diff_l": "Diff [L]",
-    "ours_m": "Ours [m]", "paper_m": "Paper [m]", "diff_m": "Diff [m]",
-    "ours_pct": "Ours [%]", "paper_pct": "Paper [%]", "diff_pp": "Diff [pp]",
-    "rel_diff_pct": "Diff [%]", "duration_s": "Duration [s]", "truncated": "Truncated",
-    "collisions": "Collisions", "teleports": "Teleports", "solver_failures": "Solver failures",
+    "strategy": "Strategy",
+    "truck": "Truck",
+    "comparison": "Comparison",
+    "world": "World",
+    "path": "Run folder",
+    "ours_l": "Ours [L]",
+    "paper_l": "Paper [L]",
+    "diff_l": "Diff [L]",
+    "ours_m": "Ours [m]",
+    "paper_m": "Paper [m]",
+    "diff_m": "Diff [m]",
+    "ours_pct": "Ours [%]",
+    "paper_pct": "Paper [%]",
+    "diff_pp": "Diff [pp]",
+    "rel_diff_pct": "Diff [%]",
+    "duration_s": "Duration [s]",
+    "truncated": "Truncated",
+    "collisions": "Collisions",
+    "teleports": "Teleports",
+    "solver_failures": "Solver failures",
     "constraint_violation_max_m": "Max soft violation [m]",
-    "hdv_tracking_rms_mps": "HDV tracking RMS [m/s]", "wall_time_s": "Wall time [s]",
-    "desired_gap_m": "d_s [m]", "total_fuel_l": "Platoon fuel [L]",
+    "hdv_tracking_rms_mps": "HDV tracking RMS [m/s]",
+    "wall_time_s": "Wall time [s]",
+    "desired_gap_m": "d_s [m]",
+    "total_fuel_l": "Platoon fuel [L]",
 }
 _FORMATS = {
-    "diff_l": "{:+.2f}", "diff_m": "{:+.2f}", "diff_pp": "{:+.2f}", "rel_diff_pct": "{:+.1f}",
-    "duration_s": "{:.1f}", "collisions": "{:.0f}", "teleports": "{:.0f}",
-    "solver_failures": "{:.0f}", "constraint_violation_max_m": "{:.3g}",
-    "hdv_tracking_rms_mps": "{:.3g}", "wall_time_s": "{:.1f}",
+    "diff_l": "{:+.2f}",
+    "diff_m": "{:+.2f}",
+    "diff_pp": "{:+.2f}",
+    "rel_diff_pct": "{:+.1f}",
+    "duration_s": "{:.1f}",
+    "collisions": "{:.0f}",
+    "teleports": "{:.0f}",
+    "solver_failures": "{:.0f}",
+    "constraint_violation_max_m": "{:.3g}",
+    "hdv_tracking_rms_mps": "{:.3g}",
+    "wall_time_s": "{:.1f}",
 }
 
 
@@ -99,18 +122,26 @@ def _where(row: Mapping[str, Any]) -> str:
     return " ".join(parts)
 
 
-def _flags(fuel: pd.DataFrame, improvement: pd.DataFrame, gap: pd.DataFrame,
-           linf: pd.DataFrame, rel_threshold_pct: float,
-           improvement_threshold_pp: float) -> list[str]:
+def _flags(
+    fuel: pd.DataFrame,
+    improvement: pd.DataFrame,
+    gap: pd.DataFrame,
+    linf: pd.DataFrame,
+    rel_threshold_pct: float,
+    improvement_threshold_pp: float,
+) -> list[str]:
     """Every number that differs from the paper's by more than the thresholds."""
+
     def relative(title: str, frame: pd.DataFrame, unit: str) -> list[str]:
         symbol = "L" if unit == "l" else "m"
         found = []
         for row in frame.to_dict("records"):
             rel = row["rel_diff_pct"]
             if math.isfinite(rel) and abs(rel) > rel_threshold_pct:
-                found.append(f"{title}, {_where(row)}: ours {row[f'ours_{unit}']:.2f} {symbol} vs "
-                             f"paper {row[f'paper_{unit}']:.2f} {symbol} ({rel:+.1f} %)")
+                found.append(
+                    f"{title}, {_where(row)}: ours {row[f'ours_{unit}']:.2f} {symbol} vs "
+                    f"paper {row[f'paper_{unit}']:.2f} {symbol} ({rel:+.1f} %)"
+                )
         return found
 
     flags = relative("Table III", fuel, "l")
@@ -125,9 +156,11 @@ def _flags(fuel: pd.DataFrame, improvement: pd.DataFrame, gap: pd.DataFrame,
         if abs(diff) > improvement_threshold_pp:
             reasons.append(f"{diff:+.2f} pp")
         if reasons:
-            flags.append(f"Table IV, {labels.get(row['comparison'], row['comparison'])}, "
-                         f"{paper.truck_label(row['truck'])}: ours {ours:+.2f} % vs paper "
-                         f"{ref:+.2f} % ({', '.join(reasons)})")
+            flags.append(
+                f"Table IV, {labels.get(row['comparison'], row['comparison'])}, "
+                f"{paper.truck_label(row['truck'])}: ours {ours:+.2f} % vs paper "
+                f"{ref:+.2f} % ({', '.join(reasons)})"
+            )
     return flags + relative("Table V", gap, "m") + relative("L-inf norm", linf, "m")
 
 
@@ -139,10 +172,15 @@ def _run_problems(runs: Mapping[str, Run]) -> list[str]:
             problems.append(f"{name}: the route ended before the cycle did (truncated run)")
         duration = run.metric("duration_s")
         if math.isfinite(duration) and abs(duration - paper.CYCLE_DURATION_S) > 1e-6:
-            problems.append(f"{name}: {duration:g} s simulated, the paper's US06 trip is "
-                            f"{paper.CYCLE_DURATION_S:g} s")
-        for metric, what in (("collisions", "collision(s)"), ("teleports", "teleport(s)"),
-                             ("solver_failures", "control instant(s) with a solver failure")):
+            problems.append(
+                f"{name}: {duration:g} s simulated, the paper's US06 trip is "
+                f"{paper.CYCLE_DURATION_S:g} s"
+            )
+        for metric, what in (
+            ("collisions", "collision(s)"),
+            ("teleports", "teleport(s)"),
+            ("solver_failures", "control instant(s) with a solver failure"),
+        ):
             value = run.metric(metric)
             if math.isfinite(value) and value > 0:
                 problems.append(f"{name}: {value:.0f} {what}")
@@ -150,8 +188,10 @@ def _run_problems(runs: Mapping[str, Run]) -> list[str]:
         if math.isfinite(violation) and violation > 1e-6:
             problems.append(f"{name}: soft constraints violated by up to {violation:.3g} m")
         if set(run.trucks) != set(paper.TRUCKS):
-            problems.append(f"{name}: {len(run.trucks)} trucks, the paper has "
-                            f"{len(paper.TRUCKS)}; platoon aggregates are not compared")
+            problems.append(
+                f"{name}: {len(run.trucks)} trucks, the paper has "
+                f"{len(paper.TRUCKS)}; platoon aggregates are not compared"
+            )
     missing = [s for s in paper.STRATEGIES if s not in runs]
     if missing:
         problems.append("no run for " + ", ".join(paper.strategy_label(s) for s in missing))
@@ -169,23 +209,43 @@ def _claims(runs: Mapping[str, Run], sweep: pd.DataFrame | None) -> list[dict[st
 
     keys = [*paper.TRUCKS, paper.TOTAL]
     claims = [
-        {"claim": "Eco-DMPC burns less fuel than DMPC, per truck and in total (Tables III, IV)",
-         "holds": less("eco", "dmpc", keys)},
-        {"claim": "Eco-DMPC burns less fuel than IDM, per truck and in total (Tables III, IV)",
-         "holds": less("eco", "idm", keys)},
-        {"claim": "The IDM platoon burns less fuel than the DMPC platoon (Table IV, negative "
-                  "DMPC vs IDM column)", "holds": less("idm", "dmpc", [paper.TOTAL])},
+        {
+            "claim": "Eco-DMPC burns less fuel than DMPC, per truck and in total (Tables III, IV)",
+            "holds": less("eco", "dmpc", keys),
+        },
+        {
+            "claim": "Eco-DMPC burns less fuel than IDM, per truck and in total (Tables III, IV)",
+            "holds": less("eco", "idm", keys),
+        },
+        {
+            "claim": "The IDM platoon burns less fuel than the DMPC platoon (Table IV, negative "
+            "DMPC vs IDM column)",
+            "holds": less("idm", "dmpc", [paper.TOTAL]),
+        },
     ]
     gaps = {k: r.avg_gap_m for k, r in runs.items()}
-    claims.append({"claim": "Average gap: DMPC < Eco-DMPC < IDM (Table V)",
-                   "holds": (gaps["dmpc"] < gaps["eco"] < gaps["idm"])
-                   if all(s in gaps for s in paper.STRATEGIES) else None})
-    linf = list(runs[paper.LINF_STRATEGY].linf_spacing_error_m.values()) \
-        if paper.LINF_STRATEGY in runs else []
-    claims.append({"claim": "Eco-DMPC followers' L-inf spacing errors decrease along the platoon "
-                            "(Section IV.C)",
-                   "holds": bool(all(a > b for a, b in zip(linf, linf[1:], strict=False)))
-                   if len(linf) > 1 else None})
+    claims.append(
+        {
+            "claim": "Average gap: DMPC < Eco-DMPC < IDM (Table V)",
+            "holds": (gaps["dmpc"] < gaps["eco"] < gaps["idm"])
+            if all(s in gaps for s in paper.STRATEGIES)
+            else None,
+        }
+    )
+    linf = (
+        list(runs[paper.LINF_STRATEGY].linf_spacing_error_m.values())
+        if paper.LINF_STRATEGY in runs
+        else []
+    )
+    claims.append(
+        {
+            "claim": "Eco-DMPC followers' L-inf spacing errors decrease along the platoon "
+            "(Section IV.C)",
+            "holds": bool(all(a > b for a, b in zip(linf, linf[1:], strict=False)))
+            if len(linf) > 1
+            else None,
+        }
+    )
     if sweep is not None and len(sweep) > 1:
         holds: bool | None = bool(np.all(np.diff(sweep["total_fuel_l"].to_numpy()) > 0))
     else:
@@ -205,11 +265,17 @@ def _atomic_write_text(path: Path, text: str) -> None:
         raise
 
 
-def build_report(run_dirs_by_strategy: Mapping[str, str | PathLike[str] | Run],
-                 out_dir: str | PathLike[str], sweep_csv: str | PathLike[str] | None = None,
-                 sensitivity_csv: str | PathLike[str] | None = None, notes: str = "", *,
-                 rel_threshold_pct: float = 10.0, improvement_threshold_pp: float = 5.0,
-                 title: str = "Reproduction of Ozkan & Ma, Section IV") -> Path:
+def build_report(
+    run_dirs_by_strategy: Mapping[str, str | PathLike[str] | Run],
+    out_dir: str | PathLike[str],
+    sweep_csv: str | PathLike[str] | None = None,
+    sensitivity_csv: str | PathLike[str] | None = None,
+    notes: str = "",
+    *,
+    rel_threshold_pct: float = 10.0,
+    improvement_threshold_pp: float = 5.0,
+    title: str = "Reproduction of Ozkan & Ma, Section IV",
+) -> Path:
     """Write ``report.md``, ``comparison.json`` and ``figures/`` into ``out_dir``.
 
     Parameters
@@ -245,8 +311,10 @@ def build_report(run_dirs_by_strategy: Mapping[str, str | PathLike[str] | Run],
         raise ValueError("build_report needs at least one run")
     for key, run in runs.items():
         if key in paper.STRATEGIES and run.strategy not in (None, key):
-            raise ValueError(f"run {run.path} was given as {key!r} but its summary says "
-                             f"strategy {run.strategy!r}")
+            raise ValueError(
+                f"run {run.path} was given as {key!r} but its summary says "
+                f"strategy {run.strategy!r}"
+            )
     out = Path(out_dir)
     fig_dir = out / FIGURES_DIR
     fig_dir.mkdir(parents=True, exist_ok=True)
@@ -266,8 +334,10 @@ def build_report(run_dirs_by_strategy: Mapping[str, str | PathLike[str] | Run],
 
     add("fig3_leader", figures.plot_leader_comparison(runs, fig_dir / "fig3_leader.png"))
     if paper.LINF_STRATEGY in runs:
-        add("fig4_followers", figures.plot_follower_errors(
-            runs[paper.LINF_STRATEGY], fig_dir / "fig4_followers.png"))
+        add(
+            "fig4_followers",
+            figures.plot_follower_errors(runs[paper.LINF_STRATEGY], fig_dir / "fig4_followers.png"),
+        )
     add("fuel_cumulative", figures.plot_cumulative_fuel(runs, fig_dir / "fuel_cumulative.png"))
     if sweep is not None:
         add("fig2_fuel_vs_gap", figures.plot_fuel_vs_gap(sweep, fig_dir / "fig2_fuel_vs_gap.png"))
@@ -278,13 +348,30 @@ def build_report(run_dirs_by_strategy: Mapping[str, str | PathLike[str] | Run],
     problems = _run_problems(runs)
     claims = _claims(runs, sweep)
 
-    text = _markdown(title, health, fuel, improvement, gap, linf, sweep, sensitivity, figs,
-                     flags, problems, claims, notes, rel_threshold_pct, improvement_threshold_pp)
+    text = _markdown(
+        title,
+        health,
+        fuel,
+        improvement,
+        gap,
+        linf,
+        sweep,
+        sensitivity,
+        figs,
+        flags,
+        problems,
+        claims,
+        notes,
+        rel_threshold_pct,
+        improvement_threshold_pp,
+    )
     report = out / REPORT
     _atomic_write_text(report, text)
     comparison = {
-        "runs": {row["strategy"]: {k: v for k, v in row.items() if k != "strategy"}
-                 for row in _records(health)},
+        "runs": {
+            row["strategy"]: {k: v for k, v in row.items() if k != "strategy"}
+            for row in _records(health)
+        },
         "tables": {
             "fuel_l": _records(fuel),
             "improvement_pct": _records(improvement),
@@ -294,11 +381,15 @@ def build_report(run_dirs_by_strategy: Mapping[str, str | PathLike[str] | Run],
         },
         "improvement_convention": {
             "formula": "(fuel_b - fuel_a) / fuel_relative_to * 100",
-            "columns": {c.key: {"a": c.a, "b": c.b, "relative_to": c.relative_to}
-                        for c in paper.TABLE_IV_COMPARISONS},
+            "columns": {
+                c.key: {"a": c.a, "b": c.b, "relative_to": c.relative_to}
+                for c in paper.TABLE_IV_COMPARISONS
+            },
         },
-        "thresholds": {"rel_threshold_pct": rel_threshold_pct,
-                       "improvement_threshold_pp": improvement_threshold_pp},
+        "thresholds": {
+            "rel_threshold_pct": rel_threshold_pct,
+            "improvement_threshold_pp": improvement_threshold_pp,
+        },
         "flags": flags,
         "run_problems": problems,
         "claims": claims,
@@ -309,54 +400,89 @@ def build_report(run_dirs_by_strategy: Mapping[str, str | PathLike[str] | Run],
     return report
 
 
-def _markdown(title: str, health: pd.DataFrame, fuel: pd.DataFrame, improvement: pd.DataFrame,
-              gap: pd.DataFrame, linf: pd.DataFrame, sweep: pd.DataFrame | None,
-              sensitivity: pd.DataFrame | None, figs: Mapping[str, str], flags: list[str],
-              problems: list[str], claims: list[dict[str, Any]], notes: str,
-              rel_threshold_pct: float, improvement_threshold_pp: float) -> str:
+def _markdown(
+    title: str,
+    health: pd.DataFrame,
+    fuel: pd.DataFrame,
+    improvement: pd.DataFrame,
+    gap: pd.DataFrame,
+    linf: pd.DataFrame,
+    sweep: pd.DataFrame | None,
+    sensitivity: pd.DataFrame | None,
+    figs: Mapping[str, str],
+    flags: list[str],
+    problems: list[str],
+    claims: list[dict[str, Any]],
+    notes: str,
+    rel_threshold_pct: float,
+    improvement_threshold_pp: float,
+) -> str:
     marks = {True: "yes", False: "**no**", None: "not evaluated"}
     out: list[str] = [f"# {title}\n"]
-    out.append("Generated by `analysis.report.build_report` from the run folders below; every "
-               "number is read from their `summary.json` and `trajectories.csv`. Differences are "
-               "ours minus the paper's.\n")
+    out.append(
+        "Generated by `analysis.report.build_report` from the run folders below; every "
+        "number is read from their `summary.json` and `trajectories.csv`. Differences are "
+        "ours minus the paper's.\n"
+    )
     out += ["## Runs\n", _md(health)]
 
     out += ["## Table III: trip fuel consumption\n", _md(fuel)]
-    out += ["## Table IV: trip fuel improvement\n",
-            "Improvement of A over B = (fuel_B - fuel_A) / fuel_ref x 100, positive when A burns "
-            "less. fuel_ref is B's fuel for Eco-DMPC vs DMPC and Eco-DMPC vs IDM, DMPC's fuel for "
-            "DMPC vs IDM: the only denominators that reproduce the paper's Table IV from its "
-            "Table III (within 0.05 pp).\n", _md(improvement)]
-    out += ["## Table V: platoon average gap\n",
-            "Mean over time and over all trucks, the leader's gap to the HDV included.\n",
-            _md(gap)]
-    out += ["## L-infinity norm of the spacing errors\n",
-            "Max over the trip of |gap - d_s| per follower; the paper gives Eco-DMPC's only "
-            "(Section IV.C).\n", _md(linf)]
+    out += [
+        "## Table IV: trip fuel improvement\n",
+        "Improvement of A over B = (fuel_B - fuel_A) / fuel_ref x 100, positive when A burns "
+        "less. fuel_ref is B's fuel for Eco-DMPC vs DMPC and Eco-DMPC vs IDM, DMPC's fuel for "
+        "DMPC vs IDM: the only denominators that reproduce the paper's Table IV from its "
+        "Table III (within 0.05 pp).\n",
+        _md(improvement),
+    ]
+    out += [
+        "## Table V: platoon average gap\n",
+        "Mean over time and over all trucks, the leader's gap to the HDV included.\n",
+        _md(gap),
+    ]
+    out += [
+        "## L-infinity norm of the spacing errors\n",
+        "Max over the trip of |gap - d_s| per follower; the paper gives Eco-DMPC's only "
+        "(Section IV.C).\n",
+        _md(linf),
+    ]
 
     out.append("## Differences from the paper\n")
-    out.append(f"Generated from the numbers above: Tables III, V and the L-inf norms are flagged "
-               f"beyond {rel_threshold_pct:g} % relative difference, Table IV beyond "
-               f"{improvement_threshold_pp:g} pp or on a sign change.\n")
+    out.append(
+        f"Generated from the numbers above: Tables III, V and the L-inf norms are flagged "
+        f"beyond {rel_threshold_pct:g} % relative difference, Table IV beyond "
+        f"{improvement_threshold_pp:g} pp or on a sign change.\n"
+    )
     out.append("### Numbers beyond the thresholds\n")
     out.append("".join(f"- {f}\n" for f in flags) if flags else "- none\n")
     out.append("\n### The paper's findings, checked on our runs\n")
-    out.append(tables.markdown_table(
-        pd.DataFrame({"Finding": [c["claim"] for c in claims],
-                      "Holds here": [marks[c["holds"]] for c in claims]})))
+    out.append(
+        tables.markdown_table(
+            pd.DataFrame(
+                {
+                    "Finding": [c["claim"] for c in claims],
+                    "Holds here": [marks[c["holds"]] for c in claims],
+                }
+            )
+        )
+    )
     out.append("\n### Run problems\n")
     out.append("".join(f"- {p}\n" for p in problems) if problems else "- none\n")
 
-    out += ["\n## Notes\n", NOTES_BEGIN + "\n",
-            (notes.strip() + "\n") if notes.strip() else
-            "_No explanatory notes were given (pass `notes=` to `build_report`)._\n",
-            NOTES_END + "\n"]
+    out += [
+        "\n## Notes\n",
+        NOTES_BEGIN + "\n",
+        (notes.strip() + "\n")
+        if notes.strip()
+        else "_No explanatory notes were given (pass `notes=` to `build_report`)._\n",
+        NOTES_END + "\n",
+    ]
 
     out.append("\n## Figures\n")
     captions = {
         "fig3_leader": "Fig. 3: leader truck speed, acceleration and gap to the HDV.",
         "fig4_followers": "Fig. 4: followers' speed error (predecessor minus own speed), spacing "
-                          "error and acceleration under Eco-DMPC.",
+        "error and acceleration under Eco-DMPC.",
         "fuel_cumulative": "Cumulative platoon fuel over the trip.",
         "fig2_fuel_vs_gap": "Fig. 2: platoon fuel against the desired gap d_s (Eco-DMPC).",
         "sensitivity": "Sensitivity of the platoon fuel.",
@@ -364,10 +490,14 @@ def _markdown(title: str, health: pd.DataFrame, fuel: pd.DataFrame, improvement:
     for name, rel in figs.items():
         out.append(f"### {captions[name]}\n\n![{captions[name]}]({rel})\n\n")
     if sweep is not None:
-        out += ["## Fig. 2 data: desired-gap sweep\n",
-                tables.markdown_table(sweep, headers=_HEADERS)]
+        out += [
+            "## Fig. 2 data: desired-gap sweep\n",
+            tables.markdown_table(sweep, headers=_HEADERS),
+        ]
     if sensitivity is not None:
-        out += ["\n## Sensitivity\n", tables.markdown_table(sensitivity, headers=_HEADERS,
-                                                            default_format="{:.4g}")]
+        out += [
+            "\n## Sensitivity\n",
+            tables.markdown_table(sensitivity, headers=_HEADERS, default_format="{:.4g}"),
+        ]
     text = "\n".join(part.strip("\n") + "\n" for part in out)
     return re.sub(r"\n{3,}", "\n\n", text)

@@ -21,8 +21,16 @@ TRAJECTORIES = "trajectories.csv"
 REQUIRED_SUMMARY_KEYS = ("fuel_l", "avg_gap_m", "linf_spacing_error_m")
 """Summary keys every table needs."""
 
-REQUIRED_COLUMNS = ("time_s", "vehicle_id", "index", "speed_mps", "accel_mps2", "gap_m",
-                    "spacing_error_m", "fuel_l")
+REQUIRED_COLUMNS = (
+    "time_s",
+    "vehicle_id",
+    "index",
+    "speed_mps",
+    "accel_mps2",
+    "gap_m",
+    "spacing_error_m",
+    "fuel_l",
+)
 """Trajectory columns the figures need."""
 
 _TEXT_COLUMNS = {"vehicle_id": str, "role": str, "edge_id": str, "solver_status": str}
@@ -142,8 +150,9 @@ def load_run(path: str | PathLike[str]) -> Run:
 
 def load_runs(runs: Mapping[str, str | PathLike[str] | Run]) -> dict[str, Run]:
     """``load_run`` on each value that is not already a ``Run``; keys are kept in order."""
-    return {key: value if isinstance(value, Run) else load_run(value)
-            for key, value in runs.items()}
+    return {
+        key: value if isinstance(value, Run) else load_run(value) for key, value in runs.items()
+    }
 
 
 def read_trajectories(path: Path) -> pd.DataFrame:

@@ -51,7 +51,10 @@ def platoon_fuel_l(frame: pd.DataFrame) -> pd.Series:
         dt = 0.0
     start = float(fuel.index[0]) if len(fuel) else 0.0
     ends = fuel.index.to_numpy(dtype=float) + dt
-    series = pd.Series(np.concatenate([[0.0], fuel.to_numpy(dtype=float)]),
-                       index=np.concatenate([[start], ends]), name="platoon_fuel_l")
+    series = pd.Series(
+        np.concatenate([[0.0], fuel.to_numpy(dtype=float)]),
+        index=np.concatenate([[start], ends]),
+        name="platoon_fuel_l",
+    )
     series.index.name = "time_s"
     return series

@@ -26,8 +26,18 @@ from analysis import paper
 from analysis.runs import Run, RunFormatError, load_run, load_runs
 
 __all__ = [
-    "Run", "RunFormatError", "load_run", "load_runs", "improvement_pct", "improvement_from_fuel",
-    "fuel_table", "improvement_table", "gap_table", "linf_table", "run_table", "markdown_table",
+    "Run",
+    "RunFormatError",
+    "load_run",
+    "load_runs",
+    "improvement_pct",
+    "improvement_from_fuel",
+    "fuel_table",
+    "improvement_table",
+    "gap_table",
+    "linf_table",
+    "run_table",
+    "markdown_table",
 ]
 
 RunsLike = Mapping[str, Run | str | PathLike[str]]
@@ -101,9 +111,10 @@ def fuel_table(runs: RunsLike) -> pd.DataFrame:
     return _with_diffs(frame.astype({"ours_l": float, "paper_l": float}), "l")
 
 
-def improvement_from_fuel(fuel: Mapping[str, Mapping[str, float]],
-                          comparisons: Sequence[paper.Comparison] = paper.TABLE_IV_COMPARISONS,
-                          ) -> pd.DataFrame:
+def improvement_from_fuel(
+    fuel: Mapping[str, Mapping[str, float]],
+    comparisons: Sequence[paper.Comparison] = paper.TABLE_IV_COMPARISONS,
+) -> pd.DataFrame:
     """Table IV's arithmetic on fuel numbers [L] keyed by strategy then truck.
 
     Returns
@@ -118,11 +129,18 @@ def improvement_from_fuel(fuel: Mapping[str, Mapping[str, float]],
             continue
         shared = set(fuel[c.a]) & set(fuel[c.b]) & set(fuel[c.relative_to])
         for truck in _truck_keys(shared):
-            rows.append({"comparison": c.key, "truck": truck,
-                         "improvement_pct": improvement_pct(fuel[c.a][truck], fuel[c.b][truck],
-                                                            fuel[c.relative_to][truck])})
+            rows.append(
+                {
+                    "comparison": c.key,
+                    "truck": truck,
+                    "improvement_pct": improvement_pct(
+                        fuel[c.a][truck], fuel[c.b][truck], fuel[c.relative_to][truck]
+                    ),
+                }
+            )
     return pd.DataFrame(rows, columns=["comparison", "truck", "improvement_pct"]).astype(
-        {"improvement_pct": float})
+        {"improvement_pct": float}
+    )
 
 
 def improvement_table(runs: RunsLike) -> pd.DataFrame:
@@ -140,8 +158,10 @@ def improvement_table(runs: RunsLike) -> pd.DataFrame:
     ours = ours.rename(columns={"improvement_pct": "ours_pct"})
     ours["paper_pct"] = [
         paper.TABLE_IV_IMPROVEMENT_PCT.get(c, {}).get(t, math.nan)
-        if comparable or t != paper.TOTAL else math.nan
-        for c, t in zip(ours["comparison"], ours["truck"], strict=True)]
+        if comparable or t != paper.TOTAL
+        else math.nan
+        for c, t in zip(ours["comparison"], ours["truck"], strict=True)
+    ]
     ours = ours.astype({"paper_pct": float})
     ours["diff_pp"] = ours["ours_pct"] - ours["paper_pct"]
     return ours
@@ -156,10 +176,16 @@ def gap_table(runs: RunsLike) -> pd.DataFrame:
         Columns ``strategy, ours_m, paper_m, diff_m, rel_diff_pct``.
     """
     loaded = load_runs(runs)
-    rows = [{"strategy": key, "ours_m": loaded[key].avg_gap_m,
-             "paper_m": paper.TABLE_V_AVG_GAP_M.get(key, math.nan)
-             if _same_platoon(loaded[key].fuel_l) else math.nan}
-            for key in _strategy_order(loaded)]
+    rows = [
+        {
+            "strategy": key,
+            "ours_m": loaded[key].avg_gap_m,
+            "paper_m": paper.TABLE_V_AVG_GAP_M.get(key, math.nan)
+            if _same_platoon(loaded[key].fuel_l)
+            else math.nan,
+        }
+        for key in _strategy_order(loaded)
+    ]
     frame = pd.DataFrame(rows, columns=["strategy", "ours_m", "paper_m"])
     return _with_diffs(frame.astype({"ours_m": float, "paper_m": float}), "m")
 
@@ -177,15 +203,26 @@ def linf_table(runs: RunsLike) -> pd.DataFrame:
     rows = []
     for key in _strategy_order(loaded):
         for truck, value in loaded[key].linf_spacing_error_m.items():
-            ref = (paper.LINF_SPACING_ERROR_M.get(truck, math.nan)
-                   if key == paper.LINF_STRATEGY else math.nan)
+            ref = (
+                paper.LINF_SPACING_ERROR_M.get(truck, math.nan)
+                if key == paper.LINF_STRATEGY
+                else math.nan
+            )
             rows.append({"strategy": key, "truck": truck, "ours_m": value, "paper_m": ref})
     frame = pd.DataFrame(rows, columns=["strategy", "truck", "ours_m", "paper_m"])
     return _with_diffs(frame.astype({"ours_m": float, "paper_m": float}), "m")
 
 
-RUN_METRICS = ("duration_s", "truncated", "collisions", "teleports", "solver_failures",
-               "constraint_violation_max_m", "hdv_tracking_rms_mps", "wall_time_s")
+RUN_METRICS = (
+    "duration_s",
+    "truncated",
+    "collisions",
+    "teleports",
+    "solver_failures",
+    "constraint_violation_max_m",
+    "hdv_tracking_rms_mps",
+    "wall_time_s",
+)
 """Summary entries of ``run_table``, in order."""
 
 
@@ -209,9 +246,13 @@ def run_table(runs: RunsLike) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=["strategy", "world", "path", *RUN_METRICS])
 
 
-def markdown_table(frame: pd.DataFrame, formats: Mapping[str, str] | None = None,
-                   default_format: str = "{:.2f}", na: str = "–",
-                   headers: Mapping[str, str] | None = None) -> str:
+def markdown_table(
+    frame: pd.DataFrame,
+    formats: Mapping[str, str] | None = None,
+    default_format: str = "{:.2f}",
+    na: str = "–",
+    headers: Mapping[str, str] | None = None,
+) -> str:
     """A GitHub-flavoured markdown table of ``frame``'s columns (the index is not shown).
 
     Parameters
@@ -235,8 +276,10 @@ def markdown_table(frame: pd.DataFrame, formats: Mapping[str, str] | None = None
     formats = dict(formats or {})
     headers = dict(headers or {})
     columns = list(frame.columns)
-    numeric = {c: pd.api.types.is_numeric_dtype(frame[c]) and not pd.api.types.is_bool_dtype(
-        frame[c]) for c in columns}
+    numeric = {
+        c: pd.api.types.is_numeric_dtype(frame[c]) and not pd.api.types.is_bool_dtype(frame[c])
+        for c in columns
+    }
 
     def cell(column: str, value: object) -> str:
         if value is None or (isinstance(value, float) and math.isnan(value)):
@@ -250,9 +293,12 @@ def markdown_table(frame: pd.DataFrame, formats: Mapping[str, str] | None = None
         return text.replace("|", "\\|").replace("\n", " ")
 
     head = [str(headers.get(c, c)).replace("|", "\\|") for c in columns]
-    lines = ["| " + " | ".join(head) + " |",
-             "|" + "|".join("---:" if numeric[c] else "---" for c in columns) + "|"]
+    lines = [
+        "| " + " | ".join(head) + " |",
+        "|" + "|".join("---:" if numeric[c] else "---" for c in columns) + "|",
+    ]
     for values in frame.itertuples(index=False, name=None):
-        lines.append("| " + " | ".join(cell(c, v) for c, v in zip(columns, values, strict=True))
-                     + " |")
+        lines.append(
+            "| " + " | ".join(cell(c, v) for c, v in zip(columns, values, strict=True)) + " |"
+        )
     return "\n".join(lines) + "\n"

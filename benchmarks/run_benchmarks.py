@@ -33,10 +33,17 @@ from platoon_traci.scenario import ScenarioParams
 RESULTS = Path(__file__).with_name("results.json")
 
 
-def _run(strategy: str, world: str, params: PlatoonParams | None = None, **scenario) -> tuple[dict, pd.DataFrame]:
+def _run(
+    strategy: str, world: str, params: PlatoonParams | None = None, **scenario
+) -> tuple[dict, pd.DataFrame]:
     with tempfile.TemporaryDirectory() as tmp:
-        outcome = run_scenario(ScenarioParams(strategy=strategy, **scenario),
-                               params or PlatoonParams(), Path(tmp), world, quiet=True)
+        outcome = run_scenario(
+            ScenarioParams(strategy=strategy, **scenario),
+            params or PlatoonParams(),
+            Path(tmp),
+            world,
+            quiet=True,
+        )
         frame = pd.read_csv(Path(tmp) / "trajectories.csv")
     return outcome.summary, frame
 
@@ -71,14 +78,18 @@ def ipopt_reference(results: dict) -> None:
         params = replace(base, eco=replace(base.eco, solver=solver))
         summary, frame = _run("eco", "ideal", params)
         leader = _solve_times_ms(frame, lambda i: i == 0)
-        out[solver] = {"leader_fuel_l": summary["fuel_l"]["truck0"],
-                       "total_fuel_l": summary["fuel_l"]["total"],
-                       "leader_solve_ms_median": float(np.median(leader)),
-                       "leader_solve_ms_p99": float(np.percentile(leader, 99))}
-    out["leader_fuel_ratio_sqp_over_ipopt"] = (out["sqpmethod"]["leader_fuel_l"]
-                                               / out["ipopt"]["leader_fuel_l"])
-    out["total_fuel_ratio_sqp_over_ipopt"] = (out["sqpmethod"]["total_fuel_l"]
-                                              / out["ipopt"]["total_fuel_l"])
+        out[solver] = {
+            "leader_fuel_l": summary["fuel_l"]["truck0"],
+            "total_fuel_l": summary["fuel_l"]["total"],
+            "leader_solve_ms_median": float(np.median(leader)),
+            "leader_solve_ms_p99": float(np.percentile(leader, 99)),
+        }
+    out["leader_fuel_ratio_sqp_over_ipopt"] = (
+        out["sqpmethod"]["leader_fuel_l"] / out["ipopt"]["leader_fuel_l"]
+    )
+    out["total_fuel_ratio_sqp_over_ipopt"] = (
+        out["sqpmethod"]["total_fuel_l"] / out["ipopt"]["total_fuel_l"]
+    )
     results["ipopt_reference"] = out
 
 
@@ -94,8 +105,11 @@ def sumo_overhead(results: dict) -> None:
     profiler.disable()
     stream = io.StringIO()
     pstats.Stats(profiler, stream=stream).sort_stats("tottime").print_stats(12)
-    results["sumo_overhead"] = {"wall_s": walls, "ratio_eco_over_sumo": walls["eco"] / walls["sumo"],
-                                "profile_top_tottime": stream.getvalue().splitlines()[:40]}
+    results["sumo_overhead"] = {
+        "wall_s": walls,
+        "ratio_eco_over_sumo": walls["eco"] / walls["sumo"],
+        "profile_top_tottime": stream.getvalue().splitlines()[:40],
+    }
 
 
 def long_platoons(results: dict, sizes: tuple[int, ...], duration_s: float) -> None:
@@ -106,10 +120,12 @@ def long_platoons(results: dict, sizes: tuple[int, ...], duration_s: float) -> N
         solved = frame[(frame["index"] >= 0) & frame["solver_status"].notna()]
         per_instant = solved.groupby("time_s")["solve_time_ms"].sum()
         linf = list(summary["linf_spacing_error_m"].values())
-        rows[n] = {"control_step_ms_median": float(per_instant.median()),
-                   "control_step_ms_max": float(per_instant.max()),
-                   "linf_nonincreasing": bool(np.all(np.diff(linf) <= 1e-6)),
-                   "linf_max_m": float(max(linf)) if linf else 0.0}
+        rows[n] = {
+            "control_step_ms_median": float(per_instant.median()),
+            "control_step_ms_max": float(per_instant.max()),
+            "linf_nonincreasing": bool(np.all(np.diff(linf) <= 1e-6)),
+            "linf_max_m": float(max(linf)) if linf else 0.0,
+        }
         if n == 25:
             rows[n]["linf_spacing_error_m"] = summary["linf_spacing_error_m"]
     results["long_platoons"] = rows
@@ -119,8 +135,7 @@ def memory(results: dict) -> None:
     """Peak RSS of the default `platoon run` in a child process."""
     exe = Path(sys.executable).with_name("platoon")
     with tempfile.TemporaryDirectory() as tmp:
-        subprocess.run([str(exe), "run", "--quiet", "--out", tmp], check=True,
-                       capture_output=True)
+        subprocess.run([str(exe), "run", "--quiet", "--out", tmp], check=True, capture_output=True)
     peak_kb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
     results["memory"] = {"default_run_peak_rss_mb": peak_kb / 1024.0}
 
@@ -134,21 +149,29 @@ def _print_table(results: dict) -> None:
         r = results.get(f"loop_{strategy}")
         if r:
             print(f"controller-only closed loop, US06, strategy {strategy}:")
-            line("leader solve median / p99 [ms]",
-                 f"{r['leader_solve_ms_median']:.3f} / {r['leader_solve_ms_p99']:.3f}")
-            line("follower QP median / p99 [us]",
-                 f"{r['follower_qp_us_median']:.0f} / {r['follower_qp_us_p99']:.0f}")
+            line(
+                "leader solve median / p99 [ms]",
+                f"{r['leader_solve_ms_median']:.3f} / {r['leader_solve_ms_p99']:.3f}",
+            )
+            line(
+                "follower QP median / p99 [us]",
+                f"{r['follower_qp_us_median']:.0f} / {r['follower_qp_us_p99']:.0f}",
+            )
             line("fuel per truck [L]", ", ".join(f"{k} {v:.3f}" for k, v in r["fuel_l"].items()))
-            line("follower L-inf spacing error [m]",
-                 ", ".join(f"{k} {v:.3f}" for k, v in r["linf_spacing_error_m"].items()))
+            line(
+                "follower L-inf spacing error [m]",
+                ", ".join(f"{k} {v:.3f}" for k, v in r["linf_spacing_error_m"].items()),
+            )
             line("solver failures", str(r["solver_failures"]))
     r = results.get("ipopt_reference")
     if r:
         print("Eco-NMPC SQP against IPOPT (tol 1e-10), closed loop on US06:")
         for solver in ("sqpmethod", "ipopt"):
-            line(f"{solver}: leader fuel [L], solve median / p99 [ms]",
-                 f"{r[solver]['leader_fuel_l']:.4f}, {r[solver]['leader_solve_ms_median']:.3f} / "
-                 f"{r[solver]['leader_solve_ms_p99']:.3f}")
+            line(
+                f"{solver}: leader fuel [L], solve median / p99 [ms]",
+                f"{r[solver]['leader_fuel_l']:.4f}, {r[solver]['leader_solve_ms_median']:.3f} / "
+                f"{r[solver]['leader_solve_ms_p99']:.3f}",
+            )
         line("leader fuel ratio SQP / IPOPT", f"{r['leader_fuel_ratio_sqp_over_ipopt']:.5f}")
         line("platoon fuel ratio SQP / IPOPT", f"{r['total_fuel_ratio_sqp_over_ipopt']:.5f}")
     r = results.get("sumo_overhead")
@@ -160,9 +183,11 @@ def _print_table(results: dict) -> None:
     if r:
         print("long platoons (eco, ideal road):")
         for n, row in r.items():
-            line(f"N = {n}: control step median / max [ms], L-inf non-increasing",
-                 f"{row['control_step_ms_median']:.1f} / {row['control_step_ms_max']:.1f}, "
-                 f"{row['linf_nonincreasing']}")
+            line(
+                f"N = {n}: control step median / max [ms], L-inf non-increasing",
+                f"{row['control_step_ms_median']:.1f} / {row['control_step_ms_max']:.1f}, "
+                f"{row['linf_nonincreasing']}",
+            )
         if 25 in r:
             values = list(r[25]["linf_spacing_error_m"].values())
             line("N = 25: L-inf per follower [m]", " ".join(f"{v:.3f}" for v in values))
@@ -175,16 +200,20 @@ SECTIONS = ("loop", "ipopt", "sumo", "long", "memory")
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--quick", action="store_true",
-                        help="long platoons up to N = 25 over 120 s only")
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument(
+        "--quick", action="store_true", help="long platoons up to N = 25 over 120 s only"
+    )
     parser.add_argument("--only", nargs="+", choices=SECTIONS, default=list(SECTIONS))
     parser.add_argument("--out", type=Path, default=RESULTS)
     args = parser.parse_args(argv)
-    results: dict = {"machine": f"{platform.node()} {platform.processor() or platform.machine()}, "
-                                f"Python {platform.python_version()}",
-                     "date": time.strftime("%Y-%m-%d %H:%M")}
+    results: dict = {
+        "machine": f"{platform.node()} {platform.processor() or platform.machine()}, "
+        f"Python {platform.python_version()}",
+        "date": time.strftime("%Y-%m-%d %H:%M"),
+    }
     if "loop" in args.only:
         controller_loop(results)
     if "ipopt" in args.only:

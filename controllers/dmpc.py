@@ -46,14 +46,21 @@ class QpKernel:
     as solving this QP. ``use_wrapper=True`` forces the public API (the reference path).
     """
 
-    def __init__(self, P: sp.csc_matrix, q: np.ndarray, A: sp.csc_matrix, lower: np.ndarray,
-                 upper: np.ndarray, settings: dict, use_wrapper: bool = False) -> None:
+    def __init__(
+        self,
+        P: sp.csc_matrix,
+        q: np.ndarray,
+        A: sp.csc_matrix,
+        lower: np.ndarray,
+        upper: np.ndarray,
+        settings: dict,
+        use_wrapper: bool = False,
+    ) -> None:
         self.infinity = float(osqp.constant("OSQP_INFTY"))
         self._public = osqp.OSQP()
         # OSQP scales the cost from P and q at setup: q must carry its constant part (the
         # slack penalty) here, or the scaling is off and ADMM stalls on near-equality bounds.
-        self._public.setup(P=P, q=q, A=A, l=self.clip(lower),
-                           u=self.clip(upper), **settings)
+        self._public.setup(P=P, q=q, A=A, l=self.clip(lower), u=self.clip(upper), **settings)
         self._raw = None if use_wrapper else getattr(self._public, "_solver", None)
         self._rho0 = float(settings.get("rho", DEFAULT_RHO))
         self._sizes = (P.shape[0], A.shape[0])
@@ -66,8 +73,9 @@ class QpKernel:
     def clip(self, bounds: np.ndarray) -> np.ndarray:
         return np.clip(bounds, -self.infinity, self.infinity)
 
-    def solve(self, q: np.ndarray, lower: np.ndarray, upper: np.ndarray,
-              x_warm: np.ndarray | None) -> tuple[np.ndarray, bool, int]:
+    def solve(
+        self, q: np.ndarray, lower: np.ndarray, upper: np.ndarray, x_warm: np.ndarray | None
+    ) -> tuple[np.ndarray, bool, int]:
         """Solution, whether it solved, iterations. ``lower``/``upper`` must be clipped."""
         if self._raw is not None:
             self._raw.update_data_vec(q=q, l=lower, u=upper)
@@ -114,9 +122,14 @@ class DmpcFollower:
     spacing_bound : which bound of eq. 18 applies to this truck
     """
 
-    def __init__(self, params: DmpcParams | None = None, vehicle: VehicleParams | None = None,
-                 spacing_bound: SpacingBound = SpacingBound.FIRST_FOLLOWER,
-                 osqp_settings: dict | None = None, use_osqp_wrapper: bool = False) -> None:
+    def __init__(
+        self,
+        params: DmpcParams | None = None,
+        vehicle: VehicleParams | None = None,
+        spacing_bound: SpacingBound = SpacingBound.FIRST_FOLLOWER,
+        osqp_settings: dict | None = None,
+        use_osqp_wrapper: bool = False,
+    ) -> None:
         self.params = params or DmpcParams()
         self.vehicle = vehicle or VehicleParams()
         self.spacing_bound = spacing_bound
@@ -137,28 +150,43 @@ class DmpcFollower:
         select_error = Gamma[0::3]
         select_accel = Gamma[2::3]
         eye, zero = np.eye(N), np.zeros((N, N))
-        constraint = np.block([
-            [eye, zero],
-            [select_accel, zero],
-            [select_error, eye],
-            [select_error, -eye],
-            [zero, eye],
-        ])
+        constraint = np.block(
+            [
+                [eye, zero],
+                [select_accel, zero],
+                [select_error, eye],
+                [select_error, -eye],
+                [zero, eye],
+            ]
+        )
         hessian = scipy.linalg.block_diag(hessian_u, 2.0 * SLACK_QUADRATIC_WEIGHT * np.eye(N))
-        settings = dict(verbose=False, eps_abs=1e-5, eps_rel=1e-5, polishing=True,
-                        max_iter=10000, warm_starting=True)
+        settings = dict(
+            verbose=False,
+            eps_abs=1e-5,
+            eps_rel=1e-5,
+            polishing=True,
+            max_iter=10000,
+            warm_starting=True,
+        )
         settings.update(osqp_settings or {})
         lim = p.limits
         self._lower = np.concatenate([np.full(N, lim.u_min_mps2), np.zeros(4 * N)])
         self._upper = np.concatenate([np.full(N, lim.u_max_mps2), np.zeros(4 * N)])
         self._q = np.concatenate([np.zeros(N), np.full(N, p.spacing_violation_penalty)])
-        self._qp = QpKernel(sp.csc_matrix(np.triu(hessian)), self._q, sp.csc_matrix(constraint),
-                            self._lower, self._upper, settings, use_osqp_wrapper)
+        self._qp = QpKernel(
+            sp.csc_matrix(np.triu(hessian)),
+            self._q,
+            sp.csc_matrix(constraint),
+            self._lower,
+            self._upper,
+            settings,
+            use_osqp_wrapper,
+        )
         inf = self._qp.infinity
         # Rows that never change: u bounds, one-sided error rows, slack >= 0.
-        self._upper[2 * N:3 * N] = inf
-        self._lower[3 * N:4 * N] = -inf
-        self._upper[4 * N:5 * N] = inf
+        self._upper[2 * N : 3 * N] = inf
+        self._lower[3 * N : 4 * N] = -inf
+        self._upper[4 * N : 5 * N] = inf
         self._previous_u: np.ndarray | None = None
         self._predecessor_error_peak_m = 0.0
 
@@ -175,10 +203,10 @@ class DmpcFollower:
     def _fill_bounds(self, free: np.ndarray, error_min_m: float, error_max_m: float) -> None:
         lim, N, inf = self.params.limits, self.params.horizon_steps, self._qp.infinity
         lo, hi = self._lower, self._upper
-        lo[N:2 * N] = lim.a_min_mps2 - free[2::3]
-        hi[N:2 * N] = lim.a_max_mps2 - free[2::3]
-        lo[2 * N:3 * N] = max(error_min_m, -inf) - free[0::3]
-        hi[3 * N:4 * N] = min(error_max_m, inf) - free[0::3]
+        lo[N : 2 * N] = lim.a_min_mps2 - free[2::3]
+        hi[N : 2 * N] = lim.a_max_mps2 - free[2::3]
+        lo[2 * N : 3 * N] = max(error_min_m, -inf) - free[0::3]
+        hi[3 * N : 4 * N] = min(error_max_m, inf) - free[0::3]
 
     def spacing_error_bounds(self, observation: Observation) -> tuple[float, float]:
         """Bounds of eq. 18 for this step [m]; updates the predecessor's running peak."""
@@ -198,9 +226,13 @@ class DmpcFollower:
 
     def state(self, observation: Observation) -> np.ndarray:
         """x_i = [gap - d_s, v_{i-1} - v_i, a_i] of eq. 7."""
-        return np.array([observation.gap_m - self.params.desired_gap_m,
-                         observation.predecessor_speed_mps - observation.speed_mps,
-                         observation.accel_mps2])
+        return np.array(
+            [
+                observation.gap_m - self.params.desired_gap_m,
+                observation.predecessor_speed_mps - observation.speed_mps,
+                observation.accel_mps2,
+            ]
+        )
 
     # --- the step ------------------------------------------------------------------------
 
@@ -231,10 +263,22 @@ class DmpcFollower:
         self._previous_u = u
         plan = self._plan(x0, u, free, predecessor_speeds)
         if not solved:
-            violation = float(max(0.0, error_min - plan.spacing_error_m[1:].min(),
-                                  plan.spacing_error_m[1:].max() - error_max))
-        return Command(float(u[0]), plan, status, solve_time, violation,
-                       iterations, {"spacing_error_bounds_m": (error_min, error_max)})
+            violation = float(
+                max(
+                    0.0,
+                    error_min - plan.spacing_error_m[1:].min(),
+                    plan.spacing_error_m[1:].max() - error_max,
+                )
+            )
+        return Command(
+            float(u[0]),
+            plan,
+            status,
+            solve_time,
+            violation,
+            iterations,
+            {"spacing_error_bounds_m": (error_min, error_max)},
+        )
 
     def _fallback_inputs(self, x0: np.ndarray) -> np.ndarray:
         """Shifted previous plan, else the unconstrained LQR law.
@@ -252,8 +296,9 @@ class DmpcFollower:
             u = np.full(N, -(gain @ x0)[0])
         return np.clip(u, lim.a_min_mps2, lim.a_max_mps2)
 
-    def _plan(self, x0: np.ndarray, u: np.ndarray, free: np.ndarray,
-              predecessor_speeds: np.ndarray) -> Plan:
+    def _plan(
+        self, x0: np.ndarray, u: np.ndarray, free: np.ndarray, predecessor_speeds: np.ndarray
+    ) -> Plan:
         states = np.vstack([x0, (free + self.prediction.Gamma @ u).reshape(-1, 3)])
         spacing_error = states[:, 0]
         return Plan(

@@ -46,7 +46,10 @@ def leader_model(tau_s: float) -> LinearModel:
 
 
 def follower_model(tau_s: float) -> LinearModel:
-    """Continuous follower error model of eq. 8: (Delta d)' = Delta v, (Delta v)' = a_{i-1} - a_i."""
+    """Continuous follower error model of eq. 8.
+
+    (Delta d)' = Delta v, (Delta v)' = a_{i-1} - a_i, a_i' = (u_i - a_i)/tau.
+    """
     A = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, -1.0], _lag_row(tau_s)])
     B = np.array([[0.0], [0.0], [1.0 / tau_s]])
     D = np.array([[0.0], [1.0], [0.0]])
@@ -69,8 +72,9 @@ def discretize_zoh(model: LinearModel, sample_time_s: float) -> LinearModel:
         raise ValueError(f"sample time must be > 0, got {sample_time_s!r}")
     inputs = np.hstack([model.B, model.D])
     n = model.A.shape[0]
-    Ad, Bd_all, *_ = cont2discrete((model.A, inputs, np.eye(n), np.zeros((n, 2))),
-                                   sample_time_s, method="zoh")
+    Ad, Bd_all, *_ = cont2discrete(
+        (model.A, inputs, np.eye(n), np.zeros((n, 2))), sample_time_s, method="zoh"
+    )
     return LinearModel(Ad, Bd_all[:, :1], Bd_all[:, 1:], sample_time_s)
 
 
@@ -95,6 +99,6 @@ def prediction_matrices(model: LinearModel, horizon_steps: int) -> PredictionMat
     Lambda = np.zeros((n * N, N))
     for row in range(N):
         for col in range(row + 1):
-            Gamma[n * row:n * row + n, col] = (powers[row - col] @ B)[:, 0]
-            Lambda[n * row:n * row + n, col] = (powers[row - col] @ D)[:, 0]
+            Gamma[n * row : n * row + n, col] = (powers[row - col] @ B)[:, 0]
+            Lambda[n * row : n * row + n, col] = (powers[row - col] @ D)[:, 0]
     return PredictionMatrices(Phi, Gamma, Lambda)

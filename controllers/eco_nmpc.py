@@ -54,8 +54,13 @@ SQP_OPTIONS = {
 IPOPT_OPTIONS = {
     "print_time": False,
     "error_on_fail": False,
-    "ipopt": {"print_level": 0, "sb": "yes", "tol": 1e-10, "acceptable_tol": 1e-9,
-              "max_iter": 3000},
+    "ipopt": {
+        "print_level": 0,
+        "sb": "yes",
+        "tol": 1e-10,
+        "acceptable_tol": 1e-9,
+        "max_iter": 3000,
+    },
 }
 
 
@@ -88,9 +93,14 @@ class EcoNmpcLeader:
     solver_options : overrides of the CasADi solver options
     """
 
-    def __init__(self, params: EcoNmpcParams | None = None, vehicle: VehicleParams | None = None,
-                 fuel: FuelParams | None = None, solver: str | None = None,
-                 solver_options: dict | None = None) -> None:
+    def __init__(
+        self,
+        params: EcoNmpcParams | None = None,
+        vehicle: VehicleParams | None = None,
+        fuel: FuelParams | None = None,
+        solver: str | None = None,
+        solver_options: dict | None = None,
+    ) -> None:
         self.params = params or EcoNmpcParams()
         self.vehicle = vehicle or VehicleParams()
         self.fuel = fuel or FuelParams()
@@ -106,19 +116,32 @@ class EcoNmpcLeader:
         speed_slack = ca.SX.sym("eps_v", N)
         x0 = ca.SX.sym("x0", 3)
         hdv_speed = ca.SX.sym("v_hdv", N)
-        states = (ca.DM(self.prediction.Phi) @ x0 + ca.DM(self.prediction.Gamma) @ u
-                  + ca.DM(self.prediction.Lambda) @ hdv_speed)
+        states = (
+            ca.DM(self.prediction.Phi) @ x0
+            + ca.DM(self.prediction.Gamma) @ u
+            + ca.DM(self.prediction.Lambda) @ hdv_speed
+        )
         gap, speed, accel = states[0::3], states[1::3], states[2::3]
         power = tractive_power_kw(speed, accel, self.fuel.nominal_drag_coeff, 0.0, self.fuel)
 
         fuel_ml = MILLILITRES_PER_LITRE * ca.sum1(fuel_polynomial_lps(power_slack, self.fuel))
         penalty = p.state_violation_penalty * (ca.sum1(gap_slack) + ca.sum1(speed_slack))
         penalty += p.input_tiebreak_weight * ca.sumsqr(u)
-        constraints = ca.vertcat(power_slack - power, gap + gap_slack, gap - gap_slack,
-                                 speed + speed_slack, speed - speed_slack, accel)
+        constraints = ca.vertcat(
+            power_slack - power,
+            gap + gap_slack,
+            gap - gap_slack,
+            speed + speed_slack,
+            speed - speed_slack,
+            accel,
+        )
         decision = ca.vertcat(u, power_slack, gap_slack, speed_slack)
-        nlp = {"x": decision, "p": ca.vertcat(x0, hdv_speed), "f": fuel_ml + penalty,
-               "g": constraints}
+        nlp = {
+            "x": decision,
+            "p": ca.vertcat(x0, hdv_speed),
+            "f": fuel_ml + penalty,
+            "g": constraints,
+        }
         options = dict(IPOPT_OPTIONS if solver == "ipopt" else SQP_OPTIONS)
         if solver == "sqpmethod":
             options["max_iter"] = p.max_sqp_iterations
@@ -131,18 +154,39 @@ class EcoNmpcLeader:
         inf, lim = math.inf, p.limits
         self._lbx = np.concatenate([np.full(N, lim.u_min_mps2), np.zeros(3 * N)])
         self._ubx = np.concatenate([np.full(N, lim.u_max_mps2), np.full(3 * N, inf)])
-        self._lbg = np.concatenate([np.zeros(N), np.full(N, p.gap_min_m), np.full(N, -inf),
-                                    np.full(N, p.speed_min_mps), np.full(N, -inf),
-                                    np.full(N, lim.a_min_mps2)])
-        self._ubg = np.concatenate([np.full(N, inf), np.full(N, inf), np.full(N, p.gap_max_m),
-                                    np.full(N, inf), np.full(N, p.speed_max_mps),
-                                    np.full(N, lim.a_max_mps2)])
+        self._lbg = np.concatenate(
+            [
+                np.zeros(N),
+                np.full(N, p.gap_min_m),
+                np.full(N, -inf),
+                np.full(N, p.speed_min_mps),
+                np.full(N, -inf),
+                np.full(N, lim.a_min_mps2),
+            ]
+        )
+        self._ubg = np.concatenate(
+            [
+                np.full(N, inf),
+                np.full(N, inf),
+                np.full(N, p.gap_max_m),
+                np.full(N, inf),
+                np.full(N, p.speed_max_mps),
+                np.full(N, lim.a_max_mps2),
+            ]
+        )
         with _stdout_silenced():
             # A solve that needs QP iterations, so that qpOASES is instantiated here.
-            warm_up = np.concatenate([[0.5 * (p.gap_min_m + p.gap_max_m), 10.0, 0.0],
-                                      np.full(N, 15.0)])
-            self._solver(x0=np.zeros(4 * N), p=warm_up, lbx=self._lbx, ubx=self._ubx,
-                         lbg=self._lbg, ubg=self._ubg)
+            warm_up = np.concatenate(
+                [[0.5 * (p.gap_min_m + p.gap_max_m), 10.0, 0.0], np.full(N, 15.0)]
+            )
+            self._solver(
+                x0=np.zeros(4 * N),
+                p=warm_up,
+                lbx=self._lbx,
+                ubx=self._ubx,
+                lbg=self._lbg,
+                ubg=self._ubg,
+            )
         self.reset()
 
     def reset(self) -> None:
@@ -166,7 +210,11 @@ class EcoNmpcLeader:
     def _feasible_slacks(self, u: np.ndarray, x0: np.ndarray, hdv_speed: np.ndarray) -> np.ndarray:
         """Complete inputs u with the slacks that make the guess feasible."""
         p = self.params
-        states = self.prediction.Phi @ x0 + self.prediction.Gamma @ u + self.prediction.Lambda @ hdv_speed
+        states = (
+            self.prediction.Phi @ x0
+            + self.prediction.Gamma @ u
+            + self.prediction.Lambda @ hdv_speed
+        )
         gap, speed = states[0::3], states[1::3]
         power = tractive_power_kw(speed, states[2::3], self.fuel.nominal_drag_coeff, 0.0, self.fuel)
         gap_slack = np.maximum(0.0, np.maximum(p.gap_min_m - gap, gap - p.gap_max_m))
@@ -175,15 +223,22 @@ class EcoNmpcLeader:
 
     def step(self, observation: Observation) -> Command:
         if observation.preview_speed_mps is None:
-            raise ValueError("EcoNmpcLeader.step needs observation.preview_speed_mps "
-                             "(the HDV speed at k..k+N)")
+            raise ValueError(
+                "EcoNmpcLeader.step needs observation.preview_speed_mps (the HDV speed at k..k+N)"
+            )
         p, N = self.params, self.params.horizon_steps
         x0 = self.state(observation)
         hdv_speed = interval_mean_speed(observation.predecessor_speed_profile(N))
         started = time.perf_counter()
         guess = self._initial_guess(x0, hdv_speed)
-        result = self._solver(p=np.concatenate([x0, hdv_speed]), lbx=self._lbx, ubx=self._ubx,
-                              lbg=self._lbg, ubg=self._ubg, **guess)
+        result = self._solver(
+            p=np.concatenate([x0, hdv_speed]),
+            lbx=self._lbx,
+            ubx=self._ubx,
+            lbg=self._lbg,
+            ubg=self._ubg,
+            **guess,
+        )
         solve_time = time.perf_counter() - started
         stats = self._solver.stats()
         solution = np.asarray(result["x"]).ravel()
@@ -192,18 +247,26 @@ class EcoNmpcLeader:
             # given, and shifted ones can declare a new problem solved at iteration 0.
             self._warm = {"x": solution}
             u = np.clip(solution[:N], p.limits.u_min_mps2, p.limits.u_max_mps2)
-            violation = float(solution[2 * N:].max(initial=0.0))
+            violation = float(solution[2 * N :].max(initial=0.0))
             status = STATUS_SOFTENED if violation > SOFT_VIOLATION_TOL_M else STATUS_OK
         else:
             self._warm = None
             u = self._fallback_inputs(x0, hdv_speed)
-            violation = float(self._feasible_slacks(u, x0, hdv_speed)[2 * N:].max(initial=0.0))
+            violation = float(self._feasible_slacks(u, x0, hdv_speed)[2 * N :].max(initial=0.0))
             status = STATUS_FALLBACK
         self._previous_u = u
-        return Command(float(u[0]), self._plan(x0, u, hdv_speed), status, solve_time, violation,
-                       int(stats.get("iter_count", 0)),
-                       {"return_status": stats.get("return_status", ""),
-                        "fuel_ml": float(result["f"]) if status != STATUS_FALLBACK else math.nan})
+        return Command(
+            float(u[0]),
+            self._plan(x0, u, hdv_speed),
+            status,
+            solve_time,
+            violation,
+            int(stats.get("iter_count", 0)),
+            {
+                "return_status": stats.get("return_status", ""),
+                "fuel_ml": float(result["f"]) if status != STATUS_FALLBACK else math.nan,
+            },
+        )
 
     def _converged(self, stats: dict, result: dict, solution: np.ndarray) -> bool:
         if not np.all(np.isfinite(solution)):
@@ -216,8 +279,12 @@ class EcoNmpcLeader:
             return False
         g = np.asarray(result["g"]).ravel()
         tol = 1e-6
-        return bool(np.all(g >= self._lbg - tol) and np.all(g <= self._ubg + tol)
-                    and np.all(solution >= self._lbx - tol) and np.all(solution <= self._ubx + tol))
+        return bool(
+            np.all(g >= self._lbg - tol)
+            and np.all(g <= self._ubg + tol)
+            and np.all(solution >= self._lbx - tol)
+            and np.all(solution <= self._ubx + tol)
+        )
 
     def _fallback_inputs(self, x0: np.ndarray, hdv_speed: np.ndarray) -> np.ndarray:
         """Shifted previous inputs, else a gap-keeping law toward mid-range, clipped."""
@@ -229,6 +296,10 @@ class EcoNmpcLeader:
         return np.full(N, float(np.clip(u, lim.a_min_mps2, lim.a_max_mps2)))
 
     def _plan(self, x0: np.ndarray, u: np.ndarray, hdv_speed: np.ndarray) -> Plan:
-        future = self.prediction.Phi @ x0 + self.prediction.Gamma @ u + self.prediction.Lambda @ hdv_speed
+        future = (
+            self.prediction.Phi @ x0
+            + self.prediction.Gamma @ u
+            + self.prediction.Lambda @ hdv_speed
+        )
         states = np.vstack([x0, future.reshape(-1, 3)])
         return Plan(u_mps2=u, accel_mps2=states[:, 2], speed_mps=states[:, 1], gap_m=states[:, 0])

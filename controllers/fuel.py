@@ -30,23 +30,44 @@ def _minimum(a: Any, b: Any) -> Any:
     return ca.fmin(a, b) if _is_symbolic(a, b) else np.minimum(a, b)
 
 
-def resistance_force_n(speed_mps: Any, drag_coeff: Any, grade: Any = 0.0,
-                       params: FuelParams | None = None) -> Any:
+def resistance_force_n(
+    speed_mps: Any, drag_coeff: Any, grade: Any = 0.0, params: FuelParams | None = None
+) -> Any:
     """Resistance force R of eq. 11 [N]: aerodynamic, rolling and grade terms."""
     p = params or _DEFAULT_PARAMS
     v_kmh = KMH_PER_MPS * speed_mps
     weight_n = p.gravity_mps2 * p.mass_kg
     # 25.92 = 2 * 3.6^2 turns v in km/h back into the dynamic pressure in N/m^2.
-    aero = p.air_density_kgpm3 / 25.92 * drag_coeff * p.height_correction * p.frontal_area_m2 * v_kmh**2
-    rolling = weight_n * p.rolling_lambda0 / 1000.0 * (p.rolling_lambda1_hpkmh * v_kmh + p.rolling_lambda2)
+    aero = (
+        p.air_density_kgpm3
+        / 25.92
+        * drag_coeff
+        * p.height_correction
+        * p.frontal_area_m2
+        * v_kmh**2
+    )
+    rolling = (
+        weight_n
+        * p.rolling_lambda0
+        / 1000.0
+        * (p.rolling_lambda1_hpkmh * v_kmh + p.rolling_lambda2)
+    )
     return aero + rolling + weight_n * grade
 
 
-def tractive_power_kw(speed_mps: Any, accel_mps2: Any, drag_coeff: Any, grade: Any = 0.0,
-                      params: FuelParams | None = None) -> Any:
+def tractive_power_kw(
+    speed_mps: Any,
+    accel_mps2: Any,
+    drag_coeff: Any,
+    grade: Any = 0.0,
+    params: FuelParams | None = None,
+) -> Any:
     """Power P of eq. 11 [kW] (negative while braking or coasting)."""
     p = params or _DEFAULT_PARAMS
-    force_n = resistance_force_n(speed_mps, drag_coeff, grade, p) + p.rotating_mass_factor * p.mass_kg * accel_mps2
+    force_n = (
+        resistance_force_n(speed_mps, drag_coeff, grade, p)
+        + p.rotating_mass_factor * p.mass_kg * accel_mps2
+    )
     return force_n * (KMH_PER_MPS * speed_mps) / (3600.0 * p.driveline_efficiency)
 
 
@@ -64,8 +85,13 @@ def fuel_rate_from_power(power_kw: Any, params: FuelParams | None = None) -> Any
     return fuel_polynomial_lps(_maximum(power_kw, 0.0), params)
 
 
-def fuel_rate(speed_mps: Any, accel_mps2: Any, drag_coeff: Any, grade: Any = 0.0,
-              params: FuelParams | None = None) -> Any:
+def fuel_rate(
+    speed_mps: Any,
+    accel_mps2: Any,
+    drag_coeff: Any,
+    grade: Any = 0.0,
+    params: FuelParams | None = None,
+) -> Any:
     """Instantaneous fuel rate of eq. 10-11 [L/s].
 
     Parameters
@@ -76,7 +102,9 @@ def fuel_rate(speed_mps: Any, accel_mps2: Any, drag_coeff: Any, grade: Any = 0.0
     grade : road grade G [-] (rise over run)
     params : fuel model parameters; None means Table I
     """
-    return fuel_rate_from_power(tractive_power_kw(speed_mps, accel_mps2, drag_coeff, grade, params), params)
+    return fuel_rate_from_power(
+        tractive_power_kw(speed_mps, accel_mps2, drag_coeff, grade, params), params
+    )
 
 
 def drag_coefficient(position: int, gap_m: Any, params: FuelParams | None = None) -> Any:

@@ -11,8 +11,9 @@ from controllers.interface import Command, Observation, Plan
 from controllers.params import IdmParams
 
 
-def idm_acceleration(speed_mps: float, gap_m: float, predecessor_speed_mps: float,
-                     params: IdmParams | None = None) -> float:
+def idm_acceleration(
+    speed_mps: float, gap_m: float, predecessor_speed_mps: float, params: IdmParams | None = None
+) -> float:
     """IDM acceleration of eq. 21 [m/s^2], floored at ``-params.max_decel_mps2``.
 
     ``Delta v`` of eq. 22 is the approach rate v_i - v_{i-1}; a gap <= 0 brakes at the floor.
@@ -21,8 +22,11 @@ def idm_acceleration(speed_mps: float, gap_m: float, predecessor_speed_mps: floa
     if gap_m <= 0.0:
         return -p.max_decel_mps2
     approach_rate = speed_mps - predecessor_speed_mps
-    desired_gap = (p.jam_distance_m + p.time_headway_s * speed_mps
-                   + speed_mps * approach_rate / (2.0 * math.sqrt(p.max_accel_mps2 * p.comfortable_decel_mps2)))
+    desired_gap = (
+        p.jam_distance_m
+        + p.time_headway_s * speed_mps
+        + speed_mps * approach_rate / (2.0 * math.sqrt(p.max_accel_mps2 * p.comfortable_decel_mps2))
+    )
     free_road = (max(speed_mps, 0.0) / p.desired_speed_mps) ** p.accel_exponent
     accel = p.max_accel_mps2 * (1.0 - free_road - (desired_gap / gap_m) ** 2)
     return max(accel, -p.max_decel_mps2)
@@ -47,13 +51,18 @@ class IdmDriver:
 
     def step(self, observation: Observation) -> Command:
         started = time.perf_counter()
-        u = idm_acceleration(observation.speed_mps, observation.gap_m,
-                             observation.predecessor_speed_mps, self.params)
+        u = idm_acceleration(
+            observation.speed_mps, observation.gap_m, observation.predecessor_speed_mps, self.params
+        )
         # A driver announces nothing; the plan holds the current input for one period.
         speed_next = max(0.0, observation.speed_mps + u * self.sample_time_s)
         gap_next = observation.gap_m + self.sample_time_s * (
-            observation.predecessor_speed_mps - 0.5 * (observation.speed_mps + speed_next))
-        plan = Plan(u_mps2=np.array([u]), accel_mps2=np.array([observation.accel_mps2, u]),
-                    speed_mps=np.array([observation.speed_mps, speed_next]),
-                    gap_m=np.array([observation.gap_m, gap_next]))
+            observation.predecessor_speed_mps - 0.5 * (observation.speed_mps + speed_next)
+        )
+        plan = Plan(
+            u_mps2=np.array([u]),
+            accel_mps2=np.array([observation.accel_mps2, u]),
+            speed_mps=np.array([observation.speed_mps, speed_next]),
+            gap_m=np.array([observation.gap_m, gap_next]),
+        )
         return Command(u, plan, solve_time_s=time.perf_counter() - started)

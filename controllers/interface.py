@@ -71,8 +71,10 @@ class Observation:
         else:
             return np.full(horizon_steps + 1, self.predecessor_speed_mps)
         if profile.shape[0] < horizon_steps + 1:
-            raise ValueError(f"predecessor profile has {profile.shape[0]} samples, "
-                             f"the horizon needs {horizon_steps + 1}")
+            raise ValueError(
+                f"predecessor profile has {profile.shape[0]} samples, "
+                f"the horizon needs {horizon_steps + 1}"
+            )
         # The measured speed replaces the first sample: the profile is a forecast from k.
         out = np.array(profile[: horizon_steps + 1], dtype=float)
         out[0] = self.predecessor_speed_mps

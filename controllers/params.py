@@ -64,7 +64,9 @@ class DragReductionFit:
     def __post_init__(self) -> None:
         _require_finite(self)
         _require(self.gamma2 > 0, f"DragReductionFit.gamma2 must be > 0, got {self.gamma2!r}")
-        _require(0 < self.gamma3 <= 1, f"DragReductionFit.gamma3 must be in (0, 1], got {self.gamma3!r}")
+        _require(
+            0 < self.gamma3 <= 1, f"DragReductionFit.gamma3 must be in (0, 1], got {self.gamma3!r}"
+        )
 
 
 @dataclass(frozen=True)
@@ -115,13 +117,25 @@ class FuelParams:
     def __post_init__(self) -> None:
         _require_finite(self)
         _require_positive(
-            self, "air_density_kgpm3", "height_correction", "nominal_drag_coeff",
-            "frontal_area_m2", "mass_kg", "driveline_efficiency", "gravity_mps2",
+            self,
+            "air_density_kgpm3",
+            "height_correction",
+            "nominal_drag_coeff",
+            "frontal_area_m2",
+            "mass_kg",
+            "driveline_efficiency",
+            "gravity_mps2",
             "rotating_mass_factor",
         )
         _require(self.driveline_efficiency <= 1, "FuelParams.driveline_efficiency must be <= 1")
-        for name in ("psi0_lps", "psi1_lpkj", "psi2_lpkj2", "rolling_lambda0",
-                     "rolling_lambda1_hpkmh", "rolling_lambda2"):
+        for name in (
+            "psi0_lps",
+            "psi1_lpkj",
+            "psi2_lpkj2",
+            "rolling_lambda0",
+            "rolling_lambda1_hpkmh",
+            "rolling_lambda2",
+        ):
             _require(getattr(self, name) >= 0, f"FuelParams.{name} must be >= 0")
 
 
@@ -142,10 +156,14 @@ class ActuationLimits:
         _require_finite(self)
         _require_ordered(self, "u_min_mps2", "u_max_mps2")
         _require_ordered(self, "a_min_mps2", "a_max_mps2")
-        _require(self.a_min_mps2 < 0 < self.a_max_mps2,
-                 "ActuationLimits: zero acceleration must lie inside [a_min_mps2, a_max_mps2]")
-        _require(self.u_min_mps2 <= self.a_min_mps2 and self.a_max_mps2 <= self.u_max_mps2,
-                 "ActuationLimits: the input bounds must contain the acceleration bounds")
+        _require(
+            self.a_min_mps2 < 0 < self.a_max_mps2,
+            "ActuationLimits: zero acceleration must lie inside [a_min_mps2, a_max_mps2]",
+        )
+        _require(
+            self.u_min_mps2 <= self.a_min_mps2 and self.a_max_mps2 <= self.u_max_mps2,
+            "ActuationLimits: the input bounds must contain the acceleration bounds",
+        )
 
 
 @dataclass(frozen=True)
@@ -181,14 +199,19 @@ class EcoNmpcParams:
 
     def __post_init__(self) -> None:
         _require_finite(self)
-        _require_positive(self, "sample_time_s", "horizon_steps", "state_violation_penalty",
-                          "max_sqp_iterations")
+        _require_positive(
+            self, "sample_time_s", "horizon_steps", "state_violation_penalty", "max_sqp_iterations"
+        )
         _require_ordered(self, "gap_min_m", "gap_max_m")
         _require_ordered(self, "speed_min_mps", "speed_max_mps")
         _require(self.gap_min_m >= 0, "EcoNmpcParams.gap_min_m must be >= 0")
-        _require(self.input_tiebreak_weight >= 0, "EcoNmpcParams.input_tiebreak_weight must be >= 0")
-        _require(self.solver in ("sqpmethod", "ipopt"),
-                 f"EcoNmpcParams.solver must be 'sqpmethod' or 'ipopt', got {self.solver!r}")
+        _require(
+            self.input_tiebreak_weight >= 0, "EcoNmpcParams.input_tiebreak_weight must be >= 0"
+        )
+        _require(
+            self.solver in ("sqpmethod", "ipopt"),
+            f"EcoNmpcParams.solver must be 'sqpmethod' or 'ipopt', got {self.solver!r}",
+        )
 
 
 @dataclass(frozen=True)
@@ -221,16 +244,26 @@ class DmpcParams:
 
     def __post_init__(self) -> None:
         _require_finite(self)
-        _require_positive(self, "sample_time_s", "horizon_steps", "input_weight",
-                          "spacing_violation_penalty")
-        _require(self.desired_gap_m >= 0, f"DmpcParams.desired_gap_m must be >= 0, got {self.desired_gap_m!r}")
-        _require(self.first_follower_error_min_m >= 0,
-                 "DmpcParams.first_follower_error_min_m (d_m) must be >= 0")
-        _require(self.first_follower_error_max_m > -self.first_follower_error_min_m,
-                 "DmpcParams: first_follower_error_max_m must be > -first_follower_error_min_m")
+        _require_positive(
+            self, "sample_time_s", "horizon_steps", "input_weight", "spacing_violation_penalty"
+        )
+        _require(
+            self.desired_gap_m >= 0,
+            f"DmpcParams.desired_gap_m must be >= 0, got {self.desired_gap_m!r}",
+        )
+        _require(
+            self.first_follower_error_min_m >= 0,
+            "DmpcParams.first_follower_error_min_m (d_m) must be >= 0",
+        )
+        _require(
+            self.first_follower_error_max_m > -self.first_follower_error_min_m,
+            "DmpcParams: first_follower_error_max_m must be > -first_follower_error_min_m",
+        )
         _require(self.string_bound_floor_m >= 0, "DmpcParams.string_bound_floor_m must be >= 0")
-        _require(len(self.state_weights) == 3 and all(w > 0 for w in self.state_weights),
-                 "DmpcParams.state_weights must be three positive numbers")
+        _require(
+            len(self.state_weights) == 3 and all(w > 0 for w in self.state_weights),
+            "DmpcParams.state_weights must be three positive numbers",
+        )
 
 
 @dataclass(frozen=True)
@@ -257,7 +290,14 @@ class IdmParams:
 
     def __post_init__(self) -> None:
         _require_finite(self)
-        _require_positive(self, "max_accel_mps2", "comfortable_decel_mps2", "time_headway_s",
-                          "accel_exponent", "desired_speed_mps", "max_decel_mps2",
-                          "sample_time_s")
+        _require_positive(
+            self,
+            "max_accel_mps2",
+            "comfortable_decel_mps2",
+            "time_headway_s",
+            "accel_exponent",
+            "desired_speed_mps",
+            "max_decel_mps2",
+            "sample_time_s",
+        )
         _require(self.jam_distance_m >= 0, "IdmParams.jam_distance_m must be >= 0")

@@ -40,5 +40,6 @@ class TruckPlant:
         speed = sv * speed_mps + sa * accel_mps2 + su * u_mps2
         if speed < 0.0:
             return PlantState(0.0, 0.0, max(0.0, 0.5 * speed_mps * self.step_length_s))
-        return PlantState(speed, aa * accel_mps2 + au * u_mps2,
-                          dv * speed_mps + da * accel_mps2 + du * u_mps2)
+        return PlantState(
+            speed, aa * accel_mps2 + au * u_mps2, dv * speed_mps + da * accel_mps2 + du * u_mps2
+        )

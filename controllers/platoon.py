@@ -53,8 +53,9 @@ class PlatoonController:
         for controller in self.controllers:
             controller.reset()
 
-    def step(self, measurements: Sequence[TruckMeasurement],
-             hdv_preview_mps: np.ndarray) -> list[Command]:
+    def step(
+        self, measurements: Sequence[TruckMeasurement], hdv_preview_mps: np.ndarray
+    ) -> list[Command]:
         """One control instant: ``measurements[0]`` is the leader, ``hdv_preview_mps`` the HDV
         speed at k, k+1, ..., k+N [m/s]."""
         if len(measurements) != len(self.controllers):
@@ -62,15 +63,25 @@ class PlatoonController:
         commands: list[Command] = []
         for i, (controller, m) in enumerate(zip(self.controllers, measurements, strict=True)):
             if i == 0:
-                observation = Observation(m.gap_m, m.speed_mps, m.accel_mps2,
-                                          m.predecessor_speed_mps, preview_speed_mps=hdv_preview_mps)
+                observation = Observation(
+                    m.gap_m,
+                    m.speed_mps,
+                    m.accel_mps2,
+                    m.predecessor_speed_mps,
+                    preview_speed_mps=hdv_preview_mps,
+                )
             else:
-                predecessor_error = (measurements[i - 1].gap_m - self.desired_gap_m
-                                     if i > 1 else math.nan)
-                observation = Observation(m.gap_m, m.speed_mps, m.accel_mps2,
-                                          m.predecessor_speed_mps,
-                                          predecessor_plan=commands[i - 1].plan,
-                                          predecessor_spacing_error_m=predecessor_error)
+                predecessor_error = (
+                    measurements[i - 1].gap_m - self.desired_gap_m if i > 1 else math.nan
+                )
+                observation = Observation(
+                    m.gap_m,
+                    m.speed_mps,
+                    m.accel_mps2,
+                    m.predecessor_speed_mps,
+                    predecessor_plan=commands[i - 1].plan,
+                    predecessor_spacing_error_m=predecessor_error,
+                )
             commands.append(controller.step(observation))
         return commands
 
@@ -100,20 +111,23 @@ def _dmpc_followers(params: PlatoonParams, n_followers: int) -> list[Controller]
 
 def _eco(params: PlatoonParams, n_trucks: int) -> PlatoonController:
     leader = EcoNmpcLeader(params.eco, params.vehicle, params.fuel)
-    return PlatoonController([leader, *_dmpc_followers(params, n_trucks - 1)],
-                             params.dmpc.desired_gap_m)
+    return PlatoonController(
+        [leader, *_dmpc_followers(params, n_trucks - 1)], params.dmpc.desired_gap_m
+    )
 
 
 def _dmpc(params: PlatoonParams, n_trucks: int) -> PlatoonController:
     # The baseline leader is a DMPC "follower" of the HDV with the follower-1 bounds.
     leader = DmpcFollower(params.dmpc, params.vehicle, SpacingBound.FIRST_FOLLOWER)
-    return PlatoonController([leader, *_dmpc_followers(params, n_trucks - 1)],
-                             params.dmpc.desired_gap_m)
+    return PlatoonController(
+        [leader, *_dmpc_followers(params, n_trucks - 1)], params.dmpc.desired_gap_m
+    )
 
 
 def _idm(params: PlatoonParams, n_trucks: int) -> PlatoonController:
-    return PlatoonController([IdmDriver(params.idm) for _ in range(n_trucks)],
-                             params.dmpc.desired_gap_m)
+    return PlatoonController(
+        [IdmDriver(params.idm) for _ in range(n_trucks)], params.dmpc.desired_gap_m
+    )
 
 
 STRATEGIES: dict[str, Callable[[PlatoonParams, int], PlatoonController]] = {
@@ -124,8 +138,9 @@ STRATEGIES: dict[str, Callable[[PlatoonParams, int], PlatoonController]] = {
 """Controller strategies by name: Eco-NMPC leader + DMPC followers, DMPC for every truck, IDM."""
 
 
-def build_platoon(strategy: str, n_trucks: int, params: PlatoonParams | None = None
-                  ) -> PlatoonController:
+def build_platoon(
+    strategy: str, n_trucks: int, params: PlatoonParams | None = None
+) -> PlatoonController:
     """Build the controllers of ``n_trucks`` trucks for ``strategy`` (a key of STRATEGIES)."""
     if strategy not in STRATEGIES:
         raise ValueError(f"unknown strategy {strategy!r}; choose one of {', '.join(STRATEGIES)}")

@@ -37,35 +37,74 @@ def add_scenario_arguments(parser: argparse.ArgumentParser, *, with_gap: bool = 
     """Options shared by `run`, `compare`, `sweep-gap`, `sensitivity` and `reproduce`
     (`sweep-gap` sets d_s itself: ``with_gap=False``)."""
     defaults = ScenarioParams()
-    parser.add_argument("--cycle", default=defaults.cycle_path,
-                        help="drive cycle CSV with columns time_s, speed_mps ('#' comments)")
-    parser.add_argument("--duration", type=float, default=None,
-                        help="simulated time [s] (default: the whole cycle)")
+    parser.add_argument(
+        "--cycle",
+        default=defaults.cycle_path,
+        help="drive cycle CSV with columns time_s, speed_mps ('#' comments)",
+    )
+    parser.add_argument(
+        "--duration", type=float, default=None, help="simulated time [s] (default: the whole cycle)"
+    )
     if with_gap:
-        parser.add_argument("--gap", type=float, default=DmpcParams().desired_gap_m,
-                            help="desired gap d_s between trucks [m]")
-    parser.add_argument("--trucks", type=_positive_int, default=defaults.n_trucks,
-                        help="number of trucks (leader + followers)")
-    parser.add_argument("--net", default=None,
-                        help="SUMO network (default: the 16 km three-lane highway); "
-                             "needs --route-edges")
-    parser.add_argument("--route-edges", default=None,
-                        help='space-separated edges of the platoon route, e.g. "e0 e1 e2"')
-    parser.add_argument("--traffic", action="append", default=None, metavar="ROUTEFILE",
-                        help="background demand (repeatable; default: the highway's own "
-                             "traffic with the default network, none with --net)")
+        parser.add_argument(
+            "--gap",
+            type=float,
+            default=DmpcParams().desired_gap_m,
+            help="desired gap d_s between trucks [m]",
+        )
+    parser.add_argument(
+        "--trucks",
+        type=_positive_int,
+        default=defaults.n_trucks,
+        help="number of trucks (leader + followers)",
+    )
+    parser.add_argument(
+        "--net",
+        default=None,
+        help="SUMO network (default: the 16 km three-lane highway); needs --route-edges",
+    )
+    parser.add_argument(
+        "--route-edges",
+        default=None,
+        help='space-separated edges of the platoon route, e.g. "e0 e1 e2"',
+    )
+    parser.add_argument(
+        "--traffic",
+        action="append",
+        default=None,
+        metavar="ROUTEFILE",
+        help="background demand (repeatable; default: the highway's own "
+        "traffic with the default network, none with --net)",
+    )
     parser.add_argument("--no-traffic", action="store_true", help="no background traffic")
-    parser.add_argument("--lane", type=int, default=defaults.platoon_lane,
-                        help="platoon lane index")
+    parser.add_argument(
+        "--lane", type=int, default=defaults.platoon_lane, help="platoon lane index"
+    )
     parser.add_argument("--seed", type=int, default=defaults.seed, help="SUMO random seed")
-    parser.add_argument("--step-length", type=float, default=defaults.step_length_s,
-                        help="SUMO step [s] (the control period stays Ts = 1 s)")
-    parser.add_argument("--tau", type=float, default=VehicleParams().tau_s,
-                        help="actuation lag tau [s] (not given in the paper)")
-    parser.add_argument("--leader-gap", type=float, default=defaults.leader_initial_gap_m,
-                        help="leader's initial gap to the HDV [m] (not given in the paper)")
-    parser.add_argument("--world", choices=WORLDS, default="sumo",
-                        help="'sumo', or 'ideal': a single-lane road without SUMO")
+    parser.add_argument(
+        "--step-length",
+        type=float,
+        default=defaults.step_length_s,
+        help="SUMO step [s] (the control period stays Ts = 1 s)",
+    )
+    parser.add_argument(
+        "--tau",
+        type=float,
+        default=VehicleParams().tau_s,
+        help="actuation lag tau [s] (not given in the paper)",
+    )
+    parser.add_argument(
+        "--leader-gap",
+        type=float,
+        default=defaults.leader_initial_gap_m,
+        help="leader's initial gap to the HDV [m] (not given in the paper)",
+    )
+    parser.add_argument(
+        "--world",
+        choices=WORLDS,
+        default="sumo",
+        help="'sumo', or 'ideal': a single-lane road without SUMO",
+    )
     parser.add_argument("--gui", action="store_true", help="run sumo-gui (needs a display)")
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
 
@@ -74,19 +113,29 @@ def scenario_from_args(args: argparse.Namespace, strategy: str) -> ScenarioParam
     defaults = ScenarioParams()
     if args.net is not None and args.route_edges is None:
         raise InputError("--net needs --route-edges (the edges of the platoon's route)")
-    edges = (tuple(args.route_edges.split()) if args.route_edges is not None
-             else defaults.route_edges)
+    edges = (
+        tuple(args.route_edges.split()) if args.route_edges is not None else defaults.route_edges
+    )
     if args.no_traffic:
         traffic: tuple[str, ...] = ()
     elif args.traffic is not None:
         traffic = tuple(args.traffic)
     else:
         traffic = defaults.traffic_paths if args.net is None else ()
-    return _checked(ScenarioParams,
-        strategy=strategy, n_trucks=args.trucks, cycle_path=args.cycle,
-        duration_s=args.duration, step_length_s=args.step_length, seed=args.seed,
-        leader_initial_gap_m=args.leader_gap, network_path=args.net or defaults.network_path,
-        route_edges=edges, traffic_paths=traffic, platoon_lane=args.lane, gui=args.gui,
+    return _checked(
+        ScenarioParams,
+        strategy=strategy,
+        n_trucks=args.trucks,
+        cycle_path=args.cycle,
+        duration_s=args.duration,
+        step_length_s=args.step_length,
+        seed=args.seed,
+        leader_initial_gap_m=args.leader_gap,
+        network_path=args.net or defaults.network_path,
+        route_edges=edges,
+        traffic_paths=traffic,
+        platoon_lane=args.lane,
+        gui=args.gui,
     )
 
 
@@ -97,8 +146,12 @@ def controllers_from_args(args: argparse.Namespace) -> PlatoonParams:
     if not args.tau > 0:
         raise InputError(f"--tau must be > 0 s, got {args.tau:g}")
     base = PlatoonParams()
-    return _checked(replace, base, vehicle=replace(base.vehicle, tau_s=args.tau),
-                    dmpc=replace(base.dmpc, desired_gap_m=gap))
+    return _checked(
+        replace,
+        base,
+        vehicle=replace(base.vehicle, tau_s=args.tau),
+        dmpc=replace(base.dmpc, desired_gap_m=gap),
+    )
 
 
 def _checked(build, *args, **kwargs):
@@ -113,27 +166,34 @@ def _print_summary(summary: dict, out_dir: Path) -> None:
     fuel = summary["fuel_l"]
     per_truck = ", ".join(f"{k} {v:.2f}" for k, v in fuel.items() if k != "total")
     print(f"fuel [L]: {per_truck}; total {fuel['total']:.2f}")
-    print(f"average gap {summary['avg_gap_m']:.2f} m; collisions {summary['collisions']}, "
-          f"teleports {summary['teleports']}, solver failures {summary['solver_failures']}; "
-          f"{summary['duration_s']:.1f} s simulated in {summary['wall_time_s']:.1f} s")
+    print(
+        f"average gap {summary['avg_gap_m']:.2f} m; collisions {summary['collisions']}, "
+        f"teleports {summary['teleports']}, solver failures {summary['solver_failures']}; "
+        f"{summary['duration_s']:.1f} s simulated in {summary['wall_time_s']:.1f} s"
+    )
     print(f"wrote {out_dir / 'trajectories.csv'} and {out_dir / 'summary.json'}")
 
 
 def cmd_run(args: argparse.Namespace) -> int:
     scenario = scenario_from_args(args, args.strategy)
-    outcome = run_scenario(scenario, controllers_from_args(args), Path(args.out), args.world,
-                           quiet=args.quiet)
+    outcome = run_scenario(
+        scenario, controllers_from_args(args), Path(args.out), args.world, quiet=args.quiet
+    )
     if outcome.summary["truncated"]:
-        print(f"warning: the route ended before the cycle; stopped at "
-              f"{outcome.summary['duration_s']:.1f} s (truncated)", file=sys.stderr)
+        print(
+            f"warning: the route ended before the cycle; stopped at "
+            f"{outcome.summary['duration_s']:.1f} s (truncated)",
+            file=sys.stderr,
+        )
     _print_summary(outcome.summary, outcome.out_dir)
     return 0
 
 
 def _experiment_inputs(args: argparse.Namespace) -> tuple[ScenarioParams, PlatoonParams]:
     if args.gui:
-        raise InputError("--gui is only for `platoon run` (experiments run several "
-                         "simulations at once)")
+        raise InputError(
+            "--gui is only for `platoon run` (experiments run several simulations at once)"
+        )
     experiments.check_jobs(args.jobs)
     return scenario_from_args(args, "eco"), controllers_from_args(args)
 
@@ -143,15 +203,15 @@ def _echo(args: argparse.Namespace):
 
 
 def _print_report(report: Path) -> None:
-    print(f"wrote {report}, {report.with_name('comparison.json')} and "
-          f"{report.parent / 'figures'}/")
+    print(f"wrote {report}, {report.with_name('comparison.json')} and {report.parent / 'figures'}/")
 
 
 def cmd_compare(args: argparse.Namespace) -> int:
     scenario, params = _experiment_inputs(args)
     out = Path(args.out)
-    runs = experiments.compare(scenario, params, out, args.world, args.quiet, args.jobs,
-                               echo=_echo(args))
+    runs = experiments.compare(
+        scenario, params, out, args.world, args.quiet, args.jobs, echo=_echo(args)
+    )
     _print_report(experiments.write_report({k: r.out_dir for k, r in runs.items()}, out))
     return 0
 
@@ -162,12 +222,17 @@ def cmd_sweep_gap(args: argparse.Namespace) -> int:
     gaps = experiments.parse_gaps(args.gaps)
     scenario, params = _experiment_inputs(args)
     out = Path(args.out)
-    frame = experiments.sweep_gap(gaps, scenario, params, out, args.world, args.quiet,
-                                  args.jobs, echo=_echo(args))
+    frame = experiments.sweep_gap(
+        gaps, scenario, params, out, args.world, args.quiet, args.jobs, echo=_echo(args)
+    )
     figure = plot_fuel_vs_gap(frame, out / "fig2_fuel_vs_gap.png")
-    print("d_s [m] -> platoon fuel [L]: " + ", ".join(
-        f"{g:g} -> {f:.2f}" for g, f in zip(frame["desired_gap_m"], frame["total_fuel_l"],
-                                            strict=True)))
+    print(
+        "d_s [m] -> platoon fuel [L]: "
+        + ", ".join(
+            f"{g:g} -> {f:.2f}"
+            for g, f in zip(frame["desired_gap_m"], frame["total_fuel_l"], strict=True)
+        )
+    )
     print(f"wrote {out / experiments.SWEEP_CSV} and {figure}")
     return 0
 
@@ -177,16 +242,20 @@ def cmd_sensitivity(args: argparse.Namespace) -> int:
 
     scenario, params = _experiment_inputs(args)
     out = Path(args.out)
-    table, savings = experiments.sensitivity(scenario, params, out, args.world, args.quiet,
-                                             args.jobs, echo=_echo(args))
+    table, savings = experiments.sensitivity(
+        scenario, params, out, args.world, args.quiet, args.jobs, echo=_echo(args)
+    )
     figure = plot_sensitivity(table, out / "sensitivity.png")
     for row in savings.to_dict("records"):
-        print(f"{row['parameter']} = {row['value']:g}{' (base)' if row['baseline'] else ''}: "
-              f"Eco vs DMPC {row['eco_vs_dmpc_pct']:+.2f} %, "
-              f"Eco vs IDM {row['eco_vs_idm_pct']:+.2f} %, "
-              f"DMPC vs IDM {row['dmpc_vs_idm_pct']:+.2f} %")
-    print(f"wrote {out / experiments.SENSITIVITY_CSV}, {out / experiments.SAVINGS_CSV} "
-          f"and {figure}")
+        print(
+            f"{row['parameter']} = {row['value']:g}{' (base)' if row['baseline'] else ''}: "
+            f"Eco vs DMPC {row['eco_vs_dmpc_pct']:+.2f} %, "
+            f"Eco vs IDM {row['eco_vs_idm_pct']:+.2f} %, "
+            f"DMPC vs IDM {row['dmpc_vs_idm_pct']:+.2f} %"
+        )
+    print(
+        f"wrote {out / experiments.SENSITIVITY_CSV}, {out / experiments.SAVINGS_CSV} and {figure}"
+    )
     return 0
 
 
@@ -201,25 +270,38 @@ def _runs_by_strategy(folders: Sequence[str]) -> dict[str, Path]:
         folder = Path(name)
         if not folder.is_dir():
             raise InputError(f"{folder} is not a run folder: no such directory")
-        candidates = ([folder] if (folder / SUMMARY).is_file()
-                      else sorted(p.parent for p in folder.glob(f"*/{SUMMARY}")))
+        candidates = (
+            [folder]
+            if (folder / SUMMARY).is_file()
+            else sorted(p.parent for p in folder.glob(f"*/{SUMMARY}"))
+        )
         if not candidates:
-            raise InputError(f"{folder} is not a run folder: no {SUMMARY} in it or in its "
-                             f"sub-folders")
+            raise InputError(
+                f"{folder} is not a run folder: no {SUMMARY} in it or in its sub-folders"
+            )
         for candidate in candidates:
             try:
                 run = load_run(candidate)
             except RunFormatError as exc:
                 raise InputError(str(exc)) from None
             if run.strategy is None:
-                raise InputError(f"{candidate / SUMMARY} records no strategy "
-                                 f"(config.scenario.strategy)")
+                raise InputError(
+                    f"{candidate / SUMMARY} records no strategy (config.scenario.strategy)"
+                )
             if run.strategy in found:
-                raise InputError(f"two runs of strategy {run.strategy!r}: "
-                                 f"{found[run.strategy]} and {candidate}")
+                raise InputError(
+                    f"two runs of strategy {run.strategy!r}: {found[run.strategy]} and {candidate}"
+                )
             found[run.strategy] = candidate
-    return dict(sorted(found.items(), key=lambda kv: (
-        PAPER_ORDER.index(kv[0]) if kv[0] in PAPER_ORDER else len(PAPER_ORDER), kv[0])))
+    return dict(
+        sorted(
+            found.items(),
+            key=lambda kv: (
+                PAPER_ORDER.index(kv[0]) if kv[0] in PAPER_ORDER else len(PAPER_ORDER),
+                kv[0],
+            ),
+        )
+    )
 
 
 def _table_file(name: str | None, option: str, columns: Sequence[str]) -> Path | None:
@@ -234,8 +316,7 @@ def _table_file(name: str | None, option: str, columns: Sequence[str]) -> Path |
     try:
         header = pd.read_csv(path, nrows=1)
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
-        raise InputError(f"{option} {path}: not a CSV table "
-                         f"({str(exc).splitlines()[0]})") from None
+        raise InputError(f"{option} {path}: not a CSV table ({str(exc).splitlines()[0]})") from None
     missing = [c for c in columns if c not in header.columns]
     if missing:
         raise InputError(f"{option} {path}: lacks column(s) {', '.join(missing)}")
@@ -261,75 +342,127 @@ def cmd_report(args: argparse.Namespace) -> int:
 def cmd_reproduce(args: argparse.Namespace) -> int:
     scenario, params = _experiment_inputs(args)
     command = "platoon " + " ".join(shlex.quote(a) for a in args.argv)
-    results = experiments.reproduce(scenario, params, Path(args.out), Path(args.docs),
-                                    args.world, args.quiet, args.jobs, command=command,
-                                    echo=_echo(args))
-    print(f"wrote {results} and {results.parent / 'figures'}/ (runs and report under "
-          f"{args.out})")
+    results = experiments.reproduce(
+        scenario,
+        params,
+        Path(args.out),
+        Path(args.docs),
+        args.world,
+        args.quiet,
+        args.jobs,
+        command=command,
+        echo=_echo(args),
+    )
+    print(f"wrote {results} and {results.parent / 'figures'}/ (runs and report under {args.out})")
     return 0
 
 
 def _add_jobs(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--jobs", type=_positive_int, default=experiments.DEFAULT_JOBS,
-                        help="worker processes (each run in its own process)")
+    parser.add_argument(
+        "--jobs",
+        type=_positive_int,
+        default=experiments.DEFAULT_JOBS,
+        help="worker processes (each run in its own process)",
+    )
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="platoon", description=__doc__,
-                     formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    parser = _Parser(
+        prog="platoon", description=__doc__, formatter_class=argparse.ArgumentDefaultsHelpFormatter
+    )
     commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    run = commands.add_parser("run", help="run one strategy on one scenario",
-                              formatter_class=argparse.ArgumentDefaultsHelpFormatter)
-    run.add_argument("--strategy", choices=RUN_STRATEGIES, default="eco",
-                     help="eco: Eco-NMPC leader + DMPC followers; dmpc: DMPC for every truck; "
-                          "idm: IDM drivers; sumo: SUMO's own car-following")
+    run = commands.add_parser(
+        "run",
+        help="run one strategy on one scenario",
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+    )
+    run.add_argument(
+        "--strategy",
+        choices=RUN_STRATEGIES,
+        default="eco",
+        help="eco: Eco-NMPC leader + DMPC followers; dmpc: DMPC for every truck; "
+        "idm: IDM drivers; sumo: SUMO's own car-following",
+    )
     run.add_argument("--out", default="runs/us06-eco", help="output folder")
     add_scenario_arguments(run)
     run.set_defaults(handler=cmd_run)
 
     def sub(name: str, help_text: str) -> argparse.ArgumentParser:
-        return commands.add_parser(name, help=help_text, description=help_text,
-                                   formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+        return commands.add_parser(
+            name,
+            help=help_text,
+            description=help_text,
+            formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        )
 
-    compare = sub("compare", "run eco, dmpc and idm on one scenario into OUT/<strategy>/, then "
-                             "OUT/report.md, OUT/comparison.json and OUT/figures/")
+    compare = sub(
+        "compare",
+        "run eco, dmpc and idm on one scenario into OUT/<strategy>/, then "
+        "OUT/report.md, OUT/comparison.json and OUT/figures/",
+    )
     compare.add_argument("--out", default="runs/compare", help="output folder")
     add_scenario_arguments(compare)
     _add_jobs(compare)
     compare.set_defaults(handler=cmd_compare)
 
-    sweep = sub("sweep-gap", "Fig. 2: Eco-DMPC for each desired gap d_s; OUT/sweep.csv and "
-                             "OUT/fig2_fuel_vs_gap.png")
-    sweep.add_argument("--gaps", default=",".join(f"{g:g}" for g in experiments.DEFAULT_GAPS_M),
-                       help="comma-separated desired gaps d_s [m]")
+    sweep = sub(
+        "sweep-gap",
+        "Fig. 2: Eco-DMPC for each desired gap d_s; OUT/sweep.csv and OUT/fig2_fuel_vs_gap.png",
+    )
+    sweep.add_argument(
+        "--gaps",
+        default=",".join(f"{g:g}" for g in experiments.DEFAULT_GAPS_M),
+        help="comma-separated desired gaps d_s [m]",
+    )
     sweep.add_argument("--out", default="runs/sweep-gap", help="output folder")
     add_scenario_arguments(sweep, with_gap=False)
     _add_jobs(sweep)
     sweep.set_defaults(handler=cmd_sweep_gap)
 
-    sens = sub("sensitivity", "Table III totals and Table IV savings as tau, lambda_0, the "
-                              "leader's initial gap and the SUMO step move one at a time; "
-                              "OUT/sensitivity.csv, OUT/sensitivity_savings.csv, "
-                              "OUT/sensitivity.png")
+    sens = sub(
+        "sensitivity",
+        "Table III totals and Table IV savings as tau, lambda_0, the "
+        "leader's initial gap and the SUMO step move one at a time; "
+        "OUT/sensitivity.csv, OUT/sensitivity_savings.csv, "
+        "OUT/sensitivity.png",
+    )
     sens.add_argument("--out", default="runs/sensitivity", help="output folder")
     add_scenario_arguments(sens)
     _add_jobs(sens)
     sens.set_defaults(handler=cmd_sensitivity)
 
-    report = sub("report", "rebuild report.md, comparison.json and figures/ from existing run "
-                           "folders, without simulating")
-    report.add_argument("run_dirs", nargs="+", metavar="RUN_DIR",
-                        help="run folders (recognised by the strategy in their summary.json), "
-                             "or a folder written by `platoon compare`")
+    report = sub(
+        "report",
+        "rebuild report.md, comparison.json and figures/ from existing run "
+        "folders, without simulating",
+    )
+    report.add_argument(
+        "run_dirs",
+        nargs="+",
+        metavar="RUN_DIR",
+        help="run folders (recognised by the strategy in their summary.json), "
+        "or a folder written by `platoon compare`",
+    )
     report.add_argument("--out", required=True, help="output folder of the report")
-    report.add_argument("--sweep", default=None, metavar="CSV",
-                        help="Fig. 2 sweep (sweep.csv of `platoon sweep-gap`)")
-    report.add_argument("--sensitivity", default=None, metavar="CSV",
-                        help="sensitivity.csv of `platoon sensitivity`")
+    report.add_argument(
+        "--sweep",
+        default=None,
+        metavar="CSV",
+        help="Fig. 2 sweep (sweep.csv of `platoon sweep-gap`)",
+    )
+    report.add_argument(
+        "--sensitivity",
+        default=None,
+        metavar="CSV",
+        help="sensitivity.csv of `platoon sensitivity`",
+    )
     report.set_defaults(handler=cmd_report)
 
-    repro = sub("reproduce", "compare + sweep-gap + sensitivity + report on one scenario, then "
-                             "DOCS/results.md and DOCS/figures/")
+    repro = sub(
+        "reproduce",
+        "compare + sweep-gap + sensitivity + report on one scenario, then "
+        "DOCS/results.md and DOCS/figures/",
+    )
     repro.add_argument("--out", default="runs/paper", help="folder of the runs and the report")
     repro.add_argument("--docs", default="docs", help="folder of results.md and figures/")
     add_scenario_arguments(repro)

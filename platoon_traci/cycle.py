@@ -28,14 +28,18 @@ class DriveCycle:
         if t.ndim != 1 or t.shape != v.shape or t.size < 2:
             raise InputError(f"{self.name}: needs at least two (time_s, speed_mps) samples")
         if not (np.all(np.isfinite(t)) and np.all(np.isfinite(v))):
-            raise InputError(f"{self.name}: time_s and speed_mps must be numbers (found NaN or inf)")
+            raise InputError(
+                f"{self.name}: time_s and speed_mps must be numbers (found NaN or inf)"
+            )
         if np.any(v < 0):
-            raise InputError(f"{self.name}: negative speed {v.min():g} m/s at "
-                             f"t = {t[np.argmin(v)]:g} s")
+            raise InputError(
+                f"{self.name}: negative speed {v.min():g} m/s at t = {t[np.argmin(v)]:g} s"
+            )
         if np.any(np.diff(t) <= 0):
             bad = int(np.argmax(np.diff(t) <= 0))
-            raise InputError(f"{self.name}: time_s must increase (row {bad + 2}: "
-                             f"{t[bad]:g} then {t[bad + 1]:g})")
+            raise InputError(
+                f"{self.name}: time_s must increase (row {bad + 2}: {t[bad]:g} then {t[bad + 1]:g})"
+            )
         if t[0] != 0:
             raise InputError(f"{self.name}: time_s must start at 0, starts at {t[0]:g}")
 
@@ -77,5 +81,6 @@ class DriveCycle:
 
     def preview(self, time_s: float, horizon_steps: int, sample_time_s: float) -> np.ndarray:
         """Speeds at t, t + Ts, ..., t + N Ts [m/s] (held after the end of the cycle)."""
-        return np.interp(time_s + sample_time_s * np.arange(horizon_steps + 1),
-                         self.time_s, self.speed_mps)
+        return np.interp(
+            time_s + sample_time_s * np.arange(horizon_steps + 1), self.time_s, self.speed_mps
+        )

@@ -50,8 +50,12 @@ SENSITIVITY_CSV = "sensitivity.csv"
 SAVINGS_CSV = "sensitivity_savings.csv"
 BASELINE_DIR = "baseline"
 """Sensitivity sub-folder of the runs with every parameter at its base value."""
-REPRODUCE_DIRS = {"compare": "compare", "sweep": "sweep-gap", "sensitivity": "sensitivity",
-                  "report": "report"}
+REPRODUCE_DIRS = {
+    "compare": "compare",
+    "sweep": "sweep-gap",
+    "sensitivity": "sensitivity",
+    "report": "report",
+}
 """Sub-folders of ``reproduce``'s output folder."""
 RESULTS_MD = "results.md"
 
@@ -95,8 +99,9 @@ class RunResult:
 
 def _execute(spec: RunSpec) -> dict[str, Any]:
     """Worker body: one run, no progress bar (the parent prints one line per finished run)."""
-    return run_scenario(spec.scenario, spec.params, spec.out_dir, spec.world_kind,
-                        quiet=True).summary
+    return run_scenario(
+        spec.scenario, spec.params, spec.out_dir, spec.world_kind, quiet=True
+    ).summary
 
 
 def check_jobs(jobs: int) -> int:
@@ -110,8 +115,9 @@ def _check_spec(spec: RunSpec, cycles: dict[str, DriveCycle]) -> None:
     if spec.world_kind not in WORLDS:
         raise InputError(f"unknown world {spec.world_kind!r}; choose one of {', '.join(WORLDS)}")
     if spec.scenario.gui:
-        raise InputError("--gui is only for `platoon run` (experiments run several "
-                         "simulations at once)")
+        raise InputError(
+            "--gui is only for `platoon run` (experiments run several simulations at once)"
+        )
     if spec.scenario.cycle_path not in cycles:
         cycles[spec.scenario.cycle_path] = DriveCycle.from_csv(spec.scenario.cycle_path)
     try:
@@ -122,13 +128,16 @@ def _check_spec(spec: RunSpec, cycles: dict[str, DriveCycle]) -> None:
 
 def _progress_line(done: int, total: int, result: RunResult) -> str:
     s = result.summary
-    return (f"[{done}/{total}] {result.spec.name}: fuel {s['fuel_l']['total']:.2f} L, "
-            f"average gap {s['avg_gap_m']:.2f} m, {s['duration_s']:.0f} s simulated in "
-            f"{s['wall_time_s']:.1f} s -> {result.out_dir}")
+    return (
+        f"[{done}/{total}] {result.spec.name}: fuel {s['fuel_l']['total']:.2f} L, "
+        f"average gap {s['avg_gap_m']:.2f} m, {s['duration_s']:.0f} s simulated in "
+        f"{s['wall_time_s']:.1f} s -> {result.out_dir}"
+    )
 
 
-def run_all(specs: Sequence[RunSpec], jobs: int = DEFAULT_JOBS,
-            echo: Echo | None = print) -> list[RunResult]:
+def run_all(
+    specs: Sequence[RunSpec], jobs: int = DEFAULT_JOBS, echo: Echo | None = print
+) -> list[RunResult]:
     """Execute ``specs`` in a pool of at most ``jobs`` spawned worker processes.
 
     Parameters
@@ -164,9 +173,11 @@ def run_all(specs: Sequence[RunSpec], jobs: int = DEFAULT_JOBS,
         prepare_out_dir(spec.out_dir)
 
     fresh = any(s.world_kind == "sumo" for s in specs)  # libsumo: one simulation per process
-    pool = ProcessPoolExecutor(max_workers=min(jobs, len(specs)),
-                               mp_context=multiprocessing.get_context("spawn"),
-                               max_tasks_per_child=1 if fresh else None)
+    pool = ProcessPoolExecutor(
+        max_workers=min(jobs, len(specs)),
+        mp_context=multiprocessing.get_context("spawn"),
+        max_tasks_per_child=1 if fresh else None,
+    )
     results: dict[int, RunResult] = {}
     try:
         futures: dict[Future, int] = {pool.submit(_execute, s): i for i, s in enumerate(specs)}
@@ -188,15 +199,34 @@ def run_all(specs: Sequence[RunSpec], jobs: int = DEFAULT_JOBS,
 # --- compare ----------------------------------------------------------------------------------
 
 
-def _compare_specs(scenario_base: ScenarioParams, params: PlatoonParams, out_dir: Path,
-                   world_kind: str, prefix: str = "") -> list[RunSpec]:
-    return [RunSpec(f"{prefix}{strategy}", replace(scenario_base, strategy=strategy), params,
-                    out_dir / strategy, world_kind) for strategy in COMPARE_STRATEGIES]
+def _compare_specs(
+    scenario_base: ScenarioParams,
+    params: PlatoonParams,
+    out_dir: Path,
+    world_kind: str,
+    prefix: str = "",
+) -> list[RunSpec]:
+    return [
+        RunSpec(
+            f"{prefix}{strategy}",
+            replace(scenario_base, strategy=strategy),
+            params,
+            out_dir / strategy,
+            world_kind,
+        )
+        for strategy in COMPARE_STRATEGIES
+    ]
 
 
-def compare(scenario_base: ScenarioParams, params: PlatoonParams, out_dir: str | Path,
-            world_kind: str = "sumo", quiet: bool = False, jobs: int = DEFAULT_JOBS,
-            echo: Echo = print) -> dict[str, RunResult]:
+def compare(
+    scenario_base: ScenarioParams,
+    params: PlatoonParams,
+    out_dir: str | Path,
+    world_kind: str = "sumo",
+    quiet: bool = False,
+    jobs: int = DEFAULT_JOBS,
+    echo: Echo = print,
+) -> dict[str, RunResult]:
     """Run eco, dmpc and idm on the same scenario into ``out_dir/<strategy>/``.
 
     Parameters
@@ -231,8 +261,9 @@ def parse_gaps(text: str) -> tuple[float, ...]:
     """``"3,5,8"`` -> (3.0, 5.0, 8.0); finite, >= 0 and distinct, else ``InputError``."""
     items = [item.strip() for item in text.split(",")]
     if not text.strip() or any(not item for item in items):
-        raise InputError(f"--gaps must be a comma-separated list of gaps in m, e.g. "
-                         f"3,5,8; got {text!r}")
+        raise InputError(
+            f"--gaps must be a comma-separated list of gaps in m, e.g. 3,5,8; got {text!r}"
+        )
     gaps = []
     for item in items:
         try:
@@ -248,8 +279,7 @@ def check_gaps(gaps: Iterable[float]) -> tuple[float, ...]:
         raise InputError("--gaps needs at least one desired gap")
     for g in values:
         if not (math.isfinite(g) and g >= 0):
-            raise InputError(f"--gaps: every desired gap must be a finite number >= 0 m, "
-                             f"got {g:g}")
+            raise InputError(f"--gaps: every desired gap must be a finite number >= 0 m, got {g:g}")
     if len(set(values)) != len(values):
         raise InputError(f"--gaps: repeated desired gap in {', '.join(f'{g:g}' for g in values)}")
     return values
@@ -271,9 +301,16 @@ def sweep_frame(gaps: Sequence[float], results: Sequence[RunResult]) -> pd.DataF
     return pd.DataFrame(rows).sort_values("desired_gap_m").reset_index(drop=True)
 
 
-def sweep_gap(gaps: Iterable[float], scenario_base: ScenarioParams, params: PlatoonParams,
-              out_dir: str | Path, world_kind: str = "sumo", quiet: bool = False,
-              jobs: int = DEFAULT_JOBS, echo: Echo = print) -> pd.DataFrame:
+def sweep_gap(
+    gaps: Iterable[float],
+    scenario_base: ScenarioParams,
+    params: PlatoonParams,
+    out_dir: str | Path,
+    world_kind: str = "sumo",
+    quiet: bool = False,
+    jobs: int = DEFAULT_JOBS,
+    echo: Echo = print,
+) -> pd.DataFrame:
     """Fig. 2: Eco-DMPC for each desired gap d_s; writes ``out_dir/sweep.csv``.
 
     Each run goes to ``out_dir/gap_<d_s>m/``. The followers start at rest at gap d_s (the
@@ -289,9 +326,16 @@ def sweep_gap(gaps: Iterable[float], scenario_base: ScenarioParams, params: Plat
     values = check_gaps(gaps)
     out = Path(out_dir)
     scenario = replace(scenario_base, strategy=SWEEP_STRATEGY)
-    specs = [RunSpec(f"d_s={g:g} m", scenario,
-                     replace(params, dmpc=_checked(replace, params.dmpc, desired_gap_m=g)),
-                     gap_run_dir(out, g), world_kind) for g in values]
+    specs = [
+        RunSpec(
+            f"d_s={g:g} m",
+            scenario,
+            replace(params, dmpc=_checked(replace, params.dmpc, desired_gap_m=g)),
+            gap_run_dir(out, g),
+            world_kind,
+        )
+        for g in values
+    ]
     results = run_all(specs, jobs, None if quiet else echo)
     frame = sweep_frame(values, results)
     write_csv_atomic(frame, out / SWEEP_CSV)
@@ -329,30 +373,37 @@ def _checked(build: Callable[..., Any], *args: Any, **kwargs: Any) -> Any:
 
 OPEN_PARAMETERS: tuple[OpenParameter, ...] = (
     OpenParameter(
-        "tau_s", (0.3, 0.5, 0.8),
+        "tau_s",
+        (0.3, 0.5, 0.8),
         lambda s, p: p.vehicle.tau_s,
         lambda s, p, v: (s, replace(p, vehicle=_checked(replace, p.vehicle, tau_s=v))),
-        "actuation lag of eq. 4, not given in the paper: a fast, a typical and a slow heavy "
-        "truck"),
+        "actuation lag of eq. 4, not given in the paper: a fast, a typical and a slow heavy truck",
+    ),
     OpenParameter(
-        "rolling_lambda0", (1.0, 1.25, 1.75),
+        "rolling_lambda0",
+        (1.0, 1.25, 1.75),
         lambda s, p: p.fuel.rolling_lambda0,
         lambda s, p, v: (s, replace(p, fuel=_checked(replace, p.fuel, rolling_lambda0=v))),
         "road-surface factor lambda_0 of the VT-CPFM rolling resistance (lambda_1, lambda_2 = "
         "0.0328, 4.575, the radial-tyre constants, stay): 1.25 is the heavy-duty default, 1.75 "
-        "the light-duty VT-CPFM default, 1.0 a smoother road"),
+        "the light-duty VT-CPFM default, 1.0 a smoother road",
+    ),
     OpenParameter(
-        "leader_initial_gap_m", (5.0, 15.0, 30.0),
+        "leader_initial_gap_m",
+        (5.0, 15.0, 30.0),
         lambda s, p: s.leader_initial_gap_m,
         lambda s, p, v: (_checked(replace, s, leader_initial_gap_m=v), p),
         "leader's gap to the HDV at rest at t = 0, not given in the paper: d_s, and two larger "
-        "gaps inside the Eco-NMPC's 5-45 m band"),
+        "gaps inside the Eco-NMPC's 5-45 m band",
+    ),
     OpenParameter(
-        "step_length_s", (0.1, 0.2),
+        "step_length_s",
+        (0.1, 0.2),
         lambda s, p: s.step_length_s,
         lambda s, p, v: (_checked(replace, s, step_length_s=v), p),
         "SUMO step (plant clock; the control period stays Ts = 1 s): how finely the lagged plant "
-        "is integrated between control instants"),
+        "is integrated between control instants",
+    ),
 )
 """The sensitivity grid: each parameter moves alone, the others stay at their base values."""
 
@@ -361,10 +412,16 @@ def _value_dir(name: str, value: float) -> str:
     return f"{name}={value:g}"
 
 
-def sensitivity(scenario_base: ScenarioParams, params: PlatoonParams, out_dir: str | Path,
-                world_kind: str = "sumo", quiet: bool = False, jobs: int = DEFAULT_JOBS,
-                open_parameters: Sequence[OpenParameter] = OPEN_PARAMETERS,
-                echo: Echo = print) -> tuple[pd.DataFrame, pd.DataFrame]:
+def sensitivity(
+    scenario_base: ScenarioParams,
+    params: PlatoonParams,
+    out_dir: str | Path,
+    world_kind: str = "sumo",
+    quiet: bool = False,
+    jobs: int = DEFAULT_JOBS,
+    open_parameters: Sequence[OpenParameter] = OPEN_PARAMETERS,
+    echo: Echo = print,
+) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Table III totals and Table IV savings as each open parameter moves alone.
 
     The base setting runs once, into ``out_dir/baseline/<strategy>/``; every other value of a
@@ -379,8 +436,9 @@ def sensitivity(scenario_base: ScenarioParams, params: PlatoonParams, out_dir: s
         per Table IV comparison [%] (positive when a burns less).
     """
     out = Path(out_dir)
-    specs = _compare_specs(scenario_base, params, out / BASELINE_DIR, world_kind,
-                           prefix=f"{BASELINE_DIR}/")
+    specs = _compare_specs(
+        scenario_base, params, out / BASELINE_DIR, world_kind, prefix=f"{BASELINE_DIR}/"
+    )
     cells: list[tuple[str, float, bool, int]] = []  # parameter, value, baseline, first spec
     for parameter in open_parameters:
         base_value = parameter.get(scenario_base, params)
@@ -391,23 +449,34 @@ def sensitivity(scenario_base: ScenarioParams, params: PlatoonParams, out_dir: s
             scenario, varied = parameter.set(scenario_base, params, value)
             folder = _value_dir(parameter.name, value)
             cells.append((parameter.name, value, False, len(specs)))
-            specs += _compare_specs(scenario, varied, out / folder, world_kind,
-                                    prefix=f"{folder}/")
+            specs += _compare_specs(scenario, varied, out / folder, world_kind, prefix=f"{folder}/")
     results = run_all(specs, jobs, None if quiet else echo)
 
     rows, savings = [], []
     for name, value, is_base, first in cells:
-        runs = dict(zip(COMPARE_STRATEGIES, results[first:first + len(COMPARE_STRATEGIES)],
-                        strict=True))
+        runs = dict(
+            zip(COMPARE_STRATEGIES, results[first : first + len(COMPARE_STRATEGIES)], strict=True)
+        )
         for strategy, result in runs.items():
-            rows.append({"parameter": name, "value": value, "baseline": is_base,
-                         "strategy": strategy, "total_fuel_l": result.fuel_l["total"],
-                         "avg_gap_m": result.summary["avg_gap_m"]})
+            rows.append(
+                {
+                    "parameter": name,
+                    "value": value,
+                    "baseline": is_base,
+                    "strategy": strategy,
+                    "total_fuel_l": result.fuel_l["total"],
+                    "avg_gap_m": result.summary["avg_gap_m"],
+                }
+            )
         improvement = improvement_from_fuel({k: r.fuel_l for k, r in runs.items()})
         totals = improvement[improvement["truck"] == paper.TOTAL]
         row: dict[str, Any] = {"parameter": name, "value": value, "baseline": is_base}
-        row.update({f"{c}_pct": v for c, v in zip(totals["comparison"],
-                                                   totals["improvement_pct"], strict=True)})
+        row.update(
+            {
+                f"{c}_pct": v
+                for c, v in zip(totals["comparison"], totals["improvement_pct"], strict=True)
+            }
+        )
         savings.append(row)
     table, savings_table = pd.DataFrame(rows), pd.DataFrame(savings)
     write_csv_atomic(table, out / SENSITIVITY_CSV)
@@ -418,9 +487,12 @@ def sensitivity(scenario_base: ScenarioParams, params: PlatoonParams, out_dir: s
 # --- the report and docs/results.md -----------------------------------------------------------
 
 
-def write_report(run_dirs: dict[str, Path], out_dir: str | Path,
-                 sweep_csv: str | Path | None = None,
-                 sensitivity_csv: str | Path | None = None) -> Path:
+def write_report(
+    run_dirs: dict[str, Path],
+    out_dir: str | Path,
+    sweep_csv: str | Path | None = None,
+    sensitivity_csv: str | Path | None = None,
+) -> Path:
     """``report.md``, ``comparison.json`` and ``figures/`` from run folders keyed by strategy,
     with the generated notes of ``analysis.explanations`` on why our numbers differ."""
     # matplotlib is imported here, not at module level: workers import this module.
@@ -430,8 +502,9 @@ def write_report(run_dirs: dict[str, Path], out_dir: str | Path,
     notes = differences_notes(run_dirs, sensitivity_csv)
     if sensitivity_csv is not None:
         notes += "\n" + grid_notes(pd.read_csv(sensitivity_csv)["parameter"].unique())
-    return build_report(run_dirs, out_dir, sweep_csv=sweep_csv, sensitivity_csv=sensitivity_csv,
-                        notes=notes)
+    return build_report(
+        run_dirs, out_dir, sweep_csv=sweep_csv, sensitivity_csv=sensitivity_csv, notes=notes
+    )
 
 
 def grid_notes(names: Iterable[str]) -> str:
@@ -448,11 +521,22 @@ def _code_version() -> str:
     """``git <short hash>`` of the source tree, ``+ uncommitted changes`` when dirty."""
     root = Path(__file__).resolve().parent.parent
     try:
-        head = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=root,
-                              capture_output=True, text=True, timeout=10, check=True).stdout
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"],
-                               cwd=root, capture_output=True, text=True, timeout=10,
-                               check=True).stdout
+        head = subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"],
+            cwd=root,
+            capture_output=True,
+            text=True,
+            timeout=10,
+            check=True,
+        ).stdout
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--untracked-files=no"],
+            cwd=root,
+            capture_output=True,
+            text=True,
+            timeout=10,
+            check=True,
+        ).stdout
     except (OSError, subprocess.SubprocessError):
         return "an unknown revision (no git)"
     return f"git {head.strip()}" + (" + uncommitted changes" if dirty.strip() else "")
@@ -465,8 +549,10 @@ def publish_report(report_dir: Path, docs_dir: Path, command: str) -> Path:
 
     text = (report_dir / REPORT).read_text()
     heading, _, body = text.partition("\n")
-    stamp = (f"> Generated by `{command}` from {_code_version()}. Do not edit by hand: rerun "
-             f"the command. Run folders named below are under the command's `--out`.\n")
+    stamp = (
+        f"> Generated by `{command}` from {_code_version()}. Do not edit by hand: rerun "
+        f"the command. Run folders named below are under the command's `--out`.\n"
+    )
     figures = docs_dir / FIGURES_DIR
     figures.mkdir(parents=True, exist_ok=True)
     for png in sorted((report_dir / FIGURES_DIR).glob("*.png")):
@@ -483,10 +569,17 @@ def publish_report(report_dir: Path, docs_dir: Path, command: str) -> Path:
     return target
 
 
-def reproduce(scenario_base: ScenarioParams, params: PlatoonParams, out_dir: str | Path,
-              docs_dir: str | Path, world_kind: str = "sumo", quiet: bool = False,
-              jobs: int = DEFAULT_JOBS, command: str = "platoon reproduce",
-              echo: Echo = print) -> Path:
+def reproduce(
+    scenario_base: ScenarioParams,
+    params: PlatoonParams,
+    out_dir: str | Path,
+    docs_dir: str | Path,
+    world_kind: str = "sumo",
+    quiet: bool = False,
+    jobs: int = DEFAULT_JOBS,
+    command: str = "platoon reproduce",
+    echo: Echo = print,
+) -> Path:
     """Everything the paper's Section IV needs, then ``docs_dir/results.md``.
 
     Runs ``compare``, ``sweep_gap`` over ``DEFAULT_GAPS_M`` and ``sensitivity`` into
@@ -512,8 +605,9 @@ def reproduce(scenario_base: ScenarioParams, params: PlatoonParams, out_dir: str
         say(f"{name} done in {now - clock:.0f} s")
         clock = now
 
-    runs = compare(scenario_base, params, out / REPRODUCE_DIRS["compare"], world_kind, quiet,
-                   jobs, echo)
+    runs = compare(
+        scenario_base, params, out / REPRODUCE_DIRS["compare"], world_kind, quiet, jobs, echo
+    )
     phase_done("compare")
     sweep_dir = out / REPRODUCE_DIRS["sweep"]
     sweep_gap(DEFAULT_GAPS_M, scenario_base, params, sweep_dir, world_kind, quiet, jobs, echo)
@@ -522,8 +616,12 @@ def reproduce(scenario_base: ScenarioParams, params: PlatoonParams, out_dir: str
     sensitivity(scenario_base, params, sens_dir, world_kind, quiet, jobs, echo=echo)
     phase_done("sensitivity")
     report_dir = out / REPRODUCE_DIRS["report"]
-    write_report({k: r.out_dir for k, r in runs.items()}, report_dir,
-                 sweep_csv=sweep_dir / SWEEP_CSV, sensitivity_csv=sens_dir / SENSITIVITY_CSV)
+    write_report(
+        {k: r.out_dir for k, r in runs.items()},
+        report_dir,
+        sweep_csv=sweep_dir / SWEEP_CSV,
+        sensitivity_csv=sens_dir / SENSITIVITY_CSV,
+    )
     results = publish_report(report_dir, docs, command)
     phase_done("report")
     return results

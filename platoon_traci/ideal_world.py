@@ -15,8 +15,13 @@ class IdealRoad:
     """HDV and trucks on one straight lane; positions integrate speeds by the trapezoid rule,
     as SUMO's ballistic update does."""
 
-    def __init__(self, initial_pos_m: Sequence[float], lengths_m: Sequence[float],
-                 step_length_s: float, route_length_m: float = float("inf")) -> None:
+    def __init__(
+        self,
+        initial_pos_m: Sequence[float],
+        lengths_m: Sequence[float],
+        step_length_s: float,
+        route_length_m: float = float("inf"),
+    ) -> None:
         if len(initial_pos_m) != len(lengths_m):
             raise ValueError("one length per vehicle")
         self.step_length_s = step_length_s
@@ -38,8 +43,11 @@ class IdealRoad:
         out = []
         for i, pos in enumerate(self._pos):
             gap = (self._pos[i - 1] - self._lengths[i - 1] - pos) if i > 0 else float("nan")
-            out.append(VehicleSnapshot(pos, self._speed[i], self._accel[i], self._lengths[i],
-                                       "road", 0, pos, 0.0, gap))
+            out.append(
+                VehicleSnapshot(
+                    pos, self._speed[i], self._accel[i], self._lengths[i], "road", 0, pos, 0.0, gap
+                )
+            )
         return out
 
     def command(self, hdv_speed_mps: float, truck_speeds_mps: Sequence[float] | None) -> None:

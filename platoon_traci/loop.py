@@ -41,14 +41,22 @@ class LoopResult:
 def steps_per_control(sample_time_s: float, step_length_s: float) -> int:
     ratio = sample_time_s / step_length_s
     if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
-        raise ValueError(f"the control period ({sample_time_s:g} s) must be a whole multiple "
-                         f"of the step length ({step_length_s:g} s)")
+        raise ValueError(
+            f"the control period ({sample_time_s:g} s) must be a whole multiple "
+            f"of the step length ({step_length_s:g} s)"
+        )
     return int(round(ratio))
 
 
-def run_loop(world: World, platoon: PlatoonController | None, cycle: DriveCycle, n_steps: int,
-             params: PlatoonParams, route_end_margin_m: float = 50.0,
-             on_step: Callable[[int], None] | None = None) -> LoopResult:
+def run_loop(
+    world: World,
+    platoon: PlatoonController | None,
+    cycle: DriveCycle,
+    n_steps: int,
+    params: PlatoonParams,
+    route_end_margin_m: float = 50.0,
+    on_step: Callable[[int], None] | None = None,
+) -> LoopResult:
     """Drive ``world`` for ``n_steps``; ``platoon=None`` leaves the trucks to the world."""
     started = time.perf_counter()
     dt = world.step_length_s
@@ -72,17 +80,24 @@ def run_loop(world: World, platoon: PlatoonController | None, cycle: DriveCycle,
         if hdv.pos_m > world.route_length_m - route_end_margin_m:
             truncated = True
             break
-        gaps = [math.nan] + [snaps[i - 1].pos_m - snaps[i - 1].length_m - snaps[i].pos_m
-                             for i in range(1, n_trucks + 1)]
-        mismatches += sum(1 for i in range(1, n_trucks + 1)
-                          if abs(gaps[i] - snaps[i].leader_gap_m) > GAP_CROSS_CHECK_TOL_M)
-        accel = ([s.accel_mps2 for s in snaps[1:]] if platoon is None else plant_accel)
+        gaps = [math.nan] + [
+            snaps[i - 1].pos_m - snaps[i - 1].length_m - snaps[i].pos_m
+            for i in range(1, n_trucks + 1)
+        ]
+        mismatches += sum(
+            1
+            for i in range(1, n_trucks + 1)
+            if abs(gaps[i] - snaps[i].leader_gap_m) > GAP_CROSS_CHECK_TOL_M
+        )
+        accel = [s.accel_mps2 for s in snaps[1:]] if platoon is None else plant_accel
 
         solve_ms = [math.nan] * n_trucks
         status = [""] * n_trucks
         if platoon is not None and step % period == 0:
-            measurements = [TruckMeasurement(gaps[i + 1], snaps[i + 1].speed_mps, accel[i],
-                                             snaps[i].speed_mps) for i in range(n_trucks)]
+            measurements = [
+                TruckMeasurement(gaps[i + 1], snaps[i + 1].speed_mps, accel[i], snaps[i].speed_mps)
+                for i in range(n_trucks)
+            ]
             commands = platoon.step(measurements, cycle.preview(t, horizon, sample_time))
             for i, command in enumerate(commands):
                 held_u[i] = command.u_mps2
@@ -101,11 +116,14 @@ def run_loop(world: World, platoon: PlatoonController | None, cycle: DriveCycle,
                 next_speeds.append(state.speed_mps)
 
         recorder.record(
-            t, snaps, gaps,
+            t,
+            snaps,
+            gaps,
             accel=[hdv.accel_mps2, *accel],
             u=[math.nan, *(held_u if platoon is not None else [math.nan] * n_trucks)],
             spacing_error=[math.nan, math.nan, *[g - desired_gap for g in gaps[2:]]],
-            solve_ms=[math.nan, *solve_ms], status=["", *status],
+            solve_ms=[math.nan, *solve_ms],
+            status=["", *status],
             cycle_speed=float(cycle.speed_at(t)),
         )
         world.command(float(cycle.speed_at(t + dt)), next_speeds)
@@ -115,8 +133,15 @@ def run_loop(world: World, platoon: PlatoonController | None, cycle: DriveCycle,
     else:
         step = n_steps
     apply_fuel_model(recorder, params, dt)
-    return LoopResult(recorder, step, truncated, failures, violation_max, mismatches,
-                      time.perf_counter() - started)
+    return LoopResult(
+        recorder,
+        step,
+        truncated,
+        failures,
+        violation_max,
+        mismatches,
+        time.perf_counter() - started,
+    )
 
 
 def apply_fuel_model(recorder: Recorder, params: PlatoonParams, step_length_s: float) -> None:

@@ -19,10 +19,30 @@ import pandas as pd
 
 from platoon_traci.world import VehicleSnapshot
 
-NUMERIC_COLUMNS = ("pos_m", "x_m", "y_m", "speed_mps", "accel_mps2", "u_mps2", "gap_m",
-                   "spacing_error_m", "drag_coeff", "fuel_rate_lps", "fuel_l", "solve_time_ms")
-COLUMNS = ("time_s", "vehicle_id", "role", "index", "edge_id", "lane_index", *NUMERIC_COLUMNS,
-           "solver_status")
+NUMERIC_COLUMNS = (
+    "pos_m",
+    "x_m",
+    "y_m",
+    "speed_mps",
+    "accel_mps2",
+    "u_mps2",
+    "gap_m",
+    "spacing_error_m",
+    "drag_coeff",
+    "fuel_rate_lps",
+    "fuel_l",
+    "solve_time_ms",
+)
+COLUMNS = (
+    "time_s",
+    "vehicle_id",
+    "role",
+    "index",
+    "edge_id",
+    "lane_index",
+    *NUMERIC_COLUMNS,
+    "solver_status",
+)
 
 
 def role_of(index: int) -> str:
@@ -43,9 +63,19 @@ class Recorder:
         self._status = np.empty((max_steps, n), dtype=object)
         self.steps = 0
 
-    def record(self, time_s: float, snaps: Sequence[VehicleSnapshot], gaps: Sequence[float], *,
-               accel: Sequence[float], u: Sequence[float], spacing_error: Sequence[float],
-               solve_ms: Sequence[float], status: Sequence[str], cycle_speed: float) -> None:
+    def record(
+        self,
+        time_s: float,
+        snaps: Sequence[VehicleSnapshot],
+        gaps: Sequence[float],
+        *,
+        accel: Sequence[float],
+        u: Sequence[float],
+        spacing_error: Sequence[float],
+        solve_ms: Sequence[float],
+        status: Sequence[str],
+        cycle_speed: float,
+    ) -> None:
         """One step; the fuel columns are filled afterwards over the whole record."""
         k = self.steps
         self._time[k] = time_s
@@ -58,8 +88,13 @@ class Recorder:
             columns["speed_mps"][k, j] = snap.speed_mps
             self._lane[k, j] = snap.lane_index
             self._edge[k, j] = snap.edge_id
-        for name, values in (("accel_mps2", accel), ("u_mps2", u), ("gap_m", gaps),
-                             ("spacing_error_m", spacing_error), ("solve_time_ms", solve_ms)):
+        for name, values in (
+            ("accel_mps2", accel),
+            ("u_mps2", u),
+            ("gap_m", gaps),
+            ("spacing_error_m", spacing_error),
+            ("solve_time_ms", solve_ms),
+        ):
             columns[name][k, :] = values
         self._status[k, :] = status
         self.steps += 1
@@ -101,7 +136,8 @@ def summarize(frame: pd.DataFrame) -> dict[str, Any]:
     fuel["total"] = float(sum(fuel.values()))
     followers = trucks[trucks["index"] >= 1]
     linf = followers.groupby("vehicle_id", sort=False)["spacing_error_m"].apply(
-        lambda s: float(s.abs().max()))
+        lambda s: float(s.abs().max())
+    )
     return {
         "fuel_l": fuel,
         "avg_gap_m": float(trucks["gap_m"].mean()),

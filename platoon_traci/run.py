@@ -36,7 +36,9 @@ def prepare_out_dir(out_dir: Path) -> None:
         probe.write_text("")
         probe.unlink()
     except OSError as exc:
-        raise InputError(f"cannot write to output folder {out_dir}: {exc.strerror or exc}") from None
+        raise InputError(
+            f"cannot write to output folder {out_dir}: {exc.strerror or exc}"
+        ) from None
     for name in (TRAJECTORIES, SUMMARY):
         (out_dir / name).unlink(missing_ok=True)
 
@@ -58,8 +60,13 @@ def make_world(world_kind: str, scenario: ScenarioParams, params: PlatoonParams)
     return SumoWorld(scenario, positions, lengths)
 
 
-def run_scenario(scenario: ScenarioParams, params: PlatoonParams, out_dir: Path,
-                 world_kind: str = "sumo", quiet: bool = False) -> RunOutcome:
+def run_scenario(
+    scenario: ScenarioParams,
+    params: PlatoonParams,
+    out_dir: Path,
+    world_kind: str = "sumo",
+    quiet: bool = False,
+) -> RunOutcome:
     """Run one trip and write ``trajectories.csv`` and ``summary.json`` into ``out_dir``."""
     if world_kind not in WORLDS:
         raise InputError(f"unknown world {world_kind!r}; choose one of {', '.join(WORLDS)}")
@@ -69,8 +76,11 @@ def run_scenario(scenario: ScenarioParams, params: PlatoonParams, out_dir: Path,
         steps_per_control(params.dmpc.sample_time_s, scenario.step_length_s)
     except ValueError as exc:
         raise InputError(str(exc)) from None
-    platoon = (None if scenario.strategy == SUMO_STRATEGY
-               else build_platoon(scenario.strategy, scenario.n_trucks, params))
+    platoon = (
+        None
+        if scenario.strategy == SUMO_STRATEGY
+        else build_platoon(scenario.strategy, scenario.n_trucks, params)
+    )
     n_steps = scenario.steps_for(cycle.duration_s)
 
     started = time.perf_counter()
@@ -80,11 +90,24 @@ def run_scenario(scenario: ScenarioParams, params: PlatoonParams, out_dir: Path,
     except BaseException:
         world.close()
         raise
-    bar = tqdm(total=n_steps, unit="step", desc=f"{scenario.strategy}", leave=False,
-               disable=True if quiet else None, mininterval=0.5)
+    bar = tqdm(
+        total=n_steps,
+        unit="step",
+        desc=f"{scenario.strategy}",
+        leave=False,
+        disable=True if quiet else None,
+        mininterval=0.5,
+    )
     try:
-        result = run_loop(world, platoon, cycle, n_steps, params, scenario.route_end_margin_m,
-                          on_step=lambda _: bar.update())
+        result = run_loop(
+            world,
+            platoon,
+            cycle,
+            n_steps,
+            params,
+            scenario.route_end_margin_m,
+            on_step=lambda _: bar.update(),
+        )
         collisions, teleports = world.collisions, world.teleports
     finally:
         bar.close()
@@ -108,4 +131,3 @@ def run_scenario(scenario: ScenarioParams, params: PlatoonParams, out_dir: Path,
     write_csv_atomic(frame, out_dir / TRAJECTORIES)
     write_json_atomic(summary, out_dir / SUMMARY)
     return RunOutcome(summary, out_dir)
-

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from pathlib import Path
 
 from sumo_scenarios import paths
 
@@ -51,12 +50,16 @@ class ScenarioParams:
     def __post_init__(self) -> None:
         if self.n_trucks < 1:
             raise ValueError(f"--trucks must be >= 1, got {self.n_trucks}")
-        if self.duration_s is not None and not (self.duration_s > 0 and math.isfinite(self.duration_s)):
+        if self.duration_s is not None and not (
+            self.duration_s > 0 and math.isfinite(self.duration_s)
+        ):
             raise ValueError(f"--duration must be > 0 s, got {self.duration_s:g}")
         if not (self.step_length_s > 0 and math.isfinite(self.step_length_s)):
             raise ValueError(f"--step-length must be > 0 s, got {self.step_length_s:g}")
         if not self.leader_initial_gap_m >= 0:
-            raise ValueError(f"leader initial gap must be >= 0 m, got {self.leader_initial_gap_m:g}")
+            raise ValueError(
+                f"leader initial gap must be >= 0 m, got {self.leader_initial_gap_m:g}"
+            )
         if not self.route_edges:
             raise ValueError("the route needs at least one edge")
         for name in ("tail_margin_m", "route_end_margin_m", "hdv_length_m"):

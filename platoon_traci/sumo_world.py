@@ -71,13 +71,19 @@ def validate_network(scenario: ScenarioParams) -> float:
         if i + 1 < len(edges):
             nxt = edges[i + 1]
             if nxt not in edge.getOutgoing():
-                raise InputError(f"route is disconnected: no connection from {edge.getID()!r} "
-                                 f"to {nxt.getID()!r}")
-            links = [c for c in edge.getOutgoing()[nxt]
-                     if c.getFromLane().getIndex() == scenario.platoon_lane]
+                raise InputError(
+                    f"route is disconnected: no connection from {edge.getID()!r} to {nxt.getID()!r}"
+                )
+            links = [
+                c
+                for c in edge.getOutgoing()[nxt]
+                if c.getFromLane().getIndex() == scenario.platoon_lane
+            ]
             if not links or links[0].getToLane().getIndex() != scenario.platoon_lane:
-                raise InputError(f"lane {scenario.platoon_lane} of {edge.getID()!r} does not "
-                                 f"continue on lane {scenario.platoon_lane} of {nxt.getID()!r}")
+                raise InputError(
+                    f"lane {scenario.platoon_lane} of {edge.getID()!r} does not "
+                    f"continue on lane {scenario.platoon_lane} of {nxt.getID()!r}"
+                )
             via = links[0].getViaLaneID()
             if via:
                 length += net.getLane(via).getLength()
@@ -87,14 +93,21 @@ def validate_network(scenario: ScenarioParams) -> float:
 class SumoWorld:
     """One SUMO simulation with the HDV and the trucks inserted at rest in the platoon lane."""
 
-    def __init__(self, scenario: ScenarioParams, initial_pos_m: Sequence[float],
-                 lengths_m: Sequence[float], log_path: Path | None = None) -> None:
+    def __init__(
+        self,
+        scenario: ScenarioParams,
+        initial_pos_m: Sequence[float],
+        lengths_m: Sequence[float],
+        log_path: Path | None = None,
+    ) -> None:
         self.route_length_m = validate_network(scenario)
         if scenario.gui and not os.environ.get("DISPLAY"):
             raise InputError("--gui needs a display (DISPLAY is not set)")
         if max(initial_pos_m) >= self.route_length_m - scenario.route_end_margin_m:
-            raise InputError(f"the route ({self.route_length_m:.0f} m) is too short for the "
-                             f"platoon's initial layout")
+            raise InputError(
+                f"the route ({self.route_length_m:.0f} m) is too short for the "
+                f"platoon's initial layout"
+            )
         if scenario.gui:
             import traci as api
         else:
@@ -110,17 +123,34 @@ class SumoWorld:
         self._collisions = 0
         self._teleports = 0
         command = [
-            _sumo_binary(scenario.gui), "--net-file", scenario.network_path,
-            "--step-length", f"{scenario.step_length_s:g}", "--step-method.ballistic", "true",
-            "--seed", str(scenario.seed), "--collision.action", "warn",
-            "--collision.mingap-factor", "0", "--time-to-teleport", "-1",
+            _sumo_binary(scenario.gui),
+            "--net-file",
+            scenario.network_path,
+            "--step-length",
+            f"{scenario.step_length_s:g}",
+            "--step-method.ballistic",
+            "true",
+            "--seed",
+            str(scenario.seed),
+            "--collision.action",
+            "warn",
+            "--collision.mingap-factor",
+            "0",
+            "--time-to-teleport",
+            "-1",
             # The platoon is inserted at exact positions; background vehicles keep their checks.
-            "--insertion-checks", "none",
+            "--insertion-checks",
+            "none",
             # US rules: lane 0 may pass slower traffic on the left (SUMO's default forbids
             # it above 60 km/h, which would slow the HDV and SUMO-driven trucks).
-            "--lanechange.overtake-right", "true",
-            "--no-step-log", "true", "--duration-log.disable", "true",
-            "--no-warnings", "true",
+            "--lanechange.overtake-right",
+            "true",
+            "--no-step-log",
+            "true",
+            "--duration-log.disable",
+            "true",
+            "--no-warnings",
+            "true",
         ]
         if scenario.traffic_paths:
             command += ["--route-files", ",".join(scenario.traffic_paths)]
@@ -158,9 +188,15 @@ class SumoWorld:
         api.vehicletype.setMaxSpeed(TRUCK_TYPE, 40.0)
         api.vehicletype.setColor(TRUCK_TYPE, (30, 120, 220, 255))
         for i, vid in enumerate(self.vehicle_ids):
-            api.vehicle.add(vid, ROUTE_ID, HDV_TYPE if i == 0 else TRUCK_TYPE, depart="now",
-                            departLane=str(scenario.platoon_lane),
-                            departPos=f"{self._depart_pos[i]:.3f}", departSpeed="0")
+            api.vehicle.add(
+                vid,
+                ROUTE_ID,
+                HDV_TYPE if i == 0 else TRUCK_TYPE,
+                depart="now",
+                departLane=str(scenario.platoon_lane),
+                departPos=f"{self._depart_pos[i]:.3f}",
+                departSpeed="0",
+            )
             api.vehicle.setLaneChangeMode(vid, LANE_CHANGE_MODE_NONE)
             # speedFactor 1: the HDV drives the cycle speed exactly where the limit allows.
             api.vehicle.setSpeedFactor(vid, 1.0)
@@ -170,8 +206,10 @@ class SumoWorld:
         self._start_time = api.simulation.getTime()
         missing = [v for v in self.vehicle_ids if v not in set(api.vehicle.getIDList())]
         if missing:
-            raise InputError(f"SUMO did not insert {', '.join(missing)} at the requested "
-                             f"positions (is lane {scenario.platoon_lane} blocked?)")
+            raise InputError(
+                f"SUMO did not insert {', '.join(missing)} at the requested "
+                f"positions (is lane {scenario.platoon_lane} blocked?)"
+            )
 
     def time_s(self) -> float:
         return self.api.simulation.getTime() - self._start_time
@@ -187,15 +225,19 @@ class SumoWorld:
                 # getLeader's gap excludes the follower's minGap.
                 if leader and leader[0] == self.vehicle_ids[i - 1]:
                     leader_gap = leader[1] + vehicle.getMinGap(vid)
-            out.append(VehicleSnapshot(
-                pos_m=self._depart_pos[i] + vehicle.getDistance(vid),
-                speed_mps=vehicle.getSpeed(vid),
-                accel_mps2=vehicle.getAcceleration(vid),
-                length_m=self._lengths[i],
-                edge_id=vehicle.getRoadID(vid),
-                lane_index=vehicle.getLaneIndex(vid),
-                x_m=x, y_m=y, leader_gap_m=leader_gap,
-            ))
+            out.append(
+                VehicleSnapshot(
+                    pos_m=self._depart_pos[i] + vehicle.getDistance(vid),
+                    speed_mps=vehicle.getSpeed(vid),
+                    accel_mps2=vehicle.getAcceleration(vid),
+                    length_m=self._lengths[i],
+                    edge_id=vehicle.getRoadID(vid),
+                    lane_index=vehicle.getLaneIndex(vid),
+                    x_m=x,
+                    y_m=y,
+                    leader_gap_m=leader_gap,
+                )
+            )
         return out
 
     def command(self, hdv_speed_mps: float, truck_speeds_mps: Sequence[float] | None) -> None:

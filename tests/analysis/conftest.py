@@ -17,14 +17,39 @@ import pytest
 
 from analysis import paper
 
-COLUMNS = ("time_s", "vehicle_id", "role", "index", "edge_id", "lane_index", "pos_m", "x_m",
-           "y_m", "speed_mps", "accel_mps2", "u_mps2", "gap_m", "spacing_error_m", "drag_coeff",
-           "fuel_rate_lps", "fuel_l", "solve_time_ms", "solver_status")
+COLUMNS = (
+    "time_s",
+    "vehicle_id",
+    "role",
+    "index",
+    "edge_id",
+    "lane_index",
+    "pos_m",
+    "x_m",
+    "y_m",
+    "speed_mps",
+    "accel_mps2",
+    "u_mps2",
+    "gap_m",
+    "spacing_error_m",
+    "drag_coeff",
+    "fuel_rate_lps",
+    "fuel_l",
+    "solve_time_ms",
+    "solver_status",
+)
 
 
-def write_fake_run(folder: Path, strategy: str, fuel_l: Mapping[str, float], avg_gap_m: float,
-                   linf_m: Mapping[str, float], n_steps: int = 4, duration_s: float = 600.0,
-                   **summary_overrides: object) -> Path:
+def write_fake_run(
+    folder: Path,
+    strategy: str,
+    fuel_l: Mapping[str, float],
+    avg_gap_m: float,
+    linf_m: Mapping[str, float],
+    n_steps: int = 4,
+    duration_s: float = 600.0,
+    **summary_overrides: object,
+) -> Path:
     """Write ``folder/trajectories.csv`` and ``folder/summary.json`` for ``n_steps`` steps.
 
     ``fuel_l`` holds one entry per truck (``truck0``...), ``linf_m`` one per follower. Every
@@ -38,10 +63,22 @@ def write_fake_run(folder: Path, strategy: str, fuel_l: Mapping[str, float], avg
     d_s = paper.DESIRED_GAP_M
     for k, t in enumerate(times):
         hdv_speed = 10.0 + k
-        rows.append({"time_s": t, "vehicle_id": "hdv", "role": "hdv", "index": -1,
-                     "edge_id": "road", "lane_index": 0, "pos_m": 1000.0 + 10 * k,
-                     "x_m": 1000.0 + 10 * k, "y_m": 0.0, "speed_mps": hdv_speed,
-                     "accel_mps2": 1.0 / dt, "solver_status": ""})
+        rows.append(
+            {
+                "time_s": t,
+                "vehicle_id": "hdv",
+                "role": "hdv",
+                "index": -1,
+                "edge_id": "road",
+                "lane_index": 0,
+                "pos_m": 1000.0 + 10 * k,
+                "x_m": 1000.0 + 10 * k,
+                "y_m": 0.0,
+                "speed_mps": hdv_speed,
+                "accel_mps2": 1.0 / dt,
+                "solver_status": "",
+            }
+        )
         follower_gaps = []
         for i, vid in enumerate(trucks):
             if i == 0:
@@ -51,14 +88,29 @@ def write_fake_run(folder: Path, strategy: str, fuel_l: Mapping[str, float], avg
                 error = linf_m[vid] * (1 if k % 2 == 0 else -1)
                 gap = d_s + error
                 follower_gaps.append(gap)
-            rows.append({"time_s": t, "vehicle_id": vid, "role": "leader" if i == 0 else
-                         "follower", "index": i, "edge_id": "road", "lane_index": 0,
-                         "pos_m": 900.0 - 25 * i + 10 * k, "x_m": 900.0 - 25 * i + 10 * k,
-                         "y_m": 0.0, "speed_mps": hdv_speed - 0.5 * (i + 1),
-                         "accel_mps2": 0.1 * i, "u_mps2": 0.1 * i, "gap_m": gap,
-                         "spacing_error_m": error, "drag_coeff": 0.57, "fuel_rate_lps": 0.01,
-                         "fuel_l": fuel_l[vid] * (k + 1) / n_steps, "solve_time_ms": 1.0,
-                         "solver_status": "ok"})
+            rows.append(
+                {
+                    "time_s": t,
+                    "vehicle_id": vid,
+                    "role": "leader" if i == 0 else "follower",
+                    "index": i,
+                    "edge_id": "road",
+                    "lane_index": 0,
+                    "pos_m": 900.0 - 25 * i + 10 * k,
+                    "x_m": 900.0 - 25 * i + 10 * k,
+                    "y_m": 0.0,
+                    "speed_mps": hdv_speed - 0.5 * (i + 1),
+                    "accel_mps2": 0.1 * i,
+                    "u_mps2": 0.1 * i,
+                    "gap_m": gap,
+                    "spacing_error_m": error,
+                    "drag_coeff": 0.57,
+                    "fuel_rate_lps": 0.01,
+                    "fuel_l": fuel_l[vid] * (k + 1) / n_steps,
+                    "solve_time_ms": 1.0,
+                    "solver_status": "ok",
+                }
+            )
         leader_row = rows[-len(trucks)]
         leader_row["gap_m"] = avg_gap_m * len(trucks) - sum(follower_gaps)
     frame = pd.DataFrame(rows, columns=list(COLUMNS))
@@ -66,12 +118,17 @@ def write_fake_run(folder: Path, strategy: str, fuel_l: Mapping[str, float], avg
     frame.to_csv(folder / "trajectories.csv", index=False)
     truck_rows = frame[frame["index"] >= 0]
     summary = {
-        "config": {"scenario": {"strategy": strategy, "n_trucks": len(trucks)},
-                   "controllers": {}, "world": "ideal"},
+        "config": {
+            "scenario": {"strategy": strategy, "n_trucks": len(trucks)},
+            "controllers": {},
+            "world": "ideal",
+        },
         "duration_s": duration_s,
         "truncated": False,
-        "fuel_l": {**{v: float(fuel_l[v]) for v in trucks},
-                   "total": float(sum(fuel_l[v] for v in trucks))},
+        "fuel_l": {
+            **{v: float(fuel_l[v]) for v in trucks},
+            "total": float(sum(fuel_l[v] for v in trucks)),
+        },
         "avg_gap_m": float(truck_rows["gap_m"].mean()),
         "linf_spacing_error_m": {v: float(linf_m[v]) for v in trucks[1:]},
         "collisions": 0,
@@ -105,12 +162,20 @@ def paper_runs(tmp_path: Path) -> Callable[..., dict[str, Path]]:
     ``paper_runs(scale={"dmpc": 1.2})`` multiplies a strategy's fuel.
     """
 
-    def make(scale: Mapping[str, float] | None = None,
-             strategies: tuple[str, ...] = paper.STRATEGIES) -> dict[str, Path]:
+    def make(
+        scale: Mapping[str, float] | None = None, strategies: tuple[str, ...] = paper.STRATEGIES
+    ) -> dict[str, Path]:
         scale = scale or {}
-        return {s: write_fake_run(tmp_path / "runs" / s, s, paper_fuel(s, scale.get(s, 1.0)),
-                                  paper.TABLE_V_AVG_GAP_M[s], paper_linf(s))
-                for s in strategies}
+        return {
+            s: write_fake_run(
+                tmp_path / "runs" / s,
+                s,
+                paper_fuel(s, scale.get(s, 1.0)),
+                paper.TABLE_V_AVG_GAP_M[s],
+                paper_linf(s),
+            )
+            for s in strategies
+        }
 
     return make
 

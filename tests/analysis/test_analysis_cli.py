@@ -9,8 +9,18 @@ def test_cli_builds_a_report(tmp_path, paper_runs, capsys):
     runs = paper_runs(strategies=("eco", "dmpc"))
     notes = tmp_path / "notes.md"
     notes.write_text("Ideal world, no SUMO.")
-    code = main(["--eco", str(runs["eco"]), "--dmpc", str(runs["dmpc"]),
-                 "--out", str(tmp_path / "out"), "--notes", str(notes)])
+    code = main(
+        [
+            "--eco",
+            str(runs["eco"]),
+            "--dmpc",
+            str(runs["dmpc"]),
+            "--out",
+            str(tmp_path / "out"),
+            "--notes",
+            str(notes),
+        ]
+    )
     assert code == 0
     assert capsys.readouterr().out.strip().endswith("report.md")
     assert "Ideal world, no SUMO." in (tmp_path / "out" / "report.md").read_text()

@@ -14,31 +14,44 @@ from analysis.report import COMPARISON, NOTES_BEGIN, NOTES_END, build_report
 @pytest.fixture
 def sweep_csv(tmp_path):
     path = tmp_path / "sweep.csv"
-    pd.DataFrame({"desired_gap_m": [10.0, 5.0, 15.0],
-                  "total_fuel_l": [40.6, 40.3, 41.0]}).to_csv(path, index=False)
+    pd.DataFrame({"desired_gap_m": [10.0, 5.0, 15.0], "total_fuel_l": [40.6, 40.3, 41.0]}).to_csv(
+        path, index=False
+    )
     return path
 
 
 def test_report_has_the_tables_the_figures_and_the_json(tmp_path, paper_runs, sweep_csv):
     sensitivity = tmp_path / "sensitivity.csv"
-    pd.DataFrame({"parameter": ["tau_s"] * 2, "value": [0.3, 0.7],
-                  "total_fuel_l": [40.0, 40.9]}).to_csv(sensitivity, index=False)
+    pd.DataFrame(
+        {"parameter": ["tau_s"] * 2, "value": [0.3, 0.7], "total_fuel_l": [40.0, 40.9]}
+    ).to_csv(sensitivity, index=False)
     out = tmp_path / "report"
-    report = build_report(paper_runs(), out, sweep_csv=sweep_csv, sensitivity_csv=sensitivity,
-                          notes="Our fuel model uses lambda defaults.")
+    report = build_report(
+        paper_runs(),
+        out,
+        sweep_csv=sweep_csv,
+        sensitivity_csv=sensitivity,
+        notes="Our fuel model uses lambda defaults.",
+    )
     text = report.read_text()
-    for heading in ("## Table III", "## Table IV", "## Table V", "## L-infinity",
-                    "## Differences from the paper", "## Notes", "## Figures"):
+    for heading in (
+        "## Table III",
+        "## Table IV",
+        "## Table V",
+        "## L-infinity",
+        "## Differences from the paper",
+        "## Notes",
+        "## Figures",
+    ):
         assert heading in text
     assert "| Eco-DMPC | Leader | 10.47 | 10.47 | +0.00 | +0.0 |" in text
     assert "| Eco-DMPC vs DMPC | Leader |" in text
     assert "| IDM | 77.71 | 77.71 | +0.00 | +0.0 |" in text
     assert "### Numbers beyond the thresholds\n\n- none" in text
-    notes = text[text.index(NOTES_BEGIN):text.index(NOTES_END)]
+    notes = text[text.index(NOTES_BEGIN) : text.index(NOTES_END)]
     assert "Our fuel model uses lambda defaults." in notes
 
-    names = ("fig3_leader", "fig4_followers", "fuel_cumulative", "fig2_fuel_vs_gap",
-             "sensitivity")
+    names = ("fig3_leader", "fig4_followers", "fuel_cumulative", "fig2_fuel_vs_gap", "sensitivity")
     for name in names:
         png = out / "figures" / f"{name}.png"
         assert png.stat().st_size > 1000
@@ -46,8 +59,13 @@ def test_report_has_the_tables_the_figures_and_the_json(tmp_path, paper_runs, sw
         assert f"](figures/{name}.png)" in text  # relative, so the folder can move
 
     data = json.loads((out / COMPARISON).read_text())
-    assert set(data["tables"]) == {"fuel_l", "improvement_pct", "avg_gap_m",
-                                   "linf_spacing_error_m", "fuel_vs_desired_gap"}
+    assert set(data["tables"]) == {
+        "fuel_l",
+        "improvement_pct",
+        "avg_gap_m",
+        "linf_spacing_error_m",
+        "fuel_vs_desired_gap",
+    }
     first = data["tables"]["fuel_l"][0]
     assert first["strategy"] == "eco" and first["ours_l"] == pytest.approx(10.47)
     assert data["tables"]["linf_spacing_error_m"][-1]["paper_m"] is None  # NaN as null
@@ -74,9 +92,17 @@ def test_differences_are_flagged_from_the_numbers(tmp_path, paper_runs):
 
 
 def test_run_problems_are_listed(tmp_path, fake_run):
-    run = fake_run(tmp_path / "eco", "eco", {f"truck{i}": 10.0 for i in range(4)}, 10.0,
-                   {"truck1": 2.0, "truck2": 1.0, "truck3": 0.5}, duration_s=100.0,
-                   truncated=True, solver_failures=3, constraint_violation_max_m=0.25)
+    run = fake_run(
+        tmp_path / "eco",
+        "eco",
+        {f"truck{i}": 10.0 for i in range(4)},
+        10.0,
+        {"truck1": 2.0, "truck2": 1.0, "truck3": 0.5},
+        duration_s=100.0,
+        truncated=True,
+        solver_failures=3,
+        constraint_violation_max_m=0.25,
+    )
     out = tmp_path / "report"
     build_report({"eco": run}, out)
     problems = "\n".join(json.loads((out / COMPARISON).read_text())["run_problems"])

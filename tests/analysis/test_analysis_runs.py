@@ -62,16 +62,32 @@ def _frame(rows):
 
 
 def test_speed_error_is_predecessor_minus_own_speed():
-    frame = _frame([(0.0, -1, 10.0, math.nan), (0.0, 0, 9.0, 0.1), (0.0, 1, 8.5, 0.1),
-                    (1.0, -1, 12.0, math.nan), (1.0, 0, 11.0, 0.2), (1.0, 1, 11.5, 0.3)])
+    frame = _frame(
+        [
+            (0.0, -1, 10.0, math.nan),
+            (0.0, 0, 9.0, 0.1),
+            (0.0, 1, 8.5, 0.1),
+            (1.0, -1, 12.0, math.nan),
+            (1.0, 0, 11.0, 0.2),
+            (1.0, 1, 11.5, 0.3),
+        ]
+    )
     errors = signals.speed_error_mps(frame)
     assert list(errors.columns) == [1]
     assert errors[1].to_numpy() == pytest.approx([0.5, -0.5])
 
 
 def test_platoon_fuel_starts_at_zero_and_ends_at_the_total():
-    frame = _frame([(0.0, -1, 1.0, math.nan), (0.0, 0, 1.0, 0.1), (0.0, 1, 1.0, 0.2),
-                    (0.5, -1, 1.0, math.nan), (0.5, 0, 1.0, 0.3), (0.5, 1, 1.0, 0.5)])
+    frame = _frame(
+        [
+            (0.0, -1, 1.0, math.nan),
+            (0.0, 0, 1.0, 0.1),
+            (0.0, 1, 1.0, 0.2),
+            (0.5, -1, 1.0, math.nan),
+            (0.5, 0, 1.0, 0.3),
+            (0.5, 1, 1.0, 0.5),
+        ]
+    )
     fuel = signals.platoon_fuel_l(frame)
     assert list(fuel.index) == pytest.approx([0.0, 0.5, 1.0])  # end-of-step times
     assert fuel.to_numpy() == pytest.approx([0.0, 0.3, 0.8])

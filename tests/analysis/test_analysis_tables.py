@@ -12,8 +12,9 @@ from analysis import paper, tables
 
 def test_table_iii_totals_are_the_sums_of_the_trucks():
     for strategy, fuel in paper.TABLE_III_FUEL_L.items():
-        assert sum(fuel[t] for t in paper.TRUCKS) == pytest.approx(fuel["total"], abs=0.005), \
+        assert sum(fuel[t] for t in paper.TRUCKS) == pytest.approx(fuel["total"], abs=0.005), (
             strategy
+        )
 
 
 def test_improvement_formula_reproduces_table_iv_from_table_iii():
@@ -26,8 +27,9 @@ def test_improvement_formula_reproduces_table_iv_from_table_iii():
 
 
 def test_relative_to_b_everywhere_would_not_reproduce_the_dmpc_vs_idm_column():
-    consistent = [paper.Comparison(c.key, c.a, c.b, relative_to=c.b)
-                  for c in paper.TABLE_IV_COMPARISONS]
+    consistent = [
+        paper.Comparison(c.key, c.a, c.b, relative_to=c.b) for c in paper.TABLE_IV_COMPARISONS
+    ]
     ours = tables.improvement_from_fuel(paper.TABLE_III_FUEL_L, consistent)
     leader = ours[(ours["comparison"] == "dmpc_vs_idm") & (ours["truck"] == "truck0")]
     assert leader["improvement_pct"].item() == pytest.approx((11.51 - 12.76) / 11.51 * 100)
@@ -42,8 +44,14 @@ def test_improvement_pct_is_positive_when_a_burns_less():
 
 def test_fuel_table_matches_the_paper_when_the_runs_do(paper_runs):
     table = tables.fuel_table(paper_runs())
-    assert list(table.columns) == ["strategy", "truck", "ours_l", "paper_l", "diff_l",
-                                   "rel_diff_pct"]
+    assert list(table.columns) == [
+        "strategy",
+        "truck",
+        "ours_l",
+        "paper_l",
+        "diff_l",
+        "rel_diff_pct",
+    ]
     assert list(table["strategy"].unique()) == ["eco", "dmpc", "idm"]
     assert list(table["truck"][:5]) == ["truck0", "truck1", "truck2", "truck3", "total"]
     assert table["diff_l"].abs().max() < 1e-9
@@ -84,8 +92,7 @@ def test_gap_and_linf_tables(paper_runs):
 
 
 def test_a_platoon_of_another_size_is_not_compared_on_aggregates(tmp_path, fake_run):
-    run = fake_run(tmp_path / "two", "eco", {"truck0": 3.0, "truck1": 2.0}, 8.0,
-                   {"truck1": 0.5})
+    run = fake_run(tmp_path / "two", "eco", {"truck0": 3.0, "truck1": 2.0}, 8.0, {"truck1": 0.5})
     fuel = tables.fuel_table({"eco": run}).set_index("truck")
     assert fuel.loc["truck0", "paper_l"] == 10.47
     assert math.isnan(fuel.loc["total", "paper_l"])
@@ -93,8 +100,13 @@ def test_a_platoon_of_another_size_is_not_compared_on_aggregates(tmp_path, fake_
 
 
 def test_unknown_strategies_have_no_paper_numbers(tmp_path, fake_run):
-    run = fake_run(tmp_path / "x", "eco", {f"truck{i}": 1.0 for i in range(4)}, 6.0,
-                   {"truck1": 0.1, "truck2": 0.1, "truck3": 0.1})
+    run = fake_run(
+        tmp_path / "x",
+        "eco",
+        {f"truck{i}": 1.0 for i in range(4)},
+        6.0,
+        {"truck1": 0.1, "truck2": 0.1, "truck3": 0.1},
+    )
     table = tables.fuel_table({"eco_tau_0.3": run})
     assert table["paper_l"].isna().all()
 

@@ -33,9 +33,9 @@ def expm_zoh(A: np.ndarray, B: np.ndarray, D: np.ndarray, sample_time_s: float) 
     """Exact ZOH: expm(T [[A, B, D], [0, 0, 0]]) = [[Ad, Bd, Dd], [0, I, 0], [0, 0, I]]."""
     n = A.shape[0]
     M = np.zeros((n + 2, n + 2))
-    M[:n, :n], M[:n, n:n + 1], M[:n, n + 1:] = A, B, D
+    M[:n, :n], M[:n, n : n + 1], M[:n, n + 1 :] = A, B, D
     E = scipy.linalg.expm(M * sample_time_s)
-    return E[:n, :n], E[:n, n:n + 1], E[:n, n + 1:]
+    return E[:n, :n], E[:n, n : n + 1], E[:n, n + 1 :]
 
 
 @pytest.fixture

@@ -20,20 +20,34 @@ V_PRED = 20.0
 BOUND_TOL = 1e-5
 
 
-def predecessor_plan(accel_mps2: float, spacing_error_m: np.ndarray | None = None,
-                     v0: float = V_PRED, horizon: int = N) -> Plan:
+def predecessor_plan(
+    accel_mps2: float,
+    spacing_error_m: np.ndarray | None = None,
+    v0: float = V_PRED,
+    horizon: int = N,
+) -> Plan:
     """A predecessor that accelerates at a constant rate from v0 (and stops at zero)."""
     speeds = np.maximum(0.0, v0 + accel_mps2 * TS * np.arange(horizon + 1.0))
-    return Plan(u_mps2=np.zeros(horizon), accel_mps2=np.r_[0.0, np.diff(speeds) / TS],
-                speed_mps=speeds, gap_m=np.full(horizon + 1, D_S), spacing_error_m=spacing_error_m)
+    return Plan(
+        u_mps2=np.zeros(horizon),
+        accel_mps2=np.r_[0.0, np.diff(speeds) / TS],
+        speed_mps=speeds,
+        gap_m=np.full(horizon + 1, D_S),
+        spacing_error_m=spacing_error_m,
+    )
 
 
 def observation(x0, plan: Plan | None = None, predecessor_error: float = math.nan) -> Observation:
     """Observation whose error state x_i = [gap - d_s, v_{i-1} - v_i, a_i] is x0."""
     e, dv, a = x0
-    return Observation(gap_m=D_S + e, speed_mps=V_PRED - dv, accel_mps2=a,
-                       predecessor_speed_mps=V_PRED, predecessor_plan=plan,
-                       predecessor_spacing_error_m=predecessor_error)
+    return Observation(
+        gap_m=D_S + e,
+        speed_mps=V_PRED - dv,
+        accel_mps2=a,
+        predecessor_speed_mps=V_PRED,
+        predecessor_plan=plan,
+        predecessor_spacing_error_m=predecessor_error,
+    )
 
 
 class IndependentPrediction:
@@ -52,8 +66,13 @@ class IndependentPrediction:
 
     def affine(self, x0, w):
         free = self.simulate(x0, np.zeros(self.N), w)
-        gain = np.stack([self.simulate(np.zeros(3), np.eye(self.N)[j], np.zeros(self.N))
-                         for j in range(self.N)], axis=-1)  # (N, 3, N)
+        gain = np.stack(
+            [
+                self.simulate(np.zeros(3), np.eye(self.N)[j], np.zeros(self.N))
+                for j in range(self.N)
+            ],
+            axis=-1,
+        )  # (N, 3, N)
         return free, gain
 
     def hard_margin(self, x0, w, error_min: float, error_max: float) -> float:
@@ -70,9 +89,13 @@ class IndependentPrediction:
         if math.isfinite(error_max):
             rows.append(np.hstack([ge, one]))
             rhs.append(error_max - free[:, 0])
-        res = linprog(np.r_[np.zeros(self.N), -1.0], A_ub=np.vstack(rows),
-                      b_ub=np.concatenate(rhs), bounds=[(-4.0, 4.0)] * self.N + [(None, 10.0)],
-                      method="highs")
+        res = linprog(
+            np.r_[np.zeros(self.N), -1.0],
+            A_ub=np.vstack(rows),
+            b_ub=np.concatenate(rhs),
+            bounds=[(-4.0, 4.0)] * self.N + [(None, 10.0)],
+            method="highs",
+        )
         assert res.status == 0, res.message
         return -res.fun
 
@@ -118,8 +141,9 @@ def finite_horizon_lqr_gain(Ad, Bd, Q, W, QP, horizon):
         ((2.0, 0.5, 1.0), 3.0, 5, (0.1, -0.05, 0.02)),
     ],
 )
-def test_inactive_constraints_give_the_lqr_input(weights, input_weight, horizon, x0,
-                                                 discrete_paper_model):
+def test_inactive_constraints_give_the_lqr_input(
+    weights, input_weight, horizon, x0, discrete_paper_model
+):
     params = DmpcParams(state_weights=weights, input_weight=input_weight, horizon_steps=horizon)
     follower = DmpcFollower(params, VehicleParams(tau_s=TAU))
     Ad, Bd, _ = discrete_paper_model("follower", TAU, TS)
@@ -156,8 +180,9 @@ def test_plan_is_consistent_with_the_model(discrete_paper_model):
     np.testing.assert_allclose(plan.spacing_error_m, np.r_[x0[0], states[:, 0]], atol=1e-9)
     np.testing.assert_allclose(plan.accel_mps2, np.r_[x0[2], states[:, 2]], atol=1e-9)
     np.testing.assert_allclose(plan.gap_m, plan.spacing_error_m + D_S, atol=1e-12)
-    np.testing.assert_allclose(plan.speed_mps, plan_in.speed_mps - np.r_[x0[1], states[:, 1]],
-                               atol=1e-9)
+    np.testing.assert_allclose(
+        plan.speed_mps, plan_in.speed_mps - np.r_[x0[1], states[:, 1]], atol=1e-9
+    )
     assert plan.u_mps2[0] == command.u_mps2
     assert plan.u_mps2.shape == (N,)
     assert plan.speed_mps.shape == plan.accel_mps2.shape == plan.gap_m.shape == (N + 1,)
@@ -173,11 +198,13 @@ def test_short_predecessor_plan_is_refused():
 
 def describe(kind, x0, accel_pred, peak, margin, command) -> str:
     plan = command.plan
-    return (f"{kind}: x0={np.round(x0, 4).tolist()} a_pred={accel_pred:.4f} peak={peak:.4f} "
-            f"margin={margin:.4g} status={command.status} iters={command.iterations} "
-            f"violation={command.constraint_violation_m:.4g} "
-            f"u=[{plan.u_mps2.min():.6f}, {plan.u_mps2.max():.6f}] "
-            f"a=[{plan.accel_mps2[1:].min():.6f}, {plan.accel_mps2[1:].max():.6f}]")
+    return (
+        f"{kind}: x0={np.round(x0, 4).tolist()} a_pred={accel_pred:.4f} peak={peak:.4f} "
+        f"margin={margin:.4g} status={command.status} iters={command.iterations} "
+        f"violation={command.constraint_violation_m:.4g} "
+        f"u=[{plan.u_mps2.min():.6f}, {plan.u_mps2.max():.6f}] "
+        f"a=[{plan.accel_mps2[1:].min():.6f}, {plan.accel_mps2[1:].max():.6f}]"
+    )
 
 
 def random_states(seed: int, count: int):
@@ -199,8 +226,13 @@ KNOWN_DEFECT_STATES = {
 
 
 def is_known_defect(bound, x0, accel_pred, peak) -> bool:
-    return any(b is bound and np.allclose(x0, x, atol=1e-4) and abs(accel_pred - ap) < 1e-4
-               and abs(peak - pk) < 1e-4 for b, x, ap, pk in KNOWN_DEFECT_STATES)
+    return any(
+        b is bound
+        and np.allclose(x0, x, atol=1e-4)
+        and abs(accel_pred - ap) < 1e-4
+        and abs(peak - pk) < 1e-4
+        for b, x, ap, pk in KNOWN_DEFECT_STATES
+    )
 
 
 @pytest.fixture(scope="module")
@@ -226,8 +258,12 @@ def test_predicted_inputs_and_accelerations_respect_their_bounds(bound, fresh_so
     failures = []
     for x0, accel_pred, peak, _, command in fresh_solutions[bound]:
         u, a = command.plan.u_mps2, command.plan.accel_mps2[1:]
-        if (u.min() < -4 - BOUND_TOL or u.max() > 4 + BOUND_TOL
-                or a.min() < -3 - BOUND_TOL or a.max() > 3 + BOUND_TOL):
+        if (
+            u.min() < -4 - BOUND_TOL
+            or u.max() > 4 + BOUND_TOL
+            or a.min() < -3 - BOUND_TOL
+            or a.max() > 3 + BOUND_TOL
+        ):
             failures.append(describe("bounds", x0, accel_pred, peak, math.nan, command))
     assert not failures, "\n".join(failures)
 
@@ -240,20 +276,21 @@ def classify(bound, rows, discrete_paper_model):
         error_min, error_max = command.info["spacing_error_bounds_m"]
         expected = (-3.0, math.inf) if bound is SpacingBound.FIRST_FOLLOWER else (-peak, peak)
         assert (error_min, error_max) == pytest.approx(expected, abs=1e-3)  # 1e-3: a floor
-        margins.append(pred.hard_margin(x0, np.diff(plan_in.speed_mps) / TS, error_min,
-                                        error_max))
+        margins.append(pred.hard_margin(x0, np.diff(plan_in.speed_mps) / TS, error_min, error_max))
     return margins
 
 
 @pytest.mark.parametrize("bound", BOUNDS)
-def test_spacing_slack_is_zero_whenever_the_hard_problem_is_feasible(bound, fresh_solutions,
-                                                                     discrete_paper_model):
+def test_spacing_slack_is_zero_whenever_the_hard_problem_is_feasible(
+    bound, fresh_solutions, discrete_paper_model
+):
     rows = fresh_solutions[bound]
     margins = classify(bound, rows, discrete_paper_model)
-    failures = [describe("feasible", x0, a_pred, peak, margin, command)
-                for (x0, a_pred, peak, _, command), margin in zip(rows, margins, strict=True)
-                if margin >= 0.0 and (command.status != STATUS_OK
-                                      or command.constraint_violation_m > 1e-4)]
+    failures = [
+        describe("feasible", x0, a_pred, peak, margin, command)
+        for (x0, a_pred, peak, _, command), margin in zip(rows, margins, strict=True)
+        if margin >= 0.0 and (command.status != STATUS_OK or command.constraint_violation_m > 1e-4)
+    ]
     assert not failures, "\n".join(failures)
     feasible = sum(m >= 0.0 for m in margins)
     assert feasible >= 10 and len(margins) - feasible >= 10, feasible  # both cases exercised
@@ -270,7 +307,8 @@ def test_infeasible_states_are_softened_minimally(bound, fresh_solutions, discre
         # The softened QP is always feasible, so it must be solved, not fall back; and no plan
         # within the u and a bounds violates the spacing bounds by less than the LP's -margin.
         if (command.status != STATUS_SOFTENED and -margin > 2e-3) or (
-                command.constraint_violation_m < -margin - 1e-4):
+            command.constraint_violation_m < -margin - 1e-4
+        ):
             failures.append(describe("infeasible", x0, a_pred, peak, margin, command))
     assert not failures, "\n".join(failures)
 
@@ -319,11 +357,13 @@ def test_string_bound_is_the_running_max_of_the_predecessor_error():
     follower = DmpcFollower(spacing_bound=SpacingBound.STRING)
 
     def bounds(measured: float, predicted_next: float | None):
-        errors = None if predicted_next is None else np.r_[measured, predicted_next,
-                                                          np.zeros(N - 1)]
+        errors = (
+            None if predicted_next is None else np.r_[measured, predicted_next, np.zeros(N - 1)]
+        )
         plan = predecessor_plan(0.0, errors)
-        return follower.step(observation((0.0, 0.0, 0.0), plan, measured)
-                             ).info["spacing_error_bounds_m"]
+        return follower.step(observation((0.0, 0.0, 0.0), plan, measured)).info[
+            "spacing_error_bounds_m"
+        ]
 
     assert bounds(0.5, 0.8) == pytest.approx((-0.8, 0.8))  # predicted k+1 counts
     assert bounds(-0.6, -0.2) == pytest.approx((-0.6, 0.6))  # |measured| so far; old forecast not
@@ -342,7 +382,7 @@ def test_string_bound_direct_call_matches_the_running_max():
     for k in range(25):
         plan = predecessor_plan(0.0, np.r_[measured[k], predicted[k], np.zeros(N - 1)])
         low, high = follower.spacing_error_bounds(observation((0, 0, 0), plan, measured[k]))
-        expected = max(np.abs(measured[:k + 1]).max(), abs(predicted[k]))
+        expected = max(np.abs(measured[: k + 1]).max(), abs(predicted[k]))
         assert (low, high) == pytest.approx((-expected, expected), abs=1e-15)
 
 
@@ -350,8 +390,9 @@ def test_first_follower_bound_ignores_the_predecessor_error():
     follower = DmpcFollower(spacing_bound=SpacingBound.FIRST_FOLLOWER)
     plan = predecessor_plan(0.0, np.full(N + 1, 2.0))
     assert follower.spacing_error_bounds(observation((0, 0, 0), plan, 1.7)) == (-3.0, math.inf)
-    custom = DmpcFollower(DmpcParams(first_follower_error_min_m=2.0,
-                                     first_follower_error_max_m=4.0))
+    custom = DmpcFollower(
+        DmpcParams(first_follower_error_min_m=2.0, first_follower_error_max_m=4.0)
+    )
     assert custom.spacing_error_bounds(observation((0, 0, 0))) == (-2.0, 4.0)
 
 
@@ -359,31 +400,36 @@ def test_first_follower_bound_ignores_the_predecessor_error():
     ("x0", "accel_pred", "least_margin"),
     [((-2.89, -0.07, 2.13), 0.36, 0.4), ((-0.7504630, -3.0323560, 0.1267872), 0.1490318, 0.009)],
 )
-def test_feasible_states_that_once_fell_back_are_solved(x0, accel_pred, least_margin,
-                                                        discrete_paper_model):
+def test_feasible_states_that_once_fell_back_are_solved(
+    x0, accel_pred, least_margin, discrete_paper_model
+):
     # Regression: with spacing_violation_penalty = 1e4, OSQP hit max_iter on these feasible
     # states and the follower fell back; they must be solved with zero slack.
     plan_in = predecessor_plan(accel_pred)
     margin = IndependentPrediction(discrete_paper_model).hard_margin(
-        np.array(x0), np.diff(plan_in.speed_mps) / TS, -3.0, math.inf)
+        np.array(x0), np.diff(plan_in.speed_mps) / TS, -3.0, math.inf
+    )
     assert margin > least_margin
     command = DmpcFollower().step(observation(x0, plan_in))
     assert command.status == STATUS_OK, (command.status, command.iterations)
     assert command.constraint_violation_m <= 1e-4
 
 
-# --- former defects, kept as regression tests ---------------------------------------------------------------------------
+# --- former defects, kept as regression tests ---
 
 
-@pytest.mark.parametrize(("bound", "x0", "accel_pred", "peak"), sorted(
-    KNOWN_DEFECT_STATES, key=str))
+@pytest.mark.parametrize(
+    ("bound", "x0", "accel_pred", "peak"), sorted(KNOWN_DEFECT_STATES, key=str)
+)
 def test_slow_admm_states_are_solved_accurately(bound, x0, accel_pred, peak):
     """ADMM needs about 4500 iterations here; "solved inaccurate" used to be accepted."""
     command = DmpcFollower(spacing_bound=bound).step(
-        observation(x0, predecessor_plan(accel_pred), peak))
+        observation(x0, predecessor_plan(accel_pred), peak)
+    )
     a = command.plan.accel_mps2[1:]
-    assert command.status != STATUS_FALLBACK, describe("slow", x0, accel_pred, peak, math.nan,
-                                                       command)
+    assert command.status != STATUS_FALLBACK, describe(
+        "slow", x0, accel_pred, peak, math.nan, command
+    )
     assert a.min() >= -3 - BOUND_TOL and a.max() <= 3 + BOUND_TOL, a
 
 
@@ -412,8 +458,10 @@ def test_reset_follower_solves_like_a_fresh_one(bound, fresh_solutions):
         follower.reset()
         again = follower.step(observation(x0, plan_in, peak))
         if again.status != fresh.status or abs(again.u_mps2 - fresh.u_mps2) > 1e-4:
-            differences.append(describe("reset", x0, accel_pred, peak, math.nan, again)
-                               + f" | fresh: status={fresh.status} u0={fresh.u_mps2:.6f}")
+            differences.append(
+                describe("reset", x0, accel_pred, peak, math.nan, again)
+                + f" | fresh: status={fresh.status} u0={fresh.u_mps2:.6f}"
+            )
     assert not differences, "\n".join(differences)
 
 

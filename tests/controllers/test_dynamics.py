@@ -82,15 +82,16 @@ def test_prediction_matrices_are_block_lower_triangular():
     pred = prediction_matrices(discretize_zoh(follower_model(0.5), 1.0), 6)
     for row in range(6):
         for col in range(row + 1, 6):
-            assert not pred.Gamma[3 * row:3 * row + 3, col].any()
-            assert not pred.Lambda[3 * row:3 * row + 3, col].any()
+            assert not pred.Gamma[3 * row : 3 * row + 3, col].any()
+            assert not pred.Lambda[3 * row : 3 * row + 3, col].any()
 
 
 def test_step_applies_the_discrete_equation():
     model = discretize_zoh(follower_model(0.5), 1.0)
     x, u, w = np.array([1.0, -0.5, 0.2]), 0.7, -0.3
-    np.testing.assert_allclose(model.step(x, u, w),
-                               model.A @ x + model.B[:, 0] * u + model.D[:, 0] * w, rtol=1e-15)
+    np.testing.assert_allclose(
+        model.step(x, u, w), model.A @ x + model.B[:, 0] * u + model.D[:, 0] * w, rtol=1e-15
+    )
 
 
 def test_stepping_a_continuous_model_is_refused():

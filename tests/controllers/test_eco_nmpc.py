@@ -105,8 +105,9 @@ def test_braking_hdv_keeps_the_predicted_gap(leader, discrete_paper_model):
         assert command.status == STATUS_OK, (k, command.status)  # feasible all along
         assert command.plan.gap_m[1:].min() >= GAP_MIN - 1e-3, (k, command.plan.gap_m)
         assert_plan_within_bounds(command)
-        states = independent_plan_states(discrete_paper_model, [gap, v, a], command.plan.u_mps2,
-                                         preview)
+        states = independent_plan_states(
+            discrete_paper_model, [gap, v, a], command.plan.u_mps2, preview
+        )
         np.testing.assert_allclose(command.plan.gap_m, states[:, 0], atol=1e-8)
         np.testing.assert_allclose(command.plan.speed_mps, states[:, 1], atol=1e-8)
         np.testing.assert_allclose(command.plan.accel_mps2, states[:, 2], atol=1e-8)
@@ -148,8 +149,9 @@ def test_epigraph_cost_is_the_fuel_of_eq_10(leader, gap, speed, accel, preview):
     # At the optimum s_k = max(P_k, 0): the reported cost is the eq. 10 fuel of the plan [mL]
     # plus the tie-break term, and no state bound is softened.
     leader.reset()
-    command = leader.step(Observation(gap, speed, accel, float(preview[0]),
-                                      preview_speed_mps=preview))
+    command = leader.step(
+        Observation(gap, speed, accel, float(preview[0]), preview_speed_mps=preview)
+    )
     plan = command.plan
     fuel_ml = 1000.0 * float(np.sum(fuel_rate(plan.speed_mps[1:], plan.accel_mps2[1:], 0.57)))
     tiebreak = EcoNmpcParams().input_tiebreak_weight * float(np.sum(plan.u_mps2**2))

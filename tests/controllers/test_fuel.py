@@ -26,8 +26,11 @@ PSI0, PSI1, PSI2 = 1.56e-3, 8.10e-5, 1.00e-8
 
 def hand_power_kw(v_kmh: float, cd: float, a_mps2: float = 0.0, grade: float = 0.0) -> float:
     """Eq. 11 with v in km/h: R [N], P [kW]."""
-    r = (RHO / 25.92 * cd * CA_ * AF * v_kmh**2 + 9.8066 * M * L0 / 1000 * (L1 * v_kmh + L2)
-         + 9.8066 * M * grade)
+    r = (
+        RHO / 25.92 * cd * CA_ * AF * v_kmh**2
+        + 9.8066 * M * L0 / 1000 * (L1 * v_kmh + L2)
+        + 9.8066 * M * grade
+    )
     return (r + 1.04 * M * a_mps2) * v_kmh / (3600 * ETA)
 
 
@@ -57,8 +60,10 @@ def test_resistance_force_at_100_kmh():
     assert resistance_force_n(100.0 / 3.6, 0.57) == pytest.approx(aero + rolling, rel=1e-12)
 
 
-@pytest.mark.parametrize(("v_mps", "a_mps2", "grade"), [(20.0, 0.5, 0.0), (10.0, 1.5, 0.0),
-                                                         (25.0, 0.0, 0.02), (15.0, -0.1, 0.01)])
+@pytest.mark.parametrize(
+    ("v_mps", "a_mps2", "grade"),
+    [(20.0, 0.5, 0.0), (10.0, 1.5, 0.0), (25.0, 0.0, 0.02), (15.0, -0.1, 0.01)],
+)
 def test_acceleration_and_grade_terms(v_mps, a_mps2, grade):
     expected = hand_power_kw(3.6 * v_mps, 0.4, a_mps2, grade)
     assert tractive_power_kw(v_mps, a_mps2, 0.4, grade) == pytest.approx(expected, rel=1e-12)
@@ -85,8 +90,9 @@ def test_fuel_polynomial_is_the_positive_branch():
 def test_params_are_honoured():
     heavy = FuelParams(mass_kg=2 * M)
     light = FuelParams()
-    assert tractive_power_kw(20.0, 0.0, 0.57, params=heavy) > tractive_power_kw(20.0, 0.0, 0.57,
-                                                                                  params=light)
+    assert tractive_power_kw(20.0, 0.0, 0.57, params=heavy) > tractive_power_kw(
+        20.0, 0.0, 0.57, params=light
+    )
     idle = FuelParams(psi0_lps=2e-3)
     assert fuel_rate(20.0, -2.0, 0.57, params=idle) == 2e-3
 
@@ -166,8 +172,9 @@ def test_numpy_arrays_match_scalar_calls():
         for k in range(len(SPEEDS)):
             cd_k = drag_coefficient(position, float(GAPS[k]))
             assert cd[k] == pytest.approx(cd_k, rel=1e-14)
-            assert rate[k] == pytest.approx(hand_fuel_lps(hand_power_kw(3.6 * SPEEDS[k], cd_k,
-                                                                        ACCELS[k])), rel=1e-12)
+            assert rate[k] == pytest.approx(
+                hand_fuel_lps(hand_power_kw(3.6 * SPEEDS[k], cd_k, ACCELS[k])), rel=1e-12
+            )
 
 
 @pytest.mark.parametrize("sym", [ca.SX, ca.MX])
@@ -181,7 +188,8 @@ def test_casadi_symbols_give_the_same_numbers(sym, position):
     rate_ca, power_ca, cd_ca = (np.asarray(out).ravel() for out in f(SPEEDS, ACCELS, GAPS))
     cd_np = drag_coefficient(position, GAPS)
     np.testing.assert_allclose(cd_ca, cd_np, rtol=1e-14)
-    np.testing.assert_allclose(power_ca, tractive_power_kw(SPEEDS, ACCELS, cd_np), rtol=1e-12,
-                               atol=1e-12)
+    np.testing.assert_allclose(
+        power_ca, tractive_power_kw(SPEEDS, ACCELS, cd_np), rtol=1e-12, atol=1e-12
+    )
     np.testing.assert_allclose(rate_ca, fuel_rate(SPEEDS, ACCELS, cd_np), rtol=1e-12)
     assert rate_ca[-1] == PSI0  # the braking sample takes the idle branch symbolically too

@@ -24,7 +24,8 @@ def test_acceleration_matches_eq_21_by_hand():
 
 def test_free_road_and_standstill():
     assert idm_acceleration(10.0, math.inf, 10.0) == pytest.approx(
-        A_MAX * (1.0 - (10.0 / V_S) ** 4), rel=1e-12)
+        A_MAX * (1.0 - (10.0 / V_S) ** 4), rel=1e-12
+    )
     assert idm_acceleration(0.0, math.inf, 0.0) == A_MAX
     assert idm_acceleration(V_S, math.inf, V_S) == pytest.approx(0.0, abs=1e-12)
 
@@ -60,8 +61,10 @@ def test_equilibrium_gap_is_about_s0_plus_vt_at_low_speed(speed):
     assert idm_equilibrium_gap_m(speed) > S0 + speed * T_HW
 
 
-@pytest.mark.parametrize(("leader_speed", "gap0", "speed0"),
-                         [(15.0, +10.0, 15.0), (10.0, -5.0, 12.0), (25.0, +3.0, 23.0)])
+@pytest.mark.parametrize(
+    ("leader_speed", "gap0", "speed0"),
+    [(15.0, +10.0, 15.0), (10.0, -5.0, 12.0), (25.0, +3.0, 23.0)],
+)
 def test_closed_loop_settles_at_the_equilibrium_gap(leader_speed, gap0, speed0):
     dt = 0.1
     driver = IdmDriver(IdmParams(sample_time_s=dt))

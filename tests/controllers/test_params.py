@@ -31,10 +31,16 @@ def test_fuel_defaults_equal_table_1():
     assert p.psi0_lps == 1.56e-3
     assert p.psi1_lpkj == 8.10e-5
     assert p.psi2_lpkj2 == 1.00e-8  # printed "psi_3" in Table I
-    assert (p.drag_fit_first_follower.gamma1, p.drag_fit_first_follower.gamma2,
-            p.drag_fit_first_follower.gamma3) == (0.1522, 0.2111, 0.5260)
-    assert (p.drag_fit_later_followers.gamma1, p.drag_fit_later_followers.gamma2,
-            p.drag_fit_later_followers.gamma3) == (0.0726, 0.2842, 0.5794)
+    assert (
+        p.drag_fit_first_follower.gamma1,
+        p.drag_fit_first_follower.gamma2,
+        p.drag_fit_first_follower.gamma3,
+    ) == (0.1522, 0.2111, 0.5260)
+    assert (
+        p.drag_fit_later_followers.gamma1,
+        p.drag_fit_later_followers.gamma2,
+        p.drag_fit_later_followers.gamma3,
+    ) == (0.0726, 0.2842, 0.5794)
 
 
 def test_fuel_defaults_for_values_the_paper_leaves_open():
@@ -124,10 +130,14 @@ def test_non_positive_sample_time_is_refused(cls):
 @pytest.mark.parametrize(
     ("kwargs", "message"),
     [
-        (dict(u_min_mps2=5.0, u_max_mps2=4.0),
-         r"u_min_mps2 \(5\.0\) must be < u_max_mps2 \(4\.0\)"),
-        (dict(a_min_mps2=2.0, a_max_mps2=-2.0),
-         r"a_min_mps2 \(2\.0\) must be < a_max_mps2 \(-2\.0\)"),
+        (
+            dict(u_min_mps2=5.0, u_max_mps2=4.0),
+            r"u_min_mps2 \(5\.0\) must be < u_max_mps2 \(4\.0\)",
+        ),
+        (
+            dict(a_min_mps2=2.0, a_max_mps2=-2.0),
+            r"a_min_mps2 \(2\.0\) must be < a_max_mps2 \(-2\.0\)",
+        ),
         (dict(a_min_mps2=-5.0), r"input bounds must contain the acceleration bounds"),
         (dict(a_min_mps2=0.5), r"zero acceleration must lie inside"),
     ],
@@ -140,8 +150,10 @@ def test_inconsistent_actuation_limits_are_refused(kwargs, message):
 @pytest.mark.parametrize(
     ("kwargs", "message"),
     [
-        (dict(gap_min_m=50.0, gap_max_m=45.0),
-         r"gap_min_m \(50\.0\) must be < gap_max_m \(45\.0\)"),
+        (
+            dict(gap_min_m=50.0, gap_max_m=45.0),
+            r"gap_min_m \(50\.0\) must be < gap_max_m \(45\.0\)",
+        ),
         (dict(speed_min_mps=40.0), r"speed_min_mps \(40\.0\) must be < speed_max_mps \(36\.0\)"),
         (dict(gap_min_m=-1.0), r"gap_min_m must be >= 0"),
     ],

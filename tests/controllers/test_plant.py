@@ -33,12 +33,14 @@ def test_step_response_from_rest(tau, dt, u):
         t = k * dt
         assert a == pytest.approx(u * (1.0 - math.exp(-t / tau)), rel=1e-10, abs=1e-12)
         assert v == pytest.approx(u * (t - tau * (1.0 - math.exp(-t / tau))), rel=1e-10, abs=1e-12)
-        assert s == pytest.approx(u * (t**2 / 2 - tau * t + tau**2 * (1.0 - math.exp(-t / tau))),
-                                  rel=1e-10, abs=1e-12)
+        assert s == pytest.approx(
+            u * (t**2 / 2 - tau * t + tau**2 * (1.0 - math.exp(-t / tau))), rel=1e-10, abs=1e-12
+        )
 
 
-@pytest.mark.parametrize(("v0", "a0", "u"),
-                         [(20.0, 0.5, -1.0), (10.0, -1.0, 2.0), (30.0, 0.0, 0.0)])
+@pytest.mark.parametrize(
+    ("v0", "a0", "u"), [(20.0, 0.5, -1.0), (10.0, -1.0, 2.0), (30.0, 0.0, 0.0)]
+)
 def test_response_from_a_moving_state(v0, a0, u):
     tau, dt = 0.5, 0.1
     plant = TruckPlant(VehicleParams(tau_s=tau), dt)
@@ -56,8 +58,9 @@ def test_one_long_step_equals_many_short_ones():
     for _ in range(10):
         state = short.step(v, a, 1.2)
         v, a, s = state.speed_mps, state.accel_mps2, s + state.distance_m
-    np.testing.assert_allclose((long_step.distance_m, long_step.speed_mps, long_step.accel_mps2),
-                               (s, v, a), rtol=1e-12)
+    np.testing.assert_allclose(
+        (long_step.distance_m, long_step.speed_mps, long_step.accel_mps2), (s, v, a), rtol=1e-12
+    )
 
 
 def test_coasting_holds_speed():
@@ -97,8 +100,11 @@ def test_pulling_away_from_rest_after_a_stop():
     stopped = plant.step(0.0, 0.0, -4.0)
     moving = plant.step(stopped.speed_mps, stopped.accel_mps2, 1.0)
     assert moving.speed_mps > 0.0 and moving.accel_mps2 > 0.0
-    np.testing.assert_allclose((moving.distance_m, moving.speed_mps, moving.accel_mps2),
-                               exact(0.1, 0.0, 0.0, 1.0, 0.5), rtol=1e-10)
+    np.testing.assert_allclose(
+        (moving.distance_m, moving.speed_mps, moving.accel_mps2),
+        exact(0.1, 0.0, 0.0, 1.0, 0.5),
+        rtol=1e-10,
+    )
 
 
 def test_outputs_are_python_floats():

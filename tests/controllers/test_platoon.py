@@ -36,9 +36,13 @@ class RecordingController:
         self.calls.append(self.name)
         self.observations.append(observation)
         k = len(self.plans)
-        plan = Plan(u_mps2=np.full(N, k), accel_mps2=np.zeros(N + 1),
-                    speed_mps=np.full(N + 1, 10.0 + k), gap_m=np.full(N + 1, 5.0),
-                    spacing_error_m=np.full(N + 1, 0.1 * k))
+        plan = Plan(
+            u_mps2=np.full(N, k),
+            accel_mps2=np.zeros(N + 1),
+            speed_mps=np.full(N + 1, 10.0 + k),
+            gap_m=np.full(N + 1, 5.0),
+            spacing_error_m=np.full(N + 1, 0.1 * k),
+        )
         self.plans.append(plan)
         return Command(u_mps2=float(k), plan=plan)
 
@@ -47,8 +51,15 @@ class RecordingController:
 
 
 def measurements(n: int, leader_gap: float = 25.0, gap: float = 5.0, speed: float = 20.0):
-    return [TruckMeasurement(leader_gap if i == 0 else gap + 0.5 * i, speed - 0.1 * i, 0.01 * i,
-                             speed - 0.1 * (i - 1) if i else speed) for i in range(n)]
+    return [
+        TruckMeasurement(
+            leader_gap if i == 0 else gap + 0.5 * i,
+            speed - 0.1 * i,
+            0.01 * i,
+            speed - 0.1 * (i - 1) if i else speed,
+        )
+        for i in range(n)
+    ]
 
 
 # --- registry --------------------------------------------------------------------------------
@@ -66,7 +77,8 @@ def test_build_eco(n_trucks):
     followers = platoon.controllers[1:]
     assert all(isinstance(c, DmpcFollower) for c in followers)
     assert [c.spacing_bound for c in followers] == (
-        [SpacingBound.FIRST_FOLLOWER] + [SpacingBound.STRING] * (n_trucks - 2))[:n_trucks - 1]
+        [SpacingBound.FIRST_FOLLOWER] + [SpacingBound.STRING] * (n_trucks - 2)
+    )[: n_trucks - 1]
     assert platoon.sample_time_s == 1.0
     assert platoon.desired_gap_m == 5.0
 
@@ -78,7 +90,8 @@ def test_build_dmpc(n_trucks):
     assert all(isinstance(c, DmpcFollower) for c in platoon.controllers)
     # The baseline leader follows the HDV with the follower-1 bound (-d_m).
     expected = [SpacingBound.FIRST_FOLLOWER] * min(n_trucks, 2) + [SpacingBound.STRING] * (
-        n_trucks - 2)
+        n_trucks - 2
+    )
     assert [c.spacing_bound for c in platoon.controllers] == expected
 
 
@@ -95,8 +108,10 @@ def test_build_idm(n_trucks):
 def test_built_platoons_step_at_equilibrium(strategy, n_trucks):
     platoon = build_platoon(strategy, n_trucks)
     gap = 5.0 if strategy != "idm" else 53.6  # IDM: s0 + vT at 20 m/s
-    ms = [TruckMeasurement(25.0 if i == 0 and strategy == "eco" else gap, 20.0, 0.0, 20.0)
-          for i in range(n_trucks)]
+    ms = [
+        TruckMeasurement(25.0 if i == 0 and strategy == "eco" else gap, 20.0, 0.0, 20.0)
+        for i in range(n_trucks)
+    ]
     commands = platoon.step(ms, np.full(N + 1, 20.0))
     assert len(commands) == n_trucks
     assert all(c.status == STATUS_OK for c in commands)
@@ -104,8 +119,9 @@ def test_built_platoons_step_at_equilibrium(strategy, n_trucks):
 
 
 def test_params_reach_the_controllers():
-    params = PlatoonParams(dmpc=DmpcParams(desired_gap_m=8.0, input_weight=3.0),
-                           idm=IdmParams(time_headway_s=1.5))
+    params = PlatoonParams(
+        dmpc=DmpcParams(desired_gap_m=8.0, input_weight=3.0), idm=IdmParams(time_headway_s=1.5)
+    )
     dmpc = build_platoon("dmpc", 2, params)
     assert dmpc.desired_gap_m == 8.0
     assert all(c.params.input_weight == 3.0 for c in dmpc.controllers)
@@ -154,7 +170,11 @@ def test_serial_step_passes_each_plan_to_the_next_truck():
         assert obs.predecessor_plan is commands[i - 1].plan  # follower i-1's plan of this instant
         assert obs.preview_speed_mps is None
         assert (obs.gap_m, obs.speed_mps, obs.accel_mps2, obs.predecessor_speed_mps) == (
-            ms[i].gap_m, ms[i].speed_mps, ms[i].accel_mps2, ms[i].predecessor_speed_mps)
+            ms[i].gap_m,
+            ms[i].speed_mps,
+            ms[i].accel_mps2,
+            ms[i].predecessor_speed_mps,
+        )
         if i == 1:
             assert math.isnan(obs.predecessor_spacing_error_m)  # the leader has no spacing error
         else:
@@ -186,8 +206,9 @@ def test_measurement_count_must_match():
 
 def test_trucks_must_share_the_control_period():
     with pytest.raises(ValueError, match="one control period"):
-        PlatoonController([RecordingController("a", [], 1.0), RecordingController("b", [], 0.5)],
-                          5.0)
+        PlatoonController(
+            [RecordingController("a", [], 1.0), RecordingController("b", [], 0.5)], 5.0
+        )
 
 
 def test_empty_controller_list_is_refused():

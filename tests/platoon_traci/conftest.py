@@ -20,7 +20,12 @@ def sumo_runs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, tuple[dict,
     runs = {}
     for strategy in ("eco", "dmpc", "idm", "sumo"):
         out = tmp_path_factory.mktemp(f"run_{strategy}")
-        outcome = run_scenario(ScenarioParams(strategy=strategy, duration_s=SHORT_RUN_S),
-                               PlatoonParams(), out, world_kind="sumo", quiet=True)
+        outcome = run_scenario(
+            ScenarioParams(strategy=strategy, duration_s=SHORT_RUN_S),
+            PlatoonParams(),
+            out,
+            world_kind="sumo",
+            quiet=True,
+        )
         runs[strategy] = (outcome.summary, pd.read_csv(Path(out) / "trajectories.csv"))
     return runs

@@ -62,8 +62,9 @@ class _no_exit:
 def test_unwritable_output_folder(tmp_path, capsys):
     blocker = tmp_path / "file"
     blocker.write_text("")
-    code = main(["run", "--quiet", "--duration", "1", "--world", "ideal",
-                 "--out", str(blocker / "sub")])
+    code = main(
+        ["run", "--quiet", "--duration", "1", "--world", "ideal", "--out", str(blocker / "sub")]
+    )
     err = capsys.readouterr().err.strip().splitlines()
     assert code != 0 and len(err) == 1 and "cannot write" in err[0]
 
@@ -72,8 +73,12 @@ def test_unwritable_output_folder(tmp_path, capsys):
 def test_entry_point_runs_and_reports(tmp_path):
     """The installed console script, as a user runs it (a separate process)."""
     exe = Path(sys.executable).with_name("platoon")
-    result = subprocess.run([str(exe), "run", "--duration", "20", "--quiet", "--out",
-                             str(tmp_path)], capture_output=True, text=True, timeout=120)
+    result = subprocess.run(
+        [str(exe), "run", "--duration", "20", "--quiet", "--out", str(tmp_path)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert result.returncode == 0, result.stderr
     assert result.stderr == ""
     assert "total" in result.stdout and "qpOASES" not in result.stdout

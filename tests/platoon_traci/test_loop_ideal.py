@@ -13,8 +13,13 @@ from platoon_traci.scenario import ScenarioParams
 @pytest.fixture(scope="module", params=["eco", "dmpc", "idm"])
 def ideal_run(request, tmp_path_factory):
     out = tmp_path_factory.mktemp(f"ideal_{request.param}")
-    outcome = run_scenario(ScenarioParams(strategy=request.param, duration_s=60.0),
-                           PlatoonParams(), out, world_kind="ideal", quiet=True)
+    outcome = run_scenario(
+        ScenarioParams(strategy=request.param, duration_s=60.0),
+        PlatoonParams(),
+        out,
+        world_kind="ideal",
+        quiet=True,
+    )
     return outcome.summary, pd.read_csv(out / "trajectories.csv")
 
 

@@ -51,7 +51,8 @@ def test_fuel_is_the_integral_of_the_rate(sumo_runs, strategy):
         np.testing.assert_allclose(truck["fuel_l"], integral, rtol=1e-6)
         assert summary["fuel_l"][vid] == pytest.approx(integral[-1], rel=1e-6)
     assert summary["fuel_l"]["total"] == pytest.approx(
-        sum(v for k, v in summary["fuel_l"].items() if k != "total"))
+        sum(v for k, v in summary["fuel_l"].items() if k != "total")
+    )
 
 
 @pytest.mark.parametrize("strategy", STRATEGIES)
@@ -59,8 +60,12 @@ def test_gaps_consistent_with_positions_and_lengths(sumo_runs, strategy):
     _, frame = sumo_runs[strategy]
     pos = frame.pivot(index="time_s", columns="index", values="pos_m")
     gap = frame.pivot(index="time_s", columns="index", values="gap_m")
-    lengths = {-1: ScenarioParams().hdv_length_m, 0: TRUCK_LENGTH_M, 1: TRUCK_LENGTH_M,
-               2: TRUCK_LENGTH_M}
+    lengths = {
+        -1: ScenarioParams().hdv_length_m,
+        0: TRUCK_LENGTH_M,
+        1: TRUCK_LENGTH_M,
+        2: TRUCK_LENGTH_M,
+    }
     for i in range(0, 4):
         expected = pos[i - 1] - lengths[i - 1] - pos[i]
         # The CSV keeps 9 significant digits: 1e-5 m at 16 km.
@@ -89,9 +94,12 @@ def test_multi_edge_network_with_its_own_demand(tmp_path):
     """merge_3km: six edges, internal junction lanes, an on-ramp with its own traffic."""
     scenario_dir = paths.scenario_dir("merge_3km")
     scenario = ScenarioParams(
-        strategy="eco", duration_s=150.0, network_path=str(scenario_dir / "merge.net.xml"),
+        strategy="eco",
+        duration_s=150.0,
+        network_path=str(scenario_dir / "merge.net.xml"),
         route_edges=("m0", "m1", "m2", "m3", "m4", "m5"),
-        traffic_paths=(str(scenario_dir / "demand.rou.xml"),))
+        traffic_paths=(str(scenario_dir / "demand.rou.xml"),),
+    )
     outcome = run_scenario(scenario, PlatoonParams(), tmp_path, world_kind="sumo", quiet=True)
     frame = pd.read_csv(tmp_path / "trajectories.csv")
     summary = outcome.summary
