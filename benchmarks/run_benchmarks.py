@@ -10,11 +10,9 @@ from __future__ import annotations
 
 import argparse
 import cProfile
-import io
 import json
 import platform
 import pstats
-import resource
 import subprocess
 import sys
 import tempfile
@@ -93,22 +91,58 @@ def ipopt_reference(results: dict) -> None:
     results["ipopt_reference"] = out
 
 
+REPEATS = 3
+"""Runs of each strategy for the wall-time ratio (the median is reported)."""
+
+PROFILE_PARTS = {
+    "SUMO simulationStep": ("simulation_step", "tottime"),
+    "Eco-NMPC leader step": ("eco_nmpc.py", "step"),
+    "DMPC follower steps": ("dmpc.py", "step"),
+    "reading SUMO (snapshot)": ("sumo_world.py", "snapshot"),
+    "commanding SUMO": ("sumo_world.py", "command"),
+    "truck plant": ("plant.py", "step"),
+    "recording": ("records.py", "record"),
+    "fuel model over the record": ("loop.py", "apply_fuel_model"),
+}
+
+
+def _profile_breakdown(stats: pstats.Stats) -> dict[str, float]:
+    """Cumulative seconds of the main parts of the step loop."""
+    out = {}
+    for label, (where, name) in PROFILE_PARTS.items():
+        total = 0.0
+        for (filename, _, function), (_, _, tottime, cumtime, _) in stats.stats.items():
+            if name == "tottime" and where in function:
+                total += tottime
+            elif filename.endswith(where) and function == name:
+                total += cumtime
+        out[label] = total
+    loop = [
+        cum
+        for (f, _, fn), (_, _, _, cum, _) in stats.stats.items()
+        if f.endswith("loop.py") and fn == "run_loop"
+    ]
+    out["step loop in total"] = loop[0] if loop else float("nan")
+    return out
+
+
 def sumo_overhead(results: dict) -> None:
     """Whole default run (US06, background traffic, 0.1 s): eco against the sumo strategy."""
-    walls = {}
-    for strategy in ("sumo", "eco"):
-        summary, _ = _run(strategy, "sumo")
-        walls[strategy] = summary["wall_time_s"]
+    runs: dict[str, list[float]] = {"sumo": [], "eco": []}
+    for _ in range(REPEATS):  # alternate, so that machine noise hits both alike
+        for strategy in runs:
+            summary, _ = _run(strategy, "sumo")
+            runs[strategy].append(summary["wall_time_s"])
+    walls = {strategy: float(np.median(times)) for strategy, times in runs.items()}
     profiler = cProfile.Profile()
     profiler.enable()
     _run("eco", "sumo")
     profiler.disable()
-    stream = io.StringIO()
-    pstats.Stats(profiler, stream=stream).sort_stats("tottime").print_stats(12)
+    breakdown = _profile_breakdown(pstats.Stats(profiler))
     results["sumo_overhead"] = {
         "wall_s": walls,
         "ratio_eco_over_sumo": walls["eco"] / walls["sumo"],
-        "profile_top_tottime": stream.getvalue().splitlines()[:40],
+        "profile_s": breakdown,
     }
 
 
@@ -131,12 +165,26 @@ def long_platoons(results: dict, sizes: tuple[int, ...], duration_s: float) -> N
     results["long_platoons"] = rows
 
 
+MEASURE_PEAK_RSS = """
+import sys
+from platoon_traci.cli import main
+main(["run", "--quiet", "--out", sys.argv[1]])
+# VmHWM: the peak resident set of this program (reset by exec, unlike ru_maxrss).
+status = open("/proc/self/status").read().split("VmHWM:")[1].split()
+print(int(status[0]))
+"""
+
+
 def memory(results: dict) -> None:
-    """Peak RSS of the default `platoon run` in a child process."""
-    exe = Path(sys.executable).with_name("platoon")
+    """Peak RSS of the default `platoon run` (US06, SUMO, eco) in a child process."""
     with tempfile.TemporaryDirectory() as tmp:
-        subprocess.run([str(exe), "run", "--quiet", "--out", tmp], check=True, capture_output=True)
-    peak_kb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+        child = subprocess.run(
+            [sys.executable, "-c", MEASURE_PEAK_RSS, tmp],
+            check=True,
+            capture_output=True,
+            text=True,
+        )
+    peak_kb = int(child.stdout.strip().splitlines()[-1])
     results["memory"] = {"default_run_peak_rss_mb": peak_kb / 1024.0}
 
 
@@ -176,9 +224,15 @@ def _print_table(results: dict) -> None:
         line("platoon fuel ratio SQP / IPOPT", f"{r['total_fuel_ratio_sqp_over_ipopt']:.5f}")
     r = results.get("sumo_overhead")
     if r:
-        print("whole default run in SUMO (US06, background traffic, step 0.1 s):")
+        print(
+            f"whole default run in SUMO (US06, background traffic, step 0.1 s), "
+            f"median of {REPEATS}:"
+        )
         line("wall time sumo / eco [s]", f"{r['wall_s']['sumo']:.2f} / {r['wall_s']['eco']:.2f}")
         line("ratio eco / sumo", f"{r['ratio_eco_over_sumo']:.2f}")
+        print("  where the time goes in the eco run (cProfile, cumulative seconds):")
+        for part, seconds in r["profile_s"].items():
+            line(f"  {part}", f"{seconds:.2f}")
     r = results.get("long_platoons")
     if r:
         print("long platoons (eco, ideal road):")

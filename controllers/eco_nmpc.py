@@ -149,7 +149,6 @@ class EcoNmpcLeader:
         self.solver_name = solver
         with _stdout_silenced():
             self._solver = ca.nlpsol("eco_nmpc", solver, nlp, options)
-        self._power = ca.Function("power", [decision, x0, hdv_speed], [power])
 
         inf, lim = math.inf, p.limits
         self._lbx = np.concatenate([np.full(N, lim.u_min_mps2), np.zeros(3 * N)])
