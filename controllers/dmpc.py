@@ -24,7 +24,6 @@ from controllers.interface import (
     Command,
     Observation,
     Plan,
-    interval_mean_accel,
 )
 from controllers.params import DmpcParams, VehicleParams
 
@@ -144,7 +143,15 @@ class DmpcFollower:
         stage_weights = [self.Q] * (N - 1) + [self.Q + self.terminal_Q]
         self._Qbar = scipy.linalg.block_diag(*stage_weights)
         hessian_u = 2.0 * (Gamma.T @ self._Qbar @ Gamma + p.input_weight * np.eye(N))
-        self._GtQ2 = 2.0 * Gamma.T @ self._Qbar
+        # Everything a step needs from (x0, predecessor speeds) is affine in them: one product
+        # gives the linear cost, the acceleration and spacing-error offsets, and the free
+        # response. The disturbance is the interval-mean acceleration diff(speeds) / Ts.
+        differences = (np.eye(N + 1, k=1) - np.eye(N + 1))[:N] / p.sample_time_s
+        free_map = np.hstack([self.prediction.Phi, self.prediction.Lambda @ differences])
+        self._affine = np.vstack(
+            [2.0 * Gamma.T @ self._Qbar @ free_map, free_map[2::3], free_map[0::3], free_map]
+        )
+        self._affine_input = np.empty(N + 4)
 
         # z = [U (N), slack (N)]; rows: u bounds, a bounds, error lower, error upper, slack >= 0.
         select_error = Gamma[0::3]
@@ -197,17 +204,6 @@ class DmpcFollower:
 
     # --- helpers -------------------------------------------------------------------------
 
-    def _free_response(self, x0: np.ndarray, disturbance: np.ndarray) -> np.ndarray:
-        return self.prediction.Phi @ x0 + self.prediction.Lambda @ disturbance
-
-    def _fill_bounds(self, free: np.ndarray, error_min_m: float, error_max_m: float) -> None:
-        lim, N, inf = self.params.limits, self.params.horizon_steps, self._qp.infinity
-        lo, hi = self._lower, self._upper
-        lo[N : 2 * N] = lim.a_min_mps2 - free[2::3]
-        hi[N : 2 * N] = lim.a_max_mps2 - free[2::3]
-        lo[2 * N : 3 * N] = max(error_min_m, -inf) - free[0::3]
-        hi[3 * N : 4 * N] = min(error_max_m, inf) - free[0::3]
-
     def spacing_error_bounds(self, observation: Observation) -> tuple[float, float]:
         """Bounds of eq. 18 for this step [m]; updates the predecessor's running peak."""
         p = self.params
@@ -237,21 +233,27 @@ class DmpcFollower:
     # --- the step ------------------------------------------------------------------------
 
     def step(self, observation: Observation) -> Command:
+        started = time.perf_counter()
         p, N = self.params, self.params.horizon_steps
+        lim, inf = p.limits, self._qp.infinity
         x0 = self.state(observation)
         predecessor_speeds = observation.predecessor_speed_profile(N)
-        disturbance = interval_mean_accel(predecessor_speeds, p.sample_time_s)
         error_min, error_max = self.spacing_error_bounds(observation)
 
-        started = time.perf_counter()
-        free = self._free_response(x0, disturbance)
-        self._fill_bounds(free, error_min, error_max)
-        self._q[:N] = self._GtQ2 @ free
+        z = self._affine_input
+        z[:3], z[3:] = x0, predecessor_speeds
+        product = self._affine @ z
+        self._q[:N] = product[:N]
+        accel_free, error_free, free = product[N : 2 * N], product[2 * N : 3 * N], product[3 * N :]
+        lo, hi = self._lower, self._upper
+        lo[N : 2 * N] = lim.a_min_mps2 - accel_free
+        hi[N : 2 * N] = lim.a_max_mps2 - accel_free
+        lo[2 * N : 3 * N] = max(error_min, -inf) - error_free
+        hi[3 * N : 4 * N] = min(error_max, inf) - error_free
         warm = None
         if self._previous_u is not None:
             warm = np.concatenate([self._previous_u[1:], self._previous_u[-1:], np.zeros(N)])
-        x, solved, iterations = self._qp.solve(self._q, self._lower, self._upper, warm)
-        solve_time = time.perf_counter() - started
+        x, solved, iterations = self._qp.solve(self._q, lo, hi, warm)
 
         if solved:
             u = np.clip(x[:N], p.limits.u_min_mps2, p.limits.u_max_mps2)
@@ -274,7 +276,7 @@ class DmpcFollower:
             float(u[0]),
             plan,
             status,
-            solve_time,
+            time.perf_counter() - started,
             violation,
             iterations,
             {"spacing_error_bounds_m": (error_min, error_max)},

@@ -221,6 +221,7 @@ class EcoNmpcLeader:
         return np.concatenate([u, np.maximum(power, 0.0), gap_slack, speed_slack])
 
     def step(self, observation: Observation) -> Command:
+        started = time.perf_counter()
         if observation.preview_speed_mps is None:
             raise ValueError(
                 "EcoNmpcLeader.step needs observation.preview_speed_mps (the HDV speed at k..k+N)"
@@ -228,7 +229,6 @@ class EcoNmpcLeader:
         p, N = self.params, self.params.horizon_steps
         x0 = self.state(observation)
         hdv_speed = interval_mean_speed(observation.predecessor_speed_profile(N))
-        started = time.perf_counter()
         guess = self._initial_guess(x0, hdv_speed)
         result = self._solver(
             p=np.concatenate([x0, hdv_speed]),
@@ -238,7 +238,6 @@ class EcoNmpcLeader:
             ubg=self._ubg,
             **guess,
         )
-        solve_time = time.perf_counter() - started
         stats = self._solver.stats()
         solution = np.asarray(result["x"]).ravel()
         if self._converged(stats, result, solution):
@@ -254,11 +253,12 @@ class EcoNmpcLeader:
             violation = float(self._feasible_slacks(u, x0, hdv_speed)[2 * N :].max(initial=0.0))
             status = STATUS_FALLBACK
         self._previous_u = u
+        plan = self._plan(x0, u, hdv_speed)
         return Command(
             float(u[0]),
-            self._plan(x0, u, hdv_speed),
+            plan,
             status,
-            solve_time,
+            time.perf_counter() - started,
             violation,
             int(stats.get("iter_count", 0)),
             {

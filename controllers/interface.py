@@ -92,7 +92,7 @@ class Command:
     status: str = STATUS_OK
     """One of ``STATUS_OK``, ``STATUS_SOFTENED``, ``STATUS_FALLBACK``."""
     solve_time_s: float = 0.0
-    """Wall time of the solve [s]."""
+    """Wall time of the whole step, Python overhead included [s]."""
     constraint_violation_m: float = 0.0
     """Largest violation of a softened state bound [m or m/s]."""
     iterations: int = 0
