@@ -29,6 +29,8 @@ from platoon_traci.run import run_scenario
 from platoon_traci.scenario import ScenarioParams
 
 RESULTS = Path(__file__).with_name("results.json")
+REPEATS = 3
+"""Repetitions of each timed run; the median is reported."""
 
 
 def _run(
@@ -52,16 +54,26 @@ def _solve_times_ms(frame: pd.DataFrame, index_filter) -> np.ndarray:
 
 
 def controller_loop(results: dict) -> None:
-    """Controller-only closed loop over US06 (ideal road, no SUMO) for eco and dmpc."""
+    """Controller-only closed loop over US06 (ideal road, no SUMO) for eco and dmpc.
+
+    Timing figures are the median over REPEATS runs of each run's median (or p99): a shared VM
+    moves single runs by tens of percent.
+    """
     for strategy in ("eco", "dmpc"):
-        summary, frame = _run(strategy, "ideal")
-        leader = _solve_times_ms(frame, lambda i: i == 0)
-        followers = _solve_times_ms(frame, lambda i: i >= 1)
+        figures: dict[str, list[float]] = {}
+        for _ in range(REPEATS):
+            summary, frame = _run(strategy, "ideal")
+            leader = _solve_times_ms(frame, lambda i: i == 0)
+            followers = _solve_times_ms(frame, lambda i: i >= 1)
+            for name, value in (
+                ("leader_solve_ms_median", np.median(leader)),
+                ("leader_solve_ms_p99", np.percentile(leader, 99)),
+                ("follower_step_us_median", 1e3 * np.median(followers)),
+                ("follower_step_us_p99", 1e3 * np.percentile(followers, 99)),
+            ):
+                figures.setdefault(name, []).append(float(value))
         results[f"loop_{strategy}"] = {
-            "leader_solve_ms_median": float(np.median(leader)),
-            "leader_solve_ms_p99": float(np.percentile(leader, 99)),
-            "follower_qp_us_median": float(1e3 * np.median(followers)),
-            "follower_qp_us_p99": float(1e3 * np.percentile(followers, 99)),
+            **{name: float(np.median(values)) for name, values in figures.items()},
             "fuel_l": summary["fuel_l"],
             "linf_spacing_error_m": summary["linf_spacing_error_m"],
             "solver_failures": summary["solver_failures"],
@@ -90,9 +102,6 @@ def ipopt_reference(results: dict) -> None:
     )
     results["ipopt_reference"] = out
 
-
-REPEATS = 3
-"""Runs of each strategy for the wall-time ratio (the median is reported)."""
 
 PROFILE_PARTS = {
     "SUMO simulationStep": ("simulation_step", "tottime"),
@@ -202,8 +211,8 @@ def _print_table(results: dict) -> None:
                 f"{r['leader_solve_ms_median']:.3f} / {r['leader_solve_ms_p99']:.3f}",
             )
             line(
-                "follower QP median / p99 [us]",
-                f"{r['follower_qp_us_median']:.0f} / {r['follower_qp_us_p99']:.0f}",
+                "follower step (QP + Python) median / p99 [us]",
+                f"{r['follower_step_us_median']:.0f} / {r['follower_step_us_p99']:.0f}",
             )
             line("fuel per truck [L]", ", ".join(f"{k} {v:.3f}" for k, v in r["fuel_l"].items()))
             line(

@@ -173,6 +173,13 @@ class EcoNmpcLeader:
                 np.full(N, lim.a_max_mps2),
             ]
         )
+        # Converted once: CasADi would turn each numpy bound into a DM at every call.
+        self._bounds = {
+            "lbx": ca.DM(self._lbx),
+            "ubx": ca.DM(self._ubx),
+            "lbg": ca.DM(self._lbg),
+            "ubg": ca.DM(self._ubg),
+        }
         with _stdout_silenced():
             # A solve that needs QP iterations, so that qpOASES is instantiated here.
             warm_up = np.concatenate(
@@ -232,10 +239,7 @@ class EcoNmpcLeader:
         guess = self._initial_guess(x0, hdv_speed)
         result = self._solver(
             p=np.concatenate([x0, hdv_speed]),
-            lbx=self._lbx,
-            ubx=self._ubx,
-            lbg=self._lbg,
-            ubg=self._ubg,
+            **self._bounds,
             **guess,
         )
         stats = self._solver.stats()
