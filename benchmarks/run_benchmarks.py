@@ -172,6 +172,16 @@ def long_platoons(results: dict, sizes: tuple[int, ...], duration_s: float) -> N
         if n == 25:
             rows[n]["linf_spacing_error_m"] = summary["linf_spacing_error_m"]
     results["long_platoons"] = rows
+    # The same 25 trucks with a 1 mm floor on the eq. 18 bound (almost eq. 18 as printed).
+    base = PlatoonParams()
+    tight = replace(base, dmpc=replace(base.dmpc, string_bound_floor_m=1e-3))
+    summary, _ = _run("eco", "ideal", tight, n_trucks=25, duration_s=duration_s)
+    linf = list(summary["linf_spacing_error_m"].values())
+    results["long_platoons_tight_string_bound"] = {
+        "string_bound_floor_m": 1e-3,
+        "linf_nonincreasing": bool(np.all(np.diff(linf) <= 1e-6)),
+        "linf_spacing_error_m": summary["linf_spacing_error_m"],
+    }
 
 
 MEASURE_PEAK_RSS = """
@@ -254,6 +264,13 @@ def _print_table(results: dict) -> None:
         if 25 in r:
             values = list(r[25]["linf_spacing_error_m"].values())
             line("N = 25: L-inf per follower [m]", " ".join(f"{v:.3f}" for v in values))
+        tight = results.get("long_platoons_tight_string_bound")
+        if tight:
+            values = list(tight["linf_spacing_error_m"].values())
+            line(
+                "N = 25, 1 mm eq. 18 floor: L-inf non-increasing, per follower [m]",
+                f"{tight['linf_nonincreasing']}: " + " ".join(f"{v:.3f}" for v in values),
+            )
     r = results.get("memory")
     if r:
         line("default run peak RSS [MB]", f"{r['default_run_peak_rss_mb']:.0f}")

@@ -228,10 +228,13 @@ class DmpcParams:
     """d_m: follower 1 keeps its spacing error >= -d_m [m]."""
     first_follower_error_max_m: float = math.inf
     """Upper spacing-error bound of follower 1 [m]. OPEN CHOICE: eq. 18 gives none."""
-    string_bound_floor_m: float = 1e-3
-    """Smallest half-width of the eq. 18 bound of followers i > 1 [m]. OPEN CHOICE: a numerical
-    floor; at the start of a trip the running maximum is 0 and the bound would be an equality,
-    on which ADMM converges slowly."""
+    string_bound_floor_m: float = 0.3
+    """Smallest half-width of the eq. 18 bound of followers i > 1 [m]. OPEN CHOICE: at the start
+    of a trip the running maximum is 0, and a bound tighter than the errors the launch causes
+    makes long platoons amplify accelerations (with a 1 mm floor, 25 trucks lose the ordered
+    L-infinity norms after follower 15); the paper's three followers exceed 0.3 m in the first
+    launch, so their results do not change (`benchmarks/run_benchmarks.py`). 0 is eq. 18 as
+    printed."""
     state_weights: tuple[float, float, float] = (1.0, 1.0, 1.0)
     """beta_1..3: diagonal of Q on (spacing error [m], speed error [m/s], acceleration [m/s^2])."""
     input_weight: float = 2.0

@@ -274,8 +274,11 @@ def classify(bound, rows, discrete_paper_model):
     margins = []
     for x0, _, peak, plan_in, command in rows:
         error_min, error_max = command.info["spacing_error_bounds_m"]
-        expected = (-3.0, math.inf) if bound is SpacingBound.FIRST_FOLLOWER else (-peak, peak)
-        assert (error_min, error_max) == pytest.approx(expected, abs=1e-3)  # 1e-3: a floor
+        half_width = max(peak, DmpcParams().string_bound_floor_m)
+        expected = (
+            (-3.0, math.inf) if bound is SpacingBound.FIRST_FOLLOWER else (-half_width, half_width)
+        )
+        assert (error_min, error_max) == pytest.approx(expected, abs=1e-12)
         margins.append(pred.hard_margin(x0, np.diff(plan_in.speed_mps) / TS, error_min, error_max))
     return margins
 
@@ -339,12 +342,13 @@ def test_predicted_errors_respect_the_bounds_when_feasible(discrete_paper_model)
 def test_infeasible_start_is_softened_and_reported(discrete_paper_model):
     # Eq. 18 at the start of a trip: the predecessor's peak is 0, the error is not.
     x0 = np.array([0.5, 0.0, 0.0])
-    least = -IndependentPrediction(discrete_paper_model).hard_margin(x0, np.zeros(N), -1e-3, 1e-3)
-    assert least > 0.1  # the hard problem is infeasible, floor or not
-    follower = DmpcFollower(spacing_bound=SpacingBound.STRING)
+    least = -IndependentPrediction(discrete_paper_model).hard_margin(x0, np.zeros(N), 0.0, 0.0)
+    assert least > 0.1  # the hard problem is infeasible
+    # Eq. 18 as printed: no floor, so the bound is (0, 0).
+    params = DmpcParams(string_bound_floor_m=0.0)
+    follower = DmpcFollower(params, spacing_bound=SpacingBound.STRING)
     command = follower.step(observation(x0, predecessor_plan(0.0), 0.0))
-    # Eq. 18 gives (0, 0); a numerical floor of up to 1 mm on the half-width is allowed.
-    assert command.info["spacing_error_bounds_m"] == pytest.approx((0.0, 0.0), abs=1e-3)
+    assert command.info["spacing_error_bounds_m"] == (0.0, 0.0)
     assert command.status == STATUS_SOFTENED
     assert command.constraint_violation_m >= least - 1e-4
     assert command.constraint_violation_m <= 0.5 + 1e-4  # no worse than doing nothing
@@ -354,7 +358,8 @@ def test_infeasible_start_is_softened_and_reported(discrete_paper_model):
 
 
 def test_string_bound_is_the_running_max_of_the_predecessor_error():
-    follower = DmpcFollower(spacing_bound=SpacingBound.STRING)
+    # Eq. 18 as printed (no floor), so that the running maximum is seen from 0.
+    follower = DmpcFollower(DmpcParams(string_bound_floor_m=0.0), spacing_bound=SpacingBound.STRING)
 
     def bounds(measured: float, predicted_next: float | None):
         errors = (
@@ -375,7 +380,7 @@ def test_string_bound_is_the_running_max_of_the_predecessor_error():
 
 
 def test_string_bound_direct_call_matches_the_running_max():
-    follower = DmpcFollower(spacing_bound=SpacingBound.STRING)
+    follower = DmpcFollower(DmpcParams(string_bound_floor_m=0.0), spacing_bound=SpacingBound.STRING)
     rng = np.random.default_rng(5)
     measured = rng.normal(scale=1.0, size=25)
     predicted = rng.normal(scale=1.0, size=25)
@@ -476,3 +481,12 @@ def test_direct_osqp_kernel_matches_the_public_wrapper(bound):
         a, b = fast.step(obs), reference.step(obs)
         assert a.status == b.status
         np.testing.assert_allclose(a.plan.u_mps2, b.plan.u_mps2, atol=1e-12)
+
+
+def test_string_bound_floor_applies_while_the_predecessor_peak_is_smaller():
+    floor = DmpcParams().string_bound_floor_m
+    follower = DmpcFollower(spacing_bound=SpacingBound.STRING)
+    command = follower.step(observation((0.0, 0.0, 0.0), predecessor_plan(0.0), 0.05))
+    assert command.info["spacing_error_bounds_m"] == (-floor, floor)
+    command = follower.step(observation((0.0, 0.0, 0.0), predecessor_plan(0.0), 2 * floor))
+    assert command.info["spacing_error_bounds_m"] == (-2 * floor, 2 * floor)
