@@ -517,26 +517,18 @@ def grid_notes(names: Iterable[str]) -> str:
     return ("Sensitivity grid:\n\n" + "\n".join(lines) + "\n") if lines else ""
 
 
+def _git(root: Path, *args: str) -> str:
+    return subprocess.run(
+        ["git", *args], cwd=root, capture_output=True, text=True, timeout=10, check=True
+    ).stdout
+
+
 def _code_version() -> str:
     """``git <short hash>`` of the source tree, ``+ uncommitted changes`` when dirty."""
     root = Path(__file__).resolve().parent.parent
     try:
-        head = subprocess.run(
-            ["git", "rev-parse", "--short", "HEAD"],
-            cwd=root,
-            capture_output=True,
-            text=True,
-            timeout=10,
-            check=True,
-        ).stdout
-        dirty = subprocess.run(
-            ["git", "status", "--porcelain", "--untracked-files=no"],
-            cwd=root,
-            capture_output=True,
-            text=True,
-            timeout=10,
-            check=True,
-        ).stdout
+        head = _git(root, "rev-parse", "--short", "HEAD")
+        dirty = _git(root, "status", "--porcelain", "--untracked-files=no")
     except (OSError, subprocess.SubprocessError):
         return "an unknown revision (no git)"
     return f"git {head.strip()}" + (" + uncommitted changes" if dirty.strip() else "")
