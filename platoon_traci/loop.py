@@ -84,12 +84,14 @@ def run_loop(
             snaps[i - 1].pos_m - snaps[i - 1].length_m - snaps[i].pos_m
             for i in range(1, n_trucks + 1)
         ]
+        # A missing leader (NaN) counts too: something else is ahead of the truck.
         mismatches += sum(
             1
             for i in range(1, n_trucks + 1)
-            if abs(gaps[i] - snaps[i].leader_gap_m) > GAP_CROSS_CHECK_TOL_M
+            if not abs(gaps[i] - snaps[i].leader_gap_m) <= GAP_CROSS_CHECK_TOL_M
         )
-        accel = [s.accel_mps2 for s in snaps[1:]] if platoon is None else plant_accel
+        # A copy: the plant below advances plant_accel to the end of the step.
+        accel = [s.accel_mps2 for s in snaps[1:]] if platoon is None else list(plant_accel)
 
         solve_ms = [math.nan] * n_trucks
         status = [""] * n_trucks

@@ -24,7 +24,7 @@ TRUCK_TYPE = "platoon_truck"
 ROUTE_ID = "platoon_traci_route"
 SPEED_MODE_ALL_CHECKS_OFF = 32
 LANE_CHANGE_MODE_NONE = 0
-LEADER_LOOKAHEAD_M = 500.0
+LEADER_LOOKAHEAD_M = 5000.0
 TRUCK_MIN_GAP_M = 1.0
 """SUMO minGap of the trucks [m]: used by SUMO's own car-following (``sumo`` strategy) and
 added back to getLeader's gap for the cross-check."""

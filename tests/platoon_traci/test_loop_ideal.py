@@ -4,6 +4,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from controllers.params import VehicleParams
 from controllers.platoon import PlatoonParams
 from platoon_traci.records import COLUMNS
 from platoon_traci.run import run_scenario
@@ -46,3 +47,14 @@ def test_control_instants_every_second(ideal_run):
     # The input is held between control instants.
     u = leader["u_mps2"].to_numpy().reshape(60, 10)
     assert np.all(u == u[:, :1])
+
+
+def test_recorded_acceleration_is_the_state_at_the_start_of_the_step(ideal_run):
+    """a(t + dt) = e^(-dt/tau) a(t) + (1 - e^(-dt/tau)) u(t): the lag of eq. 4, held input."""
+    _, frame = ideal_run
+    decay = np.exp(-0.1 / VehicleParams().tau_s)
+    for _, truck in frame[frame["index"] >= 0].groupby("vehicle_id"):
+        a, u = truck["accel_mps2"].to_numpy(), truck["u_mps2"].to_numpy()
+        stopped = truck["speed_mps"].to_numpy()[1:] == 0.0  # the plant holds a = 0 at rest
+        expected = decay * a[:-1] + (1.0 - decay) * u[:-1]
+        np.testing.assert_allclose(a[1:][~stopped], expected[~stopped], atol=1e-6)
