@@ -152,6 +152,8 @@ class DmpcFollower:
             [2.0 * Gamma.T @ self._Qbar @ free_map, free_map[2::3], free_map[0::3], free_map]
         )
         self._affine_input = np.empty(N + 4)
+        self._warm = np.zeros(2 * N)
+        self._product = np.empty(self._affine.shape[0])
 
         # z = [U (N), slack (N)]; rows: u bounds, a bounds, error lower, error upper, slack >= 0.
         select_error = Gamma[0::3]
@@ -242,7 +244,7 @@ class DmpcFollower:
 
         z = self._affine_input
         z[:3], z[3:] = x0, predecessor_speeds
-        product = self._affine @ z
+        product = np.dot(self._affine, z, out=self._product)
         self._q[:N] = product[:N]
         accel_free, error_free, free = product[N : 2 * N], product[2 * N : 3 * N], product[3 * N :]
         lo, hi = self._lower, self._upper
@@ -252,11 +254,14 @@ class DmpcFollower:
         hi[3 * N : 4 * N] = min(error_max, inf) - error_free
         warm = None
         if self._previous_u is not None:
-            warm = np.concatenate([self._previous_u[1:], self._previous_u[-1:], np.zeros(N)])
+            warm = self._warm  # the shifted previous inputs; the slacks stay 0
+            warm[: N - 1] = self._previous_u[1:]
+            warm[N - 1] = self._previous_u[-1]
         x, solved, iterations = self._qp.solve(self._q, lo, hi, warm)
 
         if solved:
-            u = np.clip(x[:N], p.limits.u_min_mps2, p.limits.u_max_mps2)
+            # np.minimum/np.maximum: np.clip costs several microseconds on short arrays.
+            u = np.minimum(np.maximum(x[:N], p.limits.u_min_mps2), p.limits.u_max_mps2)
             violation = float(max(0.0, x[N:].max()))
             status = STATUS_SOFTENED if violation > SOFT_VIOLATION_TOL_M else STATUS_OK
         else:
@@ -301,7 +306,9 @@ class DmpcFollower:
     def _plan(
         self, x0: np.ndarray, u: np.ndarray, free: np.ndarray, predecessor_speeds: np.ndarray
     ) -> Plan:
-        states = np.vstack([x0, (free + self.prediction.Gamma @ u).reshape(-1, 3)])
+        states = np.empty((self.params.horizon_steps + 1, 3))  # a new array: plans outlive steps
+        states[0] = x0
+        states[1:] = (free + self.prediction.Gamma @ u).reshape(-1, 3)
         spacing_error = states[:, 0]
         return Plan(
             u_mps2=u,
