@@ -47,8 +47,10 @@ SQP_OPTIONS = {
     "error_on_fail": False,
     # The exact Lagrangian Hessian is indefinite (the a*v term of P): clip its eigenvalues.
     "convexify_strategy": "eigen-clip",
-    "tol_pr": 1e-7,
-    "tol_du": 1e-7,
+    # Tolerances in the problem's units (kW, m, m/s and mL): the closed-loop fuel over US06 is
+    # the same to 1e-5 L as with 1e-7, in fewer iterations (benchmarks/run_benchmarks.py).
+    "tol_pr": 1e-4,
+    "tol_du": 1e-4,
 }
 
 IPOPT_OPTIONS = {
