@@ -22,9 +22,9 @@ from platoon_traci.cycle import DriveCycle
 from platoon_traci.records import Recorder
 from platoon_traci.world import World
 
-GAP_CROSS_CHECK_TOL_M = 0.5
-"""Odometer gap and the world's own leader gap may differ by this much [m] (SUMO rounds
-positions to its internal precision and lanes may differ in length by fractions of a metre)."""
+GAP_CROSS_CHECK_TOL_M = 0.05
+"""Odometer gap and the world's own leader gap may differ by this much [m]: they agree to
+1e-12 m in SUMO, but insertion positions are passed to SUMO with millimetre precision."""
 
 
 @dataclass
