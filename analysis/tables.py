@@ -82,11 +82,6 @@ def _with_diffs(frame: pd.DataFrame, unit: str, relative: bool = True) -> pd.Dat
     return frame
 
 
-def fuel_by_strategy(runs: RunsLike) -> dict[str, dict[str, float]]:
-    """Trip fuel [L] per truck and ``total``, keyed by strategy."""
-    return {key: run.fuel_l for key, run in load_runs(runs).items()}
-
-
 def fuel_table(runs: RunsLike) -> pd.DataFrame:
     """Table III: trip fuel per truck and for the platoon [L].
 

@@ -114,15 +114,6 @@ class Controller(Protocol):
         ...
 
 
-def interval_mean_accel(speed_profile_mps: np.ndarray, sample_time_s: float) -> np.ndarray:
-    """Mean acceleration over each sample interval [m/s^2], shape (len - 1,).
-
-    Used as the held disturbance a_{i-1} of eq. 9: it makes the predicted speed difference exact
-    at every sample instant, whatever the predecessor's acceleration does inside the interval.
-    """
-    return np.diff(speed_profile_mps) / sample_time_s
-
-
 def interval_mean_speed(speed_profile_mps: np.ndarray) -> np.ndarray:
     """Mean speed over each sample interval (trapezoid) [m/s], shape (len - 1,).
 
