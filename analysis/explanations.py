@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from dataclasses import fields
 from os import PathLike
 from typing import Any
 
@@ -18,6 +19,8 @@ import pandas as pd
 
 from analysis import paper, tables
 from analysis.runs import Run, load_runs
+from controllers.idm import idm_equilibrium_gap_m
+from controllers.params import IdmParams
 
 SENSITIVITY_LABELS = {
     "tau_s": "tau [s]",
@@ -64,13 +67,7 @@ def _mean_gaps(run: Run) -> tuple[float, float]:
     return float(leader), float(followers)
 
 
-def idm_equilibrium_gap_m(speed_mps: float, idm: Mapping[str, float]) -> float:
-    """Gap at which eq. 21 gives zero acceleration behind a vehicle at the same speed [m]:
-    (s0 + v T) / sqrt(1 - (v / v_s)^delta); infinite at and above v_s."""
-    free_road = (speed_mps / idm["desired_speed_mps"]) ** idm["accel_exponent"]
-    if free_road >= 1.0:
-        return math.inf
-    return (idm["jam_distance_m"] + idm["time_headway_s"] * speed_mps) / math.sqrt(1.0 - free_road)
+IDM_FIELDS = {f.name for f in fields(IdmParams)}
 
 
 def sensitivity_savings(sensitivity: pd.DataFrame) -> pd.DataFrame:
@@ -282,7 +279,9 @@ def differences_notes(
             pass
         needed = ("desired_speed_mps", "accel_exponent", "jam_distance_m", "time_headway_s")
         if isinstance(idm, Mapping) and all(isinstance(idm.get(k), (int, float)) for k in needed):
-            g20, g30 = (idm_equilibrium_gap_m(v, idm) for v in (20.0, 30.0))
+            # The run's own IDM parameters, through the model's own formula.
+            params = IdmParams(**{k: v for k, v in idm.items() if k in IDM_FIELDS})
+            g20, g30 = (idm_equilibrium_gap_m(v, params) for v in (20.0, 30.0))
             text += (
                 f" v_s is the HDV's maximum speed, {idm['desired_speed_mps']:.2f} m/s "
                 f"(Section IV.A); the free-road term (v/v_s)^delta of eq. 21 raises the "

@@ -33,9 +33,12 @@ def idm_acceleration(
 
 
 def idm_equilibrium_gap_m(speed_mps: float, params: IdmParams | None = None) -> float:
-    """Gap at which eq. 21 gives zero acceleration behind a leader at the same speed [m]."""
+    """Gap at which eq. 21 gives zero acceleration behind a leader at the same speed [m]:
+    (s0 + v T) / sqrt(1 - (v / v_s)^delta); infinite at and above v_s (no equilibrium)."""
     p = params or IdmParams()
     free_road = (speed_mps / p.desired_speed_mps) ** p.accel_exponent
+    if free_road >= 1.0:
+        return math.inf
     return (p.jam_distance_m + p.time_headway_s * speed_mps) / math.sqrt(1.0 - free_road)
 
 

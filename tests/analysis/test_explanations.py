@@ -35,15 +35,3 @@ def test_sensitivity_savings_follow_table_iv():
     assert row["eco_vs_dmpc_pct"] == pytest.approx(17.46, abs=0.01)
     assert row["eco_vs_idm_pct"] == pytest.approx(12.21, abs=0.01)
     assert row["dmpc_vs_idm_pct"] == pytest.approx(tables.improvement_pct(48.80, 45.88, 48.80))
-
-
-def test_idm_equilibrium_gap_closed_form():
-    idm = {
-        "desired_speed_mps": 30.0,
-        "accel_exponent": 4.0,
-        "jam_distance_m": 10.0,
-        "time_headway_s": 2.0,
-    }
-    # (10 + 2 * 15) / sqrt(1 - 0.5**4)
-    assert explanations.idm_equilibrium_gap_m(15.0, idm) == pytest.approx(40 / 0.9682458366)
-    assert explanations.idm_equilibrium_gap_m(30.0, idm) == float("inf")

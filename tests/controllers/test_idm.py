@@ -95,3 +95,9 @@ def test_driver_step_returns_the_idm_input_and_a_one_step_plan():
     assert plan.gap_m[1] == pytest.approx(40.0 + 19.0 - 0.5 * (20.0 + plan.speed_mps[1]), rel=1e-14)
     assert driver.sample_time_s == 1.0
     driver.reset()  # no memory: a no-op that must exist
+
+
+def test_no_equilibrium_at_or_above_the_desired_speed():
+    params = IdmParams()
+    assert idm_equilibrium_gap_m(params.desired_speed_mps, params) == math.inf
+    assert idm_equilibrium_gap_m(params.desired_speed_mps + 1.0, params) == math.inf
