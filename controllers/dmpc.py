@@ -239,7 +239,10 @@ class DmpcFollower:
         p, N = self.params, self.params.horizon_steps
         lim, inf = p.limits, self._qp.infinity
         x0 = self.state(observation)
-        predecessor_speeds = observation.predecessor_speed_profile(N)
+        if observation.predecessor_plan is None and not p.use_hdv_preview:
+            predecessor_speeds = np.full(N + 1, observation.predecessor_speed_mps)
+        else:
+            predecessor_speeds = observation.predecessor_speed_profile(N)
         error_min, error_max = self.spacing_error_bounds(observation)
 
         z = self._affine_input

@@ -235,6 +235,10 @@ class DmpcParams:
     L-infinity norms after follower 15); the paper's three followers exceed 0.3 m in the first
     launch, so their results do not change (`benchmarks/run_benchmarks.py`). 0 is eq. 18 as
     printed."""
+    use_hdv_preview: bool = True
+    """A DMPC truck behind the HDV (the DMPC baseline's leader, no V2V plan) forecasts the HDV
+    from the speed preview. OPEN CHOICE (NOTES.md); False: it assumes the HDV holds its
+    speed over the horizon."""
     state_weights: tuple[float, float, float] = (1.0, 1.0, 1.0)
     """beta_1..3: diagonal of Q on (spacing error [m], speed error [m/s], acceleration [m/s^2])."""
     input_weight: float = 2.0

@@ -100,6 +100,12 @@ def add_scenario_arguments(parser: argparse.ArgumentParser, *, with_gap: bool = 
         help="leader's initial gap to the HDV [m] (not given in the paper)",
     )
     parser.add_argument(
+        "--no-hdv-preview",
+        action="store_true",
+        help="the DMPC baseline's leader assumes the HDV holds its speed instead of using the "
+        "speed preview (the paper does not say which)",
+    )
+    parser.add_argument(
         "--world",
         choices=WORLDS,
         default="sumo",
@@ -150,7 +156,9 @@ def controllers_from_args(args: argparse.Namespace) -> PlatoonParams:
         replace,
         base,
         vehicle=replace(base.vehicle, tau_s=args.tau),
-        dmpc=replace(base.dmpc, desired_gap_m=gap),
+        dmpc=replace(
+            base.dmpc, desired_gap_m=gap, use_hdv_preview=not getattr(args, "no_hdv_preview", False)
+        ),
     )
 
 

@@ -490,3 +490,18 @@ def test_string_bound_floor_applies_while_the_predecessor_peak_is_smaller():
     assert command.info["spacing_error_bounds_m"] == (-floor, floor)
     command = follower.step(observation((0.0, 0.0, 0.0), predecessor_plan(0.0), 2 * floor))
     assert command.info["spacing_error_bounds_m"] == (-2 * floor, 2 * floor)
+
+
+def test_without_hdv_preview_the_leader_assumes_the_hdv_holds_its_speed():
+    accelerating = Observation(
+        gap_m=D_S,
+        speed_mps=V_PRED,
+        accel_mps2=0.0,
+        predecessor_speed_mps=V_PRED,
+        preview_speed_mps=V_PRED + 1.0 * TS * np.arange(N + 1.0),
+    )
+    steady = Observation(gap_m=D_S, speed_mps=V_PRED, accel_mps2=0.0, predecessor_speed_mps=V_PRED)
+    with_preview = DmpcFollower().step(accelerating)
+    blind = DmpcFollower(DmpcParams(use_hdv_preview=False)).step(accelerating)
+    assert with_preview.u_mps2 > 0.1  # it anticipates the HDV's acceleration
+    assert blind.u_mps2 == pytest.approx(DmpcFollower().step(steady).u_mps2, abs=1e-9)
