@@ -16,6 +16,7 @@ import scipy.linalg
 import scipy.sparse as sp
 
 from controllers.dynamics import LinearModel, discretize_zoh, follower_model, prediction_matrices
+from controllers.fuel import accel_at_power_mps2
 from controllers.interface import (
     SOFT_VIOLATION_TOL_M,
     STATUS_FALLBACK,
@@ -25,7 +26,8 @@ from controllers.interface import (
     Observation,
     Plan,
 )
-from controllers.params import DmpcParams, VehicleParams
+from controllers.params import DmpcParams, FuelParams, VehicleParams
+from controllers.road import RoadProfile, positions_ahead_m
 
 SLACK_QUADRATIC_WEIGHT = 1000.0
 """Quadratic weight on the spacing slack, beside the exact L1 penalty: it does not change the
@@ -119,6 +121,9 @@ class DmpcFollower:
     params : controller design (Table II)
     vehicle : plant parameters (tau)
     spacing_bound : which bound of eq. 18 applies to this truck
+    road : the route's grade, for the engine's power limit (None: a level road)
+    fuel : the fuel model's resistance terms, for the power limit
+    drag_coeff : the truck's drag coefficient at its desired gap, for the power limit [-]
     """
 
     def __init__(
@@ -128,13 +133,21 @@ class DmpcFollower:
         spacing_bound: SpacingBound = SpacingBound.FIRST_FOLLOWER,
         osqp_settings: dict | None = None,
         use_osqp_wrapper: bool = False,
+        road: RoadProfile | None = None,
+        fuel: FuelParams | None = None,
+        drag_coeff: float | None = None,
     ) -> None:
         self.params = params or DmpcParams()
         self.vehicle = vehicle or VehicleParams()
         self.spacing_bound = spacing_bound
+        self.road = road
+        self.fuel = fuel or FuelParams()
+        self.drag_coeff = self.fuel.nominal_drag_coeff if drag_coeff is None else drag_coeff
         self.sample_time_s = self.params.sample_time_s
         p, N = self.params, self.params.horizon_steps
-        self.model = discretize_zoh(follower_model(self.vehicle.tau_s), p.sample_time_s)
+        self.model = discretize_zoh(
+            follower_model(self.vehicle.tau_s, p.time_headway_s), p.sample_time_s
+        )
         self.Q = np.diag(p.state_weights)
         self.terminal_Q = terminal_weight(self.model, self.Q, p.input_weight)
         self.prediction = prediction_matrices(self.model, N)
@@ -197,10 +210,12 @@ class DmpcFollower:
         self._lower[3 * N : 4 * N] = -inf
         self._upper[4 * N : 5 * N] = inf
         self._previous_u: np.ndarray | None = None
+        self._previous_speeds: np.ndarray | None = None
         self._predecessor_error_peak_m = 0.0
 
     def reset(self) -> None:
         self._previous_u = None
+        self._previous_speeds: np.ndarray | None = None
         self._predecessor_error_peak_m = 0.0
         self._qp.reset()
 
@@ -223,14 +238,36 @@ class DmpcFollower:
         return -peak, peak
 
     def state(self, observation: Observation) -> np.ndarray:
-        """x_i = [gap - d_s, v_{i-1} - v_i, a_i] of eq. 7."""
+        """x_i = [gap - d_s - h v_i, v_{i-1} - v_i, a_i] of eq. 7 (h = 0 in the paper)."""
+        p = self.params
         return np.array(
             [
-                observation.gap_m - self.params.desired_gap_m,
+                observation.gap_m - p.desired_gap_m - p.time_headway_s * observation.speed_mps,
                 observation.predecessor_speed_mps - observation.speed_mps,
                 observation.accel_mps2,
             ]
         )
+
+    def engine_accel_bounds(self, observation: Observation) -> np.ndarray | None:
+        """Upper bounds on a_{k+1}..a_{k+N} from the engine's power [m/s^2], None without a
+        power limit. Speeds and positions come from the previous plan shifted by one step."""
+        if not math.isfinite(self.vehicle.max_power_kw):
+            return None
+        p, N = self.params, self.params.horizon_steps
+        v0 = observation.speed_mps
+        if self._previous_speeds is None:
+            speeds = np.full(N + 1, v0)
+        else:
+            speeds = np.concatenate([[v0], self._previous_speeds[2:], self._previous_speeds[-1:]])
+        grade = np.zeros(N)
+        if self.road is not None and math.isfinite(observation.route_position_m):
+            ahead = positions_ahead_m(observation.route_position_m, speeds, p.sample_time_s)
+            grade = self.road.grade_at(ahead[1:])
+        engine = accel_at_power_mps2(
+            self.vehicle.max_power_kw, speeds[1:], self.drag_coeff, grade, self.fuel
+        )
+        lim = p.limits
+        return np.clip(engine, lim.a_min_mps2 + 1e-3, lim.a_max_mps2)
 
     # --- the step ------------------------------------------------------------------------
 
@@ -252,7 +289,8 @@ class DmpcFollower:
         accel_free, error_free, free = product[N : 2 * N], product[2 * N : 3 * N], product[3 * N :]
         lo, hi = self._lower, self._upper
         lo[N : 2 * N] = lim.a_min_mps2 - accel_free
-        hi[N : 2 * N] = lim.a_max_mps2 - accel_free
+        engine = self.engine_accel_bounds(observation)
+        hi[N : 2 * N] = (lim.a_max_mps2 if engine is None else engine) - accel_free
         lo[2 * N : 3 * N] = max(error_min, -inf) - error_free
         hi[3 * N : 4 * N] = min(error_max, inf) - error_free
         warm = None
@@ -272,6 +310,7 @@ class DmpcFollower:
             violation, status = math.nan, STATUS_FALLBACK
         self._previous_u = u
         plan = self._plan(x0, u, free, predecessor_speeds)
+        self._previous_speeds = plan.speed_mps
         if not solved:
             violation = float(
                 max(
@@ -313,10 +352,12 @@ class DmpcFollower:
         states[0] = x0
         states[1:] = (free + self.prediction.Gamma @ u).reshape(-1, 3)
         spacing_error = states[:, 0]
+        speed = predecessor_speeds - states[:, 1]
+        p = self.params
         return Plan(
             u_mps2=u,
             accel_mps2=states[:, 2],
-            speed_mps=predecessor_speeds - states[:, 1],
-            gap_m=spacing_error + self.params.desired_gap_m,
+            speed_mps=speed,
+            gap_m=spacing_error + p.desired_gap_m + p.time_headway_s * speed,
             spacing_error_m=spacing_error,
         )

@@ -45,12 +45,15 @@ def leader_model(tau_s: float) -> LinearModel:
     return LinearModel(A, B, D)
 
 
-def follower_model(tau_s: float) -> LinearModel:
-    """Continuous follower error model of eq. 8.
+def follower_model(tau_s: float, time_headway_s: float = 0.0) -> LinearModel:
+    """Continuous follower error model of eq. 8, with a time-headway spacing policy.
 
-    (Delta d)' = Delta v, (Delta v)' = a_{i-1} - a_i, a_i' = (u_i - a_i)/tau.
+    e = d_i - d_s - h v_i: e' = Delta v - h a_i, (Delta v)' = a_{i-1} - a_i,
+    a_i' = (u_i - a_i)/tau. h = 0 is eq. 8 as printed.
     """
-    A = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, -1.0], _lag_row(tau_s)])
+    if not time_headway_s >= 0:
+        raise ValueError(f"time headway must be >= 0, got {time_headway_s!r}")
+    A = np.array([[0.0, 1.0, -time_headway_s], [0.0, 0.0, -1.0], _lag_row(tau_s)])
     B = np.array([[0.0], [0.0], [1.0 / tau_s]])
     D = np.array([[0.0], [1.0], [0.0]])
     return LinearModel(A, B, D)

@@ -19,8 +19,13 @@ from collections.abc import Iterator
 import casadi as ca
 import numpy as np
 
-from controllers.dynamics import discretize_zoh, leader_model, prediction_matrices
-from controllers.fuel import fuel_polynomial_lps, tractive_power_kw
+from controllers.dynamics import (
+    PredictionMatrices,
+    discretize_zoh,
+    leader_model,
+    prediction_matrices,
+)
+from controllers.fuel import accel_at_power_mps2, fuel_polynomial_lps, tractive_power_kw
 from controllers.interface import (
     SOFT_VIOLATION_TOL_M,
     STATUS_FALLBACK,
@@ -31,7 +36,13 @@ from controllers.interface import (
     Plan,
     interval_mean_speed,
 )
-from controllers.params import EcoNmpcParams, FuelParams, VehicleParams
+from controllers.params import (
+    EcoNmpcParams,
+    FuelParams,
+    UnconnectedFollowingParams,
+    VehicleParams,
+)
+from controllers.road import RoadProfile, positions_ahead_m
 
 MILLILITRES_PER_LITRE = 1000.0
 """The cost is in mL: fuel rates in L/s are ~1e-3, too small for solver tolerances."""
@@ -82,17 +93,65 @@ def _stdout_silenced() -> Iterator[None]:
         os.close(saved)
 
 
+def leader_nlp(params: EcoNmpcParams, fuel: FuelParams, prediction: PredictionMatrices) -> dict:
+    """The Eco-NMPC problem of eq. 14 as a CasADi NLP ``{"x", "p", "f", "g"}``.
+
+    Decision x = [u (N), s (N), eps_d (N), eps_v (N)]: inputs, the epigraph variables of
+    max(P, 0), and the slacks of the gap and speed bounds. Parameters p = [x0 (3), v_pred (N),
+    h, grade (N)]: the initial state, the predecessor's interval-mean speeds, the time gap of the
+    spacing policy (0 behind the HDV) and the grade at steps k+1..k+N. Constraint rows g, N
+    each: s - P (>= 0), gap - h v + eps_d (>= gap_min), gap - eps_d (<= gap_max),
+    v + eps_v (>= v_min), v - eps_v (<= v_max), a (within the acceleration bounds).
+    """
+    N = params.horizon_steps
+    u = ca.SX.sym("u", N)
+    power_slack = ca.SX.sym("s", N)
+    gap_slack = ca.SX.sym("eps_d", N)
+    speed_slack = ca.SX.sym("eps_v", N)
+    x0 = ca.SX.sym("x0", 3)
+    predecessor_speed = ca.SX.sym("v_pred", N)
+    time_gap = ca.SX.sym("h")
+    grade = ca.SX.sym("grade", N)
+    states = (
+        ca.DM(prediction.Phi) @ x0
+        + ca.DM(prediction.Gamma) @ u
+        + ca.DM(prediction.Lambda) @ predecessor_speed
+    )
+    gap, speed, accel = states[0::3], states[1::3], states[2::3]
+    power = tractive_power_kw(speed, accel, fuel.nominal_drag_coeff, grade, fuel)
+    fuel_ml = MILLILITRES_PER_LITRE * ca.sum1(fuel_polynomial_lps(power_slack, fuel))
+    penalty = params.state_violation_penalty * (ca.sum1(gap_slack) + ca.sum1(speed_slack))
+    penalty += params.input_tiebreak_weight * ca.sumsqr(u)
+    constraints = ca.vertcat(
+        power_slack - power,
+        gap - time_gap * speed + gap_slack,
+        gap - gap_slack,
+        speed + speed_slack,
+        speed - speed_slack,
+        accel,
+    )
+    return {
+        "x": ca.vertcat(u, power_slack, gap_slack, speed_slack),
+        "p": ca.vertcat(x0, predecessor_speed, time_gap, grade),
+        "f": fuel_ml + penalty,
+        "g": constraints,
+    }
+
+
 class EcoNmpcLeader:
     """Fuel-optimal leader (eq. 14), built once and stepped at every control instant.
 
     Parameters
     ----------
     params : controller design (Table II)
-    vehicle : plant parameters (tau)
+    vehicle : plant parameters (tau, the engine's power limit)
     fuel : fuel model (Table I); the leader's drag coefficient is the nominal one (eq. 13)
     solver : overrides ``params.solver``: ``"sqpmethod"`` (SQP, the paper's choice) or
         ``"ipopt"`` (reference)
     solver_options : overrides of the CasADi solver options
+    road : the route's grade and speed limits (None: a level road without limits)
+    unconnected : the spacing policy behind a predecessor without V2V (a vehicle that cut in,
+        a stop point): gap >= standstill gap + time gap x speed instead of eq. 14's gap bounds
     """
 
     def __init__(
@@ -102,48 +161,21 @@ class EcoNmpcLeader:
         fuel: FuelParams | None = None,
         solver: str | None = None,
         solver_options: dict | None = None,
+        road: RoadProfile | None = None,
+        unconnected: UnconnectedFollowingParams | None = None,
     ) -> None:
         self.params = params or EcoNmpcParams()
         self.vehicle = vehicle or VehicleParams()
         self.fuel = fuel or FuelParams()
+        self.road = road
+        self.unconnected = unconnected or UnconnectedFollowingParams()
         self.sample_time_s = self.params.sample_time_s
         p, N = self.params, self.params.horizon_steps
         solver = solver or p.solver
         self.model = discretize_zoh(leader_model(self.vehicle.tau_s), p.sample_time_s)
         self.prediction = prediction_matrices(self.model, N)
 
-        u = ca.SX.sym("u", N)
-        power_slack = ca.SX.sym("s", N)
-        gap_slack = ca.SX.sym("eps_d", N)
-        speed_slack = ca.SX.sym("eps_v", N)
-        x0 = ca.SX.sym("x0", 3)
-        hdv_speed = ca.SX.sym("v_hdv", N)
-        states = (
-            ca.DM(self.prediction.Phi) @ x0
-            + ca.DM(self.prediction.Gamma) @ u
-            + ca.DM(self.prediction.Lambda) @ hdv_speed
-        )
-        gap, speed, accel = states[0::3], states[1::3], states[2::3]
-        power = tractive_power_kw(speed, accel, self.fuel.nominal_drag_coeff, 0.0, self.fuel)
-
-        fuel_ml = MILLILITRES_PER_LITRE * ca.sum1(fuel_polynomial_lps(power_slack, self.fuel))
-        penalty = p.state_violation_penalty * (ca.sum1(gap_slack) + ca.sum1(speed_slack))
-        penalty += p.input_tiebreak_weight * ca.sumsqr(u)
-        constraints = ca.vertcat(
-            power_slack - power,
-            gap + gap_slack,
-            gap - gap_slack,
-            speed + speed_slack,
-            speed - speed_slack,
-            accel,
-        )
-        decision = ca.vertcat(u, power_slack, gap_slack, speed_slack)
-        nlp = {
-            "x": decision,
-            "p": ca.vertcat(x0, hdv_speed),
-            "f": fuel_ml + penalty,
-            "g": constraints,
-        }
+        nlp = leader_nlp(self.params, self.fuel, self.prediction)
         options = dict(IPOPT_OPTIONS if solver == "ipopt" else SQP_OPTIONS)
         if solver == "sqpmethod":
             options["max_iter"] = p.max_sqp_iterations
@@ -175,17 +207,13 @@ class EcoNmpcLeader:
                 np.full(N, lim.a_max_mps2),
             ]
         )
-        # Converted once: CasADi would turn each numpy bound into a DM at every call.
-        self._bounds = {
-            "lbx": ca.DM(self._lbx),
-            "ubx": ca.DM(self._ubx),
-            "lbg": ca.DM(self._lbg),
-            "ubg": ca.DM(self._ubg),
-        }
+        self._bounds_key: tuple | None = None
+        self._bounds: dict = {}
+        self._parameters = np.zeros(3 + 2 * N + 1)
         with _stdout_silenced():
             # A solve that needs QP iterations, so that qpOASES is instantiated here.
             warm_up = np.concatenate(
-                [[0.5 * (p.gap_min_m + p.gap_max_m), 10.0, 0.0], np.full(N, 15.0)]
+                [[0.5 * (p.gap_min_m + p.gap_max_m), 10.0, 0.0], np.full(N, 15.0), np.zeros(N + 1)]
             )
             self._solver(
                 x0=np.zeros(4 * N),
@@ -200,12 +228,13 @@ class EcoNmpcLeader:
     def reset(self) -> None:
         self._warm: dict | None = None
         self._previous_u: np.ndarray | None = None
+        self._previous_speeds: np.ndarray | None = None
 
     def state(self, observation: Observation) -> np.ndarray:
         """x_0 = [d_0, v_0, a_0] of eq. 5."""
         return np.array([observation.gap_m, observation.speed_mps, observation.accel_mps2])
 
-    def _initial_guess(self, x0: np.ndarray, hdv_speed: np.ndarray) -> dict:
+    def _initial_guess(self, x0: np.ndarray, parameters: np.ndarray) -> dict:
         N = self.params.horizon_steps
         if self._warm is None:
             u = np.zeros(N)
@@ -213,53 +242,125 @@ class EcoNmpcLeader:
             # Shift the previous inputs by one step; repeat the last one.
             previous = self._warm["x"][:N]
             u = np.concatenate([previous[1:], previous[-1:]])
-        return {"x0": self._feasible_slacks(u, x0, hdv_speed)}
+        return {"x0": self._feasible_slacks(u, parameters)}
 
-    def _feasible_slacks(self, u: np.ndarray, x0: np.ndarray, hdv_speed: np.ndarray) -> np.ndarray:
-        """Complete inputs u with the slacks that make the guess feasible."""
-        p = self.params
-        states = (
+    def _predicted_states(self, u: np.ndarray, parameters: np.ndarray) -> np.ndarray:
+        N = self.params.horizon_steps
+        x0, predecessor_speed = parameters[:3], parameters[3 : 3 + N]
+        return (
             self.prediction.Phi @ x0
             + self.prediction.Gamma @ u
-            + self.prediction.Lambda @ hdv_speed
+            + self.prediction.Lambda @ predecessor_speed
         )
+
+    def _feasible_slacks(self, u: np.ndarray, parameters: np.ndarray) -> np.ndarray:
+        """Complete inputs u with the slacks that make the guess feasible."""
+        N = self.params.horizon_steps
+        time_gap, grade = parameters[3 + N], parameters[4 + N :]
+        lbg, ubg = self._lbg, self._ubg
+        states = self._predicted_states(u, parameters)
         gap, speed = states[0::3], states[1::3]
-        power = tractive_power_kw(speed, states[2::3], self.fuel.nominal_drag_coeff, 0.0, self.fuel)
-        gap_slack = np.maximum(0.0, np.maximum(p.gap_min_m - gap, gap - p.gap_max_m))
-        speed_slack = np.maximum(0.0, np.maximum(p.speed_min_mps - speed, speed - p.speed_max_mps))
+        power = tractive_power_kw(
+            speed, states[2::3], self.fuel.nominal_drag_coeff, grade, self.fuel
+        )
+        gap_slack = np.maximum(
+            0.0, np.maximum(lbg[N : 2 * N] - (gap - time_gap * speed), gap - ubg[2 * N : 3 * N])
+        )
+        speed_slack = np.maximum(
+            0.0, np.maximum(lbg[3 * N : 4 * N] - speed, speed - ubg[4 * N : 5 * N])
+        )
         return np.concatenate([u, np.maximum(power, 0.0), gap_slack, speed_slack])
+
+    def _road_ahead(self, observation: Observation) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Grade, speed limit and predicted own speed at steps k+1..k+N.
+
+        Positions and speeds come from the previous plan shifted by one step (the current speed
+        held on the first call): the grade and the limits are read where the leader expects to
+        be, and enter the problem as parameters.
+        """
+        p, N = self.params, self.params.horizon_steps
+        v0 = observation.speed_mps
+        if self._previous_speeds is None:
+            speeds = np.full(N + 1, v0)
+        else:
+            speeds = np.concatenate([[v0], self._previous_speeds[2:], self._previous_speeds[-1:]])
+        s0 = observation.route_position_m
+        if self.road is None or not math.isfinite(s0):
+            return np.zeros(N), np.full(N, math.inf), speeds[1:]
+        ahead = positions_ahead_m(s0, speeds, p.sample_time_s)[1:]
+        if p.grade_preview:
+            grade = self.road.grade_at(ahead)
+        else:
+            grade = np.full(N, self.road.grade_at(s0))
+        return grade, self.road.speed_limit_at(ahead), speeds[1:]
+
+    def _bounds_for(self, connected: bool, speed_max: np.ndarray, accel_max: np.ndarray) -> dict:
+        """Constraint bounds of this step, as CasADi DMs (rebuilt only when they change)."""
+        key = (connected, speed_max.tobytes(), accel_max.tobytes())
+        if key != self._bounds_key:
+            p, N = self.params, self.params.horizon_steps
+            lbg, ubg = self._lbg, self._ubg
+            lbg[N : 2 * N] = p.gap_min_m if connected else self.unconnected.standstill_gap_m
+            ubg[2 * N : 3 * N] = p.gap_max_m if connected else math.inf
+            ubg[4 * N : 5 * N] = speed_max
+            ubg[5 * N : 6 * N] = accel_max
+            self._bounds = {
+                "lbx": ca.DM(self._lbx),
+                "ubx": ca.DM(self._ubx),
+                "lbg": ca.DM(lbg),
+                "ubg": ca.DM(ubg),
+            }
+            self._bounds_key = key
+        return self._bounds
 
     def step(self, observation: Observation) -> Command:
         started = time.perf_counter()
-        if observation.preview_speed_mps is None:
+        if observation.connected and observation.preview_speed_mps is None:
             raise ValueError(
                 "EcoNmpcLeader.step needs observation.preview_speed_mps (the HDV speed at k..k+N)"
             )
         p, N = self.params, self.params.horizon_steps
+        lim = p.limits
         x0 = self.state(observation)
-        hdv_speed = interval_mean_speed(observation.predecessor_speed_profile(N))
-        guess = self._initial_guess(x0, hdv_speed)
-        result = self._solver(
-            p=np.concatenate([x0, hdv_speed]),
-            **self._bounds,
-            **guess,
-        )
+        predecessor_speed = interval_mean_speed(observation.predecessor_speed_profile(N))
+        grade, speed_limit, own_speed = self._road_ahead(observation)
+        speed_max = np.minimum(p.speed_max_mps, speed_limit)
+        accel_max = np.full(N, lim.a_max_mps2)
+        if math.isfinite(self.vehicle.max_power_kw):
+            engine = accel_at_power_mps2(
+                self.vehicle.max_power_kw,
+                own_speed,
+                self.fuel.nominal_drag_coeff,
+                grade,
+                self.fuel,
+            )
+            # Never below a_min: braking stays possible however steep the climb.
+            accel_max = np.clip(engine, lim.a_min_mps2 + 1e-3, lim.a_max_mps2)
+        bounds = self._bounds_for(observation.connected, speed_max, accel_max)
+        parameters = self._parameters
+        parameters[:3] = x0
+        parameters[3 : 3 + N] = predecessor_speed
+        parameters[3 + N] = 0.0 if observation.connected else self.unconnected.time_gap_s
+        parameters[4 + N :] = grade
+        guess = self._initial_guess(x0, parameters)
+        result = self._solver(p=parameters, **bounds, **guess)
         stats = self._solver.stats()
         solution = np.asarray(result["x"]).ravel()
         if self._converged(stats, result, solution):
             # Primal warm start only: sqpmethod tests convergence with the multipliers it is
             # given, and shifted ones can declare a new problem solved at iteration 0.
             self._warm = {"x": solution}
-            u = np.clip(solution[:N], p.limits.u_min_mps2, p.limits.u_max_mps2)
+            u = np.clip(solution[:N], lim.u_min_mps2, lim.u_max_mps2)
             violation = float(solution[2 * N :].max(initial=0.0))
             status = STATUS_SOFTENED if violation > SOFT_VIOLATION_TOL_M else STATUS_OK
         else:
             self._warm = None
-            u = self._fallback_inputs(x0, hdv_speed)
-            violation = float(self._feasible_slacks(u, x0, hdv_speed)[2 * N :].max(initial=0.0))
+            u = self._fallback_inputs(x0, predecessor_speed)
+            violation = float(self._feasible_slacks(u, parameters)[2 * N :].max(initial=0.0))
             status = STATUS_FALLBACK
         self._previous_u = u
-        plan = self._plan(x0, u, hdv_speed)
+        plan = self._plan(x0, u, parameters)
+        self._previous_speeds = plan.speed_mps
         return Command(
             float(u[0]),
             plan,
@@ -300,11 +401,7 @@ class EcoNmpcLeader:
         u = 0.2 * (x0[0] - gap_target) + 0.8 * (hdv_speed[0] - x0[1]) - 0.5 * x0[2]
         return np.full(N, float(np.clip(u, lim.a_min_mps2, lim.a_max_mps2)))
 
-    def _plan(self, x0: np.ndarray, u: np.ndarray, hdv_speed: np.ndarray) -> Plan:
-        future = (
-            self.prediction.Phi @ x0
-            + self.prediction.Gamma @ u
-            + self.prediction.Lambda @ hdv_speed
-        )
+    def _plan(self, x0: np.ndarray, u: np.ndarray, parameters: np.ndarray) -> Plan:
+        future = self._predicted_states(u, parameters)
         states = np.vstack([x0, future.reshape(-1, 3)])
         return Plan(u_mps2=u, accel_mps2=states[:, 2], speed_mps=states[:, 1], gap_m=states[:, 0])

@@ -71,6 +71,29 @@ def tractive_power_kw(
     return force_n * (KMH_PER_MPS * speed_mps) / (3600.0 * p.driveline_efficiency)
 
 
+def accel_at_power_mps2(
+    power_kw: Any,
+    speed_mps: Any,
+    drag_coeff: Any,
+    grade: Any = 0.0,
+    params: FuelParams | None = None,
+) -> Any:
+    """Acceleration at which eq. 11 gives the power ``power_kw`` at ``speed_mps`` [m/s^2].
+
+    The inverse of :func:`tractive_power_kw` in the acceleration: with ``power_kw`` the engine's
+    maximum it is the largest acceleration the engine can deliver (infinite at standstill, where
+    the finite power is not what limits a truck). Numpy or floats only.
+    """
+    p = params or _DEFAULT_PARAMS
+    speed = np.asarray(speed_mps, dtype=float)
+    with np.errstate(divide="ignore"):
+        force_n = np.where(speed > 0.0, 1000.0 * p.driveline_efficiency * power_kw / speed, np.inf)
+    accel = (force_n - resistance_force_n(speed, drag_coeff, grade, p)) / (
+        p.rotating_mass_factor * p.mass_kg
+    )
+    return float(accel) if np.ndim(accel) == 0 else accel
+
+
 def fuel_polynomial_lps(power_kw: Any, params: FuelParams | None = None) -> Any:
     """psi_0 + psi_1 P + psi_2 P^2 [L/s]: the P >= 0 branch of eq. 10, increasing for P >= 0.
 

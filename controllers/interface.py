@@ -58,6 +58,13 @@ class Observation:
     """Preview of the HDV's speed at k, k+1, .., k+N [m/s] (trucks following the HDV)."""
     predecessor_spacing_error_m: float = math.nan
     """The predecessor's measured spacing error [m] (for the L-infinity bound of eq. 18)."""
+    connected: bool = True
+    """The predecessor is the truck's V2V partner (its platoon predecessor, or the HDV for the
+    leader). False: a vehicle or a stop point the truck knows only from its sensors; it has no
+    plan or preview, and the truck keeps a time gap to it (``UnconnectedFollowingParams``)."""
+    route_position_m: float = math.nan
+    """The truck's position along its route [m] (odometer frame), where its map (a
+    ``RoadProfile``) gives the grade and the speed limit ahead."""
 
     def predecessor_speed_profile(self, horizon_steps: int) -> np.ndarray:
         """Predecessor speeds at k..k+N [m/s]: its V2V plan, else the HDV preview.

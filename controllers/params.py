@@ -44,10 +44,19 @@ class VehicleParams:
     for heavy trucks."""
     length_m: float = 16.5
     """Bumper-to-bumper length [m], used for gaps in SUMO. OPEN CHOICE: a tractor-semitrailer."""
+    max_power_kw: float = math.inf
+    """Engine power available to the low-level controller, the P of eq. 11 [kW]: the truck
+    tracks the commanded acceleration until eq. 11's power reaches it. OPEN CHOICE: the paper
+    has none (inf, its scenario keeps its numbers); 343 kW (460 hp, a common rating of 40 t
+    long-haul tractors) in the hilly scenario."""
+    max_brake_decel_mps2: float = 5.0
+    """Deceleration the brakes deliver in an emergency [m/s^2], used by the safety layer. OPEN
+    CHOICE: UN ECE R13's type-0 test asks heavy trucks (N3) for a mean fully developed
+    deceleration of at least 5.0 m/s^2."""
 
     def __post_init__(self) -> None:
         _require_finite(self)
-        _require_positive(self, "tau_s", "length_m")
+        _require_positive(self, "tau_s", "length_m", "max_power_kw", "max_brake_decel_mps2")
 
 
 @dataclass(frozen=True)
@@ -167,6 +176,44 @@ class ActuationLimits:
 
 
 @dataclass(frozen=True)
+class UnconnectedFollowingParams:
+    """How a truck follows a predecessor it has no V2V link with: a foreign vehicle that cut
+    in, or a stop point (the end of a lane). Without the predecessor's plan a constant gap is
+    not safe, so the truck keeps a time gap (constant time-headway policy, as ACC does) and
+    predicts the predecessor at its measured speed."""
+
+    time_gap_s: float = 1.5
+    """Time gap h of the spacing policy d_des = standstill_gap_m + h v [s]. OPEN CHOICE: ACC
+    standards (ISO 15622) allow time gaps from 0.8 s; 1.5 s is a common heavy-truck setting."""
+    standstill_gap_m: float = 5.0
+    """Desired gap at standstill [m]. OPEN CHOICE: d_s, and the Eco-NMPC's minimum gap."""
+
+    def __post_init__(self) -> None:
+        _require_finite(self)
+        _require(self.time_gap_s >= 0, "UnconnectedFollowingParams.time_gap_s must be >= 0")
+        _require(
+            self.standstill_gap_m >= 0, "UnconnectedFollowingParams.standstill_gap_m must be >= 0"
+        )
+
+
+@dataclass(frozen=True)
+class SafetyParams:
+    """The safety layer between the controllers and SUMO: whatever a controller commands, a
+    truck can always stop behind the vehicle ahead and before a stop point."""
+
+    min_gap_m: float = 0.5
+    """Bumper-to-bumper gap the layer keeps after both vehicles have stopped [m]."""
+    assumed_leader_decel_mps2: float = 4.5
+    """Deceleration assumed for a vehicle ahead whose own braking limit is not known [m/s^2]
+    (SUMO's default passenger-car decel)."""
+
+    def __post_init__(self) -> None:
+        _require_finite(self)
+        _require(self.min_gap_m >= 0, "SafetyParams.min_gap_m must be >= 0")
+        _require_positive(self, "assumed_leader_decel_mps2")
+
+
+@dataclass(frozen=True)
 class EcoNmpcParams:
     """Leader Eco-NMPC of eq. 14 (Table II)."""
 
@@ -192,6 +239,9 @@ class EcoNmpcParams:
     (interior point, the reference)."""
     max_sqp_iterations: int = 50
     """Iteration cap of the SQP solver [-]."""
+    grade_preview: bool = True
+    """The leader reads the grade ahead of its predicted positions from the road profile; False:
+    it assumes the grade under it holds over the horizon (``--no-grade-preview``)."""
     input_tiebreak_weight: float = 1e-3
     """Weight on u^2 added to the fuel cost [mL per (m/s^2)^2 per step]. OPEN CHOICE: eq. 14 is
     flat wherever P <= 0 (every coasting plan burns psi_0), so its minimiser is not unique; this
@@ -235,6 +285,10 @@ class DmpcParams:
     L-infinity norms after follower 15); the paper's three followers exceed 0.3 m in the first
     launch, so their results do not change (`benchmarks/run_benchmarks.py`). 0 is eq. 18 as
     printed."""
+    time_headway_s: float = 0.0
+    """Time headway h of the spacing policy d_des = d_s + h v_i [s]. 0 is the paper's constant
+    gap (eq. 7); a truck following a predecessor it has no V2V link with uses h > 0
+    (``UnconnectedFollowingParams``)."""
     use_hdv_preview: bool = True
     """A DMPC truck behind the HDV (the DMPC baseline's leader, no V2V plan) forecasts the HDV
     from the speed preview. OPEN CHOICE (NOTES.md); False: it assumes the HDV holds its
@@ -267,6 +321,7 @@ class DmpcParams:
             "DmpcParams: first_follower_error_max_m must be > -first_follower_error_min_m",
         )
         _require(self.string_bound_floor_m >= 0, "DmpcParams.string_bound_floor_m must be >= 0")
+        _require(self.time_headway_s >= 0, "DmpcParams.time_headway_s must be >= 0")
         _require(
             len(self.state_weights) == 3 and all(w > 0 for w in self.state_weights),
             "DmpcParams.state_weights must be three positive numbers",

@@ -505,3 +505,59 @@ def test_without_hdv_preview_the_leader_assumes_the_hdv_holds_its_speed():
     blind = DmpcFollower(DmpcParams(use_hdv_preview=False)).step(accelerating)
     assert with_preview.u_mps2 > 0.1  # it anticipates the HDV's acceleration
     assert blind.u_mps2 == pytest.approx(DmpcFollower().step(steady).u_mps2, abs=1e-9)
+
+
+# --- time-headway policy and the engine's power limit -----------------------------------------
+
+
+def test_time_headway_equilibrium_is_d_s_plus_h_v():
+    h = 1.5
+    follower = DmpcFollower(DmpcParams(time_headway_s=h))
+    obs = Observation(
+        gap_m=D_S + h * V_PRED, speed_mps=V_PRED, accel_mps2=0.0, predecessor_speed_mps=V_PRED
+    )
+    command = follower.step(obs)
+    assert command.status == STATUS_OK
+    assert command.u_mps2 == pytest.approx(0.0, abs=1e-6)
+    np.testing.assert_allclose(command.plan.gap_m, D_S + h * V_PRED, atol=1e-6)
+    # Closer than the policy's gap: it brakes.
+    closer = follower.step(
+        Observation(gap_m=D_S + 5.0, speed_mps=V_PRED, accel_mps2=0.0, predecessor_speed_mps=V_PRED)
+    )
+    assert closer.u_mps2 < -0.1
+
+
+def test_engine_power_bounds_the_planned_acceleration_on_a_climb():
+    from controllers.fuel import accel_at_power_mps2
+    from controllers.road import RoadProfile
+
+    climb = RoadProfile(
+        np.array([0.0, 5000.0]), np.array([0.0, 250.0]), np.array([0.0]), np.array([40.0])
+    )
+    vehicle = VehicleParams(max_power_kw=343.0)
+    follower = DmpcFollower(vehicle=vehicle, road=climb)
+    # The predecessor pulls away at 1 m/s^2: unconstrained, the follower would accelerate.
+    plan_in = predecessor_plan(1.0, v0=22.0)
+    obs = Observation(
+        gap_m=D_S + 3.0,
+        speed_mps=22.0,
+        accel_mps2=0.0,
+        predecessor_speed_mps=22.0,
+        predecessor_plan=plan_in,
+        route_position_m=100.0,
+    )
+    command = follower.step(obs)
+    assert command.status in (STATUS_OK, STATUS_SOFTENED)
+    bound = follower.engine_accel_bounds(obs)
+    assert bound is not None and bound.max() < 0.4  # 5 % at 22 m/s leaves little
+    assert np.all(command.plan.accel_mps2[1:] <= bound + 1e-4)
+    flat = DmpcFollower(vehicle=vehicle).step(obs)
+    assert flat.plan.accel_mps2[1:].max() > bound.max() + 0.1  # the climb is what binds
+    expected = accel_at_power_mps2(343.0, 22.0, 0.57, 0.05)
+    assert DmpcFollower(vehicle=vehicle, road=climb).engine_accel_bounds(obs)[0] == (
+        pytest.approx(expected)
+    )
+
+
+def test_without_a_power_limit_there_is_no_engine_bound():
+    assert DmpcFollower().engine_accel_bounds(observation((0.0, 0.0, 0.0))) is None

@@ -121,3 +121,12 @@ def test_linear_model_is_frozen():
     model = LinearModel(np.eye(3), np.zeros((3, 1)), np.zeros((3, 1)), 1.0)
     with pytest.raises(dataclasses.FrozenInstanceError):
         model.sample_time_s = 2.0  # type: ignore[misc]
+
+
+def test_time_headway_follower_model_adds_minus_h_a_to_the_error_rate():
+    # e = d - d_s - h v_i: e' = (v_{i-1} - v_i) - h a_i.
+    model = follower_model(0.5, time_headway_s=1.5)
+    np.testing.assert_array_equal(model.A[0], [0.0, 1.0, -1.5])
+    np.testing.assert_array_equal(model.A[1:], follower_model(0.5).A[1:])
+    with pytest.raises(ValueError, match="time headway"):
+        follower_model(0.5, time_headway_s=-1.0)

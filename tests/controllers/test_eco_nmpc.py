@@ -195,3 +195,92 @@ def test_reset_makes_a_step_reproducible(leader):
     # qpOASES keeps its own hot-start data across calls: equal up to round-off (seen 2e-15).
     assert again.iterations == first.iterations
     np.testing.assert_allclose(again.plan.u_mps2, first.plan.u_mps2, atol=1e-9)
+
+
+# --- unconnected predecessors, grade and the engine's power limit ----------------------------
+
+
+def test_behind_an_unconnected_vehicle_the_leader_keeps_a_time_gap(leader):
+    # A car cut in 30 m ahead at 20 m/s: no preview, no upper gap bound, gap >= 5 + 1.5 v.
+    from controllers.params import UnconnectedFollowingParams
+
+    policy = UnconnectedFollowingParams()
+    gap, v, a = 30.0, 20.0, 0.0
+    plant = TruckPlant(VehicleParams(tau_s=TAU), TS / SUBSTEPS)
+    leader.reset()
+    gaps, speeds = [], []
+    for _ in range(40):
+        command = leader.step(Observation(gap, v, a, 20.0, connected=False))
+        assert command.status in (STATUS_OK, "softened")
+        for _ in range(SUBSTEPS):
+            state = plant.step(v, a, command.u_mps2)
+            gap += 20.0 * TS / SUBSTEPS - state.distance_m
+            v, a = state.speed_mps, state.accel_mps2
+        gaps.append(gap)
+        speeds.append(v)
+    required = policy.standstill_gap_m + policy.time_gap_s * np.array(speeds)
+    assert np.all(np.array(gaps[10:]) >= required[10:] - 0.5)
+    assert gaps[-1] > 45.0  # beyond eq. 14's connectivity bound, which does not apply here
+    leader.reset()
+
+
+def climb_road(grade: float):
+    from controllers.road import RoadProfile
+
+    return RoadProfile(
+        np.array([0.0, 10000.0]),
+        np.array([0.0, 10000.0 * grade]),
+        np.array([0.0]),
+        np.array([40.0]),
+    )
+
+
+def test_the_grade_enters_the_fuel_cost():
+    leader = EcoNmpcLeader(road=climb_road(0.02))
+    preview = np.full(N + 1, 20.0)
+    command = leader.step(
+        Observation(30.0, 20.0, 0.0, 20.0, preview_speed_mps=preview, route_position_m=500.0)
+    )
+    plan = command.plan
+    fuel_ml = 1000.0 * float(np.sum(fuel_rate(plan.speed_mps[1:], plan.accel_mps2[1:], 0.57, 0.02)))
+    tiebreak = EcoNmpcParams().input_tiebreak_weight * float(np.sum(plan.u_mps2**2))
+    assert command.info["fuel_ml"] == pytest.approx(fuel_ml + tiebreak, abs=1e-5)
+
+
+def test_engine_power_limit_holds_the_planned_power_on_a_climb():
+    # The HDV pulls away up a 4 % climb; with 343 kW the leader's planned power stays below it.
+    leader = EcoNmpcLeader(vehicle=VehicleParams(max_power_kw=343.0), road=climb_road(0.04))
+    preview = 22.0 + 1.0 * T
+    obs = Observation(30.0, 22.0, 0.0, 22.0, preview_speed_mps=preview, route_position_m=100.0)
+    command = leader.step(obs)
+    command = leader.step(obs)  # the second step reads the grade at the planned positions
+    plan = command.plan
+    power = tractive_power_kw(plan.speed_mps[1:], plan.accel_mps2[1:], 0.57, 0.04)
+    assert power.max() <= 343.0 * 1.02
+    unlimited = EcoNmpcLeader(road=climb_road(0.04)).step(obs)
+    assert (
+        tractive_power_kw(
+            unlimited.plan.speed_mps[1:], unlimited.plan.accel_mps2[1:], 0.57, 0.04
+        ).max()
+        > 360.0
+    )  # without the limit the plan would exceed it
+
+
+def test_without_grade_preview_the_current_grade_holds():
+    from controllers.road import RoadProfile
+
+    # Level for 200 m, then a 5 % climb: only the preview sees it coming.
+    road = RoadProfile(
+        np.array([0.0, 200.0, 2000.0]),
+        np.array([0.0, 0.0, 90.0]),
+        np.array([0.0]),
+        np.array([40.0]),
+    )
+    preview = np.full(N + 1, 20.0)
+    obs = Observation(20.0, 20.0, 0.0, 20.0, preview_speed_mps=preview, route_position_m=100.0)
+    with_preview = EcoNmpcLeader(road=road)
+    blind = EcoNmpcLeader(EcoNmpcParams(grade_preview=False), road=road)
+    grade, _, _ = with_preview._road_ahead(obs)
+    assert grade[0] == 0.0 and grade[-1] == pytest.approx(0.05)
+    grade, _, _ = blind._road_ahead(obs)
+    np.testing.assert_array_equal(grade, 0.0)

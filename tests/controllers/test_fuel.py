@@ -193,3 +193,22 @@ def test_casadi_symbols_give_the_same_numbers(sym, position):
     )
     np.testing.assert_allclose(rate_ca, fuel_rate(SPEEDS, ACCELS, cd_np), rtol=1e-12)
     assert rate_ca[-1] == PSI0  # the braking sample takes the idle branch symbolically too
+
+
+@pytest.mark.parametrize("grade", [-0.04, 0.0, 0.03])
+@pytest.mark.parametrize("speed", [5.0, 20.0, 33.0])
+def test_accel_at_power_inverts_eq_11(speed, grade):
+    from controllers.fuel import accel_at_power_mps2
+
+    accel = accel_at_power_mps2(343.0, speed, 0.57, grade)
+    assert tractive_power_kw(speed, accel, 0.57, grade) == pytest.approx(343.0, rel=1e-12)
+
+
+def test_a_loaded_truck_cannot_hold_speed_up_a_steep_climb_at_343_kw():
+    # 29.4 t on +5 % at 25 m/s needs more than 343 kW just to hold its speed (grade force
+    # alone is 14.4 kN, 360 kW at the wheels): the engine's acceleration is negative.
+    from controllers.fuel import accel_at_power_mps2
+
+    assert accel_at_power_mps2(343.0, 25.0, 0.57, 0.05) < 0.0
+    assert accel_at_power_mps2(343.0, 25.0, 0.57, 0.0) > 0.0
+    assert accel_at_power_mps2(343.0, 0.0, 0.57, 0.05) == np.inf
