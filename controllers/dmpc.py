@@ -214,10 +214,18 @@ class DmpcFollower:
         self._predecessor_error_peak_m = 0.0
 
     def reset(self) -> None:
+        self._predecessor_error_peak_m = 0.0
+        self.forget_plan()
+
+    def forget_plan(self) -> None:
         self._previous_u = None
         self._previous_speeds: np.ndarray | None = None
-        self._predecessor_error_peak_m = 0.0
         self._qp.reset()
+
+    def relax_string_bound(self, spacing_error_m: float) -> None:
+        """Widen the eq. 18 bound to at least ``|spacing_error_m|`` (a truck rejoining its
+        predecessor after a foreign vehicle left starts far from d_s)."""
+        self._predecessor_error_peak_m = max(self._predecessor_error_peak_m, abs(spacing_error_m))
 
     # --- helpers -------------------------------------------------------------------------
 

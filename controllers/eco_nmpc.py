@@ -226,6 +226,9 @@ class EcoNmpcLeader:
         self.reset()
 
     def reset(self) -> None:
+        self.forget_plan()
+
+    def forget_plan(self) -> None:
         self._warm: dict | None = None
         self._previous_u: np.ndarray | None = None
         self._previous_speeds: np.ndarray | None = None

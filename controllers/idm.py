@@ -52,6 +52,9 @@ class IdmDriver:
     def reset(self) -> None:
         """IDM keeps no memory."""
 
+    def forget_plan(self) -> None:
+        """IDM keeps no plan."""
+
     def step(self, observation: Observation) -> Command:
         started = time.perf_counter()
         u = idm_acceleration(

@@ -120,6 +120,11 @@ class Controller(Protocol):
         """Forget warm starts and running maxima (a new trip)."""
         ...
 
+    def forget_plan(self) -> None:
+        """Forget the previous plan and warm start, keep running maxima (the controller takes
+        over after another one drove the truck)."""
+        ...
+
 
 def interval_mean_speed(speed_profile_mps: np.ndarray) -> np.ndarray:
     """Mean speed over each sample interval (trapezoid) [m/s], shape (len - 1,).

@@ -2,21 +2,37 @@
 
 The leader solves first; follower i then receives the plan follower i-1 computed at the same
 instant (predecessor-following topology, no communication delay).
+
+Each truck has two controllers: one for following its V2V partner (the HDV for the leader, its
+platoon predecessor otherwise), and one for following a predecessor it knows only from its own
+sensors (a vehicle that cut in, or a lane end), which keeps a time gap
+(``UnconnectedFollowingParams``). The measurement says which applies; the V2V plan of a
+predecessor that is not the one actually followed is never used.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from controllers.dmpc import DmpcFollower, SpacingBound
 from controllers.eco_nmpc import EcoNmpcLeader
+from controllers.fuel import drag_coefficient
 from controllers.idm import IdmDriver
 from controllers.interface import Command, Controller, Observation
-from controllers.params import DmpcParams, EcoNmpcParams, FuelParams, IdmParams, VehicleParams
+from controllers.params import (
+    DmpcParams,
+    EcoNmpcParams,
+    FuelParams,
+    IdmParams,
+    SafetyParams,
+    UnconnectedFollowingParams,
+    VehicleParams,
+)
+from controllers.road import RoadProfile
 
 
 @dataclass(frozen=True)
@@ -24,63 +40,128 @@ class TruckMeasurement:
     """What the sensors of one truck report at a control instant."""
 
     gap_m: float
-    """Bumper-to-bumper gap to the predecessor [m]."""
+    """Bumper-to-bumper gap to what the truck follows [m]."""
     speed_mps: float
     """Own speed [m/s]."""
     accel_mps2: float
     """Own acceleration [m/s^2]."""
     predecessor_speed_mps: float
-    """Predecessor's speed [m/s]."""
+    """Speed of what the truck follows [m/s]."""
+    connected: bool = True
+    """The truck follows its V2V partner (else a vehicle or stop point known by sensors only)."""
+    route_position_m: float = math.nan
+    """Own position along the route [m], for the map (grade, speed limits)."""
+
+
+def spacing_error_m(
+    index: int,
+    gap_m: float,
+    speed_mps: float,
+    connected: bool,
+    desired_gap_m: float,
+    unconnected: UnconnectedFollowingParams,
+) -> float:
+    """Spacing error of truck ``index`` (0 = leader) under the policy that applies to it [m]:
+    gap - d_s behind its V2V partner, gap - (standstill gap + h v) behind anything else; NaN
+    for the leader behind the HDV (eq. 14 bounds its gap instead)."""
+    if not connected:
+        return gap_m - unconnected.standstill_gap_m - unconnected.time_gap_s * speed_mps
+    return math.nan if index == 0 else gap_m - desired_gap_m
+
+
+@dataclass(frozen=True)
+class TruckControl:
+    """The two controllers of one truck (the same object where one law covers both)."""
+
+    connected: Controller
+    """Follows the truck's V2V partner."""
+    unconnected: Controller
+    """Follows a predecessor known only by measurement, with a time gap."""
 
 
 class PlatoonController:
     """A leader and its followers, stepped serially at the same control instants."""
 
-    def __init__(self, controllers: Sequence[Controller], desired_gap_m: float) -> None:
-        if not controllers:
+    def __init__(
+        self,
+        trucks: Sequence[TruckControl | Controller],
+        desired_gap_m: float,
+        unconnected: UnconnectedFollowingParams | None = None,
+    ) -> None:
+        if not trucks:
             raise ValueError("a platoon needs at least one truck")
-        periods = {c.sample_time_s for c in controllers}
+        self.trucks = [t if isinstance(t, TruckControl) else TruckControl(t, t) for t in trucks]
+        periods = {c.sample_time_s for t in self.trucks for c in (t.connected, t.unconnected)}
         if len(periods) != 1:
             raise ValueError(f"all trucks must share one control period, got {sorted(periods)}")
-        self.controllers = list(controllers)
         self.desired_gap_m = desired_gap_m
+        self.unconnected = unconnected or UnconnectedFollowingParams()
         self.sample_time_s = periods.pop()
+        self._was_connected = [True] * len(self.trucks)
+
+    @property
+    def controllers(self) -> list[Controller]:
+        """The V2V controllers, leader first."""
+        return [t.connected for t in self.trucks]
 
     def __len__(self) -> int:
-        return len(self.controllers)
+        return len(self.trucks)
 
     def reset(self) -> None:
-        for controller in self.controllers:
-            controller.reset()
+        for truck in self.trucks:
+            truck.connected.reset()
+            if truck.unconnected is not truck.connected:
+                truck.unconnected.reset()
+        self._was_connected = [True] * len(self.trucks)
+
+    def spacing_error_m(self, index: int, m: TruckMeasurement) -> float:
+        """Truck ``index``'s spacing error under the policy that applies to it [m]."""
+        return spacing_error_m(
+            index, m.gap_m, m.speed_mps, m.connected, self.desired_gap_m, self.unconnected
+        )
+
+    def _switch(self, index: int, m: TruckMeasurement) -> Controller:
+        """The controller for this step; a controller taking over forgets its stale plan, and
+        a follower rejoining its predecessor starts with a relaxed eq. 18 bound."""
+        truck = self.trucks[index]
+        controller = truck.connected if m.connected else truck.unconnected
+        if m.connected != self._was_connected[index] and truck.connected is not truck.unconnected:
+            controller.forget_plan()
+            if m.connected and isinstance(controller, DmpcFollower):
+                controller.relax_string_bound(self.spacing_error_m(index, m))
+        self._was_connected[index] = m.connected
+        return controller
 
     def step(
         self, measurements: Sequence[TruckMeasurement], hdv_preview_mps: np.ndarray
     ) -> list[Command]:
         """One control instant: ``measurements[0]`` is the leader, ``hdv_preview_mps`` the HDV
         speed at k, k+1, ..., k+N [m/s]."""
-        if len(measurements) != len(self.controllers):
-            raise ValueError(f"{len(measurements)} measurements for {len(self.controllers)} trucks")
+        if len(measurements) != len(self.trucks):
+            raise ValueError(f"{len(measurements)} measurements for {len(self.trucks)} trucks")
         commands: list[Command] = []
-        for i, (controller, m) in enumerate(zip(self.controllers, measurements, strict=True)):
-            if i == 0:
-                observation = Observation(
-                    m.gap_m,
-                    m.speed_mps,
-                    m.accel_mps2,
-                    m.predecessor_speed_mps,
-                    preview_speed_mps=hdv_preview_mps,
-                )
+        for i, m in enumerate(measurements):
+            controller = self._switch(i, m)
+            common = dict(
+                gap_m=m.gap_m,
+                speed_mps=m.speed_mps,
+                accel_mps2=m.accel_mps2,
+                predecessor_speed_mps=m.predecessor_speed_mps,
+                connected=m.connected,
+                route_position_m=m.route_position_m,
+            )
+            if not m.connected:
+                observation = Observation(**common)
+            elif i == 0:
+                observation = Observation(**common, preview_speed_mps=hdv_preview_mps)
             else:
-                predecessor_error = (
-                    measurements[i - 1].gap_m - self.desired_gap_m if i > 1 else math.nan
-                )
+                previous = measurements[i - 1]
                 observation = Observation(
-                    m.gap_m,
-                    m.speed_mps,
-                    m.accel_mps2,
-                    m.predecessor_speed_mps,
+                    **common,
                     predecessor_plan=commands[i - 1].plan,
-                    predecessor_spacing_error_m=predecessor_error,
+                    predecessor_spacing_error_m=(
+                        self.spacing_error_m(i - 1, previous) if i > 1 else math.nan
+                    ),
                 )
             commands.append(controller.step(observation))
         return commands
@@ -95,6 +176,8 @@ class PlatoonParams:
     eco: EcoNmpcParams = field(default_factory=EcoNmpcParams)
     dmpc: DmpcParams = field(default_factory=DmpcParams)
     idm: IdmParams = field(default_factory=IdmParams)
+    unconnected: UnconnectedFollowingParams = field(default_factory=UnconnectedFollowingParams)
+    safety: SafetyParams = field(default_factory=SafetyParams)
 
     def __post_init__(self) -> None:
         periods = {self.eco.sample_time_s, self.dmpc.sample_time_s, self.idm.sample_time_s}
@@ -103,34 +186,69 @@ class PlatoonParams:
         if self.eco.horizon_steps != self.dmpc.horizon_steps:
             raise ValueError("eco and dmpc must share one horizon (horizon_steps)")
 
+    def unconnected_dmpc(self) -> DmpcParams:
+        """The DMPC behind a predecessor without V2V: time-headway spacing."""
+        return replace(
+            self.dmpc,
+            desired_gap_m=self.unconnected.standstill_gap_m,
+            time_headway_s=self.unconnected.time_gap_s,
+        )
 
-def _dmpc_followers(params: PlatoonParams, n_followers: int) -> list[Controller]:
+
+def _dmpc_truck(
+    params: PlatoonParams, position: int, bound: SpacingBound, road: RoadProfile | None
+) -> TruckControl:
+    drag = float(drag_coefficient(position, params.dmpc.desired_gap_m, params.fuel))
+    common = dict(vehicle=params.vehicle, road=road, fuel=params.fuel)
+    return TruckControl(
+        DmpcFollower(params.dmpc, spacing_bound=bound, drag_coeff=drag, **common),
+        DmpcFollower(
+            params.unconnected_dmpc(),
+            spacing_bound=SpacingBound.FIRST_FOLLOWER,
+            drag_coeff=params.fuel.nominal_drag_coeff,
+            **common,
+        ),
+    )
+
+
+def _dmpc_followers(
+    params: PlatoonParams, n_followers: int, road: RoadProfile | None
+) -> list[TruckControl]:
     bounds = [SpacingBound.FIRST_FOLLOWER] + [SpacingBound.STRING] * (n_followers - 1)
-    return [DmpcFollower(params.dmpc, params.vehicle, bound) for bound in bounds[:n_followers]]
+    return [_dmpc_truck(params, i + 1, bound, road) for i, bound in enumerate(bounds[:n_followers])]
 
 
-def _eco(params: PlatoonParams, n_trucks: int) -> PlatoonController:
-    leader = EcoNmpcLeader(params.eco, params.vehicle, params.fuel)
+def _eco(params: PlatoonParams, n_trucks: int, road: RoadProfile | None) -> PlatoonController:
+    leader = EcoNmpcLeader(
+        params.eco, params.vehicle, params.fuel, road=road, unconnected=params.unconnected
+    )
     return PlatoonController(
-        [leader, *_dmpc_followers(params, n_trucks - 1)], params.dmpc.desired_gap_m
+        [TruckControl(leader, leader), *_dmpc_followers(params, n_trucks - 1, road)],
+        params.dmpc.desired_gap_m,
+        params.unconnected,
     )
 
 
-def _dmpc(params: PlatoonParams, n_trucks: int) -> PlatoonController:
+def _dmpc(params: PlatoonParams, n_trucks: int, road: RoadProfile | None) -> PlatoonController:
     # The baseline leader is a DMPC "follower" of the HDV with the follower-1 bounds.
-    leader = DmpcFollower(params.dmpc, params.vehicle, SpacingBound.FIRST_FOLLOWER)
+    leader = _dmpc_truck(params, 0, SpacingBound.FIRST_FOLLOWER, road)
     return PlatoonController(
-        [leader, *_dmpc_followers(params, n_trucks - 1)], params.dmpc.desired_gap_m
+        [leader, *_dmpc_followers(params, n_trucks - 1, road)],
+        params.dmpc.desired_gap_m,
+        params.unconnected,
     )
 
 
-def _idm(params: PlatoonParams, n_trucks: int) -> PlatoonController:
+def _idm(params: PlatoonParams, n_trucks: int, road: RoadProfile | None) -> PlatoonController:
+    # A human driver follows whatever is ahead the same way.
     return PlatoonController(
-        [IdmDriver(params.idm) for _ in range(n_trucks)], params.dmpc.desired_gap_m
+        [IdmDriver(params.idm) for _ in range(n_trucks)],
+        params.dmpc.desired_gap_m,
+        params.unconnected,
     )
 
 
-STRATEGIES: dict[str, Callable[[PlatoonParams, int], PlatoonController]] = {
+STRATEGIES: dict[str, Callable[[PlatoonParams, int, RoadProfile | None], PlatoonController]] = {
     "eco": _eco,
     "dmpc": _dmpc,
     "idm": _idm,
@@ -139,11 +257,17 @@ STRATEGIES: dict[str, Callable[[PlatoonParams, int], PlatoonController]] = {
 
 
 def build_platoon(
-    strategy: str, n_trucks: int, params: PlatoonParams | None = None
+    strategy: str,
+    n_trucks: int,
+    params: PlatoonParams | None = None,
+    road: RoadProfile | None = None,
 ) -> PlatoonController:
-    """Build the controllers of ``n_trucks`` trucks for ``strategy`` (a key of STRATEGIES)."""
+    """Build the controllers of ``n_trucks`` trucks for ``strategy`` (a key of STRATEGIES).
+
+    ``road`` is the route's map (grade, speed limits); None is a level road without limits.
+    """
     if strategy not in STRATEGIES:
         raise ValueError(f"unknown strategy {strategy!r}; choose one of {', '.join(STRATEGIES)}")
     if n_trucks < 1:
         raise ValueError(f"a platoon needs at least one truck, got {n_trucks}")
-    return STRATEGIES[strategy](params or PlatoonParams(), n_trucks)
+    return STRATEGIES[strategy](params or PlatoonParams(), n_trucks, road)

@@ -13,8 +13,10 @@ from controllers.params import DmpcParams, VehicleParams
 from controllers.platoon import STRATEGIES, PlatoonParams
 from platoon_traci import experiments
 from platoon_traci.cycle import InputError
-from platoon_traci.run import SUMMARY, WORLDS, run_scenario
+from platoon_traci.run import OUTPUTS, SUMMARY, WORLDS, run_scenario
 from platoon_traci.scenario import SUMO_STRATEGY, ScenarioParams
+from platoon_traci.sumocfg import read_sumocfg
+from sumo_scenarios.catalog import DEFAULT_SCENARIO, SCENARIOS
 
 RUN_STRATEGIES = (*STRATEGIES, SUMO_STRATEGY)
 
@@ -38,6 +40,13 @@ def add_scenario_arguments(parser: argparse.ArgumentParser, *, with_gap: bool = 
     (`sweep-gap` sets d_s itself: ``with_gap=False``)."""
     defaults = ScenarioParams()
     parser.add_argument(
+        "--scenario",
+        choices=tuple(SCENARIOS),
+        default=None,
+        help="a shipped scenario (network, route, traffic); default: "
+        f"{DEFAULT_SCENARIO} unless --net or --sumocfg is given",
+    )
+    parser.add_argument(
         "--cycle",
         default=defaults.cycle_path,
         help="drive cycle CSV with columns time_s, speed_mps ('#' comments)",
@@ -59,9 +68,16 @@ def add_scenario_arguments(parser: argparse.ArgumentParser, *, with_gap: bool = 
         help="number of trucks (leader + followers)",
     )
     parser.add_argument(
+        "--sumocfg",
+        default=None,
+        metavar="FILE",
+        help="a SUMO configuration: its net-file, route-files, additional-files, begin and "
+        "step-length (explicit options win where they conflict)",
+    )
+    parser.add_argument(
         "--net",
         default=None,
-        help="SUMO network (default: the 16 km three-lane highway); needs --route-edges",
+        help="SUMO network; the route comes from --route-edges or --from/--to",
     )
     parser.add_argument(
         "--route-edges",
@@ -69,23 +85,45 @@ def add_scenario_arguments(parser: argparse.ArgumentParser, *, with_gap: bool = 
         help='space-separated edges of the platoon route, e.g. "e0 e1 e2"',
     )
     parser.add_argument(
+        "--from",
+        dest="route_from",
+        default=None,
+        metavar="EDGE",
+        help="first edge of the route (with --to: the shortest route for trucks)",
+    )
+    parser.add_argument(
+        "--to", dest="route_to", default=None, metavar="EDGE", help="last edge of the route"
+    )
+    parser.add_argument(
         "--traffic",
         action="append",
         default=None,
         metavar="ROUTEFILE",
-        help="background demand (repeatable; default: the highway's own "
-        "traffic with the default network, none with --net)",
+        help="background demand (repeatable; default: the scenario's or the sumocfg's own "
+        "traffic, none with --net)",
+    )
+    parser.add_argument(
+        "--additional",
+        action="append",
+        default=None,
+        metavar="FILE",
+        help="SUMO additional file (repeatable; default: the sumocfg's)",
     )
     parser.add_argument("--no-traffic", action="store_true", help="no background traffic")
     parser.add_argument(
-        "--lane", type=int, default=defaults.platoon_lane, help="platoon lane index"
+        "--lane",
+        type=int,
+        default=None,
+        help="lane index the platoon starts in (default: the rightmost lane that stays on the "
+        "route); afterwards the lane plan decides",
     )
     parser.add_argument("--seed", type=int, default=defaults.seed, help="SUMO random seed")
     parser.add_argument(
         "--step-length",
         type=float,
-        default=defaults.step_length_s,
-        help="SUMO step [s] (the control period stays Ts = 1 s)",
+        default=None,
+        help=f"SUMO step [s] (default {defaults.step_length_s:g}, or the sumocfg's; the control "
+        "period stays Ts = 1 s)",
     )
     parser.add_argument(
         "--tau",
@@ -116,32 +154,79 @@ def add_scenario_arguments(parser: argparse.ArgumentParser, *, with_gap: bool = 
 
 
 def scenario_from_args(args: argparse.Namespace, strategy: str) -> ScenarioParams:
+    """The scenario of the options: a shipped scenario, a sumocfg, or a network and a route."""
     defaults = ScenarioParams()
-    if args.net is not None and args.route_edges is None:
-        raise InputError("--net needs --route-edges (the edges of the platoon's route)")
-    edges = (
-        tuple(args.route_edges.split()) if args.route_edges is not None else defaults.route_edges
-    )
+    custom = args.net is not None or args.sumocfg is not None
+    if args.scenario is not None and custom:
+        raise InputError("--scenario cannot be combined with --net or --sumocfg")
+    if args.net is not None and args.sumocfg is not None:
+        raise InputError("give either --net or --sumocfg, not both")
+    has_edges = args.route_edges is not None
+    has_ends = args.route_from is not None or args.route_to is not None
+    if has_edges and has_ends:
+        raise InputError("give either --route-edges or --from/--to, not both")
+    if has_ends and not (args.route_from and args.route_to):
+        raise InputError("--from and --to go together")
+    shipped = SCENARIOS[args.scenario or DEFAULT_SCENARIO]
+    name, network = shipped.name, shipped.network
+    edges: tuple[str, ...] = shipped.route_edges
+    traffic, additional = shipped.traffic, ()
+    begin, step = defaults.begin_s, defaults.step_length_s
+    cfg_path = ""
+    if custom:
+        name, edges, traffic = "custom", (), ()
+        if args.sumocfg is not None:
+            cfg = read_sumocfg(args.sumocfg)
+            cfg_path, network = cfg.path, cfg.network_path
+            traffic, additional = cfg.route_paths, cfg.additional_paths
+            begin = cfg.begin_s if cfg.begin_s is not None else begin
+            if cfg.step_length_s is not None:
+                if args.step_length is not None and args.step_length != cfg.step_length_s:
+                    raise InputError(
+                        f"--step-length {args.step_length:g} conflicts with step-length "
+                        f"{cfg.step_length_s:g} of {cfg.path}"
+                    )
+                step = cfg.step_length_s
+        else:
+            network = args.net
+        if not (has_edges or has_ends):
+            raise InputError(
+                "a custom network needs the platoon's route: --route-edges or --from/--to"
+            )
+    if has_edges:
+        edges = tuple(args.route_edges.split())
+        if not edges:
+            raise InputError("--route-edges is empty")
+    elif has_ends:
+        edges = ()
+    if args.step_length is not None:
+        step = args.step_length
     if args.no_traffic:
-        traffic: tuple[str, ...] = ()
+        traffic = ()
     elif args.traffic is not None:
         traffic = tuple(args.traffic)
-    else:
-        traffic = defaults.traffic_paths if args.net is None else ()
+    if args.additional is not None:
+        additional = tuple(args.additional)
     return _checked(
         ScenarioParams,
         strategy=strategy,
         n_trucks=args.trucks,
         cycle_path=args.cycle,
         duration_s=args.duration,
-        step_length_s=args.step_length,
+        step_length_s=step,
         seed=args.seed,
         leader_initial_gap_m=args.leader_gap,
-        network_path=args.net or defaults.network_path,
+        network_path=network,
         route_edges=edges,
+        route_from=args.route_from or "",
+        route_to=args.route_to or "",
         traffic_paths=traffic,
+        additional_paths=additional,
+        begin_s=begin,
         platoon_lane=args.lane,
         gui=args.gui,
+        name=name,
+        sumocfg_path=cfg_path,
     )
 
 
@@ -179,7 +264,11 @@ def _print_summary(summary: dict, out_dir: Path) -> None:
         f"teleports {summary['teleports']}, solver failures {summary['solver_failures']}; "
         f"{summary['duration_s']:.1f} s simulated in {summary['wall_time_s']:.1f} s"
     )
-    print(f"wrote {out_dir / 'trajectories.csv'} and {out_dir / 'summary.json'}")
+    print(
+        f"lane changes {summary['lane_changes']}, cut-ins {summary['cut_ins']}, safety "
+        f"overrides {summary['safety_overrides']}"
+    )
+    print(f"wrote {', '.join(str(out_dir / name) for name in OUTPUTS)}")
 
 
 def cmd_run(args: argparse.Namespace) -> int:

@@ -84,3 +84,45 @@ class DriveCycle:
         return np.interp(
             time_s + sample_time_s * np.arange(horizon_steps + 1), self.time_s, self.speed_mps
         )
+
+    def preview_behind(
+        self,
+        time_s: float,
+        measured_speed_mps: float,
+        horizon_steps: int,
+        sample_time_s: float,
+        recovery_accel_mps2: float,
+        tolerance_mps: float = 1e-3,
+    ) -> np.ndarray:
+        """The HDV's speeds at t, t + Ts, ..., t + N Ts as the leader expects them [m/s].
+
+        While the HDV drives its cycle this is :meth:`preview`. When traffic holds it below the
+        cycle's speed, the preview starts from its measured speed and returns to the cycle at
+        ``recovery_accel_mps2`` (the stated assumption: the HDV catches up with its cycle at its
+        maximum acceleration as soon as traffic lets it; it does not make up lost distance).
+        """
+        preview = self.preview(time_s, horizon_steps, sample_time_s)
+        if measured_speed_mps >= preview[0] - tolerance_mps:
+            return preview
+        recovery = measured_speed_mps + recovery_accel_mps2 * sample_time_s * np.arange(
+            horizon_steps + 1
+        )
+        return np.minimum(preview, recovery)
+
+    def distance_at(self, time_s: float | np.ndarray) -> np.ndarray | float:
+        """Distance the cycle covers from 0 to ``time_s`` [m] (exact for linear interpolation,
+        the last speed held after the end)."""
+        t = np.asarray(time_s, dtype=float)
+        knots = np.concatenate(
+            [
+                [0.0],
+                np.cumsum(np.diff(self.time_s) * 0.5 * (self.speed_mps[1:] + self.speed_mps[:-1])),
+            ]
+        )
+        inside = np.clip(t, 0.0, self.duration_s)
+        k = np.clip(np.searchsorted(self.time_s, inside, side="right") - 1, 0, self.time_s.size - 2)
+        t0, v0 = self.time_s[k], self.speed_mps[k]
+        v = np.interp(inside, self.time_s, self.speed_mps)
+        distance = knots[k] + 0.5 * (v0 + v) * (inside - t0)
+        distance = distance + self.speed_mps[-1] * np.maximum(t - self.duration_s, 0.0)
+        return float(distance) if distance.ndim == 0 else distance

@@ -1,8 +1,22 @@
-"""The step loop: world -> measurements -> controllers (every control period) -> plant -> world.
+"""The step loop: world -> measurements -> controllers (every control period) -> plant -> safety
+layer -> world.
 
 Two clocks: the world (SUMO) steps every ``step_length_s``; the controllers are stepped every
 ``sample_time_s`` and their inputs held in between, while the truck plant with its actuator lag
-(eq. 4) is integrated at the world step. Every step is recorded for every vehicle.
+(eq. 4) is integrated at the world step. Every step:
+
+1. the snapshot says where every platoon vehicle is and what is actually ahead of it;
+2. ``following.identify`` says what each truck follows (its platoon predecessor over V2V, a
+   foreign vehicle that cut in, or a lane end), and cut-ins and cut-outs become events;
+3. at control instants the controllers get what their truck measures and receives;
+4. the plant turns the held inputs into next speeds, which the safety layer caps so that every
+   truck can stop behind what is actually ahead of it and before a lane end
+   (``controllers.safety``), whatever its controller commanded; it cannot be switched off
+   except by the test-only keyword ``unsafe_without_safety_layer``;
+5. the lane coordinator moves the HDV and the trucks where the lane plan asks (``lanes``);
+6. the world steps, and anything SUMO's own checks changed is noticed in the next snapshot.
+
+Every step is recorded for every vehicle; events go to an event log.
 """
 
 from __future__ import annotations
@@ -10,32 +24,51 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from controllers.fuel import drag_coefficient, fuel_rate
 from controllers.interface import STATUS_FALLBACK
 from controllers.plant import TruckPlant
-from controllers.platoon import PlatoonController, PlatoonParams, TruckMeasurement
+from controllers.platoon import (
+    PlatoonController,
+    PlatoonParams,
+    TruckMeasurement,
+    spacing_error_m,
+)
+from controllers.safety import safe_speed_mps
+from platoon_traci import following, lanes
 from platoon_traci.cycle import DriveCycle
-from platoon_traci.records import Recorder
-from platoon_traci.world import World
+from platoon_traci.lanes import LaneChangeParams
+from platoon_traci.records import EventLog, Recorder
+from platoon_traci.world import HDV_DECEL_MPS2, World
 
 GAP_CROSS_CHECK_TOL_M = 0.05
-"""Odometer gap and the world's own leader gap may differ by this much [m]: they agree to
+"""Route-frame gap and the world's own leader gap may differ by this much [m]: they agree to
 1e-12 m in SUMO, but insertion positions are passed to SUMO with millimetre precision."""
+OVERRIDE_TOL_MPS = 1e-6
+"""A speed lowered by less than this is not an override [m/s]."""
+HDV_RECOVERY_ACCEL_MPS2 = 5.0
+"""The HDV's acceleration when it catches up with its cycle after traffic held it back [m/s^2]
+(its SUMO accel)."""
 
 
 @dataclass
 class LoopResult:
     recorder: Recorder
+    events: EventLog
     steps: int
     truncated: bool
     solver_failures: int
     constraint_violation_max_m: float
     gap_mismatches: int
     wall_time_s: float
+    safety_override_steps: int = 0
+    sumo_override_steps: int = 0
+    foreign_time_s: dict[str, float] = field(default_factory=dict)
+    hdv_behind_cycle_max_m: float = 0.0
+    hdv_behind_cycle_final_m: float = 0.0
 
 
 def steps_per_control(sample_time_s: float, step_length_s: float) -> int:
@@ -48,6 +81,19 @@ def steps_per_control(sample_time_s: float, step_length_s: float) -> int:
     return int(round(ratio))
 
 
+class _Episodes:
+    """Turns a per-step condition into one event at the start of each episode."""
+
+    def __init__(self, n: int) -> None:
+        self.active = [False] * n
+
+    def update(self, index: int, on: bool) -> bool:
+        """True when an episode starts at this step."""
+        starts = on and not self.active[index]
+        self.active[index] = on
+        return starts
+
+
 def run_loop(
     world: World,
     platoon: PlatoonController | None,
@@ -56,110 +102,311 @@ def run_loop(
     params: PlatoonParams,
     route_end_margin_m: float = 50.0,
     on_step: Callable[[int], None] | None = None,
+    lane_change: LaneChangeParams | None = None,
+    *,
+    unsafe_without_safety_layer: bool = False,
 ) -> LoopResult:
     """Drive ``world`` for ``n_steps``; ``platoon=None`` leaves the trucks to the world."""
     started = time.perf_counter()
     dt = world.step_length_s
-    n_trucks = len(world.vehicle_ids) - 1
+    ids = world.vehicle_ids
+    n_trucks = len(ids) - 1
+    members = set(ids)
     desired_gap = params.dmpc.desired_gap_m
     horizon = params.dmpc.horizon_steps
     sample_time = platoon.sample_time_s if platoon else params.dmpc.sample_time_s
     period = steps_per_control(sample_time, dt)
     plant = TruckPlant(params.vehicle, dt)
-    recorder = Recorder(world.vehicle_ids, n_steps)
+    recorder = Recorder(ids, n_steps)
+    events = EventLog()
+    lane_change = lane_change or LaneChangeParams()
+    safety = params.safety
+    truck_decel = params.vehicle.max_brake_decel_mps2
+    member_decel = [HDV_DECEL_MPS2] + [truck_decel] * n_trucks
+    controlled = platoon is not None
+    road = world.road
 
     held_u = [0.0] * n_trucks
     plant_accel = [0.0] * n_trucks
+    commanded: list[float] | None = None
+    previous_speed = [0.0] * n_trucks
+    previous_modes = [following.PLATOON] * n_trucks
+    previous_followed = [""] * n_trucks
+    previous_lanes: list[tuple[str, int]] | None = None
+    safety_episodes, sumo_episodes = _Episodes(n_trucks), _Episodes(n_trucks)
+    fallback_episodes = _Episodes(n_trucks)
     failures, violation_max, mismatches = 0, 0.0, 0
+    safety_steps = sumo_steps = 0
+    foreign_steps = [0] * n_trucks
+    hdv_start_m: float | None = None
+    behind_max = behind = 0.0
     truncated = False
     step = 0
     for step in range(n_steps):
         t = world.time_s()
         snaps = world.snapshot()
         hdv = snaps[0]
+        if hdv_start_m is None:
+            hdv_start_m = hdv.pos_m
         if hdv.pos_m > world.route_length_m - route_end_margin_m:
             truncated = True
             break
-        gaps = [math.nan] + [
-            snaps[i - 1].pos_m - snaps[i - 1].length_m - snaps[i].pos_m
-            for i in range(1, n_trucks + 1)
-        ]
-        # A missing leader (NaN) counts too: something else is ahead of the truck.
+        for vid, kind, detail in world.take_incidents():
+            events.add(t, vid, kind, detail)
+        _lane_change_events(events, t, ids, snaps, previous_lanes)
+        previous_lanes = [(s.edge_id, s.lane_index) for s in snaps]
+        behind = max(0.0, float(cycle.distance_at(t)) - (hdv.pos_m - hdv_start_m))
+        behind_max = max(behind_max, behind)
+
+        followed = following.identify(ids, snaps, member_decel)
+        for k, f in enumerate(followed):
+            vid = ids[k + 1]
+            if f.mode == following.FOREIGN:
+                foreign_steps[k] += 1
+                if previous_modes[k] != following.FOREIGN or f.vehicle_id != previous_followed[k]:
+                    events.add(t, vid, "cut_in", f"{f.vehicle_id} at {f.gap_m:.1f} m")
+            elif previous_modes[k] == following.FOREIGN:
+                events.add(t, vid, "cut_out", f"{previous_followed[k]} left")
+            previous_modes[k], previous_followed[k] = f.mode, f.vehicle_id
+        gaps = [_actual_gap(snaps, i, ids, members) for i in range(len(snaps))]
         mismatches += sum(
             1
-            for i in range(1, n_trucks + 1)
-            if not abs(gaps[i] - snaps[i].leader_gap_m) <= GAP_CROSS_CHECK_TOL_M
+            for k, f in enumerate(followed)
+            if f.mode == following.PLATOON
+            and snaps[k + 1].leader_id == f.vehicle_id
+            and not abs(f.gap_m - snaps[k + 1].leader_gap_m) <= GAP_CROSS_CHECK_TOL_M
         )
-        # A copy: the plant below advances plant_accel to the end of the step.
-        accel = [s.accel_mps2 for s in snaps[1:]] if platoon is None else list(plant_accel)
+        if controlled:
+            # SUMO's own checks (junctions, red lights, foreign vehicles) may have lowered a
+            # commanded speed: the plant continues from what the truck actually did.
+            for k in range(n_trucks):
+                actual = snaps[k + 1].speed_mps
+                lowered = commanded is not None and actual < commanded[k] - OVERRIDE_TOL_MPS
+                if lowered:
+                    plant_accel[k] = (actual - previous_speed[k]) / dt
+                    sumo_steps += 1
+                if sumo_episodes.update(k, lowered):
+                    events.add(t, ids[k + 1], "sumo_override", f"{commanded[k] - actual:.3f} m/s")
+        accel = [s.accel_mps2 for s in snaps[1:]] if not controlled else list(plant_accel)
+        grades = [float(road.grade_at(s.pos_m)) for s in snaps]
 
         solve_ms = [math.nan] * n_trucks
         status = [""] * n_trucks
-        if platoon is not None and step % period == 0:
+        if controlled and step % period == 0:
             measurements = [
-                TruckMeasurement(gaps[i + 1], snaps[i + 1].speed_mps, accel[i], snaps[i].speed_mps)
-                for i in range(n_trucks)
+                TruckMeasurement(
+                    f.gap_m,
+                    snaps[k + 1].speed_mps,
+                    accel[k],
+                    f.speed_mps,
+                    connected=f.connected,
+                    route_position_m=snaps[k + 1].pos_m,
+                )
+                for k, f in enumerate(followed)
             ]
-            commands = platoon.step(measurements, cycle.preview(t, horizon, sample_time))
-            for i, command in enumerate(commands):
-                held_u[i] = command.u_mps2
-                solve_ms[i] = 1e3 * command.solve_time_s
-                status[i] = command.status
-                failures += command.status == STATUS_FALLBACK
+            preview = cycle.preview_behind(
+                t, hdv.speed_mps, horizon, sample_time, HDV_RECOVERY_ACCEL_MPS2
+            )
+            commands = platoon.step(measurements, preview)
+            for k, command in enumerate(commands):
+                held_u[k] = command.u_mps2
+                solve_ms[k] = 1e3 * command.solve_time_s
+                status[k] = command.status
+                fell_back = command.status == STATUS_FALLBACK
+                failures += fell_back
+                if fallback_episodes.update(k, fell_back):
+                    reason = command.info.get("return_status", "")
+                    events.add(t, ids[k + 1], "solver_fallback", str(reason))
                 if math.isfinite(command.constraint_violation_m):
                     violation_max = max(violation_max, command.constraint_violation_m)
 
+        # The HDV announces its next speed (its cycle, which the leader's preview also trusts)
+        # as long as it drives the cycle; once traffic holds it back, nothing is assumed.
+        hdv_next = float(cycle.speed_at(t + dt))
+        on_cycle = abs(hdv.speed_mps - float(cycle.speed_at(t))) <= OVERRIDE_TOL_MPS
+        hdv_announced = hdv_next if on_cycle else None
         next_speeds: list[float] | None = None
-        if platoon is not None:
+        if controlled:
             next_speeds = []
-            for i in range(n_trucks):
-                state = plant.step(snaps[i + 1].speed_mps, plant_accel[i], held_u[i])
-                plant_accel[i] = state.accel_mps2
-                next_speeds.append(state.speed_mps)
+            for k in range(n_trucks):
+                me = snaps[k + 1]
+                state = plant.step(me.speed_mps, plant_accel[k], held_u[k])
+                speed = state.speed_mps
+                plant_accel[k] = state.accel_mps2
+                if not unsafe_without_safety_layer:
+                    bound, cause = _safe_speed(
+                        snaps, k + 1, ids, members, next_speeds, hdv_announced, dt, params
+                    )
+                    overridden = speed > bound + OVERRIDE_TOL_MPS
+                    if overridden:
+                        plant_accel[k] = (bound - me.speed_mps) / dt
+                        speed = bound
+                        safety_steps += 1
+                    if safety_episodes.update(k, overridden):
+                        events.add(t, ids[k + 1], "safety_override", cause)
+                next_speeds.append(speed)
+                previous_speed[k] = me.speed_mps
+            commanded = next_speeds
 
+        spacing_error = [math.nan] + [
+            spacing_error_m(
+                k, f.gap_m, snaps[k + 1].speed_mps, f.connected, desired_gap, params.unconnected
+            )
+            for k, f in enumerate(followed)
+        ]
         recorder.record(
             t,
             snaps,
             gaps,
+            grade=grades,
             accel=[hdv.accel_mps2, *accel],
-            u=[math.nan, *(held_u if platoon is not None else [math.nan] * n_trucks)],
-            spacing_error=[math.nan, math.nan, *[g - desired_gap for g in gaps[2:]]],
+            u=[math.nan, *(held_u if controlled else [math.nan] * n_trucks)],
+            spacing_error=spacing_error,
             solve_ms=[math.nan, *solve_ms],
             status=["", *status],
+            predecessor=[s.leader_id for s in snaps],
+            follow_mode=["", *(f.mode for f in followed)],
             cycle_speed=float(cycle.speed_at(t)),
         )
-        world.command(float(cycle.speed_at(t + dt)), next_speeds)
+        speeds_now = [s.speed_mps for s in snaps]
+        requests = lanes.decide(
+            snaps,
+            world.side_view,
+            lambda i, view, speeds=speeds_now: lanes.safe_to_enter(
+                view, speeds[i], members, lane_change, dt, truck_decel, safety.min_gap_m
+            ),
+            lane_change,
+            controlled,
+        )
+        for index, move in requests:
+            world.change_lane(index, move)
+        world.command(hdv_next, next_speeds)
         world.advance()
         if on_step is not None:
             on_step(step)
     else:
         step = n_steps
+    for vid, kind, detail in world.take_incidents():
+        events.add(world.time_s(), vid, kind, detail)
     apply_fuel_model(recorder, params, dt)
     return LoopResult(
         recorder,
+        events,
         step,
         truncated,
         failures,
         violation_max,
         mismatches,
         time.perf_counter() - started,
+        safety_override_steps=safety_steps,
+        sumo_override_steps=sumo_steps,
+        foreign_time_s={ids[k + 1]: foreign_steps[k] * dt for k in range(n_trucks)},
+        hdv_behind_cycle_max_m=behind_max,
+        hdv_behind_cycle_final_m=behind,
     )
+
+
+def _actual_gap(snaps, index: int, ids, members: set[str]) -> float:
+    """Gap of platoon vehicle ``index`` to the vehicle actually ahead of it in its lane [m]:
+    route-frame exact for a platoon member, as the world measures it for anything else."""
+    me = snaps[index]
+    if not me.leader_id:
+        return math.nan
+    if me.leader_id in members:
+        ahead = snaps[ids.index(me.leader_id)]
+        return ahead.pos_m - ahead.length_m - me.pos_m
+    return me.leader_gap_m
+
+
+def _safe_speed(
+    snaps,
+    index: int,
+    ids,
+    members: set[str],
+    decided: list[float],
+    hdv_announced_mps: float | None,
+    dt: float,
+    params: PlatoonParams,
+) -> tuple[float, str]:
+    """The safety layer's bound on platoon vehicle ``index``'s next speed, and its cause.
+
+    The next speed of a platoon member ahead is known when it is a truck already decided in
+    this step (its V2V plan) or the HDV while it drives its cycle (``hdv_announced_mps``);
+    anything else may brake at its full deceleration from now on.
+    """
+    me = snaps[index]
+    safety, b = params.safety, params.vehicle.max_brake_decel_mps2
+    bound, cause = math.inf, ""
+    if me.leader_id:
+        if me.leader_id in members:
+            j = ids.index(me.leader_id)
+            ahead = snaps[j]
+            gap = ahead.pos_m - ahead.length_m - me.pos_m
+            # Trucks ahead in the serial loop have their next speed decided (and sent by V2V).
+            known = decided[j - 1] if 1 <= j <= len(decided) else None
+            if j == 0:
+                known = hdv_announced_mps
+        else:
+            gap, known = me.leader_gap_m, None
+        decel = me.leader_decel_mps2
+        if not decel > 0:
+            decel = safety.assumed_leader_decel_mps2
+        bound = safe_speed_mps(
+            gap,
+            me.speed_mps,
+            me.leader_speed_mps,
+            step_s=dt,
+            own_decel_mps2=b,
+            leader_decel_mps2=decel,
+            min_gap_m=safety.min_gap_m,
+            leader_next_speed_mps=known,
+        )
+        cause = f"{me.leader_id} ahead at {gap:.1f} m"
+    if math.isfinite(me.lane_end_m):
+        at_end = safe_speed_mps(
+            me.lane_end_m,
+            me.speed_mps,
+            0.0,
+            step_s=dt,
+            own_decel_mps2=b,
+            leader_decel_mps2=math.inf,
+            min_gap_m=safety.min_gap_m,
+        )
+        if at_end < bound:
+            bound, cause = at_end, f"lane end in {me.lane_end_m:.1f} m"
+    return bound, cause
+
+
+def _lane_change_events(events: EventLog, t: float, ids, snaps, previous) -> None:
+    """A lane change is a new lane index on the same edge."""
+    if previous is None:
+        return
+    for vid, snap, (edge, lane) in zip(ids, snaps, previous, strict=True):
+        if snap.edge_id == edge and snap.lane_index != lane:
+            events.add(t, vid, "lane_change", f"{edge}: lane {lane} -> {snap.lane_index}")
 
 
 def apply_fuel_model(recorder: Recorder, params: PlatoonParams, step_length_s: float) -> None:
     """Drag coefficient (eq. 13), fuel rate (eq. 10-11) and cumulative fuel of every truck.
 
     Fuel does not feed back into control, so it is evaluated once over the whole record, with
-    the same functions the Eco-NMPC cost uses. ``fuel_l`` is the fuel burnt by the end of each
-    step (left Riemann sum of the rate).
+    the same functions the Eco-NMPC cost uses, at the grade under each truck. A truck drafts
+    (eq. 12) only behind another truck of the platoon; behind the HDV, a foreign vehicle or
+    nothing it has the nominal drag. ``fuel_l`` is the fuel burnt by the end of each step (left
+    Riemann sum of the rate).
     """
     speed, accel, gap = (recorder.column(c) for c in ("speed_mps", "accel_mps2", "gap_m"))
+    grade = recorder.column("grade")
+    predecessor = recorder.text_column("predecessor_id")
     drag = recorder.column("drag_coeff")
     rate = recorder.column("fuel_rate_lps")
     fuel = recorder.column("fuel_l")
+    trucks = set(recorder.vehicle_ids[1:])
     for j in range(1, speed.shape[1]):
-        drag[:, j] = drag_coefficient(j - 1, gap[:, j], params.fuel)
-        rate[:, j] = fuel_rate(speed[:, j], accel[:, j], drag[:, j], 0.0, params.fuel)
+        behind_truck = np.array([p in trucks for p in predecessor[:, j]], dtype=bool)
+        drafting = np.where(behind_truck, gap[:, j], np.inf)
+        drag[:, j] = drag_coefficient(j - 1, drafting, params.fuel)
+        rate[:, j] = fuel_rate(speed[:, j], accel[:, j], drag[:, j], grade[:, j], params.fuel)
         fuel[:, j] = np.cumsum(rate[:, j]) * step_length_s
 
 

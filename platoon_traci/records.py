@@ -23,6 +23,7 @@ NUMERIC_COLUMNS = (
     "pos_m",
     "x_m",
     "y_m",
+    "grade",
     "speed_mps",
     "accel_mps2",
     "u_mps2",
@@ -33,6 +34,7 @@ NUMERIC_COLUMNS = (
     "fuel_l",
     "solve_time_ms",
 )
+TEXT_COLUMNS = ("edge_id", "predecessor_id", "follow_mode", "solver_status")
 COLUMNS = (
     "time_s",
     "vehicle_id",
@@ -40,9 +42,35 @@ COLUMNS = (
     "index",
     "edge_id",
     "lane_index",
-    *NUMERIC_COLUMNS,
+    "pos_m",
+    "x_m",
+    "y_m",
+    "grade",
+    "speed_mps",
+    "accel_mps2",
+    "u_mps2",
+    "predecessor_id",
+    "gap_m",
+    "follow_mode",
+    "spacing_error_m",
+    "drag_coeff",
+    "fuel_rate_lps",
+    "fuel_l",
+    "solve_time_ms",
     "solver_status",
 )
+EVENT_COLUMNS = ("time_s", "vehicle_id", "kind", "detail")
+EVENT_KINDS = (
+    "lane_change",
+    "cut_in",
+    "cut_out",
+    "safety_override",
+    "sumo_override",
+    "solver_fallback",
+    "collision",
+    "teleport",
+)
+"""Kinds of ``events.csv`` rows, documented in docs/outputs.md."""
 
 
 def role_of(index: int) -> str:
@@ -56,11 +84,10 @@ class Recorder:
         self.vehicle_ids = list(vehicle_ids)
         n = len(self.vehicle_ids)
         self._numeric = {c: np.full((max_steps, n), np.nan) for c in NUMERIC_COLUMNS}
+        self._text = {c: np.full((max_steps, n), "", dtype=object) for c in TEXT_COLUMNS}
         self._time = np.full(max_steps, np.nan)
         self._cycle_speed = np.full(max_steps, np.nan)
         self._lane = np.zeros((max_steps, n), dtype=np.int16)
-        self._edge = np.empty((max_steps, n), dtype=object)
-        self._status = np.empty((max_steps, n), dtype=object)
         self.steps = 0
 
     def record(
@@ -69,11 +96,14 @@ class Recorder:
         snaps: Sequence[VehicleSnapshot],
         gaps: Sequence[float],
         *,
+        grade: Sequence[float],
         accel: Sequence[float],
         u: Sequence[float],
         spacing_error: Sequence[float],
         solve_ms: Sequence[float],
         status: Sequence[str],
+        predecessor: Sequence[str],
+        follow_mode: Sequence[str],
         cycle_speed: float,
     ) -> None:
         """One step; the fuel columns are filled afterwards over the whole record."""
@@ -81,14 +111,16 @@ class Recorder:
         self._time[k] = time_s
         self._cycle_speed[k] = cycle_speed
         columns = self._numeric
+        edge = self._text["edge_id"]
         for j, snap in enumerate(snaps):
             columns["pos_m"][k, j] = snap.pos_m
             columns["x_m"][k, j] = snap.x_m
             columns["y_m"][k, j] = snap.y_m
             columns["speed_mps"][k, j] = snap.speed_mps
             self._lane[k, j] = snap.lane_index
-            self._edge[k, j] = snap.edge_id
+            edge[k, j] = snap.edge_id
         for name, values in (
+            ("grade", grade),
             ("accel_mps2", accel),
             ("u_mps2", u),
             ("gap_m", gaps),
@@ -96,11 +128,16 @@ class Recorder:
             ("solve_time_ms", solve_ms),
         ):
             columns[name][k, :] = values
-        self._status[k, :] = status
+        self._text["solver_status"][k, :] = status
+        self._text["predecessor_id"][k, :] = predecessor
+        self._text["follow_mode"][k, :] = follow_mode
         self.steps += 1
 
     def column(self, name: str) -> np.ndarray:
         return self._numeric[name][: self.steps]
+
+    def text_column(self, name: str) -> np.ndarray:
+        return self._text[name][: self.steps]
 
     @property
     def time_s(self) -> np.ndarray:
@@ -119,29 +156,55 @@ class Recorder:
             "vehicle_id": np.tile(self.vehicle_ids, k),
             "role": np.tile([role_of(i) for i in index], k),
             "index": np.tile(index, k),
-            "edge_id": self._edge[:k].ravel(),
             "lane_index": self._lane[:k].ravel(),
         }
         for name in NUMERIC_COLUMNS:
             data[name] = self._numeric[name][:k].ravel()
-        data["solver_status"] = self._status[:k].ravel()
+        for name in TEXT_COLUMNS:
+            data[name] = self._text[name][:k].ravel()
         return pd.DataFrame(data, columns=list(COLUMNS))
 
 
+class EventLog:
+    """Events of a run (``EVENT_KINDS``), in the order they happened."""
+
+    def __init__(self) -> None:
+        self.rows: list[tuple[float, str, str, str]] = []
+
+    def add(self, time_s: float, vehicle_id: str, kind: str, detail: str = "") -> None:
+        if kind not in EVENT_KINDS:
+            raise ValueError(f"unknown event kind {kind!r}")
+        self.rows.append((time_s, vehicle_id, kind, detail))
+
+    def count(self, kind: str) -> int:
+        return sum(1 for row in self.rows if row[2] == kind)
+
+    def to_frame(self) -> pd.DataFrame:
+        return pd.DataFrame(self.rows, columns=list(EVENT_COLUMNS))
+
+
 def summarize(frame: pd.DataFrame) -> dict[str, Any]:
-    """Fuel per truck, average gap, L-infinity spacing errors from a trajectories frame."""
+    """Fuel per truck, average gap, L-infinity spacing errors from a trajectories frame.
+
+    The L-infinity norms are over the steps where a follower follows its platoon predecessor
+    (``follow_mode`` ``platoon``): behind a foreign vehicle its error is to another policy.
+    """
     trucks = frame[frame["index"] >= 0]
     last = trucks.groupby("vehicle_id", sort=False)["fuel_l"].last()
     fuel = {vid: float(v) for vid, v in last.items()}
     fuel["total"] = float(sum(fuel.values()))
     followers = trucks[trucks["index"] >= 1]
-    linf = followers.groupby("vehicle_id", sort=False)["spacing_error_m"].apply(
-        lambda s: float(s.abs().max())
-    )
+    in_platoon = followers[followers["follow_mode"].isin(("platoon", ""))]
+    linf = {
+        vid: float(group["spacing_error_m"].abs().max()) if len(group) else math.nan
+        for vid, group in in_platoon.groupby("vehicle_id", sort=False)
+    }
+    for vid in followers["vehicle_id"].unique():
+        linf.setdefault(vid, math.nan)
     return {
         "fuel_l": fuel,
         "avg_gap_m": float(trucks["gap_m"].mean()),
-        "linf_spacing_error_m": {vid: float(v) for vid, v in linf.items()},
+        "linf_spacing_error_m": linf,
     }
 
 

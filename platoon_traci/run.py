@@ -19,7 +19,12 @@ from platoon_traci.world import World
 
 TRAJECTORIES = "trajectories.csv"
 SUMMARY = "summary.json"
+EVENTS = "events.csv"
+OUTPUTS = (TRAJECTORIES, EVENTS, SUMMARY)
+"""Files a run writes, in the order it writes them (the summary last)."""
 WORLDS = ("sumo", "ideal")
+STEEP_GRADE = 0.15
+"""A route grade steeper than this (uphill or down) is probably broken elevation data."""
 
 
 @dataclass(frozen=True)
@@ -39,7 +44,7 @@ def prepare_out_dir(out_dir: Path) -> None:
         raise InputError(
             f"cannot write to output folder {out_dir}: {exc.strerror or exc}"
         ) from None
-    for name in (TRAJECTORIES, SUMMARY):
+    for name in OUTPUTS:
         (out_dir / name).unlink(missing_ok=True)
 
 
@@ -49,15 +54,71 @@ def with_idm_cruise_speed(params: PlatoonParams, cycle: DriveCycle) -> PlatoonPa
 
 
 def make_world(world_kind: str, scenario: ScenarioParams, params: PlatoonParams) -> World:
+    """The SUMO world on the scenario's network and route, or the ideal road."""
     lengths = [scenario.hdv_length_m] + [params.vehicle.length_m] * scenario.n_trucks
     positions = scenario.initial_positions_m(params.vehicle.length_m, params.dmpc.desired_gap_m)
     if world_kind == "ideal":
         if scenario.strategy == SUMO_STRATEGY:
             raise InputError("the 'sumo' strategy needs the SUMO world (--world sumo)")
-        return IdealRoad(positions, lengths, scenario.step_length_s)
-    from platoon_traci.sumo_world import SumoWorld  # libsumo is loaded only when needed
+        return IdealRoad(
+            positions,
+            lengths,
+            scenario.step_length_s,
+            truck_decel_mps2=params.vehicle.max_brake_decel_mps2,
+        )
+    # libsumo and sumolib are loaded only when needed.
+    from platoon_traci.network import find_route, plan_route, read_network
+    from platoon_traci.sumo_world import PlatoonVehicle, SumoSetup, SumoWorld
 
-    return SumoWorld(scenario, positions, lengths)
+    net = read_network(scenario.network_path)
+    for path in (*scenario.traffic_paths, *scenario.additional_paths):
+        if not Path(path).is_file():
+            raise InputError(f"file not found: {path}")
+    edges = scenario.route_edges or find_route(
+        net, scenario.route_from, scenario.route_to, scenario.network_path
+    )
+    plan = plan_route(net, edges, scenario.network_path)
+    if max(positions) >= plan.length_m - scenario.route_end_margin_m:
+        raise InputError(
+            f"the route ({plan.length_m:.0f} m) is too short for the platoon's initial layout "
+            f"({max(positions) + scenario.route_end_margin_m:.0f} m)"
+        )
+    ids = ["hdv"] + [f"truck{i}" for i in range(scenario.n_trucks)]
+    setup = SumoSetup(
+        network_path=scenario.network_path,
+        route_paths=scenario.traffic_paths,
+        additional_paths=scenario.additional_paths,
+        step_length_s=scenario.step_length_s,
+        begin_s=scenario.begin_s,
+        seed=scenario.seed,
+        gui=scenario.gui,
+        controlled=scenario.strategy != SUMO_STRATEGY,
+        truck_decel_mps2=params.vehicle.max_brake_decel_mps2,
+        lookahead_m=scenario.lane_change.lookahead_m,
+    )
+    vehicles = [
+        PlatoonVehicle(vid, length, pos, scenario.platoon_lane)
+        for vid, length, pos in zip(ids, lengths, positions, strict=True)
+    ]
+    return SumoWorld(setup, plan, vehicles)
+
+
+def road_summary(world: World) -> dict[str, Any]:
+    """The route's length and elevation, and a warning when its grades look broken."""
+    road = world.road
+    summary: dict[str, Any] = {
+        "route_length_m": world.route_length_m,
+        "elevation_gain_m": road.elevation_gain_m,
+        "elevation_loss_m": road.elevation_loss_m,
+        "max_abs_grade": road.max_abs_grade,
+        "warnings": [],
+    }
+    if road.max_abs_grade > STEEP_GRADE:
+        summary["warnings"].append(
+            f"the route has a grade of {100 * road.max_abs_grade:.1f} % (beyond "
+            f"{100 * STEEP_GRADE:.0f} %): probably broken elevation data"
+        )
+    return summary
 
 
 def run_scenario(
@@ -67,7 +128,8 @@ def run_scenario(
     world_kind: str = "sumo",
     quiet: bool = False,
 ) -> RunOutcome:
-    """Run one trip and write ``trajectories.csv`` and ``summary.json`` into ``out_dir``."""
+    """Run one trip and write ``trajectories.csv``, ``events.csv`` and ``summary.json`` into
+    ``out_dir``."""
     if world_kind not in WORLDS:
         raise InputError(f"unknown world {world_kind!r}; choose one of {', '.join(WORLDS)}")
     cycle = DriveCycle.from_csv(scenario.cycle_path)
@@ -76,16 +138,16 @@ def run_scenario(
         steps_per_control(params.dmpc.sample_time_s, scenario.step_length_s)
     except ValueError as exc:
         raise InputError(str(exc)) from None
-    platoon = (
-        None
-        if scenario.strategy == SUMO_STRATEGY
-        else build_platoon(scenario.strategy, scenario.n_trucks, params)
-    )
     n_steps = scenario.steps_for(cycle.duration_s)
 
     started = time.perf_counter()
     world = make_world(world_kind, scenario, params)
     try:
+        platoon = (
+            None
+            if scenario.strategy == SUMO_STRATEGY
+            else build_platoon(scenario.strategy, scenario.n_trucks, params, road=world.road)
+        )
         prepare_out_dir(out_dir)
     except BaseException:
         world.close()
@@ -107,12 +169,15 @@ def run_scenario(
             params,
             scenario.route_end_margin_m,
             on_step=lambda _: bar.update(),
+            lane_change=scenario.lane_change,
         )
         collisions, teleports = world.collisions, world.teleports
+        road = road_summary(world)
     finally:
         bar.close()
         world.close()
     frame = result.recorder.to_frame()
+    events = result.events
     duration = result.steps * scenario.step_length_s
     summary = {
         "config": {"scenario": scenario, "controllers": params, "world": world_kind},
@@ -124,10 +189,21 @@ def run_scenario(
         "solver_failures": result.solver_failures,
         "constraint_violation_max_m": result.constraint_violation_max_m,
         "gap_cross_check_mismatches": result.gap_mismatches,
+        "lane_changes": events.count("lane_change"),
+        "cut_ins": events.count("cut_in"),
+        "safety_overrides": events.count("safety_override"),
+        "safety_override_steps": result.safety_override_steps,
+        "sumo_overrides": events.count("sumo_override"),
+        "sumo_override_steps": result.sumo_override_steps,
+        "time_behind_foreign_s": result.foreign_time_s,
         "hdv_tracking_rms_mps": hdv_tracking_rms_mps(result.recorder),
+        "hdv_behind_cycle_max_m": result.hdv_behind_cycle_max_m,
+        "hdv_behind_cycle_final_m": result.hdv_behind_cycle_final_m,
+        "road": road,
         "wall_time_s": time.perf_counter() - started,
         "loop_wall_time_s": result.wall_time_s,
     }
     write_csv_atomic(frame, out_dir / TRAJECTORIES)
+    write_csv_atomic(events.to_frame(), out_dir / EVENTS)
     write_json_atomic(summary, out_dir / SUMMARY)
     return RunOutcome(summary, out_dir)

@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
+from platoon_traci.lanes import LaneChangeParams
 from sumo_scenarios import paths
 
 SUMO_STRATEGY = "sumo"
@@ -37,15 +38,31 @@ class ScenarioParams:
     network_path: str = str(paths.default_network())
     """SUMO network (.net.xml)."""
     route_edges: tuple[str, ...] = ("e0", "e1", "e2", "e3")
-    """Edges of the platoon's route, in order."""
+    """Edges of the platoon's route, in order; empty: the shortest truck route from
+    ``route_from`` to ``route_to``."""
+    route_from: str = ""
+    """First edge of the route when ``route_edges`` is empty."""
+    route_to: str = ""
+    """Last edge of the route when ``route_edges`` is empty."""
     traffic_paths: tuple[str, ...] = (str(paths.default_traffic()),)
     """Background demand route files."""
-    platoon_lane: int = 0
-    """Lane index of the platoon on every route edge."""
+    additional_paths: tuple[str, ...] = ()
+    """SUMO additional files (detectors, traffic-light programs, vTypes, ...)."""
+    begin_s: float = 0.0
+    """SUMO time at which the simulation begins and the platoon is inserted [s]."""
+    platoon_lane: int | None = None
+    """Lane index the platoon starts in; None: the lane plan's lane at the start (the rightmost
+    lane that stays on the route). After the start the lane plan decides."""
     hdv_length_m: float = 4.5
     """HDV (passenger car) length [m]."""
+    lane_change: LaneChangeParams = field(default_factory=LaneChangeParams)
+    """When and how the platoon changes lanes."""
     gui: bool = False
     """Run sumo-gui instead of headless SUMO."""
+    name: str = "highway"
+    """Name of the shipped scenario these settings started from ("custom" otherwise)."""
+    sumocfg_path: str = ""
+    """The SUMO configuration the network, demand and clocks were read from, if any."""
 
     def __post_init__(self) -> None:
         if self.n_trucks < 1:
@@ -56,12 +73,16 @@ class ScenarioParams:
             raise ValueError(f"--duration must be > 0 s, got {self.duration_s:g}")
         if not (self.step_length_s > 0 and math.isfinite(self.step_length_s)):
             raise ValueError(f"--step-length must be > 0 s, got {self.step_length_s:g}")
-        if not self.leader_initial_gap_m >= 0:
+        if not (self.leader_initial_gap_m >= 0 and math.isfinite(self.leader_initial_gap_m)):
             raise ValueError(
                 f"leader initial gap must be >= 0 m, got {self.leader_initial_gap_m:g}"
             )
-        if not self.route_edges:
-            raise ValueError("the route needs at least one edge")
+        if not self.route_edges and not (self.route_from and self.route_to):
+            raise ValueError("the route needs its edges, or a first and a last edge")
+        if self.platoon_lane is not None and self.platoon_lane < 0:
+            raise ValueError(f"--lane must be >= 0, got {self.platoon_lane}")
+        if not (self.begin_s >= 0 and math.isfinite(self.begin_s)):
+            raise ValueError(f"the begin time must be >= 0 s, got {self.begin_s:g}")
         for name in ("tail_margin_m", "route_end_margin_m", "hdv_length_m"):
             if not getattr(self, name) >= 0:
                 raise ValueError(f"ScenarioParams.{name} must be >= 0")

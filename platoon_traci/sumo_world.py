@@ -1,8 +1,15 @@
 """The SUMO world: the only module that calls libsumo (or TraCI, for sumo-gui).
 
 SUMO owns the network, the positions and the background traffic. The HDV drives the cycle speed
-with SUMO's safety checks on (it yields to traffic); the controlled trucks receive their plant's
-speed every step with every check off (speed mode 32) and lane changes off.
+with SUMO's own checks on (it yields to traffic) and changes lanes where the platoon's lane plan
+says, when SUMO finds it safe. Controlled trucks receive their plant's speed every step; SUMO's
+checks that stay on for them (speed mode 25) are its safe speed toward vehicles outside the
+platoon (its car-following model ignores the platoon's own vehicles, which the safety layer of the
+step loop handles with their V2V data), right of way at junctions and red lights; its limits on
+acceleration and deceleration are off (the truck plant owns those). Their lane changes come only
+from the platoon's lane coordinator.
+
+Per-step state is read with one variable subscription per platoon vehicle.
 """
 
 from __future__ import annotations
@@ -11,23 +18,38 @@ import math
 import os
 import shutil
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
-import sumolib
-
 from platoon_traci.cycle import InputError
-from platoon_traci.scenario import SUMO_STRATEGY, ScenarioParams
-from platoon_traci.world import VehicleSnapshot
+from platoon_traci.network import RoutePlan
+from platoon_traci.world import HDV_DECEL_MPS2, Neighbor, SideView, VehicleSnapshot
 
 HDV_TYPE = "platoon_hdv"
 TRUCK_TYPE = "platoon_truck"
-ROUTE_ID = "platoon_traci_route"
-SPEED_MODE_ALL_CHECKS_OFF = 32
-LANE_CHANGE_MODE_NONE = 0
-LEADER_LOOKAHEAD_M = 5000.0
+ROUTE_PREFIX = "platoon_traci_route"
+LEADER_LOOKAHEAD_M = 500.0
+"""How far ahead a platoon vehicle looks for the vehicle in front of it [m]."""
 TRUCK_MIN_GAP_M = 1.0
 """SUMO minGap of the trucks [m]: used by SUMO's own car-following (``sumo`` strategy) and
-added back to getLeader's gap for the cross-check."""
+added back to getLeader's gap."""
+HDV_MIN_GAP_M = 2.5
+"""SUMO minGap of the HDV [m] (SUMO's default)."""
+
+SPEED_MODE_CONTROLLED = 0b011001
+"""Bits on: 0 safe speed (toward vehicles the car-following model does not ignore, lane ends),
+3 right of way at junctions, 4 brake for red lights; off: 1-2 acceleration and deceleration
+limits (the plant's), 5 set means disregard right of way inside junctions (kept clear)."""
+LANE_CHANGE_MODE_COORDINATED = 0
+"""Controlled trucks change lanes only when the coordinator asks, immediately (it checked that
+the target lane is free)."""
+LANE_CHANGE_MODE_SUMO_SAFE = 0b10_00_00_00_01
+"""The HDV and SUMO-driven trucks: strategic changes SUMO needs to stay on the route, and lane
+change requests executed only when SUMO finds the gaps safe (it adapts the speed to them)."""
+CONTROLLED_TRUCK_ACCEL_CAP_MPS2 = 10.0
+"""SUMO accel of controlled trucks [m/s^2], above any acceleration the plant reaches (|u| <= 4)."""
+LANE_CHANGE_DURATION_S = 1.0
+"""How long a lane-change request stays active [s]."""
 
 
 def _sumo_binary(gui: bool) -> str:
@@ -38,100 +60,84 @@ def _sumo_binary(gui: bool) -> str:
     return str(candidate) if candidate.exists() else (shutil.which(name) or name)
 
 
-def validate_network(scenario: ScenarioParams) -> float:
-    """Check the network, the route and the platoon lane; return the route length [m].
+@dataclass(frozen=True)
+class PlatoonVehicle:
+    """How one platoon vehicle enters the simulation."""
 
-    The length follows lane ``platoon_lane`` through the junctions' internal lanes, as the
-    vehicles' odometers do.
-    """
-    net_path = Path(scenario.network_path)
-    if not net_path.is_file():
-        raise InputError(f"network file not found: {net_path}")
-    try:
-        net = sumolib.net.readNet(str(net_path), withInternal=True)
-    except Exception as exc:  # sumolib raises whatever its XML parser raises
-        raise InputError(f"network {net_path} cannot be read: {exc}") from None
-    for path in scenario.traffic_paths:
-        if not Path(path).is_file():
-            raise InputError(f"traffic file not found: {path}")
-    edges = []
-    for edge_id in scenario.route_edges:
-        if not net.hasEdge(edge_id):
-            raise InputError(f"route edge {edge_id!r} is not in network {net_path}")
-        edges.append(net.getEdge(edge_id))
-    length = 0.0
-    for i, edge in enumerate(edges):
-        if scenario.platoon_lane >= edge.getLaneNumber():
-            raise InputError(f"edge {edge.getID()!r} has no lane {scenario.platoon_lane}")
-        lane = edge.getLane(scenario.platoon_lane)
-        for vclass in ("passenger", "truck"):
-            if not lane.allows(vclass):
-                raise InputError(f"lane {lane.getID()!r} does not allow {vclass} vehicles")
-        length += lane.getLength()
-        if i + 1 < len(edges):
-            nxt = edges[i + 1]
-            if nxt not in edge.getOutgoing():
-                raise InputError(
-                    f"route is disconnected: no connection from {edge.getID()!r} to {nxt.getID()!r}"
-                )
-            links = [
-                c
-                for c in edge.getOutgoing()[nxt]
-                if c.getFromLane().getIndex() == scenario.platoon_lane
-            ]
-            if not links or links[0].getToLane().getIndex() != scenario.platoon_lane:
-                raise InputError(
-                    f"lane {scenario.platoon_lane} of {edge.getID()!r} does not "
-                    f"continue on lane {scenario.platoon_lane} of {nxt.getID()!r}"
-                )
-            via = links[0].getViaLaneID()
-            if via:
-                length += net.getLane(via).getLength()
-    return length
+    vehicle_id: str
+    length_m: float
+    route_position_m: float
+    """Front-bumper route position at insertion [m]."""
+    lane_index: int | None
+    """Insertion lane on its edge; None: the plan's lane there."""
+
+
+@dataclass(frozen=True)
+class SumoSetup:
+    """Everything SUMO is started with."""
+
+    network_path: str
+    route_paths: tuple[str, ...]
+    additional_paths: tuple[str, ...]
+    step_length_s: float
+    begin_s: float
+    seed: int
+    gui: bool
+    controlled: bool
+    """The trucks are driven by the step loop (else by SUMO's car-following, the ``sumo``
+    strategy)."""
+    truck_decel_mps2: float
+    """The trucks' emergency deceleration (their SUMO decel when controlled) [m/s^2]."""
+    lookahead_m: float
+    """The lane plan's lookahead (``platoon_traci.lanes.LaneChangeParams``) [m]."""
 
 
 class SumoWorld:
-    """One SUMO simulation with the HDV and the trucks inserted at rest in the platoon lane."""
+    """One SUMO simulation with the HDV and the trucks inserted at rest."""
 
     def __init__(
         self,
-        scenario: ScenarioParams,
-        initial_pos_m: Sequence[float],
-        lengths_m: Sequence[float],
+        setup: SumoSetup,
+        plan: RoutePlan,
+        vehicles: Sequence[PlatoonVehicle],
         log_path: Path | None = None,
     ) -> None:
-        self.route_length_m = validate_network(scenario)
-        if scenario.gui and not os.environ.get("DISPLAY"):
+        if setup.gui and not os.environ.get("DISPLAY"):
             raise InputError("--gui needs a display (DISPLAY is not set)")
-        if max(initial_pos_m) >= self.route_length_m - scenario.route_end_margin_m:
-            raise InputError(
-                f"the route ({self.route_length_m:.0f} m) is too short for the "
-                f"platoon's initial layout"
-            )
-        if scenario.gui:
+        if setup.gui:
             import traci as api
         else:
             import libsumo as api
-        self.api = api
-        self.step_length_s = scenario.step_length_s
-        self.n_trucks = len(initial_pos_m) - 1
-        self.vehicle_ids = ["hdv"] + [f"truck{i}" for i in range(self.n_trucks)]
-        self._lengths = [float(x) for x in lengths_m]
-        self._depart_pos = [float(p) for p in initial_pos_m]
-        self._controlled = scenario.strategy != SUMO_STRATEGY
+        import traci.constants as tc
+
+        self.api, self._tc = api, tc
+        self.setup = setup
+        self.plan = plan
+        self.road = plan.road
+        self.route_length_m = plan.length_m
+        self.step_length_s = setup.step_length_s
+        self.vehicle_ids = [v.vehicle_id for v in vehicles]
+        self._members = set(self.vehicle_ids)
+        self._lengths = [v.length_m for v in vehicles]
+        self._min_gaps = [HDV_MIN_GAP_M] + [TRUCK_MIN_GAP_M] * (len(vehicles) - 1)
+        self._decel_cache: dict[str, float] = {}
         self._collision_pairs: set[tuple[str, str]] = set()
         self._collisions = 0
         self._teleports = 0
+        self._incidents: list[tuple[str, str, str]] = []
+        self._start_time = 0.0
         command = [
-            _sumo_binary(scenario.gui),
+            _sumo_binary(setup.gui),
             "--net-file",
-            scenario.network_path,
+            setup.network_path,
             "--step-length",
-            f"{scenario.step_length_s:g}",
+            f"{setup.step_length_s:g}",
+            "--begin",
+            f"{setup.begin_s:g}",
             "--step-method.ballistic",
             "true",
             "--seed",
-            str(scenario.seed),
+            str(setup.seed),
             "--collision.action",
             "warn",
             "--collision.mingap-factor",
@@ -152,93 +158,233 @@ class SumoWorld:
             "--no-warnings",
             "true",
         ]
-        if scenario.traffic_paths:
-            command += ["--route-files", ",".join(scenario.traffic_paths)]
+        if setup.route_paths:
+            command += ["--route-files", ",".join(setup.route_paths)]
+        if setup.additional_paths:
+            command += ["--additional-files", ",".join(setup.additional_paths)]
         if log_path is not None:
             command += ["--log", str(log_path)]
-        if scenario.gui:
+        if setup.gui:
             command += ["--start", "true", "--quit-on-end", "true"]
         try:
             api.start(command)
         except Exception as exc:  # libsumo raises a bare TraCIException / FatalTraCIError
-            raise InputError(f"SUMO could not load the scenario: {exc}") from None
+            raise InputError(f"SUMO could not load the scenario: {_one_line(exc)}") from None
         try:
-            self._insert_platoon(scenario)
+            self._insert_platoon(vehicles)
         except BaseException:
             api.close()
             raise
 
-    def _insert_platoon(self, scenario: ScenarioParams) -> None:
-        api = self.api
-        api.route.add(ROUTE_ID, list(scenario.route_edges))
-        api.vehicletype.copy("DEFAULT_VEHTYPE", HDV_TYPE)
-        api.vehicletype.setVehicleClass(HDV_TYPE, "passenger")
-        api.vehicletype.setLength(HDV_TYPE, self._lengths[0])
-        api.vehicletype.setAccel(HDV_TYPE, 5.0)
-        api.vehicletype.setDecel(HDV_TYPE, 5.0)
-        api.vehicletype.setEmergencyDecel(HDV_TYPE, 9.0)
-        api.vehicletype.setMaxSpeed(HDV_TYPE, 60.0)
-        api.vehicletype.setColor(HDV_TYPE, (230, 230, 230, 255))
-        api.vehicletype.copy("DEFAULT_VEHTYPE", TRUCK_TYPE)
-        api.vehicletype.setVehicleClass(TRUCK_TYPE, "truck")
-        api.vehicletype.setShapeClass(TRUCK_TYPE, "truck/semitrailer")
-        api.vehicletype.setLength(TRUCK_TYPE, self._lengths[1] if self.n_trucks else 16.5)
-        api.vehicletype.setMinGap(TRUCK_TYPE, TRUCK_MIN_GAP_M)
-        api.vehicletype.setWidth(TRUCK_TYPE, 2.55)
-        api.vehicletype.setMaxSpeed(TRUCK_TYPE, 40.0)
-        api.vehicletype.setColor(TRUCK_TYPE, (30, 120, 220, 255))
-        for i, vid in enumerate(self.vehicle_ids):
+    # --- set-up ---------------------------------------------------------------------------
+
+    def _add_types(self, vehicles: Sequence[PlatoonVehicle]) -> None:
+        api, setup = self.api, self.setup
+        vtype = api.vehicletype
+        vtype.copy("DEFAULT_VEHTYPE", HDV_TYPE)
+        vtype.setVehicleClass(HDV_TYPE, "passenger")
+        vtype.setLength(HDV_TYPE, vehicles[0].length_m)
+        vtype.setAccel(HDV_TYPE, 5.0)
+        vtype.setDecel(HDV_TYPE, HDV_DECEL_MPS2)
+        vtype.setEmergencyDecel(HDV_TYPE, 9.0)
+        vtype.setMaxSpeed(HDV_TYPE, 60.0)
+        vtype.setColor(HDV_TYPE, (230, 230, 230, 255))
+        vtype.copy("DEFAULT_VEHTYPE", TRUCK_TYPE)
+        vtype.setVehicleClass(TRUCK_TYPE, "truck")
+        vtype.setShapeClass(TRUCK_TYPE, "truck/semitrailer")
+        vtype.setLength(TRUCK_TYPE, vehicles[1].length_m if len(vehicles) > 1 else 16.5)
+        vtype.setMinGap(TRUCK_TYPE, TRUCK_MIN_GAP_M)
+        vtype.setWidth(TRUCK_TYPE, 2.55)
+        vtype.setMaxSpeed(TRUCK_TYPE, 40.0)
+        vtype.setColor(TRUCK_TYPE, (30, 120, 220, 255))
+        if setup.controlled:
+            # What SUMO's checks assume about a controlled truck: it brakes as hard as its
+            # brakes allow, and it reacts within one step (its safety layer runs every step).
+            # Its acceleration is the plant's: SUMO's cap (applied with the safe-speed check
+            # on) is lifted above anything the plant commands.
+            vtype.setAccel(TRUCK_TYPE, CONTROLLED_TRUCK_ACCEL_CAP_MPS2)
+            vtype.setDecel(TRUCK_TYPE, setup.truck_decel_mps2)
+            vtype.setEmergencyDecel(TRUCK_TYPE, setup.truck_decel_mps2)
+            vtype.setTau(TRUCK_TYPE, setup.step_length_s)
+
+    def _insert_platoon(self, vehicles: Sequence[PlatoonVehicle]) -> None:
+        api, plan = self.api, self.plan
+        self._add_types(vehicles)
+        routes: dict[int, str] = {}
+        for i, vehicle in enumerate(vehicles):
+            edge_index, lane_position = self._edge_at(vehicle.route_position_m)
+            if edge_index not in routes:
+                routes[edge_index] = f"{ROUTE_PREFIX}_{edge_index}"
+                api.route.add(routes[edge_index], list(plan.edges[edge_index:]))
+            edge_id = plan.edges[edge_index]
+            lane = vehicle.lane_index
+            if lane is None:
+                lane = plan.target_index(edge_id, lane_position, self.setup.lookahead_m)
+            lanes = plan.edge_lanes[edge_id]
+            if lane is None or not 0 <= lane < len(lanes) or not lanes[lane].usable:
+                raise InputError(
+                    f"edge {edge_id!r} has no lane {lane} for the platoon (choose --lane)"
+                )
             api.vehicle.add(
-                vid,
-                ROUTE_ID,
+                vehicle.vehicle_id,
+                routes[edge_index],
                 HDV_TYPE if i == 0 else TRUCK_TYPE,
                 depart="now",
-                departLane=str(scenario.platoon_lane),
-                departPos=f"{self._depart_pos[i]:.3f}",
+                departLane=str(lane),
+                departPos=f"{lane_position:.3f}",
                 departSpeed="0",
             )
-            api.vehicle.setLaneChangeMode(vid, LANE_CHANGE_MODE_NONE)
             # speedFactor 1: the HDV drives the cycle speed exactly where the limit allows.
-            api.vehicle.setSpeedFactor(vid, 1.0)
-            if i > 0 and self._controlled:
-                api.vehicle.setSpeedMode(vid, SPEED_MODE_ALL_CHECKS_OFF)
+            api.vehicle.setSpeedFactor(vehicle.vehicle_id, 1.0)
+            truck = i > 0
+            if truck and self.setup.controlled:
+                api.vehicle.setSpeedMode(vehicle.vehicle_id, SPEED_MODE_CONTROLLED)
+                api.vehicle.setLaneChangeMode(vehicle.vehicle_id, LANE_CHANGE_MODE_COORDINATED)
+                others = " ".join(v for v in self.vehicle_ids if v != vehicle.vehicle_id)
+                api.vehicle.setParameter(vehicle.vehicle_id, "carFollowModel.ignoreIDs", others)
+            else:
+                api.vehicle.setLaneChangeMode(vehicle.vehicle_id, LANE_CHANGE_MODE_SUMO_SAFE)
         api.simulationStep()
         self._start_time = api.simulation.getTime()
-        missing = [v for v in self.vehicle_ids if v not in set(api.vehicle.getIDList())]
+        present = set(api.vehicle.getIDList())
+        missing = [v for v in self.vehicle_ids if v not in present]
         if missing:
             raise InputError(
-                f"SUMO did not insert {', '.join(missing)} at the requested "
-                f"positions (is lane {scenario.platoon_lane} blocked?)"
+                f"SUMO did not insert {', '.join(missing)} at the requested positions "
+                f"(is the lane blocked?)"
             )
+        tc = self._tc
+        variables = [
+            tc.VAR_ROAD_ID,
+            tc.VAR_LANE_ID,
+            tc.VAR_LANE_INDEX,
+            tc.VAR_LANEPOSITION,
+            tc.VAR_SPEED,
+            tc.VAR_ACCELERATION,
+            tc.VAR_POSITION,
+            tc.VAR_LEADER,
+        ]
+        lookahead = (
+            ("d", LEADER_LOOKAHEAD_M) if self.setup.gui else LEADER_LOOKAHEAD_M
+        )  # TraCI encodes the parameter with its type
+        for vid in self.vehicle_ids:
+            api.vehicle.subscribe(vid, variables, parameters={tc.VAR_LEADER: lookahead})
+        self._results = api.vehicle.getAllSubscriptionResults()
+
+    def _edge_at(self, route_position_m: float) -> tuple[int, float]:
+        """Index of the route edge holding ``route_position_m`` and the lane position there."""
+        plan = self.plan
+        for k in range(len(plan.edges) - 1, -1, -1):
+            start = plan.edge_start_m[plan.edges[k]]
+            if route_position_m >= start:
+                length = plan.edge_lanes[plan.edges[k]][0].length_m
+                return k, min(route_position_m - start, length)
+        return 0, route_position_m
+
+    # --- reading --------------------------------------------------------------------------
 
     def time_s(self) -> float:
         return self.api.simulation.getTime() - self._start_time
 
+    def _decel(self, vehicle_id: str) -> float:
+        decel = self._decel_cache.get(vehicle_id)
+        if decel is None:
+            decel = self._decel_cache[vehicle_id] = self.api.vehicle.getDecel(vehicle_id)
+        return decel
+
     def snapshot(self) -> list[VehicleSnapshot]:
-        vehicle = self.api.vehicle
+        tc, plan, results = self._tc, self.plan, self._results
+        lookahead = self.setup.lookahead_m
         out = []
         for i, vid in enumerate(self.vehicle_ids):
-            x, y = vehicle.getPosition(vid)
-            leader_gap = math.nan
-            if i > 0:
-                leader = vehicle.getLeader(vid, LEADER_LOOKAHEAD_M)
+            r = results[vid]
+            edge, lane_id, lane_position = (
+                r[tc.VAR_ROAD_ID],
+                r[tc.VAR_LANE_ID],
+                r[tc.VAR_LANEPOSITION],
+            )
+            pos = plan.position_m(edge, lane_position)
+            leader = r[tc.VAR_LEADER]
+            leader_id, leader_gap = "", math.nan
+            leader_speed = leader_decel = math.nan
+            if leader and leader[0]:
+                leader_id = leader[0]
                 # getLeader's gap excludes the follower's minGap.
-                if leader and leader[0] == self.vehicle_ids[i - 1]:
-                    leader_gap = leader[1] + vehicle.getMinGap(vid)
+                leader_gap = leader[1] + self._min_gaps[i]
+                if leader_id in self._members:
+                    leader_speed = results[leader_id][tc.VAR_SPEED]
+                    leader_decel = (
+                        HDV_DECEL_MPS2
+                        if leader_id == self.vehicle_ids[0]
+                        else self.setup.truck_decel_mps2
+                    )
+                else:
+                    leader_speed = self.api.vehicle.getSpeed(leader_id)
+                    leader_decel = self._decel(leader_id)
+            x, y = r[tc.VAR_POSITION][:2]
             out.append(
                 VehicleSnapshot(
-                    pos_m=self._depart_pos[i] + vehicle.getDistance(vid),
-                    speed_mps=vehicle.getSpeed(vid),
-                    accel_mps2=vehicle.getAcceleration(vid),
+                    pos_m=pos,
+                    speed_mps=r[tc.VAR_SPEED],
+                    accel_mps2=r[tc.VAR_ACCELERATION],
                     length_m=self._lengths[i],
-                    edge_id=vehicle.getRoadID(vid),
-                    lane_index=vehicle.getLaneIndex(vid),
+                    edge_id=edge,
+                    lane_index=r[tc.VAR_LANE_INDEX],
                     x_m=x,
                     y_m=y,
+                    leader_id=leader_id,
                     leader_gap_m=leader_gap,
+                    leader_speed_mps=leader_speed,
+                    leader_decel_mps2=leader_decel,
+                    lane_end_m=plan.lane_end_m(lane_id, pos),
+                    target_lane_index=plan.target_index(edge, lane_position, lookahead),
                 )
             )
         return out
+
+    def side_view(self, index: int, direction: int) -> SideView:
+        """The closest vehicles ahead and behind in the lane one step to the left (+1) or
+        right (-1) of platoon vehicle ``index``."""
+        api, tc = self.api, self._tc
+        vid = self.vehicle_ids[index]
+        r = self._results[vid]
+        lanes = self.plan.edge_lanes.get(r[tc.VAR_ROAD_ID], ())
+        target = r[tc.VAR_LANE_INDEX] + direction
+        if not 0 <= target < len(lanes) or not lanes[target].usable:
+            return SideView(False)
+        side = 0 if direction > 0 else 1  # getNeighbors: bit 0 set = right
+        leaders = api.vehicle.getNeighbors(vid, side | 0b010)
+        followers = api.vehicle.getNeighbors(vid, side)
+        leader = follower = None
+        if leaders:
+            other, dist = leaders[0]
+            leader = Neighbor(
+                other,
+                dist + self._min_gaps[index],
+                api.vehicle.getSpeed(other),
+                self._decel(other),
+            )
+        if followers:
+            other, dist = followers[0]
+            speed = api.vehicle.getSpeed(other)
+            own_speed = r[tc.VAR_SPEED]
+            follower = Neighbor(
+                other,
+                dist + api.vehicle.getMinGap(other),
+                speed,
+                self._decel(other),
+                secure_gap_m=api.vehicle.getSecureGap(
+                    other, speed, own_speed, self.setup.truck_decel_mps2, vid
+                ),
+            )
+        return SideView(True, leader, follower)
+
+    # --- acting ---------------------------------------------------------------------------
+
+    def change_lane(self, index: int, direction: int) -> None:
+        self.api.vehicle.changeLaneRelative(
+            self.vehicle_ids[index], direction, LANE_CHANGE_DURATION_S
+        )
 
     def command(self, hdv_speed_mps: float, truck_speeds_mps: Sequence[float] | None) -> None:
         vehicle = self.api.vehicle
@@ -255,7 +401,22 @@ class SumoWorld:
             if pair not in self._collision_pairs:
                 self._collision_pairs.add(pair)
                 self._collisions += 1
-        self._teleports += api.simulation.getStartingTeleportNumber()
+                involved = next((v for v in pair if v in self._members), pair[0])
+                self._incidents.append(
+                    (involved, "collision", f"{collision.collider} hit {collision.victim}")
+                )
+        teleports = api.simulation.getStartingTeleportIDList()
+        self._teleports += len(teleports)
+        for vid in teleports:
+            self._incidents.append((vid, "teleport", "SUMO teleported the vehicle"))
+        self._results = api.vehicle.getAllSubscriptionResults()
+        gone = [v for v in self.vehicle_ids if v not in self._results]
+        if gone:
+            raise RuntimeError(f"{', '.join(gone)} left the simulation before the run ended")
+
+    def take_incidents(self) -> list[tuple[str, str, str]]:
+        incidents, self._incidents = self._incidents, []
+        return incidents
 
     @property
     def collisions(self) -> int:
@@ -270,3 +431,8 @@ class SumoWorld:
             self.api.close()
         except Exception:  # already closed, or SUMO died: nothing left to release
             pass
+
+
+def _one_line(exc: BaseException) -> str:
+    """SUMO's multi-line messages ("Error: ...\\n In file ...") on one line."""
+    return " ".join(part.strip() for part in str(exc).splitlines() if part.strip())

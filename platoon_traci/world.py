@@ -7,13 +7,20 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
+from controllers.road import RoadProfile
+
+HDV_DECEL_MPS2 = 5.0
+"""Deceleration of the HDV [m/s^2]: its SUMO decel, and what the trucks assume it may brake
+with."""
+
 
 @dataclass(frozen=True)
 class VehicleSnapshot:
-    """One vehicle at the current simulation time."""
+    """One platoon vehicle (the HDV or a truck) at the current simulation time."""
 
     pos_m: float
-    """Front-bumper distance along the shared route [m]."""
+    """Front-bumper position along the shared route [m] (the route frame of
+    ``platoon_traci.network``)."""
     speed_mps: float
     accel_mps2: float
     """Acceleration as the world reports it [m/s^2]."""
@@ -22,9 +29,44 @@ class VehicleSnapshot:
     lane_index: int = 0
     x_m: float = math.nan
     y_m: float = math.nan
+    leader_id: str = ""
+    """The vehicle actually ahead in the lane (platoon member or not), "" if none in range."""
     leader_gap_m: float = math.nan
-    """Bumper-to-bumper gap to the vehicle ahead in the lane, as the world's own query reports it
-    (a cross-check of the odometer gap) [m]."""
+    """Bumper-to-bumper gap to ``leader_id`` as the world measures it [m]."""
+    leader_speed_mps: float = math.nan
+    """Speed of ``leader_id`` [m/s]."""
+    leader_decel_mps2: float = math.nan
+    """Deceleration ``leader_id`` may brake with (its vehicle type's decel) [m/s^2]."""
+    lane_end_m: float = math.inf
+    """Distance from the front bumper to where the vehicle must have left its lane [m]: the
+    lane ends or turns off the route there; inf when it continues to the route's end."""
+    target_lane_index: int | None = None
+    """The lane index the platoon should drive in here (the rightmost lane that stays on the
+    route), None where no lane change is possible (junctions)."""
+
+
+@dataclass(frozen=True)
+class Neighbor:
+    """The closest vehicle ahead of or behind a truck in an adjacent lane."""
+
+    vehicle_id: str
+    gap_m: float
+    """Bumper-to-bumper gap, negative when the two overlap [m]."""
+    speed_mps: float
+    decel_mps2: float
+    """Deceleration the vehicle may brake with [m/s^2]."""
+    secure_gap_m: float = 0.0
+    """For a vehicle behind: the gap its own car-following model needs behind the truck [m]."""
+
+
+@dataclass(frozen=True)
+class SideView:
+    """What a truck sees in the lane it wants to change into."""
+
+    exists: bool
+    """The lane exists and admits the platoon."""
+    leader: Neighbor | None = None
+    follower: Neighbor | None = None
 
 
 class World(Protocol):
@@ -34,6 +76,8 @@ class World(Protocol):
     """Simulation step [s]."""
     route_length_m: float
     """Length of the shared route [m]."""
+    road: RoadProfile
+    """Elevation and speed limits along the route."""
     vehicle_ids: list[str]
     """HDV first, then truck 0 (leader), truck 1, ..."""
 
@@ -41,12 +85,25 @@ class World(Protocol):
 
     def snapshot(self) -> list[VehicleSnapshot]: ...
 
+    def side_view(self, index: int, direction: int) -> SideView:
+        """What platoon vehicle ``index`` sees in the adjacent lane (+1 left, -1 right)."""
+        ...
+
+    def change_lane(self, index: int, direction: int) -> None:
+        """Move platoon vehicle ``index`` one lane (+1 left, -1 right) in the next step."""
+        ...
+
     def command(self, hdv_speed_mps: float, truck_speeds_mps: Sequence[float] | None) -> None:
         """Speeds to reach at the end of the next step; ``None`` lets the world drive the trucks."""
         ...
 
     def advance(self) -> None:
         """Run one simulation step."""
+        ...
+
+    def take_incidents(self) -> list[tuple[str, str, str]]:
+        """Collisions and teleports of platoon vehicles since the last call:
+        (vehicle_id, kind, detail)."""
         ...
 
     @property

@@ -1,0 +1,131 @@
+"""Lane changes as a platoon: when to change, and whether the target lane is free.
+
+Pure decisions on the world's snapshots and side views; the world executes them.
+
+- Each platoon vehicle's snapshot carries the lane it should be in (the rightmost lane that stays
+  on the route for ``LaneChangeParams.lookahead_m``, from the lane plan).
+- The HDV asks SUMO to change whenever it is not in that lane; SUMO executes the request when
+  its own gap checks allow.
+- The trucks change as a unit: once the HDV is in its lane (or has none to reach), every truck
+  that needs the same move changes in the same step, and only when the target lane is free for
+  every one of them (:func:`safe_to_enter`). Closer than ``urgent_m`` to the end of its lane a
+  truck changes on its own as soon as it is safe for it; until then the step loop's safety layer
+  and the controllers treat the lane end as a stop point.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+from controllers.safety import safe_speed_mps
+from platoon_traci.world import SideView, VehicleSnapshot
+
+
+@dataclass(frozen=True)
+class LaneChangeParams:
+    """When and how the platoon changes lanes."""
+
+    lookahead_m: float = 1000.0
+    """The platoon's lane must stay on the route at least this far ahead [m]: a lane that ends or
+    leaves the route sooner is left in time, and a short acceleration lane is never entered."""
+    urgent_m: float = 300.0
+    """Closer than this to the end of its lane a truck changes on its own [m]."""
+    min_time_gap_s: float = 0.5
+    """Vehicles in the target lane must be at least this time gap away, at the speed of the one
+    behind [s]."""
+    min_gap_m: float = 2.0
+    """... and at least this far, bumper to bumper [m]."""
+
+    def __post_init__(self) -> None:
+        for name in ("lookahead_m", "urgent_m", "min_time_gap_s", "min_gap_m"):
+            if not getattr(self, name) >= 0:
+                raise ValueError(f"LaneChangeParams.{name} must be >= 0")
+
+
+def direction(snap: VehicleSnapshot) -> int:
+    """+1 (left), -1 (right) or 0: the move a vehicle's lane plan asks for."""
+    if snap.target_lane_index is None or snap.target_lane_index == snap.lane_index:
+        return 0
+    return 1 if snap.target_lane_index > snap.lane_index else -1
+
+
+def safe_to_enter(
+    view: SideView,
+    speed_mps: float,
+    members: set[str],
+    params: LaneChangeParams,
+    step_s: float,
+    own_decel_mps2: float,
+    min_gap_m: float,
+) -> bool:
+    """The target lane is free for a truck: nothing overlaps it, a vehicle ahead needs no braking
+    from its safety layer, and a vehicle behind keeps its own secure gap, each also at least the
+    minimum time gap away. Platoon members change together and only must not overlap."""
+    if not view.exists:
+        return False
+    ahead, behind = view.leader, view.follower
+    if ahead is not None:
+        if ahead.vehicle_id in members:
+            if ahead.gap_m < 0.0:
+                return False
+        else:
+            needed = max(params.min_gap_m, params.min_time_gap_s * speed_mps)
+            bound = safe_speed_mps(
+                ahead.gap_m,
+                speed_mps,
+                ahead.speed_mps,
+                step_s=step_s,
+                own_decel_mps2=own_decel_mps2,
+                leader_decel_mps2=ahead.decel_mps2,
+                min_gap_m=min_gap_m,
+            )
+            if ahead.gap_m < needed or bound < speed_mps:
+                return False
+    if behind is not None:
+        if behind.vehicle_id in members:
+            if behind.gap_m < 0.0:
+                return False
+        else:
+            needed = max(
+                params.min_gap_m, params.min_time_gap_s * behind.speed_mps, behind.secure_gap_m
+            )
+            if behind.gap_m < needed:
+                return False
+    return True
+
+
+def decide(
+    snaps: Sequence[VehicleSnapshot],
+    views: Callable[[int, int], SideView],
+    is_safe: Callable[[int, SideView], bool],
+    params: LaneChangeParams,
+    trucks_controlled: bool,
+) -> list[tuple[int, int]]:
+    """Lane-change requests of this step: (platoon index, direction).
+
+    ``views(i, d)`` gives what vehicle i sees in direction d (queried only for vehicles that want
+    to change); ``is_safe(i, view)`` says whether truck i may enter that lane.
+    """
+    requests = []
+    hdv_move = direction(snaps[0])
+    if hdv_move:
+        requests.append((0, hdv_move))
+    if not trucks_controlled or len(snaps) < 2:
+        return requests
+    moves = [direction(s) for s in snaps[1:]]
+    urgent = [s.lane_end_m < params.urgent_m for s in snaps[1:]]
+    unit_move = moves[0]
+    unit = [
+        i + 1 for i, move in enumerate(moves) if move != 0 and move == unit_move and unit_move != 0
+    ]
+    changed: set[int] = set()
+    if unit and hdv_move == 0 and all(m in (0, unit_move) for m in moves):
+        if all(is_safe(i, views(i, unit_move)) for i in unit):
+            requests += [(i, unit_move) for i in unit]
+            changed.update(unit)
+    for k, (move, hurry) in enumerate(zip(moves, urgent, strict=True)):
+        i = k + 1
+        if move and hurry and i not in changed and is_safe(i, views(i, move)):
+            requests.append((i, move))
+    return requests

@@ -1,0 +1,87 @@
+"""Reading a user's SUMO configuration (``.sumocfg``): the files and clocks a run takes from it.
+
+Only these keys are used: ``net-file``, ``route-files``, ``additional-files`` (paths relative to
+the configuration's folder, as SUMO reads them), ``begin`` and ``step-length``. Everything else
+in the file is ignored: the platoon's own SUMO options (ballistic update, collision handling,
+seed, ...) are set by ``platoon_traci.sumo_world``.
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ElementTree
+from dataclasses import dataclass
+from pathlib import Path
+
+from platoon_traci.cycle import InputError
+
+
+@dataclass(frozen=True)
+class SumoConfig:
+    """What a run takes from a ``.sumocfg``."""
+
+    path: str
+    network_path: str
+    route_paths: tuple[str, ...]
+    additional_paths: tuple[str, ...]
+    begin_s: float | None
+    step_length_s: float | None
+
+
+def _value(root: ElementTree.Element, key: str) -> str | None:
+    for element in root.iter(key):
+        value = element.get("value")
+        if value is not None:
+            return value.strip()
+    return None
+
+
+def _paths(root: ElementTree.Element, key: str, folder: Path) -> tuple[str, ...]:
+    value = _value(root, key)
+    if not value:
+        return ()
+    names = [n.strip() for n in value.replace(" ", ",").split(",") if n.strip()]
+    return tuple(str((folder / name).resolve()) for name in names)
+
+
+def _seconds(root: ElementTree.Element, key: str, path: Path) -> float | None:
+    value = _value(root, key)
+    if value is None:
+        return None
+    try:
+        seconds = float(value)
+    except ValueError:
+        raise InputError(f"{path}: {key} {value!r} is not a number of seconds") from None
+    if not math.isfinite(seconds) or seconds < 0:
+        raise InputError(f"{path}: {key} must be a finite number >= 0, got {value!r}")
+    return seconds
+
+
+def read_sumocfg(path: str | Path) -> SumoConfig:
+    """The network, demand, additional files and clocks of a SUMO configuration."""
+    cfg = Path(path)
+    if not cfg.is_file():
+        raise InputError(f"SUMO configuration not found: {cfg}")
+    try:
+        root = ElementTree.parse(cfg).getroot()
+    except (ElementTree.ParseError, UnicodeDecodeError) as exc:
+        raise InputError(f"{cfg} is not a readable SUMO configuration: {exc}") from None
+    folder = cfg.resolve().parent
+    networks = _paths(root, "net-file", folder)
+    if len(networks) != 1:
+        raise InputError(f"{cfg} must name exactly one net-file, found {len(networks)}")
+    step = _seconds(root, "step-length", cfg)
+    if step is not None and step <= 0:
+        raise InputError(f"{cfg}: step-length must be > 0")
+    config = SumoConfig(
+        str(cfg),
+        networks[0],
+        _paths(root, "route-files", folder),
+        _paths(root, "additional-files", folder),
+        _seconds(root, "begin", cfg),
+        step,
+    )
+    for file in (config.network_path, *config.route_paths, *config.additional_paths):
+        if not Path(file).is_file():
+            raise InputError(f"{cfg} names a file that does not exist: {file}")
+    return config

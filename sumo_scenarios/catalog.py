@@ -1,0 +1,50 @@
+"""The shipped scenarios by name (``platoon run --scenario NAME``): network, route and demand.
+
+Each entry is what a user would otherwise type as ``--net``, ``--route-edges`` / ``--from`` and
+``--to``, and ``--traffic``; explicit options still override it. Every folder has a README of
+where its files come from.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from sumo_scenarios import paths
+
+
+@dataclass(frozen=True)
+class ShippedScenario:
+    """A network with a platoon route and its background traffic."""
+
+    name: str
+    description: str
+    network: str
+    route_edges: tuple[str, ...]
+    traffic: tuple[str, ...]
+    vehicle_overrides: dict[str, float] = field(default_factory=dict)
+    """``VehicleParams`` fields this scenario sets (e.g. the engine's power on hills)."""
+
+
+def _scenario_file(folder: str, name: str) -> str:
+    return str(paths.scenario_dir(folder) / name)
+
+
+SCENARIOS: dict[str, ShippedScenario] = {
+    "highway": ShippedScenario(
+        "highway",
+        "the paper's scenario: a straight 16 km three-lane highway, platoon lane reserved",
+        str(paths.default_network()),
+        ("e0", "e1", "e2", "e3"),
+        (str(paths.default_traffic()),),
+    ),
+    "merge": ShippedScenario(
+        "merge",
+        "3 km six-edge test road with an on-ramp (ramp traffic never enters the platoon lane)",
+        _scenario_file("merge_3km", "merge.net.xml"),
+        ("m0", "m1", "m2", "m3", "m4", "m5"),
+        (_scenario_file("merge_3km", "demand.rou.xml"),),
+    ),
+}
+"""Shipped scenarios by name; ``highway`` is the default."""
+
+DEFAULT_SCENARIO = "highway"
