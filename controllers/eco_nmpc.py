@@ -100,8 +100,10 @@ def leader_nlp(params: EcoNmpcParams, fuel: FuelParams, prediction: PredictionMa
     max(P, 0), and the slacks of the gap and speed bounds. Parameters p = [x0 (3), v_pred (N),
     h, grade (N)]: the initial state, the predecessor's interval-mean speeds, the time gap of the
     spacing policy (0 behind the HDV) and the grade at steps k+1..k+N. Constraint rows g, N
-    each: s - P (>= 0), gap - h v + eps_d (>= gap_min), gap - eps_d (<= gap_max),
-    v + eps_v (>= v_min), v - eps_v (<= v_max), a (within the acceleration bounds).
+    each: s - P (>= 0), gap - h v + eps_d (>= the lower gap bound), gap - h v - eps_d (<= the
+    upper gap bound), v + eps_v (>= v_min), v - eps_v (<= v_max), a (within the acceleration
+    bounds). Behind the HDV (h = 0) the gap bounds are eq. 14's; behind a vehicle without V2V
+    the band of the same width starts at the time-gap policy's distance.
     """
     N = params.horizon_steps
     u = ca.SX.sym("u", N)
@@ -125,7 +127,7 @@ def leader_nlp(params: EcoNmpcParams, fuel: FuelParams, prediction: PredictionMa
     constraints = ca.vertcat(
         power_slack - power,
         gap - time_gap * speed + gap_slack,
-        gap - gap_slack,
+        gap - time_gap * speed - gap_slack,
         speed + speed_slack,
         speed - speed_slack,
         accel,
@@ -151,7 +153,8 @@ class EcoNmpcLeader:
     solver_options : overrides of the CasADi solver options
     road : the route's grade and speed limits (None: a level road without limits)
     unconnected : the spacing policy behind a predecessor without V2V (a vehicle that cut in,
-        a stop point): gap >= standstill gap + time gap x speed instead of eq. 14's gap bounds
+        a stop point): gap - time gap x speed within [standstill gap, standstill gap + eq. 14's
+        band width] instead of eq. 14's gap bounds
     """
 
     def __init__(
@@ -266,8 +269,9 @@ class EcoNmpcLeader:
         power = tractive_power_kw(
             speed, states[2::3], self.fuel.nominal_drag_coeff, grade, self.fuel
         )
+        policy_gap = gap - time_gap * speed
         gap_slack = np.maximum(
-            0.0, np.maximum(lbg[N : 2 * N] - (gap - time_gap * speed), gap - ubg[2 * N : 3 * N])
+            0.0, np.maximum(lbg[N : 2 * N] - policy_gap, policy_gap - ubg[2 * N : 3 * N])
         )
         speed_slack = np.maximum(
             0.0, np.maximum(lbg[3 * N : 4 * N] - speed, speed - ubg[4 * N : 5 * N])
@@ -303,8 +307,11 @@ class EcoNmpcLeader:
         if key != self._bounds_key:
             p, N = self.params, self.params.horizon_steps
             lbg, ubg = self._lbg, self._ubg
-            lbg[N : 2 * N] = p.gap_min_m if connected else self.unconnected.standstill_gap_m
-            ubg[2 * N : 3 * N] = p.gap_max_m if connected else math.inf
+            # Without V2V the band keeps eq. 14's width on top of the time-gap distance: the
+            # leader keeps up with traffic (an open upper bound would make stopping optimal).
+            low = p.gap_min_m if connected else self.unconnected.standstill_gap_m
+            lbg[N : 2 * N] = low
+            ubg[2 * N : 3 * N] = low + p.gap_max_m - p.gap_min_m
             ubg[4 * N : 5 * N] = speed_max
             ubg[5 * N : 6 * N] = accel_max
             self._bounds = {

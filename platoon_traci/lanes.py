@@ -53,7 +53,7 @@ def direction(snap: VehicleSnapshot) -> int:
 def safe_to_enter(
     view: SideView,
     speed_mps: float,
-    members: set[str],
+    changing_together: set[str],
     params: LaneChangeParams,
     step_s: float,
     own_decel_mps2: float,
@@ -61,12 +61,13 @@ def safe_to_enter(
 ) -> bool:
     """The target lane is free for a truck: nothing overlaps it, a vehicle ahead needs no braking
     from its safety layer, and a vehicle behind keeps its own secure gap, each also at least the
-    minimum time gap away. Platoon members change together and only must not overlap."""
+    minimum time gap away. Platoon members changing in the same step (``changing_together``)
+    keep their gaps and only must not overlap."""
     if not view.exists:
         return False
     ahead, behind = view.leader, view.follower
     if ahead is not None:
-        if ahead.vehicle_id in members:
+        if ahead.vehicle_id in changing_together:
             if ahead.gap_m < 0.0:
                 return False
         else:
@@ -83,7 +84,7 @@ def safe_to_enter(
             if ahead.gap_m < needed or bound < speed_mps:
                 return False
     if behind is not None:
-        if behind.vehicle_id in members:
+        if behind.vehicle_id in changing_together:
             if behind.gap_m < 0.0:
                 return False
         else:
@@ -97,15 +98,21 @@ def safe_to_enter(
 
 def decide(
     snaps: Sequence[VehicleSnapshot],
+    vehicle_ids: Sequence[str],
     views: Callable[[int, int], SideView],
-    is_safe: Callable[[int, SideView], bool],
+    is_safe: Callable[[int, SideView, set[str]], bool],
     params: LaneChangeParams,
     trucks_controlled: bool,
 ) -> list[tuple[int, int]]:
     """Lane-change requests of this step: (platoon index, direction).
 
     ``views(i, d)`` gives what vehicle i sees in direction d (queried only for vehicles that want
-    to change); ``is_safe(i, view)`` says whether truck i may enter that lane.
+    to change); ``is_safe(i, view, together)`` says whether truck i may enter that lane while the
+    vehicles ``together`` change with it.
+
+    The trucks move as a unit once the HDV is settled and every truck wants the same move; a
+    truck close to the end of its lane moves alone, front to back: only after the truck ahead of
+    it has left the lane, so that no truck ever blocks the one ahead of it from leaving.
     """
     requests = []
     hdv_move = direction(snaps[0])
@@ -113,19 +120,19 @@ def decide(
         requests.append((0, hdv_move))
     if not trucks_controlled or len(snaps) < 2:
         return requests
-    moves = [direction(s) for s in snaps[1:]]
-    urgent = [s.lane_end_m < params.urgent_m for s in snaps[1:]]
-    unit_move = moves[0]
-    unit = [
-        i + 1 for i, move in enumerate(moves) if move != 0 and move == unit_move and unit_move != 0
-    ]
-    changed: set[int] = set()
-    if unit and hdv_move == 0 and all(m in (0, unit_move) for m in moves):
-        if all(is_safe(i, views(i, unit_move)) for i in unit):
-            requests += [(i, unit_move) for i in unit]
-            changed.update(unit)
-    for k, (move, hurry) in enumerate(zip(moves, urgent, strict=True)):
-        i = k + 1
-        if move and hurry and i not in changed and is_safe(i, views(i, move)):
-            requests.append((i, move))
+    moves = [direction(s) for s in snaps]
+    trucks = range(1, len(snaps))
+    unit_move = moves[1]
+    if unit_move != 0 and hdv_move == 0 and all(moves[i] == unit_move for i in trucks):
+        together = {vehicle_ids[i] for i in trucks}
+        if all(is_safe(i, views(i, unit_move), together) for i in trucks):
+            return requests + [(i, unit_move) for i in trucks]
+    for i in trucks:
+        if not moves[i]:
+            continue
+        ahead_left = i == 1 or moves[i - 1] == 0
+        if ahead_left and snaps[i].lane_end_m < params.urgent_m:
+            if is_safe(i, views(i, moves[i]), set()):
+                requests.append((i, moves[i]))
+        break  # the first truck that still has to move blocks the ones behind it
     return requests

@@ -9,7 +9,8 @@ Two clocks: the world (SUMO) steps every ``step_length_s``; the controllers are 
 2. ``following.identify`` says what each truck follows (its platoon predecessor over V2V, a
    foreign vehicle that cut in, or a lane end), and cut-ins and cut-outs become events;
 3. at control instants the controllers get what their truck measures and receives;
-4. the plant turns the held inputs into next speeds, which the safety layer caps so that every
+4. the plant turns the held inputs into next speeds (a speed governor holds the road's speed
+   limit), which the safety layer caps so that every
    truck can stop behind what is actually ahead of it and before a lane end
    (``controllers.safety``), whatever its controller commanded; it cannot be switched off
    except by the test-only keyword ``unsafe_without_safety_layer``;
@@ -158,7 +159,14 @@ def run_loop(
         behind = max(0.0, float(cycle.distance_at(t)) - (hdv.pos_m - hdv_start_m))
         behind_max = max(behind_max, behind)
 
-        followed = following.identify(ids, snaps, member_decel)
+        followed = following.identify(
+            ids,
+            snaps,
+            member_decel,
+            desired_gap,
+            params.unconnected.standstill_gap_m,
+            params.unconnected.time_gap_s,
+        )
         for k, f in enumerate(followed):
             vid = ids[k + 1]
             if f.mode == following.FOREIGN:
@@ -233,6 +241,11 @@ def run_loop(
                 state = plant.step(me.speed_mps, plant_accel[k], held_u[k])
                 speed = state.speed_mps
                 plant_accel[k] = state.accel_mps2
+                # The truck's speed governor holds the road's limit (SUMO would cap it there).
+                limit = float(road.speed_limit_at(me.pos_m))
+                if speed > limit:
+                    speed = max(limit, min(me.speed_mps, speed))
+                    plant_accel[k] = (speed - me.speed_mps) / dt
                 if not unsafe_without_safety_layer:
                     bound, cause = _safe_speed(
                         snaps, k + 1, ids, members, next_speeds, hdv_announced, dt, params
@@ -271,9 +284,10 @@ def run_loop(
         speeds_now = [s.speed_mps for s in snaps]
         requests = lanes.decide(
             snaps,
+            ids,
             world.side_view,
-            lambda i, view, speeds=speeds_now: lanes.safe_to_enter(
-                view, speeds[i], members, lane_change, dt, truck_decel, safety.min_gap_m
+            lambda i, view, together, speeds=speeds_now: lanes.safe_to_enter(
+                view, speeds[i], together, lane_change, dt, truck_decel, safety.min_gap_m
             ),
             lane_change,
             controlled,

@@ -43,9 +43,12 @@ limits (the plant's), 5 set means disregard right of way inside junctions (kept 
 LANE_CHANGE_MODE_COORDINATED = 0
 """Controlled trucks change lanes only when the coordinator asks, immediately (it checked that
 the target lane is free)."""
-LANE_CHANGE_MODE_SUMO_SAFE = 0b10_00_00_00_01
-"""The HDV and SUMO-driven trucks: strategic changes SUMO needs to stay on the route, and lane
-change requests executed only when SUMO finds the gaps safe (it adapts the speed to them)."""
+LANE_CHANGE_MODE_HDV = 0b10_00_00_00_00
+"""The HDV changes lanes only where the platoon's lane plan asks (SUMO's own strategy would pick
+other lanes), when SUMO finds the gaps safe (it adapts the HDV's speed to them)."""
+LANE_CHANGE_MODE_SUMO_DRIVEN = 0b10_00_00_00_01
+"""Trucks driven by SUMO (``sumo`` strategy): the strategic changes SUMO needs to stay on the
+route, nothing else."""
 CONTROLLED_TRUCK_ACCEL_CAP_MPS2 = 10.0
 """SUMO accel of controlled trucks [m/s^2], above any acceleration the plant reaches (|u| <= 4)."""
 LANE_CHANGE_DURATION_S = 1.0
@@ -144,12 +147,12 @@ class SumoWorld:
             "0",
             "--time-to-teleport",
             "-1",
-            # The platoon is inserted at exact positions; background vehicles keep their checks.
-            "--insertion-checks",
-            "none",
             # US rules: lane 0 may pass slower traffic on the left (SUMO's default forbids
             # it above 60 km/h, which would slow the HDV and SUMO-driven trucks).
             "--lanechange.overtake-right",
+            "true",
+            # Insert each vehicle that fits, not only until the first one on an edge does not.
+            "--eager-insert",
             "true",
             "--no-step-log",
             "true",
@@ -242,8 +245,10 @@ class SumoWorld:
                 api.vehicle.setLaneChangeMode(vehicle.vehicle_id, LANE_CHANGE_MODE_COORDINATED)
                 others = " ".join(v for v in self.vehicle_ids if v != vehicle.vehicle_id)
                 api.vehicle.setParameter(vehicle.vehicle_id, "carFollowModel.ignoreIDs", others)
+            elif truck:
+                api.vehicle.setLaneChangeMode(vehicle.vehicle_id, LANE_CHANGE_MODE_SUMO_DRIVEN)
             else:
-                api.vehicle.setLaneChangeMode(vehicle.vehicle_id, LANE_CHANGE_MODE_SUMO_SAFE)
+                api.vehicle.setLaneChangeMode(vehicle.vehicle_id, LANE_CHANGE_MODE_HDV)
         api.simulationStep()
         self._start_time = api.simulation.getTime()
         present = set(api.vehicle.getIDList())

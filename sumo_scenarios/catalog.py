@@ -44,6 +44,14 @@ SCENARIOS: dict[str, ShippedScenario] = {
         ("m0", "m1", "m2", "m3", "m4", "m5"),
         (_scenario_file("merge_3km", "demand.rou.xml"),),
     ),
+    "motorway": ShippedScenario(
+        "motorway",
+        "17 km motorway in traffic: three on-ramps (two merge into the platoon's lane), a lane "
+        "drop, a lane gain, an exit; cars and trucks in every lane, 300+ vehicles",
+        _scenario_file("motorway", "motorway.net.xml"),
+        ("m1", "m2", "m3", "m4", "m5", "m6", "m7", "m8"),
+        (_scenario_file("motorway", "demand.rou.xml"),),
+    ),
 }
 """Shipped scenarios by name; ``highway`` is the default."""
 

@@ -220,7 +220,9 @@ def test_behind_an_unconnected_vehicle_the_leader_keeps_a_time_gap(leader):
         speeds.append(v)
     required = policy.standstill_gap_m + policy.time_gap_s * np.array(speeds)
     assert np.all(np.array(gaps[10:]) >= required[10:] - 0.5)
-    assert gaps[-1] > 45.0  # beyond eq. 14's connectivity bound, which does not apply here
+    # The band keeps eq. 14's width on top of the time gap: beyond 45 m, but it keeps up.
+    assert np.all(np.array(gaps[10:]) <= required[10:] + 40.0 + 0.5)
+    assert gaps[-1] > 45.0 and speeds[-1] > 15.0
     leader.reset()
 
 
