@@ -106,7 +106,9 @@ def make_world(world_kind: str, scenario: ScenarioParams, params: PlatoonParams)
 def road_summary(world: World) -> dict[str, Any]:
     """The route's length and elevation, and a warning when its grades look broken."""
     road = world.road
+    plan = getattr(world, "plan", None)
     summary: dict[str, Any] = {
+        "route_edges": list(plan.edges) if plan is not None else [],
         "route_length_m": world.route_length_m,
         "elevation_gain_m": road.elevation_gain_m,
         "elevation_loss_m": road.elevation_loss_m,

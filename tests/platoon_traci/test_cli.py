@@ -10,6 +10,7 @@ from platoon_traci.cli import main
 from sumo_scenarios import paths
 
 HIGHWAY = str(paths.default_network())
+MERGE_NET = str(paths.scenario_dir("merge_3km") / "merge.net.xml")
 
 
 def _write(path: Path, text: str) -> str:
@@ -28,6 +29,34 @@ def bad_inputs(tmp: Path) -> dict[str, list[str]]:
         "broken network": ["--net", broken_net, "--route-edges", "e0"],
         "unknown edge": ["--net", HIGHWAY, "--route-edges", "e0 e9"],
         "disconnected route": ["--net", HIGHWAY, "--route-edges", "e0 e2"],
+        "unknown from edge": ["--net", MERGE_NET, "--from", "nope", "--to", "m5"],
+        "no truck path": ["--net", MERGE_NET, "--from", "m5", "--to", "m0"],
+        "from without to": ["--net", MERGE_NET, "--from", "m0"],
+        "net without a route": ["--net", MERGE_NET],
+        "scenario and net": ["--scenario", "motorway", "--net", MERGE_NET, "--from", "m0"],
+        "edges and from": ["--route-edges", "e0", "--from", "e0", "--to", "e1"],
+        "missing sumocfg": ["--sumocfg", str(tmp / "nope.sumocfg"), "--route-edges", "e0"],
+        "broken sumocfg": [
+            "--sumocfg",
+            _write(tmp / "broken.sumocfg", "<configuration><input>"),
+            "--route-edges",
+            "e0",
+        ],
+        "sumocfg without net": [
+            "--sumocfg",
+            _write(tmp / "nonet.sumocfg", "<configuration><input/></configuration>"),
+            "--route-edges",
+            "e0",
+        ],
+        "route shorter than the platoon": [
+            "--net",
+            MERGE_NET,
+            "--route-edges",
+            "m5",
+            "--trucks",
+            "40",
+        ],
+        "missing traffic file": ["--traffic", str(tmp / "none.rou.xml")],
         "negative gap": ["--gap", "-1"],
         "zero duration": ["--duration", "0"],
         "unknown strategy": ["--strategy", "cruise"],

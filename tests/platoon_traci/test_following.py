@@ -1,0 +1,145 @@
+"""What each truck follows, and when the platoon changes lanes: made-up scenes, no SUMO."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from platoon_traci import following, lanes
+from platoon_traci.lanes import LaneChangeParams
+from platoon_traci.world import Neighbor, SideView, VehicleSnapshot
+
+IDS = ["hdv", "truck0", "truck1"]
+DECEL = [5.0, 5.0, 5.0]
+TRUCK = 16.5
+
+
+def platoon_scene(**truck1):
+    """HDV at 1100 m, truck0 5 m behind it, truck1 5 m behind truck0, all in lane 0."""
+    hdv = VehicleSnapshot(1100.0, 20.0, 0.0, 4.5, lane_index=0)
+    truck0 = VehicleSnapshot(
+        1090.5, 20.0, 0.0, TRUCK, lane_index=0, leader_id="hdv", leader_gap_m=5.0,
+        leader_speed_mps=20.0,
+    )
+    defaults = dict(leader_id="truck0", leader_gap_m=5.0, leader_speed_mps=20.0)
+    defaults.update(truck1)
+    truck1_snap = VehicleSnapshot(1069.0, 20.0, 0.0, TRUCK, lane_index=0, **defaults)
+    return [hdv, truck0, truck1_snap]
+
+
+def test_in_platoon_every_truck_follows_its_predecessor_over_v2v():
+    followed = following.identify(IDS, platoon_scene(), DECEL)
+    assert [f.mode for f in followed] == ["platoon", "platoon"]
+    assert [f.vehicle_id for f in followed] == ["hdv", "truck0"]
+    assert followed[1].gap_m == pytest.approx(5.0) and followed[1].connected
+
+
+def test_a_vehicle_between_two_trucks_is_followed_without_v2v():
+    scene = platoon_scene(leader_id="car7", leader_gap_m=2.0, leader_speed_mps=18.0)
+    followed = following.identify(IDS, scene, DECEL)
+    assert followed[1].mode == "foreign" and not followed[1].connected
+    assert (followed[1].vehicle_id, followed[1].gap_m, followed[1].speed_mps) == (
+        "car7",
+        2.0,
+        18.0,
+    )
+
+
+def test_a_predecessor_changing_lanes_is_followed_virtually_unless_traffic_is_tighter():
+    # truck0 has moved to the next lane; truck1 sees a car 60 m ahead at the same speed.
+    calm = platoon_scene(leader_id="car7", leader_gap_m=60.0, leader_speed_mps=20.0)
+    assert following.identify(IDS, calm, DECEL)[1].mode == "platoon"
+    # The car is slow: it asks for less acceleration than the virtual predecessor does.
+    slow = platoon_scene(leader_id="car7", leader_gap_m=60.0, leader_speed_mps=10.0)
+    assert following.identify(IDS, slow, DECEL)[1].mode == "foreign"
+
+
+def test_a_lane_end_is_followed_when_nothing_in_the_lane_covers_it():
+    # truck1's predecessor is in the next lane (nothing ahead in truck1's lane) and truck1's
+    # lane ends in 150 m: at 20 m/s it needs 20^2/3 + 5 + 30 + 20 = 188 m to stop comfortably.
+    scene = platoon_scene(leader_id="", leader_gap_m=math.nan, lane_end_m=150.0)
+    followed = following.identify(IDS, scene, DECEL)[1]
+    assert (followed.mode, followed.gap_m, followed.speed_mps) == ("lane_end", 150.0, 0.0)
+    # The same lane end 400 m away does not matter yet.
+    far = platoon_scene(leader_id="", leader_gap_m=math.nan, lane_end_m=400.0)
+    assert following.identify(IDS, far, DECEL)[1].mode == "platoon"
+    # A predecessor in the same lane before the end covers it: it will stop there first.
+    covered = platoon_scene(lane_end_m=150.0)
+    assert following.identify(IDS, covered, DECEL)[1].mode == "platoon"
+
+
+# --- lane changes ----------------------------------------------------------------------------
+
+
+def wanting(target: int, lane_end_m: float = math.inf) -> list[VehicleSnapshot]:
+    """HDV already in lane 1; both trucks in lane 0 want lane ``target``."""
+    hdv = VehicleSnapshot(1100.0, 20.0, 0.0, 4.5, lane_index=1, target_lane_index=1)
+    trucks = [
+        VehicleSnapshot(
+            pos, 20.0, 0.0, TRUCK, lane_index=0, target_lane_index=target, lane_end_m=lane_end_m
+        )
+        for pos in (1090.5, 1069.0)
+    ]
+    return [hdv, *trucks]
+
+
+def free(_i, _direction):
+    return SideView(True)
+
+
+def blocked_for(index):
+    car = Neighbor("car7", 1.0, 20.0, 4.5, secure_gap_m=20.0)
+
+    def views(i, _direction):
+        return SideView(True, follower=car) if i == index else SideView(True)
+
+    return views
+
+
+def decide(snaps, views):
+    params = LaneChangeParams()
+
+    def is_safe(i, view, together):
+        return lanes.safe_to_enter(view, snaps[i].speed_mps, together, params, 0.1, 5.0, 0.5)
+
+    return lanes.decide(snaps, IDS, views, is_safe, params, trucks_controlled=True)
+
+
+def test_the_trucks_change_together_when_the_lane_is_free_for_every_one():
+    assert decide(wanting(1), free) == [(1, 1), (2, 1)]
+
+
+def test_one_truck_blocked_blocks_the_unit():
+    assert decide(wanting(1), blocked_for(2)) == []
+
+
+def test_near_the_lane_end_the_front_truck_goes_alone_and_the_rear_waits_for_it():
+    # The leader may go alone; truck1 is blocked by the car: only the leader changes.
+    assert decide(wanting(1, lane_end_m=200.0), blocked_for(2)) == [(1, 1)]
+    # The leader blocked: truck1 must not pass it by changing first.
+    assert decide(wanting(1, lane_end_m=200.0), blocked_for(1)) == []
+
+
+def test_the_hdv_changes_first():
+    hdv_not_yet = wanting(1)
+    hdv_not_yet[0] = VehicleSnapshot(1100.0, 20.0, 0.0, 4.5, lane_index=0, target_lane_index=1)
+    assert decide(hdv_not_yet, free) == [(0, 1)]
+
+
+@pytest.mark.parametrize(
+    ("view", "safe"),
+    [
+        (SideView(False), False),
+        (SideView(True, leader=Neighbor("car", 30.0, 20.0, 4.5)), True),
+        (SideView(True, leader=Neighbor("car", 5.0, 20.0, 4.5)), False),  # < 0.5 s x 20 m/s
+        (SideView(True, leader=Neighbor("car", 12.0, 5.0, 4.5)), False),  # it is much slower
+        (SideView(True, follower=Neighbor("car", 15.0, 20.0, 4.5, secure_gap_m=20.0)), False),
+        (SideView(True, follower=Neighbor("car", 25.0, 20.0, 4.5, secure_gap_m=20.0)), True),
+        (SideView(True, leader=Neighbor("truck1", -1.0, 20.0, 5.0)), False),  # overlapping
+        (SideView(True, leader=Neighbor("truck1", 3.0, 20.0, 5.0)), True),  # changes with it
+    ],
+)
+def test_safe_to_enter(view, safe):
+    params = LaneChangeParams()
+    assert lanes.safe_to_enter(view, 20.0, {"truck1"}, params, 0.1, 5.0, 0.5) is safe
