@@ -12,6 +12,7 @@ Sign convention: the grade G is rise over run (dimensionless), positive uphill; 
 
 from __future__ import annotations
 
+import bisect
 import math
 from dataclasses import dataclass
 
@@ -65,6 +66,11 @@ class RoadProfile:
         object.__setattr__(self, "limit_start_m", starts)
         object.__setattr__(self, "speed_limit_mps", limits)
         object.__setattr__(self, "_grades", np.diff(z) / np.diff(s))
+        # Python lists for the scalar lookups of the step loop (numpy is slow on scalars).
+        object.__setattr__(self, "_knots", s.tolist())
+        object.__setattr__(self, "_grade_list", self._grades.tolist())
+        object.__setattr__(self, "_starts", starts.tolist())
+        object.__setattr__(self, "_limits", limits.tolist())
 
     @classmethod
     def flat(cls, length_m: float = 1.0, speed_limit_mps: float = math.inf) -> RoadProfile:
@@ -85,6 +91,11 @@ class RoadProfile:
 
         At a knot the grade of the segment that starts there applies.
         """
+        if isinstance(position_m, float | int):
+            segment = bisect.bisect_right(self._knots, position_m) - 1
+            if 0 <= segment < len(self._grade_list):
+                return self._grade_list[segment]
+            return 0.0
         s = np.asarray(position_m, dtype=float)
         segment = np.searchsorted(self.position_m, s, side="right") - 1
         inside = (segment >= 0) & (segment < self._grades.size)
@@ -98,6 +109,8 @@ class RoadProfile:
 
     def speed_limit_at(self, position_m: float | np.ndarray) -> float | np.ndarray:
         """Speed limit at ``position_m`` [m/s] (the first limit before 0)."""
+        if isinstance(position_m, float | int):
+            return self._limits[max(bisect.bisect_right(self._starts, position_m) - 1, 0)]
         s = np.asarray(position_m, dtype=float)
         index = np.clip(np.searchsorted(self.limit_start_m, s, side="right") - 1, 0, None)
         limit = self.speed_limit_mps[index]

@@ -126,6 +126,7 @@ def run_loop(
     member_decel = [HDV_DECEL_MPS2] + [truck_decel] * n_trucks
     controlled = platoon is not None
     road = world.road
+    road_is_flat = road.is_flat
 
     held_u = [0.0] * n_trucks
     plant_accel = [0.0] * n_trucks
@@ -139,16 +140,12 @@ def run_loop(
     failures, violation_max, mismatches = 0, 0.0, 0
     safety_steps = sumo_steps = 0
     foreign_steps = [0] * n_trucks
-    hdv_start_m: float | None = None
-    behind_max = behind = 0.0
     truncated = False
     step = 0
     for step in range(n_steps):
         t = world.time_s()
         snaps = world.snapshot()
         hdv = snaps[0]
-        if hdv_start_m is None:
-            hdv_start_m = hdv.pos_m
         if hdv.pos_m > world.route_length_m - route_end_margin_m:
             truncated = True
             break
@@ -156,8 +153,6 @@ def run_loop(
             events.add(t, vid, kind, detail)
         _lane_change_events(events, t, ids, snaps, previous_lanes)
         previous_lanes = [(s.edge_id, s.lane_index) for s in snaps]
-        behind = max(0.0, float(cycle.distance_at(t)) - (hdv.pos_m - hdv_start_m))
-        behind_max = max(behind_max, behind)
 
         followed = following.identify(
             ids,
@@ -196,7 +191,7 @@ def run_loop(
                 if sumo_episodes.update(k, lowered):
                     events.add(t, ids[k + 1], "sumo_override", f"{commanded[k] - actual:.3f} m/s")
         accel = [s.accel_mps2 for s in snaps[1:]] if not controlled else list(plant_accel)
-        grades = [float(road.grade_at(s.pos_m)) for s in snaps]
+        grades = [0.0] * len(snaps) if road_is_flat else [road.grade_at(s.pos_m) for s in snaps]
 
         solve_ms = [math.nan] * n_trucks
         status = [""] * n_trucks
@@ -303,6 +298,7 @@ def run_loop(
     for vid, kind, detail in world.take_incidents():
         events.add(world.time_s(), vid, kind, detail)
     apply_fuel_model(recorder, params, dt)
+    behind = hdv_behind_cycle_m(recorder, cycle)
     return LoopResult(
         recorder,
         events,
@@ -315,8 +311,8 @@ def run_loop(
         safety_override_steps=safety_steps,
         sumo_override_steps=sumo_steps,
         foreign_time_s={ids[k + 1]: foreign_steps[k] * dt for k in range(n_trucks)},
-        hdv_behind_cycle_max_m=behind_max,
-        hdv_behind_cycle_final_m=behind,
+        hdv_behind_cycle_max_m=float(behind.max(initial=0.0)),
+        hdv_behind_cycle_final_m=float(behind[-1]) if behind.size else 0.0,
     )
 
 
@@ -422,6 +418,14 @@ def apply_fuel_model(recorder: Recorder, params: PlatoonParams, step_length_s: f
         drag[:, j] = drag_coefficient(j - 1, drafting, params.fuel)
         rate[:, j] = fuel_rate(speed[:, j], accel[:, j], drag[:, j], grade[:, j], params.fuel)
         fuel[:, j] = np.cumsum(rate[:, j]) * step_length_s
+
+
+def hdv_behind_cycle_m(recorder: Recorder, cycle: DriveCycle) -> np.ndarray:
+    """How far the HDV is behind where its cycle would have taken it, at every step [m]."""
+    pos = recorder.column("pos_m")[:, 0]
+    if not pos.size:
+        return pos
+    return np.maximum(0.0, cycle.distance_at(recorder.time_s) - (pos - pos[0]))
 
 
 def hdv_tracking_rms_mps(recorder: Recorder) -> float:

@@ -38,3 +38,27 @@ def test_comment_lines_are_allowed(tmp_path):
     path = tmp_path / "cycle.csv"
     path.write_text("# provenance\ntime_s,speed_mps\n0,0\n# mid comment\n1,1\n")
     assert DriveCycle.from_csv(path).distance_m == pytest.approx(0.5)
+
+
+def test_distance_at_integrates_the_linear_trace_and_holds_after_the_end():
+    cycle = DriveCycle(np.array([0.0, 10.0, 20.0]), np.array([0.0, 10.0, 10.0]))
+    np.testing.assert_allclose(
+        cycle.distance_at(np.array([0.0, 5.0, 10.0, 15.0, 20.0, 30.0])),
+        [0.0, 12.5, 50.0, 100.0, 150.0, 250.0],
+    )
+    full = DriveCycle.from_csv(paths.us06_cycle())
+    assert full.distance_at(600.0) == pytest.approx(full.distance_m)
+
+
+def test_preview_behind_is_the_cycle_while_the_hdv_drives_it():
+    cycle = DriveCycle(np.array([0.0, 100.0]), np.array([20.0, 20.0]))
+    np.testing.assert_array_equal(
+        cycle.preview_behind(10.0, 20.0, 4, 1.0, 5.0), cycle.preview(10.0, 4, 1.0)
+    )
+
+
+def test_preview_behind_starts_from_the_held_back_hdv_and_returns_at_its_acceleration():
+    cycle = DriveCycle(np.array([0.0, 100.0]), np.array([20.0, 20.0]))
+    np.testing.assert_allclose(
+        cycle.preview_behind(10.0, 8.0, 4, 1.0, 5.0), [8.0, 13.0, 18.0, 20.0, 20.0]
+    )
