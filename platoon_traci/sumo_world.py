@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 import os
 import shutil
+import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -161,8 +162,14 @@ class SumoWorld:
             "--no-warnings",
             "true",
         ]
-        if setup.route_paths:
-            command += ["--route-files", ",".join(setup.route_paths)]
+        platoon_file = tempfile.NamedTemporaryFile(
+            "w", prefix="platoon-", suffix=".rou.xml", delete=False
+        )
+        with platoon_file:
+            platoon_file.write(self._platoon_routes(vehicles))
+        self._platoon_file = Path(platoon_file.name)
+        # The platoon's file first: its vehicles are inserted before any other at the start.
+        command += ["--route-files", ",".join([str(self._platoon_file), *setup.route_paths])]
         if setup.additional_paths:
             command += ["--additional-files", ",".join(setup.additional_paths)]
         if log_path is not None:
@@ -172,83 +179,90 @@ class SumoWorld:
         try:
             api.start(command)
         except Exception as exc:  # libsumo raises a bare TraCIException / FatalTraCIError
+            self._platoon_file.unlink(missing_ok=True)
             raise InputError(f"SUMO could not load the scenario: {_one_line(exc)}") from None
         try:
-            self._insert_platoon(vehicles)
+            self._insert_platoon()
         except BaseException:
-            api.close()
+            self.close()
             raise
 
     # --- set-up ---------------------------------------------------------------------------
 
-    def _add_types(self, vehicles: Sequence[PlatoonVehicle]) -> None:
-        api, setup = self.api, self.setup
-        vtype = api.vehicletype
-        vtype.copy("DEFAULT_VEHTYPE", HDV_TYPE)
-        vtype.setVehicleClass(HDV_TYPE, "passenger")
-        vtype.setLength(HDV_TYPE, vehicles[0].length_m)
-        vtype.setAccel(HDV_TYPE, 5.0)
-        vtype.setDecel(HDV_TYPE, HDV_DECEL_MPS2)
-        vtype.setEmergencyDecel(HDV_TYPE, 9.0)
-        vtype.setMaxSpeed(HDV_TYPE, 60.0)
-        vtype.setColor(HDV_TYPE, (230, 230, 230, 255))
-        vtype.copy("DEFAULT_VEHTYPE", TRUCK_TYPE)
-        vtype.setVehicleClass(TRUCK_TYPE, "truck")
-        vtype.setShapeClass(TRUCK_TYPE, "truck/semitrailer")
-        vtype.setLength(TRUCK_TYPE, vehicles[1].length_m if len(vehicles) > 1 else 16.5)
-        vtype.setMinGap(TRUCK_TYPE, TRUCK_MIN_GAP_M)
-        vtype.setWidth(TRUCK_TYPE, 2.55)
-        vtype.setMaxSpeed(TRUCK_TYPE, 40.0)
-        vtype.setColor(TRUCK_TYPE, (30, 120, 220, 255))
+    def _platoon_routes(self, vehicles: Sequence[PlatoonVehicle]) -> str:
+        """A route file with the platoon's vehicle types and vehicles.
+
+        Loading the platoon from a file lets it be inserted exactly where it is asked to be
+        (``insertionChecks="none"`` on these vehicles only), while every other vehicle keeps
+        SUMO's insertion checks. The types spell out SUMO's default type (``DEFAULT_VEHTYPE``)
+        where nothing else is asked: a vClass alone would bring its own defaults.
+        """
+        setup, plan = self.setup, self.plan
+        common = 'carFollowModel="Krauss" sigma="0.5" speedFactor="1" speedDev="0"'
+        truck_length = vehicles[1].length_m if len(vehicles) > 1 else 16.5
         if setup.controlled:
             # What SUMO's checks assume about a controlled truck: it brakes as hard as its
             # brakes allow, and it reacts within one step (its safety layer runs every step).
             # Its acceleration is the plant's: SUMO's cap (applied with the safe-speed check
             # on) is lifted above anything the plant commands.
-            vtype.setAccel(TRUCK_TYPE, CONTROLLED_TRUCK_ACCEL_CAP_MPS2)
-            vtype.setDecel(TRUCK_TYPE, setup.truck_decel_mps2)
-            vtype.setEmergencyDecel(TRUCK_TYPE, setup.truck_decel_mps2)
-            vtype.setTau(TRUCK_TYPE, setup.step_length_s)
-
-    def _insert_platoon(self, vehicles: Sequence[PlatoonVehicle]) -> None:
-        api, plan = self.api, self.plan
-        self._add_types(vehicles)
+            b = setup.truck_decel_mps2
+            truck_dynamics = (
+                f'accel="{CONTROLLED_TRUCK_ACCEL_CAP_MPS2:g}" decel="{b:g}" '
+                f'emergencyDecel="{b:g}" apparentDecel="{b:g}" tau="{setup.step_length_s:g}"'
+            )
+        else:
+            truck_dynamics = 'accel="2.6" decel="4.5" emergencyDecel="9" tau="1"'
+        lines = [
+            "<routes>",
+            f'  <vType id="{HDV_TYPE}" vClass="passenger" length="{vehicles[0].length_m:g}" '
+            f'minGap="{HDV_MIN_GAP_M:g}" accel="5" decel="{HDV_DECEL_MPS2:g}" '
+            f'emergencyDecel="9" tau="1" maxSpeed="60" color="230,230,230" {common}/>',
+            f'  <vType id="{TRUCK_TYPE}" vClass="truck" guiShape="truck/semitrailer" '
+            f'length="{truck_length:g}" minGap="{TRUCK_MIN_GAP_M:g}" width="2.55" '
+            f'maxSpeed="40" color="30,120,220" {truck_dynamics} {common}/>',
+        ]
         routes: dict[int, str] = {}
         for i, vehicle in enumerate(vehicles):
             edge_index, lane_position = self._edge_at(vehicle.route_position_m)
             if edge_index not in routes:
                 routes[edge_index] = f"{ROUTE_PREFIX}_{edge_index}"
-                api.route.add(routes[edge_index], list(plan.edges[edge_index:]))
+                edges = " ".join(plan.edges[edge_index:])
+                lines.append(f'  <route id="{routes[edge_index]}" edges="{edges}"/>')
             edge_id = plan.edges[edge_index]
             lane = vehicle.lane_index
             if lane is None:
-                lane = plan.target_index(edge_id, lane_position, self.setup.lookahead_m)
+                lane = plan.target_index(edge_id, lane_position, setup.lookahead_m)
             lanes = plan.edge_lanes[edge_id]
             if lane is None or not 0 <= lane < len(lanes) or not lanes[lane].usable:
                 raise InputError(
                     f"edge {edge_id!r} has no lane {lane} for the platoon (choose --lane)"
                 )
-            api.vehicle.add(
-                vehicle.vehicle_id,
-                routes[edge_index],
-                HDV_TYPE if i == 0 else TRUCK_TYPE,
-                depart="now",
-                departLane=str(lane),
-                departPos=f"{lane_position:.3f}",
-                departSpeed="0",
+            lines.append(
+                f'  <vehicle id="{vehicle.vehicle_id}" type="{HDV_TYPE if i == 0 else TRUCK_TYPE}"'
+                f' route="{routes[edge_index]}" depart="{setup.begin_s:g}" departLane="{lane}"'
+                f' departPos="{lane_position:.3f}" departSpeed="0" insertionChecks="none"/>'
             )
+        lines.append("</routes>")
+        return "\n".join(lines) + "\n"
+
+    def _configure_platoon(self) -> None:
+        """Speed and lane-change modes of the platoon's vehicles, once SUMO has them."""
+        api = self.api
+        for i, vid in enumerate(self.vehicle_ids):
             # speedFactor 1: the HDV drives the cycle speed exactly where the limit allows.
-            api.vehicle.setSpeedFactor(vehicle.vehicle_id, 1.0)
-            truck = i > 0
-            if truck and self.setup.controlled:
-                api.vehicle.setSpeedMode(vehicle.vehicle_id, SPEED_MODE_CONTROLLED)
-                api.vehicle.setLaneChangeMode(vehicle.vehicle_id, LANE_CHANGE_MODE_COORDINATED)
-                others = " ".join(v for v in self.vehicle_ids if v != vehicle.vehicle_id)
-                api.vehicle.setParameter(vehicle.vehicle_id, "carFollowModel.ignoreIDs", others)
-            elif truck:
-                api.vehicle.setLaneChangeMode(vehicle.vehicle_id, LANE_CHANGE_MODE_SUMO_DRIVEN)
+            api.vehicle.setSpeedFactor(vid, 1.0)
+            if i > 0 and self.setup.controlled:
+                api.vehicle.setSpeedMode(vid, SPEED_MODE_CONTROLLED)
+                api.vehicle.setLaneChangeMode(vid, LANE_CHANGE_MODE_COORDINATED)
+                others = " ".join(v for v in self.vehicle_ids if v != vid)
+                api.vehicle.setParameter(vid, "carFollowModel.ignoreIDs", others)
+            elif i > 0:
+                api.vehicle.setLaneChangeMode(vid, LANE_CHANGE_MODE_SUMO_DRIVEN)
             else:
-                api.vehicle.setLaneChangeMode(vehicle.vehicle_id, LANE_CHANGE_MODE_HDV)
+                api.vehicle.setLaneChangeMode(vid, LANE_CHANGE_MODE_HDV)
+
+    def _insert_platoon(self) -> None:
+        api = self.api
         api.simulationStep()
         self._start_time = api.simulation.getTime()
         present = set(api.vehicle.getIDList())
@@ -258,6 +272,7 @@ class SumoWorld:
                 f"SUMO did not insert {', '.join(missing)} at the requested positions "
                 f"(is the lane blocked?)"
             )
+        self._configure_platoon()
         tc = self._tc
         variables = [
             tc.VAR_ROAD_ID,
@@ -436,6 +451,7 @@ class SumoWorld:
             self.api.close()
         except Exception:  # already closed, or SUMO died: nothing left to release
             pass
+        self._platoon_file.unlink(missing_ok=True)
 
 
 def _one_line(exc: BaseException) -> str:

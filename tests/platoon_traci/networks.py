@@ -48,6 +48,4 @@ def line_nodes(count: int, ramps: dict[str, float] | None = None) -> str:
 
 
 def edge(edge_id: str, start: str, end: str, lanes: int, extra: str = "") -> str:
-    return (
-        f'<edge id="{edge_id}" from="{start}" to="{end}" numLanes="{lanes}" speed="30" {extra}/>'
-    )
+    return f'<edge id="{edge_id}" from="{start}" to="{end}" numLanes="{lanes}" speed="30" {extra}/>'

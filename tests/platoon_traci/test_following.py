@@ -19,7 +19,13 @@ def platoon_scene(**truck1):
     """HDV at 1100 m, truck0 5 m behind it, truck1 5 m behind truck0, all in lane 0."""
     hdv = VehicleSnapshot(1100.0, 20.0, 0.0, 4.5, lane_index=0)
     truck0 = VehicleSnapshot(
-        1090.5, 20.0, 0.0, TRUCK, lane_index=0, leader_id="hdv", leader_gap_m=5.0,
+        1090.5,
+        20.0,
+        0.0,
+        TRUCK,
+        lane_index=0,
+        leader_id="hdv",
+        leader_gap_m=5.0,
         leader_speed_mps=20.0,
     )
     defaults = dict(leader_id="truck0", leader_gap_m=5.0, leader_speed_mps=20.0)
