@@ -454,6 +454,18 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_edges(args: argparse.Namespace) -> int:
+    """The network's edges that trucks may drive, west to east: candidates for --from/--to."""
+    from platoon_traci.network import read_network, truck_edges
+
+    net_path = args.net if args.net else read_sumocfg(args.sumocfg).network_path
+    rows = truck_edges(read_network(net_path))
+    print("edge\tname\tlanes\tlength_m\tspeed_mps\tfrom_xy\tto_xy")
+    for row in rows:
+        print("\t".join(str(v) for v in row))
+    return 0
+
+
 def _add_jobs(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--jobs",
@@ -491,6 +503,16 @@ def build_parser() -> argparse.ArgumentParser:
             description=help_text,
             formatter_class=argparse.ArgumentDefaultsHelpFormatter,
         )
+
+    edges = sub(
+        "edges",
+        "list the edges trucks may drive (id, name, lanes, length, speed limit, end points), "
+        "to choose --from and --to",
+    )
+    source = edges.add_mutually_exclusive_group(required=True)
+    source.add_argument("--net", default=None, help="SUMO network")
+    source.add_argument("--sumocfg", default=None, metavar="FILE", help="a SUMO configuration")
+    edges.set_defaults(handler=cmd_edges)
 
     compare = sub(
         "compare",

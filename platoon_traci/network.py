@@ -109,6 +109,28 @@ def read_network(path: str | Path) -> sumolib.net.Net:
         raise InputError(f"network {net_path} cannot be read: {detail}") from None
 
 
+def truck_edges(net: sumolib.net.Net) -> list[tuple]:
+    """Normal edges with a lane for the platoon, west to east: (id, name, lanes, length [m],
+    speed limit [m/s], from (x, y), to (x, y)), coordinates rounded to the metre."""
+    rows = []
+    for edge in net.getEdges():
+        if edge.isSpecial() or not any(_usable(lane) for lane in edge.getLanes()):
+            continue
+        start, end = edge.getFromNode().getCoord(), edge.getToNode().getCoord()
+        rows.append(
+            (
+                edge.getID(),
+                edge.getName() or "-",
+                edge.getLaneNumber(),
+                round(edge.getLength(), 1),
+                round(edge.getSpeed(), 2),
+                f"{start[0]:.0f},{start[1]:.0f}",
+                f"{end[0]:.0f},{end[1]:.0f}",
+            )
+        )
+    return sorted(rows, key=lambda row: tuple(float(v) for v in row[5].split(",")))
+
+
 def _usable(lane: sumolib.net.lane.Lane) -> bool:
     return all(lane.allows(vclass) for vclass in PLATOON_CLASSES)
 

@@ -201,8 +201,17 @@ def summarize(frame: pd.DataFrame) -> dict[str, Any]:
     }
     for vid in followers["vehicle_id"].unique():
         linf.setdefault(vid, math.nan)
+    positions = trucks.groupby("vehicle_id", sort=False)["pos_m"]
+    distance = {vid: float(v) for vid, v in (positions.last() - positions.first()).items()}
+    per_100km = {
+        vid: 1e5 * fuel[vid] / d if d > 0 else math.nan for vid, d in distance.items()
+    }
+    if per_100km:
+        per_100km["mean"] = float(np.mean(list(per_100km.values())))
     return {
         "fuel_l": fuel,
+        "distance_m": distance,
+        "fuel_l_per_100km": per_100km,
         "avg_gap_m": float(trucks["gap_m"].mean()),
         "linf_spacing_error_m": linf,
     }

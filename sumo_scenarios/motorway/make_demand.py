@@ -144,7 +144,7 @@ def demand(
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--seed", type=int, default=7)
-    parser.add_argument("--density", type=float, default=8.0, help="vehicles per lane-km at t=0")
+    parser.add_argument("--density", type=float, default=9.0, help="vehicles per lane-km at t=0")
     parser.add_argument("--main-vph", type=float, default=2200.0, help="main-line inflow [veh/h]")
     parser.add_argument("--ramp-vph", type=float, default=350.0, help="inflow per on-ramp [veh/h]")
     parser.add_argument("--exit-share", type=float, default=0.15, help="share leaving at x1")

@@ -170,3 +170,20 @@ def test_unreadable_network(tmp_path):
         read_network(broken)
     with pytest.raises(InputError, match="not found"):
         read_network(tmp_path / "none.net.xml")
+
+
+def test_the_motorway_demand_generator_knows_the_network():
+    """make_demand.py places vehicles by route position: its table must match the network."""
+    import importlib.util
+
+    from sumo_scenarios import paths
+
+    folder = paths.scenario_dir("motorway")
+    spec = importlib.util.spec_from_file_location("make_demand", folder / "make_demand.py")
+    make_demand = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(make_demand)
+    plan = plan_of(folder / "motorway.net.xml", tuple(make_demand.MAIN))
+    for edge_id, start in make_demand.MAIN_START_M.items():
+        assert plan.edge_start_m[edge_id] == pytest.approx(start, abs=0.05)
+        assert len(plan.edge_lanes[edge_id]) == make_demand.MAIN_LANES[edge_id]
+    assert plan.length_m == pytest.approx(17000.0, abs=1.0)
