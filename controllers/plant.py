@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from controllers.dynamics import discretize_zoh, vehicle_model
@@ -21,6 +22,11 @@ class PlantState:
 class TruckPlant:
     """Exact ZOH integration of s' = v, v' = a, a' = (u - a)/tau over one simulation step.
 
+    The feedback-linearised plant of eq. 4: a low-level controller makes the truck track the
+    lagged acceleration a whatever the grade and the resistance, up to what the engine can give
+    (``max_accel_mps2``, from the engine's power at the truck's speed and grade, see
+    :func:`controllers.fuel.accel_at_power_mps2`). While the engine's limit binds, the truck
+    accelerates at that limit over the step and the lag state is held there (anti-windup).
     A truck cannot reverse: when the speed would drop below zero it stops and holds (a = 0).
     """
 
@@ -33,13 +39,24 @@ class TruckPlant:
         self._speed = (float(A[1, 1]), float(A[1, 2]), float(B[1]))
         self._accel = (float(A[2, 2]), float(B[2]))
 
-    def step(self, speed_mps: float, accel_mps2: float, u_mps2: float) -> PlantState:
+    def step(
+        self,
+        speed_mps: float,
+        accel_mps2: float,
+        u_mps2: float,
+        max_accel_mps2: float = math.inf,
+    ) -> PlantState:
         dv, da, du = self._distance
         sv, sa, su = self._speed
         aa, au = self._accel
+        dt = self.step_length_s
         speed = sv * speed_mps + sa * accel_mps2 + su * u_mps2
+        accel = aa * accel_mps2 + au * u_mps2
         if speed < 0.0:
-            return PlantState(0.0, 0.0, max(0.0, 0.5 * speed_mps * self.step_length_s))
-        return PlantState(
-            speed, aa * accel_mps2 + au * u_mps2, dv * speed_mps + da * accel_mps2 + du * u_mps2
-        )
+            return PlantState(0.0, 0.0, max(0.0, 0.5 * speed_mps * dt))
+        if (speed - speed_mps) / dt > max_accel_mps2 or accel > max_accel_mps2:
+            # The engine's power binds: this step's acceleration is the engine's.
+            mean = min((speed - speed_mps) / dt, max_accel_mps2)
+            speed = max(0.0, speed_mps + mean * dt)
+            return PlantState(speed, min(accel, max_accel_mps2), 0.5 * (speed_mps + speed) * dt)
+        return PlantState(speed, accel, dv * speed_mps + da * accel_mps2 + du * u_mps2)

@@ -45,6 +45,10 @@ class RoadProfile:
     """Route positions where a speed limit begins [m], strictly increasing, the first one 0."""
     speed_limit_mps: np.ndarray
     """Speed limit from each ``limit_start_m`` on [m/s], > 0."""
+    segment_grade: np.ndarray | None = None
+    """Grade of each segment between knots [-]; None: rise over the segment's length along the
+    route. (SUMO measures lane positions along the 3D shape, so rise over run is the rise over
+    the segment's horizontal length, which the network reader passes here.)"""
 
     def __post_init__(self) -> None:
         s = _as_float_array(self.position_m, "position_m")
@@ -65,7 +69,12 @@ class RoadProfile:
         object.__setattr__(self, "elevation_m", z)
         object.__setattr__(self, "limit_start_m", starts)
         object.__setattr__(self, "speed_limit_mps", limits)
-        object.__setattr__(self, "_grades", np.diff(z) / np.diff(s))
+        grades = np.diff(z) / np.diff(s)
+        if self.segment_grade is not None:
+            grades = _as_float_array(self.segment_grade, "segment_grade")
+            if grades.shape != (s.size - 1,):
+                raise ValueError("RoadProfile.segment_grade needs one grade per segment")
+        object.__setattr__(self, "_grades", grades)
         # Python lists for the scalar lookups of the step loop (numpy is slow on scalars).
         object.__setattr__(self, "_knots", s.tolist())
         object.__setattr__(self, "_grade_list", self._grades.tolist())

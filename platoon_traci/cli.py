@@ -16,6 +16,7 @@ from platoon_traci.cycle import InputError
 from platoon_traci.run import OUTPUTS, SUMMARY, WORLDS, run_scenario
 from platoon_traci.scenario import SUMO_STRATEGY, ScenarioParams
 from platoon_traci.sumocfg import read_sumocfg
+from sumo_scenarios import paths
 from sumo_scenarios.catalog import DEFAULT_SCENARIO, SCENARIOS
 
 RUN_STRATEGIES = (*STRATEGIES, SUMO_STRATEGY)
@@ -49,7 +50,8 @@ def add_scenario_arguments(parser: argparse.ArgumentParser, *, with_gap: bool = 
     parser.add_argument(
         "--cycle",
         default=defaults.cycle_path,
-        help="drive cycle CSV with columns time_s, speed_mps ('#' comments)",
+        help="drive cycle: a shipped one by name (" + ", ".join(paths.CYCLES) + ") or a CSV "
+        "with columns time_s, speed_mps ('#' comments)",
     )
     parser.add_argument(
         "--duration", type=float, default=None, help="simulated time [s] (default: the whole cycle)"
@@ -138,6 +140,20 @@ def add_scenario_arguments(parser: argparse.ArgumentParser, *, with_gap: bool = 
         help="leader's initial gap to the HDV [m] (not given in the paper)",
     )
     parser.add_argument(
+        "--max-power",
+        type=float,
+        default=None,
+        metavar="KW",
+        help="engine power limit of the trucks, the P of eq. 11 [kW] (default: none, as in the "
+        "paper; the hilly scenario's 343 kW)",
+    )
+    parser.add_argument(
+        "--no-grade-preview",
+        action="store_true",
+        help="the Eco-NMPC leader assumes the grade under it holds over its horizon instead of "
+        "reading the road ahead",
+    )
+    parser.add_argument(
         "--no-hdv-preview",
         action="store_true",
         help="the DMPC baseline's leader assumes the HDV holds its speed instead of using the "
@@ -207,11 +223,12 @@ def scenario_from_args(args: argparse.Namespace, strategy: str) -> ScenarioParam
         traffic = tuple(args.traffic)
     if args.additional is not None:
         additional = tuple(args.additional)
+    cycle = str(paths.cycle(args.cycle)) if args.cycle in paths.CYCLES else args.cycle
     return _checked(
         ScenarioParams,
         strategy=strategy,
         n_trucks=args.trucks,
-        cycle_path=args.cycle,
+        cycle_path=cycle,
         duration_s=args.duration,
         step_length_s=step,
         seed=args.seed,
@@ -237,10 +254,19 @@ def controllers_from_args(args: argparse.Namespace) -> PlatoonParams:
     if not args.tau > 0:
         raise InputError(f"--tau must be > 0 s, got {args.tau:g}")
     base = PlatoonParams()
+    vehicle = dict(tau_s=args.tau)
+    shipped = SCENARIOS.get(getattr(args, "scenario", None) or "")
+    if shipped is not None:
+        vehicle.update(shipped.vehicle_overrides)
+    if getattr(args, "max_power", None) is not None:
+        if not args.max_power > 0:
+            raise InputError(f"--max-power must be > 0 kW, got {args.max_power:g}")
+        vehicle["max_power_kw"] = args.max_power
     return _checked(
         replace,
         base,
-        vehicle=replace(base.vehicle, tau_s=args.tau),
+        vehicle=_checked(replace, base.vehicle, **vehicle),
+        eco=replace(base.eco, grade_preview=not getattr(args, "no_grade_preview", False)),
         dmpc=replace(
             base.dmpc, desired_gap_m=gap, use_hdv_preview=not getattr(args, "no_hdv_preview", False)
         ),

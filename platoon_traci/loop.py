@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from controllers.fuel import drag_coefficient, fuel_rate
+from controllers.fuel import accel_at_power_mps2, drag_coefficient, fuel_rate
 from controllers.interface import STATUS_FALLBACK
 from controllers.plant import TruckPlant
 from controllers.platoon import (
@@ -127,6 +127,8 @@ def run_loop(
     controlled = platoon is not None
     road = world.road
     road_is_flat = road.is_flat
+    power_limited = math.isfinite(params.vehicle.max_power_kw)
+    trucks = set(ids[1:])
 
     held_u = [0.0] * n_trucks
     plant_accel = [0.0] * n_trucks
@@ -233,7 +235,17 @@ def run_loop(
             next_speeds = []
             for k in range(n_trucks):
                 me = snaps[k + 1]
-                state = plant.step(me.speed_mps, plant_accel[k], held_u[k])
+                engine_limit = math.inf
+                if power_limited:
+                    drag = drag_coefficient(
+                        k,
+                        gaps[k + 1] if snaps[k + 1].leader_id in trucks else math.inf,
+                        params.fuel,
+                    )
+                    engine_limit = accel_at_power_mps2(
+                        params.vehicle.max_power_kw, me.speed_mps, drag, grades[k + 1], params.fuel
+                    )
+                state = plant.step(me.speed_mps, plant_accel[k], held_u[k], engine_limit)
                 speed = state.speed_mps
                 plant_accel[k] = state.accel_mps2
                 # The truck's speed governor holds the road's limit (SUMO would cap it there).

@@ -226,6 +226,7 @@ def plan_route(net: sumolib.net.Net, edge_ids: Sequence[str], net_path: str) -> 
     edge_lanes: dict[str, tuple[RouteLane, ...]] = {}
     knots_s: list[float] = []
     knots_z: list[float] = []
+    grades: list[float] = []
     limit_starts: list[float] = []
     limits: list[float] = []
     offset = 0.0
@@ -249,7 +250,7 @@ def plan_route(net: sumolib.net.Net, edge_ids: Sequence[str], net_path: str) -> 
             (lane for lane in edge.getLanes() if _usable(lane)),
             key=lambda lane: (round(reach[lane.getID()], 3), -lane.getIndex()),
         )
-        _add_lane_geometry(reference, offset, knots_s, knots_z)
+        _add_lane_geometry(reference, offset, knots_s, knots_z, grades)
         _add_limit(reference.getSpeed(), offset, limit_starts, limits)
         offset += reference.getLength()
         if k + 1 < len(edges):
@@ -273,9 +274,9 @@ def plan_route(net: sumolib.net.Net, edge_ids: Sequence[str], net_path: str) -> 
                     )
                     position += via.getLength()
             for via in _via_chain(net, chosen):
-                _add_lane_geometry(via, offset, knots_s, knots_z)
+                _add_lane_geometry(via, offset, knots_s, knots_z, grades)
                 offset += via.getLength()
-    road = _road_profile(knots_s, knots_z, limit_starts, limits, offset)
+    road = _road_profile(knots_s, knots_z, grades, limit_starts, limits, offset)
     # Internal lanes stay as long as the lane they lead to.
     for lane_id, info in list(lanes.items()):
         if info.internal:
@@ -304,21 +305,29 @@ def _internal_reach(net, lane_id: str, lanes: dict[str, RouteLane], default: flo
     return default
 
 
-def _add_lane_geometry(lane, offset_m: float, knots_s: list[float], knots_z: list[float]) -> None:
+def _add_lane_geometry(
+    lane, offset_m: float, knots_s: list[float], knots_z: list[float], grades: list[float]
+) -> None:
     """Elevation knots of a lane's shape at route positions (SUMO scales the 3D shape to the
-    lane's length)."""
+    lane's length), and each segment's rise over its horizontal run."""
     shape = np.asarray(lane.getShape3D(), dtype=float)
     if shape.shape[0] < 2:
         return
-    steps = np.linalg.norm(np.diff(shape, axis=0), axis=1)
+    deltas = np.diff(shape, axis=0)
+    steps = np.linalg.norm(deltas, axis=1)
+    runs = np.linalg.norm(deltas[:, :2], axis=1)
     total = float(steps.sum())
     scale = lane.getLength() / total if total > 0 else 0.0
     positions = offset_m + scale * np.concatenate([[0.0], np.cumsum(steps)])
-    for s, z in zip(positions, shape[:, 2], strict=True):
+    for k, (s, z) in enumerate(zip(positions, shape[:, 2], strict=True)):
         if knots_s and s <= knots_s[-1] + 1e-9:
             if abs(z - knots_z[-1]) < 1e-9:
                 continue
             s = knots_s[-1] + 1e-6  # a step in z at a junction: keep it, a hair later
+        if knots_s:
+            rise = z - knots_z[-1]
+            run = float(runs[k - 1]) if k > 0 and runs[k - 1] > 0 else s - knots_s[-1]
+            grades.append(rise / run if rise else 0.0)
         knots_s.append(float(s))
         knots_z.append(float(z))
 
@@ -334,10 +343,19 @@ def _add_limit(speed_mps: float, offset_m: float, starts: list[float], limits: l
 
 
 def _road_profile(
-    knots_s: list[float], knots_z: list[float], starts: list[float], limits: list[float], length_m
+    knots_s: list[float],
+    knots_z: list[float],
+    grades: list[float],
+    starts: list[float],
+    limits: list[float],
+    length_m: float,
 ) -> RoadProfile:
     if len(knots_s) < 2:
-        knots_s, knots_z = [0.0, max(length_m, 1.0)], [0.0, 0.0]
+        knots_s, knots_z, grades = [0.0, max(length_m, 1.0)], [0.0, 0.0], [0.0]
     return RoadProfile(
-        np.asarray(knots_s), np.asarray(knots_z), np.asarray(starts), np.asarray(limits)
+        np.asarray(knots_s),
+        np.asarray(knots_z),
+        np.asarray(starts),
+        np.asarray(limits),
+        segment_grade=np.asarray(grades),
     )

@@ -203,9 +203,7 @@ def summarize(frame: pd.DataFrame) -> dict[str, Any]:
         linf.setdefault(vid, math.nan)
     positions = trucks.groupby("vehicle_id", sort=False)["pos_m"]
     distance = {vid: float(v) for vid, v in (positions.last() - positions.first()).items()}
-    per_100km = {
-        vid: 1e5 * fuel[vid] / d if d > 0 else math.nan for vid, d in distance.items()
-    }
+    per_100km = {vid: 1e5 * fuel[vid] / d if d > 0 else math.nan for vid, d in distance.items()}
     if per_100km:
         per_100km["mean"] = float(np.mean(list(per_100km.values())))
     return {

@@ -52,6 +52,15 @@ SCENARIOS: dict[str, ShippedScenario] = {
         ("m1", "m2", "m3", "m4", "m5", "m6", "m7", "m8"),
         (_scenario_file("motorway", "demand.rou.xml"),),
     ),
+    "hilly": ShippedScenario(
+        "hilly",
+        "18 km two-lane road over three hills, grades from -3 % to +4 %, no traffic; trucks "
+        "limited to 343 kW",
+        _scenario_file("hilly", "hilly.net.xml"),
+        tuple(f"g{i}" for i in range(12)),
+        (),
+        vehicle_overrides={"max_power_kw": 343.0},
+    ),
 }
 """Shipped scenarios by name; ``highway`` is the default."""
 

@@ -29,3 +29,13 @@ def default_traffic() -> Path:
 def us06_cycle() -> Path:
     """EPA US06 speed profile, 1 Hz (``us06/us06.csv``; ``#`` lines are comments)."""
     return scenario_dir("us06") / "us06.csv"
+
+
+CYCLES = {"us06": ("us06", "us06.csv"), "hwfet": ("hwfet", "hwfet.csv")}
+"""Shipped drive cycles by name: folder and file."""
+
+
+def cycle(name: str) -> Path:
+    """A shipped drive cycle by name (``us06`` or ``hwfet``)."""
+    folder, file = CYCLES[name]
+    return scenario_dir(folder) / file

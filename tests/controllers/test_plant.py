@@ -110,3 +110,28 @@ def test_pulling_away_from_rest_after_a_stop():
 def test_outputs_are_python_floats():
     state = TruckPlant(VehicleParams(), 0.1).step(10.0, 0.5, 1.0)
     assert all(type(x) is float for x in (state.speed_mps, state.accel_mps2, state.distance_m))
+
+
+def test_a_power_limited_truck_settles_at_the_closed_form_climbing_speed():
+    """Full throttle up a long 5 % climb with 343 kW: the speed where eq. 11's power is 343 kW
+    at zero acceleration (root of the resistance-power balance)."""
+    from controllers.fuel import accel_at_power_mps2, tractive_power_kw
+
+    grade, power_kw, drag = 0.05, 343.0, 0.57
+    steady = brentq(lambda v: tractive_power_kw(v, 0.0, drag, grade) - power_kw, 1.0, 40.0)
+    plant = TruckPlant(VehicleParams(), 0.1)
+    v, a = 25.0, 0.0
+    for _ in range(3000):
+        limit = accel_at_power_mps2(power_kw, v, drag, grade)
+        state = plant.step(v, a, 3.0, limit)
+        v, a = state.speed_mps, state.accel_mps2
+    assert v == pytest.approx(steady, abs=0.02)
+    assert 15.0 < steady < 20.0  # a loaded truck climbs 5 % at about 65 km/h
+    assert a == pytest.approx(0.0, abs=1e-3)
+
+
+def test_without_a_binding_limit_the_plant_is_unchanged():
+    plant = TruckPlant(VehicleParams(), 0.1)
+    free = plant.step(20.0, 0.5, 1.0)
+    limited = plant.step(20.0, 0.5, 1.0, max_accel_mps2=2.0)
+    assert limited == free

@@ -187,3 +187,29 @@ def test_the_motorway_demand_generator_knows_the_network():
         assert plan.edge_start_m[edge_id] == pytest.approx(start, abs=0.05)
         assert len(plan.edge_lanes[edge_id]) == make_demand.MAIN_LANES[edge_id]
     assert plan.length_m == pytest.approx(17000.0, abs=1.0)
+
+
+@pytest.fixture(scope="module")
+def ramp_net(tmp_path_factory):
+    """Flat for 1 km, then 30 m up over 1 km (3 %), then 20 m down over 1 km (-2 %)."""
+    nodes = (
+        '<node id="n0" x="0" y="0" z="10"/><node id="n1" x="1000" y="0" z="10"/>'
+        '<node id="n2" x="2000" y="0" z="40"/><node id="n3" x="3000" y="0" z="20"/>'
+    )
+    return build_network(
+        tmp_path_factory.mktemp("ramp"),
+        "ramp",
+        nodes,
+        edge("e1", "n0", "n1", 1) + edge("e2", "n1", "n2", 1) + edge("e3", "n2", "n3", 1),
+    )
+
+
+def test_the_grade_is_rise_over_run_of_the_lanes(ramp_net):
+    plan = plan_of(ramp_net, ("e1", "e2", "e3"))
+    road = plan.road
+    middle = {e: plan.edge_start_m[e] + 0.5 * plan.edge_lanes[e][0].length_m for e in plan.edges}
+    assert road.grade_at(middle["e1"]) == 0.0
+    assert road.grade_at(middle["e2"]) == pytest.approx(0.03, rel=1e-12)
+    assert road.grade_at(middle["e3"]) == pytest.approx(-0.02, rel=1e-12)
+    assert road.elevation_gain_m == pytest.approx(30.0, abs=0.01)
+    assert road.elevation_loss_m == pytest.approx(20.0, abs=0.01)

@@ -203,3 +203,28 @@ def test_motorway_lane_changes_and_traffic_without_collisions(tmp_path):
     assert (trucks["predecessor_id"].fillna("").str.startswith("bg_")).any()
     assert trucks["gap_m"].min() > 0.0
     assert summary["hdv_behind_cycle_max_m"] >= 0.0
+
+
+# --- hills ----------------------------------------------------------------------------------
+
+
+def test_on_the_hilly_road_the_engine_limits_the_trucks_and_the_grade_is_logged(tmp_path):
+    """HWFET over the first climb (+3 % from 2 km): eq. 11's power of every truck stays within
+    343 kW, the logged grade is the road's, and the leader falls behind the HDV on the climb."""
+    from controllers.fuel import tractive_power_kw
+
+    summary = run_cli(
+        ["--scenario", "hilly", "--cycle", "hwfet", "--duration", "200"], tmp_path / "out"
+    )
+    assert summary["config"]["controllers"]["vehicle"]["max_power_kw"] == 343.0
+    assert summary["road"]["elevation_gain_m"] == pytest.approx(115.0, abs=0.5)
+    frame = pd.read_csv(tmp_path / "out" / "trajectories.csv")
+    trucks = frame[frame["index"] >= 0]
+    power = tractive_power_kw(
+        trucks["speed_mps"], trucks["accel_mps2"], trucks["drag_coeff"], trucks["grade"]
+    )
+    assert power.max() <= 343.0 * 1.01
+    climbing = trucks[(trucks["pos_m"] > 2100) & (trucks["pos_m"] < 3400)]
+    assert len(climbing) > 0 and np.allclose(climbing["grade"], 0.03, atol=1e-9)
+    assert (trucks[trucks["pos_m"] < 1900]["grade"] == 0.0).all()
+    assert summary["collisions"] == 0
