@@ -8,13 +8,8 @@ increases for s >= 0, so s_k = max(P_k, 0) at the optimum. The states are affine
 
 from __future__ import annotations
 
-import contextlib
-import ctypes
 import math
-import os
-import sys
 import time
-from collections.abc import Iterator
 
 import casadi as ca
 import numpy as np
@@ -36,6 +31,11 @@ from controllers.interface import (
     Plan,
     interval_mean_speed,
 )
+from controllers.leader_solvers import (
+    LeaderProblem,
+    build_leader_solver,
+    stdout_silenced,
+)
 from controllers.params import (
     EcoNmpcParams,
     FuelParams,
@@ -46,51 +46,6 @@ from controllers.road import RoadProfile, positions_ahead_m
 
 MILLILITRES_PER_LITRE = 1000.0
 """The cost is in mL: fuel rates in L/s are ~1e-3, too small for solver tolerances."""
-
-SQP_OPTIONS = {
-    # An active-set QP solver for these small dense QPs (qrqp and OSQP stalled on them).
-    "qpsol": "qpoases",
-    "qpsol_options": {"printLevel": "none", "error_on_fail": False},
-    "print_header": False,
-    "print_iteration": False,
-    "print_status": False,
-    "print_time": False,
-    "error_on_fail": False,
-    # The exact Lagrangian Hessian is indefinite (the a*v term of P): clip its eigenvalues.
-    "convexify_strategy": "eigen-clip",
-    # Tolerances in the problem's units (kW, m, m/s and mL): the closed-loop fuel over US06 is
-    # the same to 1e-5 L as with 1e-7, in fewer iterations (benchmarks/run_benchmarks.py).
-    "tol_pr": 1e-4,
-    "tol_du": 1e-4,
-}
-
-IPOPT_OPTIONS = {
-    "print_time": False,
-    "error_on_fail": False,
-    "ipopt": {
-        "print_level": 0,
-        "sb": "yes",
-        "tol": 1e-10,
-        "acceptable_tol": 1e-9,
-        "max_iter": 3000,
-    },
-}
-
-
-@contextlib.contextmanager
-def _stdout_silenced() -> Iterator[None]:
-    """Silence file descriptor 1: qpOASES prints a licence banner from C++ when it first runs."""
-    sys.stdout.flush()
-    libc = ctypes.CDLL(None)
-    saved = os.dup(1)
-    try:
-        with open(os.devnull, "w") as devnull:
-            os.dup2(devnull.fileno(), 1)
-            yield
-            libc.fflush(None)  # the banner sits in C's stdio buffer until flushed
-    finally:
-        os.dup2(saved, 1)
-        os.close(saved)
 
 
 def leader_nlp(params: EcoNmpcParams, fuel: FuelParams, prediction: PredictionMatrices) -> dict:
@@ -146,9 +101,7 @@ class EcoNmpcLeader:
     params : controller design (Table II)
     vehicle : plant parameters (tau, the engine's power limit)
     fuel : fuel model (Table I); the leader's drag coefficient is the nominal one (eq. 13)
-    solver : overrides ``params.solver``: ``"sqpmethod"`` (SQP, the paper's choice) or
-        ``"ipopt"`` (reference)
-    solver_options : overrides of the CasADi solver options
+    solver : overrides ``params.solver`` (a name of ``params.LEADER_SOLVERS``)
     road : the route's grade and speed limits (None: a level road without limits)
     unconnected : the spacing policy behind a predecessor without V2V (a vehicle that cut in,
         a stop point): gap >= standstill gap + time gap x speed instead of eq. 14's gap bounds
@@ -160,7 +113,6 @@ class EcoNmpcLeader:
         vehicle: VehicleParams | None = None,
         fuel: FuelParams | None = None,
         solver: str | None = None,
-        solver_options: dict | None = None,
         road: RoadProfile | None = None,
         unconnected: UnconnectedFollowingParams | None = None,
     ) -> None:
@@ -176,13 +128,9 @@ class EcoNmpcLeader:
         self.prediction = prediction_matrices(self.model, N)
 
         nlp = leader_nlp(self.params, self.fuel, self.prediction)
-        options = dict(IPOPT_OPTIONS if solver == "ipopt" else SQP_OPTIONS)
-        if solver == "sqpmethod":
-            options["max_iter"] = p.max_sqp_iterations
-        options.update(solver_options or {})
         self.solver_name = solver
-        with _stdout_silenced():
-            self._solver = ca.nlpsol("eco_nmpc", solver, nlp, options)
+        problem = LeaderProblem(nlp, self.params, self.fuel, self.model, self.prediction)
+        self._solver = build_leader_solver(solver, problem)
 
         inf, lim = math.inf, p.limits
         self._lbx = np.concatenate([np.full(N, lim.u_min_mps2), np.zeros(3 * N)])
@@ -210,7 +158,7 @@ class EcoNmpcLeader:
         self._bounds_key: tuple | None = None
         self._bounds: dict = {}
         self._parameters = np.zeros(3 + 2 * N + 1)
-        with _stdout_silenced():
+        with stdout_silenced():
             # A solve that needs QP iterations, so that qpOASES is instantiated here.
             warm_up = np.concatenate(
                 [[0.5 * (p.gap_min_m + p.gap_max_m), 10.0, 0.0], np.full(N, 15.0), np.zeros(N + 1)]
@@ -226,6 +174,7 @@ class EcoNmpcLeader:
         self.reset()
 
     def reset(self) -> None:
+        self._solver.reset()
         self._warm: dict | None = None
         self._previous_u: np.ndarray | None = None
         self._previous_speeds: np.ndarray | None = None
@@ -295,7 +244,7 @@ class EcoNmpcLeader:
         return grade, self.road.speed_limit_at(ahead), speeds[1:]
 
     def _bounds_for(self, connected: bool, speed_max: np.ndarray, accel_max: np.ndarray) -> dict:
-        """Constraint bounds of this step, as CasADi DMs (rebuilt only when they change)."""
+        """Constraint bounds of this step, in the solver's form (rebuilt only when they change)."""
         key = (connected, speed_max.tobytes(), accel_max.tobytes())
         if key != self._bounds_key:
             p, N = self.params, self.params.horizon_steps
@@ -304,12 +253,7 @@ class EcoNmpcLeader:
             ubg[2 * N : 3 * N] = p.gap_max_m if connected else math.inf
             ubg[4 * N : 5 * N] = speed_max
             ubg[5 * N : 6 * N] = accel_max
-            self._bounds = {
-                "lbx": ca.DM(self._lbx),
-                "ubx": ca.DM(self._ubx),
-                "lbg": ca.DM(lbg),
-                "ubg": ca.DM(ubg),
-            }
+            self._bounds = self._solver.bounds(self._lbx, self._ubx, lbg, ubg)
             self._bounds_key = key
         return self._bounds
 

@@ -213,6 +213,17 @@ class SafetyParams:
         _require_positive(self, "assumed_leader_decel_mps2")
 
 
+LEADER_SOLVERS = (
+    "sqp-daqp",
+    "sqpmethod",
+    "sqpmethod-qrqp",
+    "sqpmethod-osqp",
+    "sqpmethod-daqp",
+    "ipopt",
+)
+"""Names of the Eco-NMPC's NLP solvers (``controllers.leader_solvers.SOLVERS`` builds them)."""
+
+
 @dataclass(frozen=True)
 class EcoNmpcParams:
     """Leader Eco-NMPC of eq. 14 (Table II)."""
@@ -234,9 +245,11 @@ class EcoNmpcParams:
     state_violation_penalty: float = 1.0e3
     """Exact L1 penalty on violating the gap and speed bounds [mL per m or per m/s]. OPEN CHOICE:
     the bounds are softened so that the problem is always feasible; large enough to be exact."""
-    solver: str = "sqpmethod"
-    """NLP solver: "sqpmethod" (CasADi SQP with qpOASES, the paper's SQP) or "ipopt"
-    (interior point, the reference)."""
+    solver: str = "sqp-daqp"
+    """NLP solver, one of ``LEADER_SOLVERS``: "sqp-daqp" (an SQP with DAQP subproblems, the
+    fastest whose closed-loop fuel matches IPOPT's, benchmarks/leader_solvers.py),
+    "sqpmethod" (CasADi's SQP with qpOASES), "sqpmethod-<qp solver>" (CasADi's SQP with
+    another QP solver), "ipopt" (interior point, the reference)."""
     max_sqp_iterations: int = 50
     """Iteration cap of the SQP solver [-]."""
     grade_preview: bool = True
@@ -259,8 +272,8 @@ class EcoNmpcParams:
             self.input_tiebreak_weight >= 0, "EcoNmpcParams.input_tiebreak_weight must be >= 0"
         )
         _require(
-            self.solver in ("sqpmethod", "ipopt"),
-            f"EcoNmpcParams.solver must be 'sqpmethod' or 'ipopt', got {self.solver!r}",
+            self.solver in LEADER_SOLVERS,
+            f"EcoNmpcParams.solver must be one of {', '.join(LEADER_SOLVERS)}, got {self.solver!r}",
         )
 
 

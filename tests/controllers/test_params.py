@@ -8,6 +8,7 @@ import math
 import pytest
 
 from controllers.params import (
+    LEADER_SOLVERS,
     ActuationLimits,
     DmpcParams,
     DragReductionFit,
@@ -201,8 +202,10 @@ def test_drag_fit_is_validated(kwargs, message):
 
 
 def test_eco_solver_name_is_validated():
-    assert EcoNmpcParams().solver == "sqpmethod"
-    with pytest.raises(ValueError, match=r"EcoNmpcParams\.solver must be 'sqpmethod' or 'ipopt'"):
+    assert EcoNmpcParams().solver == "sqp-daqp"
+    for name in LEADER_SOLVERS:
+        assert EcoNmpcParams(solver=name).solver == name
+    with pytest.raises(ValueError, match=r"EcoNmpcParams\.solver must be one of sqp-daqp, "):
         EcoNmpcParams(solver="snopt")
 
 

@@ -1,0 +1,304 @@
+"""The Eco-NMPC leader's NLP solvers side by side, in closed loop on the same problem.
+
+    .venv/bin/python benchmarks/leader_solvers.py [--repeats 3] [--solvers NAME ...] [--no-sumo]
+
+Every solver of ``controllers.leader_solvers.SOLVERS`` drives the leader of the default platoon
+over US06 on the ideal road (``platoon_traci.run.run_scenario(ScenarioParams("eco"), ...,
+"ideal")``); the runs of the solvers are interleaved and repeated, and the step times are the
+median over the repeats of each run's median (p99). Fuel, failures and iterations come from the
+first run (the runs are deterministic). The solvers whose fuel is within ``FUEL_TOLERANCE`` of
+IPOPT's and that never fail on the ideal road also drive the default SUMO scenario once. The
+fastest of those that never fail anywhere is the one ``EcoNmpcParams.solver`` should default to;
+the table says which. Then the default solver's step is split into its parts (CasADi
+evaluations, QP, the SQP's own Python, the controller around it) on a replay of the recorded
+leader observations.
+
+Writes ``benchmarks/leader_solvers.json``; ``run_benchmarks.py --only solvers`` runs it too.
+Nothing here is asserted: tests check correctness, this script measures.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import sys
+import tempfile
+import time
+from dataclasses import replace
+from pathlib import Path
+from unittest import mock
+
+import numpy as np
+
+import controllers.platoon as platoon_module
+from controllers.eco_nmpc import EcoNmpcLeader
+from controllers.leader_solvers import SOLVERS
+from controllers.params import EcoNmpcParams
+from controllers.platoon import PlatoonParams
+from platoon_traci.records import jsonable
+from platoon_traci.run import run_scenario
+from platoon_traci.scenario import ScenarioParams
+
+RESULTS = Path(__file__).with_name("leader_solvers.json")
+FUEL_TOLERANCE = 1e-3
+"""A solver qualifies when its leader and platoon fuel are within 0.1 % of IPOPT's."""
+REFERENCE = "ipopt"
+SLOW_STEP_MS = 20.0
+"""Solvers whose first run has a median step above this are not repeated (minutes a run)."""
+
+
+class _Recorded:
+    """Patches the platoon's EcoNmpcLeader so that every step's command and stats are kept."""
+
+    def __init__(self) -> None:
+        self.steps: list[dict] = []
+        self.observations: list = []
+        steps, observations = self.steps, self.observations
+
+        class RecordingLeader(EcoNmpcLeader):
+            def step(self, observation):
+                command = super().step(observation)
+                stats = self._solver.stats()
+                observations.append(observation)
+                steps.append(
+                    {
+                        "step_ms": 1e3 * command.solve_time_s,
+                        "iterations": command.iterations,
+                        "status": command.status,
+                        "return_status": str(stats.get("return_status", "")),
+                    }
+                )
+                return command
+
+        self._patch = mock.patch.object(platoon_module, "EcoNmpcLeader", RecordingLeader)
+
+    def __enter__(self) -> _Recorded:
+        self._patch.start()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self._patch.stop()
+
+
+def closed_loop(solver: str, world: str = "ideal") -> dict:
+    """One default eco run (US06) with the leader on ``solver``."""
+    base = PlatoonParams()
+    params = replace(base, eco=replace(base.eco, solver=solver))
+    with tempfile.TemporaryDirectory() as tmp, _Recorded() as recorded:
+        started = time.perf_counter()
+        summary = run_scenario(
+            ScenarioParams(strategy="eco"), params, Path(tmp), world, quiet=True
+        ).summary
+        wall_s = time.perf_counter() - started
+    steps = recorded.steps
+    step_ms = np.array([s["step_ms"] for s in steps])
+    iterations = np.array([s["iterations"] for s in steps])
+    return {
+        "leader_fuel_l": summary["fuel_l"]["truck0"],
+        "total_fuel_l": summary["fuel_l"]["total"],
+        "failures": int(sum(s["status"] == "fallback" for s in steps)),
+        "loop_solver_failures": summary["solver_failures"],
+        "step_ms_median": float(np.median(step_ms)),
+        "step_ms_p99": float(np.percentile(step_ms, 99)),
+        "iterations_mean": float(iterations.mean()),
+        "iterations_max": int(iterations.max()),
+        "run_wall_s": wall_s,
+        "observations": recorded.observations,
+    }
+
+
+def compare(
+    solvers: list[str], repeats: int, sumo: bool, progress=print
+) -> tuple[dict, list | None]:
+    """The comparison table: one entry per solver, plus the choice of the default."""
+    runs: dict[str, list[dict]] = {name: [] for name in solvers}
+    observations = None
+    for repeat in range(repeats):
+        for name in solvers:  # interleaved, so that machine noise hits every solver alike
+            if repeat > 0 and runs[name][0]["step_ms_median"] > SLOW_STEP_MS:
+                continue
+            run = closed_loop(name)
+            if name == EcoNmpcParams().solver and observations is None:
+                observations = run["observations"]
+            del run["observations"]
+            runs[name].append(run)
+            progress(
+                f"  {name:<16} run {repeat + 1}: step median {run['step_ms_median']:.3f} ms, "
+                f"fuel {run['leader_fuel_l']:.5f} L, {run['failures']} failures"
+            )
+    table: dict[str, dict] = {}
+    for name, results in runs.items():
+        first = results[0]
+        table[name] = {
+            **{k: v for k, v in first.items() if k not in ("step_ms_median", "step_ms_p99")},
+            "description": SOLVERS[name].description,
+            "runs": len(results),
+            "step_ms_median": float(np.median([r["step_ms_median"] for r in results])),
+            "step_ms_p99": float(np.median([r["step_ms_p99"] for r in results])),
+        }
+    reference = table.get(REFERENCE)
+    for name, row in table.items():
+        if reference is None:
+            break
+        row["leader_fuel_ratio"] = row["leader_fuel_l"] / reference["leader_fuel_l"]
+        row["total_fuel_ratio"] = row["total_fuel_l"] / reference["total_fuel_l"]
+        row["fuel_within_tolerance"] = bool(
+            abs(row["leader_fuel_ratio"] - 1) <= FUEL_TOLERANCE
+            and abs(row["total_fuel_ratio"] - 1) <= FUEL_TOLERANCE
+        )
+        qualifies = row["fuel_within_tolerance"] and row["failures"] == 0
+        if sumo and qualifies:
+            run = closed_loop(name, "sumo")
+            row["sumo"] = {k: v for k, v in run.items() if k != "observations"}
+            qualifies = run["failures"] == 0
+            progress(f"  {name:<16} SUMO: {run['failures']} failures")
+        row["qualifies"] = qualifies
+    qualified = [n for n, r in table.items() if r.get("qualifies") and n != REFERENCE]
+    choice = min(qualified, key=lambda n: table[n]["step_ms_median"]) if qualified else None
+    return {"solvers": table, "fastest_qualified": choice}, observations
+
+
+class _TimedSolver:
+    """A leader solver whose calls are timed from outside."""
+
+    def __init__(self, inner) -> None:
+        self.inner = inner
+        self.last_call_s = 0.0
+
+    def __call__(self, **arguments) -> dict:
+        started = time.perf_counter()
+        out = self.inner(**arguments)
+        self.last_call_s = time.perf_counter() - started
+        return out
+
+    def __getattr__(self, name):  # bounds, stats, reset
+        return getattr(self.inner, name)
+
+
+def step_breakdown(observations: list, solver: str, repeats: int) -> dict:
+    """Where a solver's step goes, replaying the leader's recorded observations [us].
+
+    Medians over the steps (then over the repeats) of: the whole step, the solver call, the
+    CasADi evaluations and the QP inside it (solvers that report them); the SQP's own Python is
+    the call less those two, the controller's share the step less the call.
+    """
+    leader = EcoNmpcLeader(solver=solver)
+    timed = _TimedSolver(leader._solver)
+    leader._solver = timed
+    parts: dict[str, list[float]] = {}
+    for _ in range(repeats):
+        leader.reset()
+        rows = []
+        for observation in observations:
+            command = leader.step(observation)
+            stats = timed.stats()
+            evaluations = stats.get("t_wall_evaluations", np.nan)
+            qp = stats.get("t_wall_QP", np.nan)
+            call = timed.last_call_s
+            rows.append(
+                (
+                    command.solve_time_s,
+                    call,
+                    evaluations,
+                    qp,
+                    call - evaluations - qp,
+                    command.solve_time_s - call,
+                )
+            )
+        medians = 1e6 * np.median(np.array(rows), axis=0)
+        for key, value in zip(
+            (
+                "step_us",
+                "solver_call_us",
+                "evaluations_us",
+                "qp_us",
+                "sqp_python_us",
+                "controller_us",
+            ),
+            medians,
+            strict=True,
+        ):
+            parts.setdefault(key, []).append(float(value))
+    return {"solver": solver, **{k: float(np.median(v)) for k, v in parts.items()}}
+
+
+def print_table(results: dict) -> None:
+    print(f"machine: {results['machine']}")
+    print(
+        "Eco-NMPC leader solvers, closed loop on US06 (ideal road), "
+        f"{results['repeats']} interleaved runs:"
+    )
+    header = (
+        f"  {'solver':<16} {'step med':>9} {'p99':>8} {'iter':>5} {'fail':>4} "
+        f"{'leader/IPOPT':>12} {'platoon/IPOPT':>13} {'SUMO fail':>9}"
+    )
+    print(header)
+    for name, row in results["solvers"].items():
+        sumo = row.get("sumo")
+        print(
+            f"  {name:<16} {row['step_ms_median']:>7.3f}ms {row['step_ms_p99']:>6.2f}ms "
+            f"{row['iterations_mean']:>5.2f} {row['failures']:>4} "
+            f"{row.get('leader_fuel_ratio', float('nan')):>12.6f} "
+            f"{row.get('total_fuel_ratio', float('nan')):>13.6f} "
+            f"{sumo['failures'] if sumo else '-':>9}"
+        )
+    print(
+        f"  fastest within {FUEL_TOLERANCE:.1%} of IPOPT, no failures: "
+        f"{results['fastest_qualified']}"
+    )
+    b = results.get("breakdown")
+    if b:
+        print(f"where the step of {b['solver']} goes (replay, medians over steps) [us]:")
+        for key, label in (
+            ("step_us", "whole controller step"),
+            ("solver_call_us", "solver call"),
+            ("evaluations_us", "  CasADi evaluations"),
+            ("qp_us", "  DAQP update + solve"),
+            ("sqp_python_us", "  SQP Python (QP data, line search)"),
+            ("controller_us", "controller around the solver"),
+        ):
+            print(f"  {label:<36} {b[key]:8.1f}")
+
+
+def run(
+    solvers: list[str] | None = None, repeats: int = 3, sumo: bool = True, progress=print
+) -> dict:
+    """The whole comparison; returns what it writes to ``leader_solvers.json``."""
+    names = list(solvers or SOLVERS)
+    if REFERENCE not in names:
+        names.append(REFERENCE)
+    results: dict = {
+        "machine": f"{platform.node()} {platform.processor() or platform.machine()}, "
+        f"Python {platform.python_version()}",
+        "date": time.strftime("%Y-%m-%d %H:%M"),
+        "repeats": repeats,
+        "fuel_tolerance": FUEL_TOLERANCE,
+    }
+    table, observations = compare(names, repeats, sumo, progress)
+    results.update(table)
+    default = EcoNmpcParams().solver
+    results["default_solver"] = default
+    if observations is not None:
+        results["breakdown"] = step_breakdown(observations, default, repeats)
+    return results
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument("--solvers", nargs="+", choices=list(SOLVERS), default=None)
+    parser.add_argument("--repeats", type=int, default=3, help="interleaved runs per solver")
+    parser.add_argument("--no-sumo", action="store_true", help="skip the SUMO runs")
+    parser.add_argument("--out", type=Path, default=RESULTS)
+    args = parser.parse_args(argv)
+    results = run(args.solvers, args.repeats, not args.no_sumo)
+    print_table(results)
+    args.out.write_text(json.dumps(jsonable(results), indent=2) + "\n")
+    print(f"wrote {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

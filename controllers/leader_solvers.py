@@ -1,0 +1,224 @@
+"""The Eco-NMPC leader's NLP solvers, by name (``EcoNmpcParams.solver``).
+
+Every solver is built once from the condensed NLP of ``leader_nlp`` and then called like a
+CasADi ``nlpsol`` Function: ``solver(p=..., lbx=..., ubx=..., lbg=..., ubg=..., x0=...)``
+returns ``{"x", "f", "g"}`` and ``solver.stats()`` the status of the last call. The bounds go
+through ``solver.bounds(...)`` once whenever they change, so that each solver receives them in
+the form it reads fastest. benchmarks/leader_solvers.py compares them in closed loop.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import ctypes
+import os
+import sys
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from controllers.dynamics import LinearModel, PredictionMatrices
+from controllers.leader_sqp import DaqpSqp, SqpSettings
+from controllers.params import LEADER_SOLVERS, EcoNmpcParams, FuelParams
+
+SQP_OPTIONS = {
+    # An active-set QP solver for these small dense QPs (qrqp and OSQP stall on them).
+    "qpsol": "qpoases",
+    "qpsol_options": {"printLevel": "none", "error_on_fail": False},
+    "print_header": False,
+    "print_iteration": False,
+    "print_status": False,
+    "print_time": False,
+    "error_on_fail": False,
+    # The exact Lagrangian Hessian is indefinite (the a*v term of P): clip its eigenvalues.
+    "convexify_strategy": "eigen-clip",
+    # Tolerances in the problem's units (kW, m, m/s and mL): the closed-loop fuel over US06 is
+    # the same to 1e-5 L as with 1e-7, in fewer iterations (benchmarks/run_benchmarks.py).
+    "tol_pr": 1e-4,
+    "tol_du": 1e-4,
+}
+"""CasADi ``sqpmethod`` with qpOASES (``"sqpmethod"``); the other QP solvers replace
+``qpsol`` and ``qpsol_options``."""
+
+IPOPT_OPTIONS = {
+    "print_time": False,
+    "error_on_fail": False,
+    "ipopt": {
+        "print_level": 0,
+        "sb": "yes",
+        "tol": 1e-10,
+        "acceptable_tol": 1e-9,
+        "max_iter": 3000,
+    },
+}
+"""Tightly converged IPOPT: the reference the other solvers are compared with."""
+
+_QUIET = {"error_on_fail": False}
+QP_SOLVER_OPTIONS: dict[str, dict] = {
+    "qrqp": {**_QUIET, "print_iter": False, "print_header": False, "print_info": False},
+    "osqp": {
+        **_QUIET,
+        "osqp": {"verbose": False, "eps_abs": 1e-9, "eps_rel": 1e-9, "polish": True},
+        "warm_start_primal": True,
+    },
+    "daqp": _QUIET,
+}
+"""``qpsol_options`` of the ``sqpmethod-<qp solver>`` variants."""
+
+
+@contextlib.contextmanager
+def stdout_silenced() -> Iterator[None]:
+    """Silence file descriptor 1: qpOASES prints a licence banner from C++ when it first runs."""
+    sys.stdout.flush()
+    libc = ctypes.CDLL(None)
+    saved = os.dup(1)
+    try:
+        with open(os.devnull, "w") as devnull:
+            os.dup2(devnull.fileno(), 1)
+            yield
+            libc.fflush(None)  # the banner sits in C's stdio buffer until flushed
+    finally:
+        os.dup2(saved, 1)
+        os.close(saved)
+
+
+class CasadiLeaderSolver:
+    """A CasADi ``nlpsol`` (sqpmethod, IPOPT, FATROP, ...) behind the common interface."""
+
+    def __init__(self, plugin: str, nlp: dict, options: dict) -> None:
+        self.plugin = plugin
+        with stdout_silenced():
+            self._function = ca.nlpsol("eco_nmpc", plugin, nlp, options)
+
+    def bounds(self, lbx, ubx, lbg, ubg) -> dict:
+        """The bounds as DMs: built once, not converted at every call."""
+        return {"lbx": ca.DM(lbx), "ubx": ca.DM(ubx), "lbg": ca.DM(lbg), "ubg": ca.DM(ubg)}
+
+    def __call__(self, **arguments) -> dict:
+        return self._function(**arguments)
+
+    def stats(self) -> dict:
+        return self._function.stats()
+
+    def reset(self) -> None:
+        """Nothing to forget: qpOASES keeps its hot-start data (a reset is reproducible to
+        round-off)."""
+
+
+class DaqpLeaderSolver:
+    """:class:`~controllers.leader_sqp.DaqpSqp` behind the common interface."""
+
+    plugin = "sqp-daqp"
+
+    def __init__(self, nlp: dict, settings: SqpSettings) -> None:
+        self._sqp = DaqpSqp(nlp, settings)
+        self._stats: dict = {}
+
+    def bounds(self, lbx, ubx, lbg, ubg) -> dict:
+        as_array = np.array  # copies: the caller edits its arrays in place
+        return {
+            "lbx": as_array(lbx),
+            "ubx": as_array(ubx),
+            "lbg": as_array(lbg),
+            "ubg": as_array(ubg),
+        }
+
+    def __call__(self, *, p, lbx, ubx, lbg, ubg, x0) -> dict:
+        x, f, g, converged = self._sqp.solve(
+            np.asarray(x0, dtype=float).ravel(),
+            np.asarray(p, dtype=float).ravel(),
+            lbx,
+            ubx,
+            lbg,
+            ubg,
+        )
+        sqp = self._sqp
+        self._stats = {
+            "success": converged,
+            "return_status": sqp.return_status,
+            "iter_count": sqp.iterations,
+            "qp_iterations": sqp.qp_iterations,
+            "t_wall_evaluations": sqp.evaluation_time_s,
+            "t_wall_QP": sqp.qp_time_s,
+        }
+        return {"x": x, "f": f, "g": g}
+
+    def stats(self) -> dict:
+        return self._stats
+
+    def reset(self) -> None:
+        self._sqp.reset()
+
+
+LeaderSolver = CasadiLeaderSolver | DaqpLeaderSolver
+
+
+@dataclass(frozen=True)
+class LeaderProblem:
+    """What a solver is built from: the condensed NLP and the models behind it."""
+
+    nlp: dict
+    """The condensed NLP of ``leader_nlp``."""
+    params: EcoNmpcParams
+    """Controller design (horizon, bounds, iteration cap)."""
+    fuel: FuelParams
+    """Fuel model of the cost."""
+    model: LinearModel
+    """The discrete leader model of eq. 6 (for formulations that keep the states)."""
+    prediction: PredictionMatrices
+    """The condensed prediction of ``model`` over the horizon."""
+
+
+def _sqpmethod(qp_solver: str | None) -> Callable[[LeaderProblem], LeaderSolver]:
+    def build(problem: LeaderProblem) -> LeaderSolver:
+        options = {**SQP_OPTIONS, "max_iter": problem.params.max_sqp_iterations}
+        if qp_solver is not None:
+            options["qpsol"] = qp_solver
+            options["qpsol_options"] = QP_SOLVER_OPTIONS[qp_solver]
+        return CasadiLeaderSolver("sqpmethod", problem.nlp, options)
+
+    return build
+
+
+def _ipopt(problem: LeaderProblem) -> LeaderSolver:
+    return CasadiLeaderSolver("ipopt", problem.nlp, IPOPT_OPTIONS)
+
+
+def _sqp_daqp(problem: LeaderProblem) -> LeaderSolver:
+    settings = SqpSettings(max_iterations=problem.params.max_sqp_iterations)
+    return DaqpLeaderSolver(problem.nlp, settings)
+
+
+@dataclass(frozen=True)
+class SolverEntry:
+    build: Callable[[LeaderProblem], LeaderSolver]
+    """Builds the solver."""
+    description: str
+    """One line for tables and --help."""
+
+
+SOLVERS: dict[str, SolverEntry] = {
+    "sqp-daqp": SolverEntry(
+        _sqp_daqp,
+        "SQP of controllers/leader_sqp.py: exact Hessian, eigen-clip, DAQP, L1 line search",
+    ),
+    "sqpmethod": SolverEntry(_sqpmethod(None), "CasADi sqpmethod, qpOASES, eigen-clip"),
+    "sqpmethod-qrqp": SolverEntry(_sqpmethod("qrqp"), "CasADi sqpmethod, qrqp, eigen-clip"),
+    "sqpmethod-osqp": SolverEntry(_sqpmethod("osqp"), "CasADi sqpmethod, OSQP, eigen-clip"),
+    "sqpmethod-daqp": SolverEntry(_sqpmethod("daqp"), "CasADi sqpmethod, DAQP, eigen-clip"),
+    "ipopt": SolverEntry(_ipopt, "IPOPT, tol 1e-10 (the reference)"),
+}
+"""Every leader solver by name; ``LEADER_SOLVERS`` in params.py lists the same names."""
+
+
+def build_leader_solver(name: str, problem: LeaderProblem) -> LeaderSolver:
+    """Build the solver ``name`` (a key of SOLVERS) for ``problem``."""
+    if name not in SOLVERS:
+        raise ValueError(f"unknown leader solver {name!r}; choose one of {', '.join(SOLVERS)}")
+    return SOLVERS[name].build(problem)
+
+
+if set(SOLVERS) != set(LEADER_SOLVERS):  # pragma: no cover - a programming error
+    raise ImportError("controllers.leader_solvers.SOLVERS and params.LEADER_SOLVERS differ")
