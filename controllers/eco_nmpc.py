@@ -163,14 +163,8 @@ class EcoNmpcLeader:
             warm_up = np.concatenate(
                 [[0.5 * (p.gap_min_m + p.gap_max_m), 10.0, 0.0], np.full(N, 15.0), np.zeros(N + 1)]
             )
-            self._solver(
-                x0=np.zeros(4 * N),
-                p=warm_up,
-                lbx=self._lbx,
-                ubx=self._ubx,
-                lbg=self._lbg,
-                ubg=self._ubg,
-            )
+            bounds = self._solver.bounds(self._lbx, self._ubx, self._lbg, self._ubg)
+            self._solver(x0=np.zeros(4 * N), p=warm_up, **bounds)
         self.reset()
 
     def reset(self) -> None:

@@ -20,6 +20,7 @@ import casadi as ca
 import numpy as np
 
 from controllers.dynamics import LinearModel, PredictionMatrices
+from controllers.leader_ocp import OcpLayout, leader_ocp
 from controllers.leader_sqp import DaqpSqp, SqpSettings
 from controllers.params import LEADER_SOLVERS, EcoNmpcParams, FuelParams
 
@@ -152,6 +153,38 @@ class DaqpLeaderSolver:
         self._sqp.reset()
 
 
+class OcpLeaderSolver(CasadiLeaderSolver):
+    """A CasADi ``nlpsol`` on the multiple-shooting form (controllers/leader_ocp.py), seen
+    through the condensed form: bounds, guesses and solutions are mapped both ways."""
+
+    def __init__(self, plugin: str, problem: LeaderProblem, options: dict) -> None:
+        nlp, self.equality = leader_ocp(problem.nlp, problem.params, problem.fuel, problem.model)
+        self.layout = OcpLayout(problem.params.horizon_steps, problem.model)
+        if options.pop("equality", None) is not None:
+            options["equality"] = self.equality.tolist()
+        super().__init__(plugin, nlp, options)
+
+    def bounds(self, lbx, ubx, lbg, ubg) -> dict:
+        return super().bounds(**self.layout.bounds(lbx, ubx, lbg, ubg))
+
+    def __call__(self, *, p, lbx, ubx, lbg, ubg, x0) -> dict:
+        p = np.asarray(p, dtype=float).ravel()
+        guess = self.layout.guess(np.asarray(x0, dtype=float).ravel(), p)
+        result = self._function(p=p, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg, x0=guess)
+        x = np.asarray(result["x"]).ravel()
+        g = np.asarray(result["g"]).ravel()
+        return {
+            "x": x[self.layout.stage_index],
+            "f": float(result["f"]),
+            "g": g[self.layout.path_rows],
+        }
+
+    def stats(self) -> dict:
+        stats = dict(self._function.stats())
+        stats["return_status"] = str(stats.get("return_status", ""))
+        return stats
+
+
 LeaderSolver = CasadiLeaderSolver | DaqpLeaderSolver
 
 
@@ -182,6 +215,30 @@ def _sqpmethod(qp_solver: str | None) -> Callable[[LeaderProblem], LeaderSolver]
     return build
 
 
+def _sqpmethod_hpipm(problem: LeaderProblem) -> LeaderSolver:
+    options = {
+        **SQP_OPTIONS,
+        "max_iter": problem.params.max_sqp_iterations,
+        "qpsol": "hpipm",
+        "qpsol_options": {**_QUIET, "hpipm": {"iter_max": 100}},
+    }
+    return OcpLeaderSolver("sqpmethod", problem, options)
+
+
+FATROP_OPTIONS = {
+    "structure_detection": "auto",
+    "equality": True,  # replaced by the formulation's equality rows
+    "print_time": False,
+    "error_on_fail": False,
+    "fatrop": {"print_level": 0, "tol": 1e-8},
+}
+"""FATROP (interior point, Riccati-based linear algebra) with its default tolerance."""
+
+
+def _fatrop(problem: LeaderProblem) -> LeaderSolver:
+    return OcpLeaderSolver("fatrop", problem, dict(FATROP_OPTIONS))
+
+
 def _ipopt(problem: LeaderProblem) -> LeaderSolver:
     return CasadiLeaderSolver("ipopt", problem.nlp, IPOPT_OPTIONS)
 
@@ -208,6 +265,10 @@ SOLVERS: dict[str, SolverEntry] = {
     "sqpmethod-qrqp": SolverEntry(_sqpmethod("qrqp"), "CasADi sqpmethod, qrqp, eigen-clip"),
     "sqpmethod-osqp": SolverEntry(_sqpmethod("osqp"), "CasADi sqpmethod, OSQP, eigen-clip"),
     "sqpmethod-daqp": SolverEntry(_sqpmethod("daqp"), "CasADi sqpmethod, DAQP, eigen-clip"),
+    "sqpmethod-hpipm": SolverEntry(
+        _sqpmethod_hpipm, "CasADi sqpmethod, HPIPM, eigen-clip, multiple shooting"
+    ),
+    "fatrop": SolverEntry(_fatrop, "FATROP, tol 1e-8, multiple shooting"),
     "ipopt": SolverEntry(_ipopt, "IPOPT, tol 1e-10 (the reference)"),
 }
 """Every leader solver by name; ``LEADER_SOLVERS`` in params.py lists the same names."""

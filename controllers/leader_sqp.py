@@ -12,8 +12,14 @@ picked up without changes here.
 
 from __future__ import annotations
 
+import hashlib
+import os
+import shutil
+import subprocess
+import tempfile
 import time
 from dataclasses import dataclass
+from pathlib import Path
 
 import casadi as ca
 import daqp
@@ -49,6 +55,9 @@ class SqpSettings:
     values [-] (as ``sqpmethod``'s ``merit_memory``)."""
     penalty_margin: float = 1.01
     """The merit's penalty stays at least this times the largest multiplier [-]."""
+    compile_functions: bool = True
+    """Compile the CasADi functions to C (cached, see :func:`compiled`); False: the SX virtual
+    machine."""
 
     def __post_init__(self) -> None:
         for name in ("max_iterations", "max_line_search", "merit_memory"):
@@ -61,21 +70,71 @@ class SqpSettings:
             raise ValueError("SqpSettings.penalty_margin must be >= 1")
 
 
-class _Buffered:
-    """A CasADi Function evaluated into preallocated numpy arrays (no DM conversions)."""
+def compile_cache_dir() -> Path:
+    """Where compiled CasADi functions are kept: $SUMO_PLATOON_CACHE, else the user cache."""
+    if "SUMO_PLATOON_CACHE" in os.environ:
+        return Path(os.environ["SUMO_PLATOON_CACHE"])
+    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+    return Path(base) / "sumo-platoon" / "casadi"
 
-    def __init__(self, function: ca.Function) -> None:
+
+def compiled(function: ca.Function) -> ca.Function:
+    """``function`` as C code compiled to a shared library, else ``function`` itself.
+
+    The SX virtual machine spends ~10x the time of the compiled code on the SQP's derivatives.
+    Libraries are cached by a hash of the generated source (which holds every number of the
+    problem), so each distinct problem is compiled once per machine (about a second). Without
+    a C compiler (``$CC``, else ``cc``), or if compiling fails, the function is returned as it
+    is: slower, the same numbers.
+    """
+    compiler = shutil.which(os.environ.get("CC", "cc"))
+    if compiler is None:
+        return function
+    with tempfile.TemporaryDirectory() as tmp:
+        name = function.name()
+        source = Path(tmp) / f"{name}.c"
+        generator = ca.CodeGenerator(f"{name}.c", {"with_header": False})
+        generator.add(function)
+        generator.generate(f"{tmp}/")
+        text = source.read_bytes()
+        digest = hashlib.sha256(text + compiler.encode()).hexdigest()[:20]
+        cache = compile_cache_dir()
+        library = cache / f"{name}_{digest}.so"
+        if not library.exists():
+            try:
+                cache.mkdir(parents=True, exist_ok=True)
+                partial = Path(tmp) / "partial.so"
+                subprocess.run(
+                    [compiler, "-O2", "-fPIC", "-shared", str(source), "-o", str(partial)],
+                    check=True,
+                    capture_output=True,
+                )
+                shutil.move(partial, cache / f"{library.name}.{os.getpid()}")
+                os.replace(cache / f"{library.name}.{os.getpid()}", library)  # atomic
+            except (OSError, subprocess.CalledProcessError):
+                return function
+    return ca.external(name, str(library))
+
+
+class _Bound:
+    """A CasADi Function evaluated in place: its inputs and outputs are numpy arrays that
+    callers fill and read (no DM conversions). A matrix output of shape (r, c) is read as the
+    C array of shape (c, r) CasADi writes column by column, so outputs declared transposed
+    arrive row-major (as DAQP wants its matrices)."""
+
+    def __init__(self, function: ca.Function, inputs: list[np.ndarray]) -> None:
         self._buffer, self._evaluate = function.buffer()
-        self.inputs = [np.zeros(function.nnz_in(i)) for i in range(function.n_in())]
+        self.inputs = inputs
         self.outputs = []
+        for i, array in enumerate(inputs):
+            if array.size != function.nnz_in(i) or not array.flags["C_CONTIGUOUS"]:
+                raise ValueError(f"input {i} of {function.name()} has the wrong size")
+            self._buffer.set_arg(i, memoryview(array))
         for i in range(function.n_out()):
             rows, cols = function.size_out(i)
-            # CasADi writes column-major: a (cols, rows) C array, transposed, is the matrix.
             out = np.zeros((cols, rows)) if cols > 1 else np.zeros(rows)
-            self.outputs.append(out.T if cols > 1 else out)
+            self.outputs.append(out)
             self._buffer.set_res(i, memoryview(out))
-        for i, array in enumerate(self.inputs):
-            self._buffer.set_arg(i, memoryview(array))
 
     def __call__(self) -> None:
         self._evaluate()
@@ -106,8 +165,10 @@ class DaqpSqp:
 
     Each QP is handed to DAQP with a diagonal Hessian, which DAQP factors in O(n) instead of
     O(n^3): the variables of each dense Hessian block are replaced by z = Lambda^(1/2) V' d,
-    where V Lambda V' is the block's clipped eigendecomposition (computed anyway for the
-    eigen-clip), and their bounds become general constraint rows.
+    where V Lambda V' is the block's clipped eigendecomposition (the eigen-clip), and their
+    bounds become general constraint rows. Everything but the eigendecomposition (the
+    derivatives, the QP's data in DAQP's layout, the merit and the convergence measures) is
+    one compiled CasADi function per purpose, evaluated in place: Python only moves vectors.
 
     Parameters
     ----------
@@ -117,6 +178,7 @@ class DaqpSqp:
 
     def __init__(self, nlp: dict, settings: SqpSettings | None = None) -> None:
         self.settings = settings or SqpSettings()
+        margin = self.settings.hessian_margin
         x, p, f, g = nlp["x"], nlp["p"], nlp["f"], nlp["g"]
         n, m = x.numel(), g.numel()
         self.n_x, self.n_g = n, m
@@ -125,55 +187,101 @@ class DaqpSqp:
         diagonal, blocks = _hessian_structure(hessian.sparsity())
         # Internally x is permuted: the diagonal variables first (DAQP's simple bounds), then
         # each dense block.
-        self._order = np.concatenate([diagonal, *blocks]).astype(int)
-        self._n_diagonal = diagonal.size
-        offsets = np.cumsum([diagonal.size] + [b.size for b in blocks])
-        self._block_slices = [
-            slice(int(a), int(b)) for a, b in zip(offsets[:-1], offsets[1:], strict=True)
-        ]
-        self._n_block = n - diagonal.size
-        xp = ca.SX.sym("x_permuted", n)
-        inverse = np.argsort(self._order)
-        x_of_xp = xp[inverse.tolist()]
-        original = ca.Function(
-            "nlp",
-            [x, p, lam_g],
-            [
-                f,
-                ca.gradient(f, x)[self._order.tolist()],
-                g,
-                ca.densify(ca.jacobian(g, x))[:, self._order.tolist()],
-                ca.densify(ca.diag(hessian))[diagonal.tolist()],
-                *[ca.densify(hessian[b.tolist(), b.tolist()]) for b in blocks],
-            ],
-        )
-        outputs = original(x_of_xp, p, lam_g)
-        self._derivatives = _Buffered(ca.Function("sqp_derivatives", [xp, p, lam_g], outputs))
-        f_xp, g_xp = ca.Function("fg", [x, p], [f, g])(x_of_xp, p)
-        self._merit_terms = _Buffered(ca.Function("sqp_merit_terms", [xp, p], [f_xp, g_xp]))
+        order = self._order = np.concatenate([diagonal, *blocks]).astype(int)
+        nd = self._n_diagonal = diagonal.size
+        nb = n - nd
+        offsets = np.cumsum([nd] + [b.size for b in blocks])
+        bounds = zip(offsets[:-1], offsets[1:], strict=True)
+        self._block_slices = [slice(int(a), int(b)) for a, b in bounds]
 
-        # QP data, laid out once: simple bounds of the diagonal variables, then the rows of g,
-        # then the bound rows of the block variables.
-        nd, nb = self._n_diagonal, self._n_block
-        self._qp_hessian = np.eye(n)  # the block variables keep 1 (z is scaled)
-        self._qp_hessian_diagonal = self._qp_hessian.reshape(-1)[:: n + 1]  # a view
-        self._x_upper, self._x_lower = np.zeros(n), np.zeros(n)
-        self._qp_gradient = np.zeros(n)
-        self._qp_matrix = np.zeros((m + nb, n))
-        self._qp_upper = np.zeros(nd + m + nb)
-        self._qp_lower = np.zeros(nd + m + nb)
-        self._transforms = [np.eye(s.stop - s.start) for s in self._block_slices]
-        # Rows of the block variables' bounds, after the rows of g.
-        self._block_rows = [slice(m + s.start - nd, m + s.stop - nd) for s in self._block_slices]
+        # Symbols in the permuted order.
+        xp = ca.SX.sym("x", n)
+        fg = ca.Function("fg", [x, p], [f, g])
+        f_p, g_p = fg(xp[np.argsort(order).tolist()], p)
+        lam_x = ca.SX.sym("lam_x", n)
+        lbx, ubx = ca.SX.sym("lbx", n), ca.SX.sym("ubx", n)
+        lbg, ubg = ca.SX.sym("lbg", m), ca.SX.sym("ubg", m)
+        grad = ca.gradient(f_p, xp)
+        jac = ca.jacobian(g_p, xp)
+        hess_p = ca.hessian(f_p + ca.dot(lam_g, g_p), xp)[0]
+        violation = ca.fmax(lbg - g_p, 0) + ca.fmax(g_p - ubg, 0)
+        # Blocks' transforms T (d_b = T z_b): a C array holding T, read column-major as T'.
+        transforms_t = [
+            ca.SX.sym(f"T{k}", sl.stop - sl.start, sl.stop - sl.start)
+            for k, sl in enumerate(self._block_slices)
+        ]
+        columns, bound_rows, gradient = [jac[:, :nd]], [], [grad[:nd]]
+        for sl, tt in zip(self._block_slices, transforms_t, strict=True):
+            t = tt.T
+            columns.append(jac[:, sl.start : sl.stop] @ t)
+            gradient.append(t.T @ grad[sl.start : sl.stop])
+            row = ca.SX(sl.stop - sl.start, n)
+            row[:, sl.start : sl.stop] = t
+            bound_rows.append(row)
+        qp_matrix = ca.vertcat(ca.horzcat(*columns), *bound_rows)
+        qp_hessian = ca.diag(ca.vertcat(ca.fmax(ca.diag(hess_p)[:nd], margin), ca.DM.ones(nb)))
+
+        def clipped(bound):
+            return ca.fmin(ca.fmax(bound, -DAQP_INFINITY), DAQP_INFINITY)
+
+        qp_upper = clipped(ca.vertcat(ubx[:nd] - xp[:nd], ubg - g_p, ubx[nd:] - xp[nd:]))
+        qp_lower = clipped(ca.vertcat(lbx[:nd] - xp[:nd], lbg - g_p, lbx[nd:] - xp[nd:]))
+        functions = {
+            # Hessian blocks, and the convergence measures of the point with its multipliers.
+            "sqp_curvature": ca.Function(
+                "sqp_curvature",
+                [xp, p, lam_g, lam_x, lbg, ubg],
+                [
+                    *[ca.densify(hess_p[sl, sl]) for sl in self._block_slices],
+                    ca.mmax(violation),
+                    ca.mmax(ca.fabs(grad + jac.T @ lam_g + lam_x)),
+                ],
+            ),
+            # The QP in DAQP's layout (matrices transposed: DAQP reads rows), and the merit.
+            "sqp_qp_data": ca.Function(
+                "sqp_qp_data",
+                [xp, p, *transforms_t, lbx, ubx, lbg, ubg],
+                [
+                    ca.densify(qp_hessian),
+                    ca.densify(ca.vertcat(*gradient)),
+                    ca.densify(qp_matrix.T),
+                    qp_upper,
+                    qp_lower,
+                    f_p,
+                    ca.sum1(violation),
+                    ca.densify(grad),
+                ],
+            ),
+            "sqp_merit": ca.Function(
+                "sqp_merit", [xp, p, lbg, ubg], [f_p, ca.sum1(violation), g_p]
+            ),
+        }
+        if self.settings.compile_functions:
+            functions = {name: compiled(function) for name, function in functions.items()}
+
+        # Shared input arrays (filled in place), then the bound functions.
+        self._x, self._p = np.zeros(n), np.zeros(p.numel())
+        self._lam_g, self._lam_x = np.zeros(m), np.zeros(n)
+        self._lbx, self._ubx = np.zeros(n), np.zeros(n)
+        self._lbg, self._ubg = np.zeros(m), np.zeros(m)
+        self._transforms_t = [np.eye(sl.stop - sl.start) for sl in self._block_slices]
+        self._trial = np.zeros(n)
+        self._curvature = _Bound(
+            functions["sqp_curvature"],
+            [self._x, self._p, self._lam_g, self._lam_x, self._lbg, self._ubg],
+        )
+        self._qp_data = _Bound(
+            functions["sqp_qp_data"],
+            [self._x, self._p, *self._transforms_t, self._lbx, self._ubx, self._lbg, self._ubg],
+        )
+        self._merit = _Bound(functions["sqp_merit"], [self._trial, self._p, self._lbg, self._ubg])
         self._qp = daqp.Model()
         self._qp_ready = False
-        self._lam_g = np.zeros(m)
-        self._lam_x = np.zeros(n)  # permuted order
         self.iterations = 0
         self.qp_iterations = 0
         self.return_status = ""
         self.evaluation_time_s = 0.0
-        """Wall time of the last call in CasADi evaluations (derivatives and merit) [s]."""
+        """Wall time of the last call in CasADi evaluations [s]."""
         self.qp_time_s = 0.0
         """Wall time of the last call in DAQP (update and solve) [s]."""
 
@@ -184,56 +292,17 @@ class DaqpSqp:
         self._qp = daqp.Model()
         self._qp_ready = False
 
-    def _evaluate(self, x: np.ndarray, lam_g: np.ndarray) -> None:
+    def _solve_qp(self) -> tuple[np.ndarray, np.ndarray, int, int]:
+        H, c, A, upper, lower = self._qp_data.outputs[:5]
         started = time.perf_counter()
-        d = self._derivatives
-        d.inputs[0][:] = x
-        d.inputs[2][:] = lam_g
-        d()
-        self.evaluation_time_s += time.perf_counter() - started
-
-    def _build_qp(self, x: np.ndarray, lbx: np.ndarray, ubx: np.ndarray, lbg, ubg) -> None:
-        """The QP of the current iterate in DAQP's layout (diagonal Hessian)."""
-        margin = self.settings.hessian_margin
-        nd, m = self._n_diagonal, self.n_g
-        _, grad, g, jac, hess_diagonal, *hess_blocks = self._derivatives.outputs
-        c, A = self._qp_gradient, self._qp_matrix
-        upper, lower = self._qp_upper, self._qp_lower
-        np.maximum(hess_diagonal, margin, out=self._qp_hessian_diagonal[:nd])
-        c[:nd] = grad[:nd]
-        A[:m, :nd] = jac[:, :nd]
-        np.subtract(ubx, x, out=self._x_upper)
-        np.subtract(lbx, x, out=self._x_lower)
-        upper[:nd] = self._x_upper[:nd]
-        lower[:nd] = self._x_lower[:nd]
-        np.subtract(ubg, g, out=upper[nd : nd + m])
-        np.subtract(lbg, g, out=lower[nd : nd + m])
-        for k, (block, rows, exact) in enumerate(
-            zip(self._block_slices, self._block_rows, hess_blocks, strict=True)
-        ):
-            values, vectors = np.linalg.eigh(exact)
-            transform = vectors / np.sqrt(np.maximum(values, margin))
-            self._transforms[k] = transform
-            c[block] = transform.T @ grad[block]
-            A[:m, block] = jac[:, block] @ transform
-            A[rows, block] = transform
-            upper[nd:][rows] = self._x_upper[block]
-            lower[nd:][rows] = self._x_lower[block]
-
-    def _step_and_multipliers(self, z: np.ndarray, lam: np.ndarray):
-        """Map DAQP's solution back: the step d and the multipliers of x's bounds and of g."""
-        nd, m = self._n_diagonal, self.n_g
-        step = z.copy()
-        lam_x = np.empty(self.n_x)
-        lam_x[:nd] = lam[:nd]
-        for block, transform in zip(self._block_slices, self._transforms, strict=True):
-            step[block] = transform @ z[block]
-        lam_x[nd:] = lam[nd + m :]
-        return step, lam_x, lam[nd : nd + m]
-
-    @staticmethod
-    def _violation(g: np.ndarray, lbg: np.ndarray, ubg: np.ndarray) -> np.ndarray:
-        return np.maximum(lbg - g, 0.0) + np.maximum(g - ubg, 0.0)
+        if self._qp_ready:
+            self._qp.update(H=H, f=c, A=A, bupper=upper, blower=lower)
+        else:
+            self._qp.setup(H, c, A, upper, lower)
+            self._qp_ready = True
+        z, _, exitflag, info = self._qp.solve()
+        self.qp_time_s += time.perf_counter() - started
+        return z, info["lam"], exitflag, int(info["iterations"])
 
     def solve(
         self,
@@ -252,88 +321,76 @@ class DaqpSqp:
         belong to the new problem).
         """
         s = self.settings
-        order = self._order
-        d_eval, merit = self._derivatives, self._merit_terms
-        d_eval.inputs[1][:] = p
-        merit.inputs[1][:] = p
-        x = np.clip(np.asarray(x0, dtype=float)[order], lbx[order], ubx[order])
-        # DAQP reads +-1e30 as no bound; clipped once, the QP bounds never need it again.
-        lbx, ubx = (np.clip(b[order], -DAQP_INFINITY, DAQP_INFINITY) for b in (lbx, ubx))
-        lbg, ubg = (np.clip(b, -DAQP_INFINITY, DAQP_INFINITY) for b in (lbg, ubg))
-        lam_g, lam_x = self._lam_g, self._lam_x
-        self.evaluation_time_s = self.qp_time_s = 0.0
-        self._evaluate(x, lam_g)
-        f_out, grad_out, g_out, jac_out = d_eval.outputs[:4]
+        order, nd, m = self._order, self._n_diagonal, self.n_g
+        x, lam_g, lam_x = self._x, self._lam_g, self._lam_x
+        self._p[:] = p
+        self._lbx[:], self._ubx[:] = lbx[order], ubx[order]
+        self._lbg[:], self._ubg[:] = lbg, ubg
+        np.clip(np.asarray(x0, dtype=float)[order], self._lbx, self._ubx, out=x)
+        curvature, qp_data, merit = self._curvature, self._qp_data, self._merit
+        *blocks, primal, dual = curvature.outputs
+        grad = qp_data.outputs[7]
+        f_now, violation_now = qp_data.outputs[5], qp_data.outputs[6]
         sigma = 0.0
         history: list[float] = []
         self.iterations = self.qp_iterations = 0
+        self.evaluation_time_s = self.qp_time_s = 0.0
         self.return_status = "Maximum_Iterations_Exceeded"
         converged = False
-        for _ in range(s.max_iterations):
-            self._build_qp(x, lbx, ubx, lbg, ubg)
+        for iteration in range(s.max_iterations):
             started = time.perf_counter()
-            if self._qp_ready:
-                self._qp.update(
-                    H=self._qp_hessian,
-                    f=self._qp_gradient,
-                    A=self._qp_matrix,
-                    bupper=self._qp_upper,
-                    blower=self._qp_lower,
-                )
-            else:
-                self._qp.setup(
-                    self._qp_hessian,
-                    self._qp_gradient,
-                    self._qp_matrix,
-                    self._qp_upper,
-                    self._qp_lower,
-                )
-                self._qp_ready = True
-            z, _, exitflag, info = self._qp.solve()
-            self.qp_time_s += time.perf_counter() - started
+            curvature()
+            self.evaluation_time_s += time.perf_counter() - started
+            if iteration > 0 and primal[0] <= s.tol_primal and dual[0] <= s.tol_dual:
+                converged = True
+                self.return_status = "Solve_Succeeded"
+                break
+            for block, transform_t in zip(blocks, self._transforms_t, strict=True):
+                values, vectors = np.linalg.eigh(block)
+                # T = V diag(1/sqrt(clipped values)), read by CasADi as tt = T' (_Bound).
+                np.divide(vectors, np.sqrt(np.maximum(values, s.hessian_margin)), out=transform_t)
+            started = time.perf_counter()
+            qp_data()
+            self.evaluation_time_s += time.perf_counter() - started
+            z, lam, exitflag, qp_iterations = self._solve_qp()
             self.iterations += 1
-            self.qp_iterations += int(info["iterations"])
+            self.qp_iterations += qp_iterations
             if exitflag < 0:
                 self.return_status = f"QP_Failed_{exitflag}"
                 self.reset()
                 break
-            step, lam_x_qp, lam_g_qp = self._step_and_multipliers(z, info["lam"])
-            violation = float(self._violation(g_out, lbg, ubg).sum())
-            f = float(f_out[0])
+            step = z
+            for sl, transform_t in zip(self._block_slices, self._transforms_t, strict=True):
+                step[sl] = transform_t @ z[sl]
+            lam_x_qp = np.concatenate([lam[:nd], lam[nd + m :]])
+            lam_g_qp = lam[nd : nd + m]
+            violation = float(violation_now[0])
             if float(np.abs(step).max(initial=0.0)) <= s.tol_step:
-                lam_g = self._lam_g = lam_g_qp.copy()
-                lam_x = self._lam_x = lam_x_qp
+                lam_g[:], lam_x[:] = lam_g_qp, lam_x_qp
                 if violation <= s.tol_primal:
                     converged = True
                     self.return_status = "Search_Direction_Becomes_Too_Small"
                     break
-            largest = max(float(np.abs(lam_g_qp).max(initial=0.0)), 0.0)
-            sigma = max(sigma, s.penalty_margin * largest)
-            phi = f + sigma * violation
-            history.append(phi)
+            sigma = max(sigma, s.penalty_margin * float(np.abs(lam_g_qp).max(initial=0.0)))
+            history.append(float(f_now[0]) + sigma * violation)
             reference = max(history[-s.merit_memory :])
-            slope = float(grad_out @ step) - sigma * violation
+            slope = min(float(grad @ step) - sigma * violation, 0.0)
             alpha = 1.0
+            started = time.perf_counter()
             for _ in range(s.max_line_search):
-                started = time.perf_counter()
-                merit.inputs[0][:] = x + alpha * step
+                np.multiply(step, alpha, out=self._trial)
+                self._trial += x
                 merit()
-                self.evaluation_time_s += time.perf_counter() - started
-                trial_violation = float(self._violation(merit.outputs[1], lbg, ubg).sum())
-                trial = float(merit.outputs[0][0]) + sigma * trial_violation
-                if trial <= reference + s.armijo * alpha * min(slope, 0.0):
+                trial = float(merit.outputs[0][0]) + sigma * float(merit.outputs[1][0])
+                if trial <= reference + s.armijo * alpha * slope:
                     break
                 alpha *= 0.5
-            x = x + alpha * step
-            lam_g = self._lam_g = lam_g + alpha * (lam_g_qp - lam_g)
-            lam_x = self._lam_x = lam_x + alpha * (lam_x_qp - lam_x)
-            self._evaluate(x, lam_g)
-            primal = float(self._violation(g_out, lbg, ubg).max(initial=0.0))
-            dual = float(np.abs(grad_out + jac_out.T @ lam_g + lam_x).max(initial=0.0))
-            if primal <= s.tol_primal and dual <= s.tol_dual:
-                converged = True
-                self.return_status = "Solve_Succeeded"
-                break
+            self.evaluation_time_s += time.perf_counter() - started
+            x[:] = self._trial
+            lam_g += alpha * (lam_g_qp - lam_g)
+            lam_x += alpha * (lam_x_qp - lam_x)
+        merit.inputs[0][:] = x
+        merit()
         solution = np.empty(self.n_x)
         solution[order] = x
-        return solution, float(f_out[0]), g_out.copy(), converged
+        return solution, float(merit.outputs[0][0]), merit.outputs[2].copy(), converged

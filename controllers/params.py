@@ -219,6 +219,8 @@ LEADER_SOLVERS = (
     "sqpmethod-qrqp",
     "sqpmethod-osqp",
     "sqpmethod-daqp",
+    "sqpmethod-hpipm",
+    "fatrop",
     "ipopt",
 )
 """Names of the Eco-NMPC's NLP solvers (``controllers.leader_solvers.SOLVERS`` builds them)."""
