@@ -1,0 +1,169 @@
+"""The leader's NLP solvers: every one solves the same problem as IPOPT, the SQP on DAQP keeps
+the bounds in closed loop, and the multiple-shooting form is the condensed one."""
+
+from __future__ import annotations
+
+import casadi as ca
+import numpy as np
+import pytest
+
+from controllers.eco_nmpc import EcoNmpcLeader, leader_nlp
+from controllers.interface import STATUS_OK, Observation
+from controllers.leader_ocp import OcpLayout, leader_ocp
+from controllers.leader_solvers import SOLVERS
+from controllers.leader_sqp import DaqpSqp, SqpSettings, compiled
+from controllers.params import LEADER_SOLVERS, EcoNmpcParams, FuelParams, VehicleParams
+from controllers.plant import TruckPlant
+
+N = 10
+T = np.arange(N + 1.0)
+POWERED = [
+    # gap [m], speed [m/s], accel [m/s^2], HDV preview [m/s] (as test_eco_nmpc.py)
+    (43.0, 20.0, 0.5, 20.0 + 0.8 * T),
+    (30.0, 20.0, 0.0, np.full(N + 1, 22.0)),
+    (44.0, 15.0, 0.0, 15.0 + 1.0 * T),
+]
+# qrqp and OSQP stall on these QPs and FATROP fails on some of these states from a cold start
+# (benchmarks/leader_solvers.py counts its failures): no single-step test for them.
+AGREEING = ["sqp-daqp", "sqpmethod", "sqpmethod-daqp", "sqpmethod-hpipm"]
+
+
+@pytest.fixture(scope="module")
+def ipopt_leader() -> EcoNmpcLeader:
+    return EcoNmpcLeader(solver="ipopt")
+
+
+def test_every_solver_is_registered_by_name():
+    assert set(SOLVERS) == set(LEADER_SOLVERS)
+    assert EcoNmpcParams().solver == "sqp-daqp"
+
+
+@pytest.mark.parametrize("solver", AGREEING)
+def test_solver_agrees_with_ipopt(solver, ipopt_leader):
+    leader = EcoNmpcLeader(solver=solver)
+    for gap, speed, accel, preview in POWERED:
+        obs = Observation(gap, speed, accel, float(preview[0]), preview_speed_mps=preview)
+        leader.reset()
+        ipopt_leader.reset()
+        command, reference = leader.step(obs), ipopt_leader.step(obs)
+        assert command.status == reference.status == STATUS_OK
+        assert command.u_mps2 == pytest.approx(reference.u_mps2, abs=1e-4)
+        np.testing.assert_allclose(command.plan.u_mps2, reference.plan.u_mps2, atol=1e-3)
+        assert command.info["fuel_ml"] == pytest.approx(reference.info["fuel_ml"], rel=1e-5)
+        assert command.iterations >= 1
+
+
+def _powered_problem(leader: EcoNmpcLeader):
+    gap, speed, accel, preview = POWERED[1]
+    p = np.concatenate([[gap, speed, accel], 0.5 * (preview[1:] + preview[:-1]), np.zeros(N + 1)])
+    return p, [leader._lbx, leader._ubx, leader._lbg, leader._ubg]
+
+
+def test_sqp_counts_its_iterations_and_a_solution_needs_one_more_step():
+    leader = EcoNmpcLeader()
+    sqp = DaqpSqp(leader_nlp(leader.params, leader.fuel, leader.prediction))
+    p, bounds = _powered_problem(leader)
+    x, _, _, converged = sqp.solve(np.zeros(4 * N), p, *bounds)
+    assert converged and sqp.iterations > 2 and sqp.qp_iterations > 0
+    x_again, _, _, converged = sqp.solve(x, p, *bounds)  # from its own solution
+    assert converged and sqp.iterations == 1
+    np.testing.assert_allclose(x_again, x, atol=1e-6)
+    leader.step(Observation(30.0, 20.0, 0.0, 22.0, preview_speed_mps=np.full(N + 1, 22.0)))
+    assert leader._solver.stats()["iter_count"] >= 1
+
+
+def test_reset_makes_the_sqp_exactly_reproducible():
+    leader = EcoNmpcLeader()
+    obs = Observation(43.0, 20.0, 0.5, 20.0, preview_speed_mps=20.0 + 0.8 * T)
+    first = leader.step(obs)
+    leader.step(Observation(10.0, 25.0, -1.0, 20.0, preview_speed_mps=np.full(N + 1, 18.0)))
+    leader.reset()
+    again = leader.step(obs)
+    assert again.iterations == first.iterations
+    np.testing.assert_array_equal(again.plan.u_mps2, first.plan.u_mps2)
+
+
+def test_interpreted_and_compiled_functions_give_the_same_solution():
+    leader = EcoNmpcLeader()
+    nlp = leader_nlp(leader.params, leader.fuel, leader.prediction)
+    p, bounds = _powered_problem(leader)
+    results = []
+    for compile_functions in (True, False):
+        sqp = DaqpSqp(nlp, SqpSettings(compile_functions=compile_functions))
+        results.append(sqp.solve(np.zeros(4 * N), p, *bounds))
+    assert results[0][3] and results[1][3]
+    np.testing.assert_allclose(results[0][0], results[1][0], atol=1e-9)
+
+
+def test_without_a_c_compiler_functions_stay_interpreted(monkeypatch):
+    monkeypatch.setenv("CC", "no-such-compiler-here")
+    x = ca.SX.sym("x")
+    function = ca.Function("square", [x], [x * x])
+    assert compiled(function) is function
+
+
+def test_compiled_functions_are_cached(tmp_path, monkeypatch):
+    monkeypatch.setenv("SUMO_PLATOON_CACHE", str(tmp_path))
+    x = ca.SX.sym("x")
+    function = ca.Function("cube", [x], [x**3])
+    first = compiled(function)
+    libraries = list(tmp_path.glob("cube_*.so"))
+    assert len(libraries) == 1 and float(first(2.0)) == 8.0
+    compiled(function)
+    assert list(tmp_path.glob("*")) == libraries  # reused, not rebuilt
+
+
+def test_multiple_shooting_form_is_the_condensed_problem():
+    leader = EcoNmpcLeader(solver="ipopt")
+    params, fuel = leader.params, leader.fuel
+    condensed = leader_nlp(params, fuel, leader.prediction)
+    ocp, equality = leader_ocp(condensed, params, fuel, leader.model)
+    layout = OcpLayout(N, leader.model)
+    rng = np.random.default_rng(3)
+    x_c = rng.normal(size=4 * N)
+    p = np.concatenate([[30.0, 20.0, 0.2], rng.uniform(15, 25, N), [0.7], rng.normal(0, 0.02, N)])
+    x_ms = layout.guess(x_c, p)
+    f_c, g_c = ca.Function("c", [condensed["x"], condensed["p"]], [condensed["f"], condensed["g"]])(
+        x_c, p
+    )
+    f_ms, g_ms = ca.Function("m", [ocp["x"], ocp["p"]], [ocp["f"], ocp["g"]])(x_ms, p)
+    g_ms = np.asarray(g_ms).ravel()
+    assert float(f_ms) == pytest.approx(float(f_c), rel=1e-12)
+    np.testing.assert_allclose(g_ms[layout.path_rows], np.asarray(g_c).ravel(), atol=1e-9)
+    np.testing.assert_allclose(g_ms[layout.equality_rows], 0.0, atol=1e-9)
+    assert np.all(equality[layout.equality_rows]) and not np.any(equality[layout.path_rows])
+
+
+def test_closed_loop_with_the_sqp_respects_the_bounds():
+    # Property over seeded random HDV drives: every plan within the input, acceleration and
+    # speed bounds, and the real (0.1 s plant) gap within [d_min, d_max] up to the softening.
+    leader = EcoNmpcLeader()
+    vehicle = VehicleParams()
+    plant = TruckPlant(vehicle, 0.1)
+    fuel = FuelParams()
+    assert fuel.nominal_drag_coeff > 0
+    for seed in range(3):
+        rng = np.random.default_rng(seed)
+        knots = np.clip(18.0 + np.cumsum(rng.uniform(-2.5, 2.5, 80)), 0.0, 33.0)
+
+        def hdv(t, knots=knots):
+            return np.interp(t, np.arange(knots.size), knots)
+
+        leader.reset()
+        gap, v, a = 20.0, float(knots[0]), 0.0
+        for k in range(60):
+            preview = hdv(k + T)
+            command = leader.step(
+                Observation(gap, v, a, float(preview[0]), preview_speed_mps=preview)
+            )
+            assert command.status != "fallback", (seed, k)
+            plan = command.plan
+            assert np.all(np.abs(plan.u_mps2) <= 4.0 + 1e-6)
+            assert np.all(np.abs(plan.accel_mps2[1:]) <= 3.0 + 1e-4)
+            assert np.all(plan.speed_mps[1:] >= -1e-3) and np.all(plan.speed_mps <= 36.0 + 1e-3)
+            for j in range(10):
+                t = k + 0.1 * j
+                state = plant.step(v, a, command.u_mps2)
+                gap += 0.05 * float(hdv(t) + hdv(t + 0.1)) - state.distance_m
+                v, a = state.speed_mps, state.accel_mps2
+            assert 5.0 - 0.5 <= gap <= 45.0 + 0.5, (seed, k, gap)
