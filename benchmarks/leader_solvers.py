@@ -1,6 +1,7 @@
 """The Eco-NMPC leader's NLP solvers side by side, in closed loop on the same problem.
 
     .venv/bin/python benchmarks/leader_solvers.py [--repeats 3] [--solvers NAME ...] [--no-sumo]
+        [--merge]
 
 Every solver of ``controllers.leader_solvers.SOLVERS`` drives the leader of the default platoon
 over US06 on the ideal road (``platoon_traci.run.run_scenario(ScenarioParams("eco"), ...,
@@ -13,7 +14,9 @@ the table says which. Then the default solver's step is split into its parts (Ca
 evaluations, QP, the SQP's own Python, the controller around it) on a replay of the recorded
 leader observations.
 
-Writes ``benchmarks/leader_solvers.json``; ``run_benchmarks.py --only solvers`` runs it too.
+Writes ``benchmarks/leader_solvers.json`` (``--merge``: adds the solvers run to the rows
+already there, e.g. the slow ``sqpmethod-qrqp`` and ``sqpmethod-osqp`` run once on their own,
+which take minutes a run); ``run_benchmarks.py --only solvers`` runs it too.
 Nothing here is asserted: tests check correctness, this script measures.
 """
 
@@ -154,9 +157,13 @@ def compare(
             qualifies = run["failures"] == 0
             progress(f"  {name:<16} SUMO: {run['failures']} failures")
         row["qualifies"] = qualifies
+    return {"solvers": table, "fastest_qualified": fastest_qualified(table)}, observations
+
+
+def fastest_qualified(table: dict) -> str | None:
+    """The fastest solver within the fuel tolerance of IPOPT that never failed."""
     qualified = [n for n, r in table.items() if r.get("qualifies") and n != REFERENCE]
-    choice = min(qualified, key=lambda n: table[n]["step_ms_median"]) if qualified else None
-    return {"solvers": table, "fastest_qualified": choice}, observations
+    return min(qualified, key=lambda n: table[n]["step_ms_median"]) if qualified else None
 
 
 class _TimedSolver:
@@ -292,8 +299,50 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--repeats", type=int, default=3, help="interleaved runs per solver")
     parser.add_argument("--no-sumo", action="store_true", help="skip the SUMO runs")
     parser.add_argument("--out", type=Path, default=RESULTS)
+    parser.add_argument(
+        "--merge", action="store_true", help="add these solvers' rows to the existing --out file"
+    )
+    parser.add_argument(
+        "--merge-from",
+        type=Path,
+        default=None,
+        help="with --merge: take the rows from this file (an earlier run) instead of running",
+    )
     args = parser.parse_args(argv)
-    results = run(args.solvers, args.repeats, not args.no_sumo)
+    if args.merge_from is not None:
+        results = json.loads(args.merge_from.read_text())
+        results["solvers"] = {k: v for k, v in results["solvers"].items() if k != REFERENCE}
+    else:
+        results = run(args.solvers, args.repeats, not args.no_sumo)
+    if args.merge and args.out.exists():
+        previous = json.loads(args.out.read_text())
+        merged = {**previous["solvers"], **jsonable(results["solvers"])}
+        for name, row in merged.items():  # a row run without SUMO keeps the earlier SUMO run
+            earlier = previous["solvers"].get(name, {})
+            if "sumo" not in row and "sumo" in earlier:
+                row["sumo"] = earlier["sumo"]
+                row["qualifies"] = bool(
+                    row.get("fuel_within_tolerance")
+                    and row["failures"] == 0
+                    and earlier["sumo"]["failures"] == 0
+                )
+        if REFERENCE in previous["solvers"]:  # keep one IPOPT reference for every ratio
+            merged[REFERENCE] = previous["solvers"][REFERENCE]
+            ref = merged[REFERENCE]
+            for name in results["solvers"]:
+                row = merged[name]
+                row["leader_fuel_ratio"] = row["leader_fuel_l"] / ref["leader_fuel_l"]
+                row["total_fuel_ratio"] = row["total_fuel_l"] / ref["total_fuel_l"]
+        previous["solvers"] = merged
+        previous["fastest_qualified"] = fastest_qualified(merged)
+        previous.setdefault("merged_runs", []).append(
+            {
+                "date": results["date"],
+                "solvers": list(results["solvers"]),
+                "repeats": results["repeats"],
+            }
+        )
+        results = previous
     print_table(results)
     args.out.write_text(json.dumps(jsonable(results), indent=2) + "\n")
     print(f"wrote {args.out}")

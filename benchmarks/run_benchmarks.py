@@ -2,6 +2,9 @@
 
     .venv/bin/python benchmarks/run_benchmarks.py [--quick] [--only NAME ...]
 
+``--only solvers`` runs the leader-solver comparison of benchmarks/leader_solvers.py (several
+minutes: some of CasADi's QP solvers stall on these QPs) and writes its own JSON as well.
+
 Prints a table of figures and writes ``benchmarks/results.json``. Nothing here is asserted:
 tests check correctness, this script measures speed on the machine it runs on.
 """
@@ -81,11 +84,12 @@ def controller_loop(results: dict) -> None:
 
 
 def ipopt_reference(results: dict) -> None:
-    """Closed-loop fuel of the SQP leader against a tightly converged IPOPT leader."""
+    """Closed-loop fuel of the default leader solver against a tightly converged IPOPT."""
     base = PlatoonParams()
-    out = {}
-    for solver in ("sqpmethod", "ipopt"):
-        params = replace(base, eco=replace(base.eco, solver=solver))
+    out = {"default_solver": base.eco.solver}
+    for solver in ("default", "ipopt"):
+        name = base.eco.solver if solver == "default" else solver
+        params = replace(base, eco=replace(base.eco, solver=name))
         summary, frame = _run("eco", "ideal", params)
         leader = _solve_times_ms(frame, lambda i: i == 0)
         out[solver] = {
@@ -94,11 +98,11 @@ def ipopt_reference(results: dict) -> None:
             "leader_solve_ms_median": float(np.median(leader)),
             "leader_solve_ms_p99": float(np.percentile(leader, 99)),
         }
-    out["leader_fuel_ratio_sqp_over_ipopt"] = (
-        out["sqpmethod"]["leader_fuel_l"] / out["ipopt"]["leader_fuel_l"]
+    out["leader_fuel_ratio_default_over_ipopt"] = (
+        out["default"]["leader_fuel_l"] / out["ipopt"]["leader_fuel_l"]
     )
-    out["total_fuel_ratio_sqp_over_ipopt"] = (
-        out["sqpmethod"]["total_fuel_l"] / out["ipopt"]["total_fuel_l"]
+    out["total_fuel_ratio_default_over_ipopt"] = (
+        out["default"]["total_fuel_l"] / out["ipopt"]["total_fuel_l"]
     )
     results["ipopt_reference"] = out
 
@@ -232,15 +236,19 @@ def _print_table(results: dict) -> None:
             line("solver failures", str(r["solver_failures"]))
     r = results.get("ipopt_reference")
     if r:
-        print("Eco-NMPC SQP against IPOPT (tol 1e-10), closed loop on US06:")
-        for solver in ("sqpmethod", "ipopt"):
+        print(f"Eco-NMPC {r['default_solver']} against IPOPT (tol 1e-10), closed loop on US06:")
+        for solver in ("default", "ipopt"):
             line(
                 f"{solver}: leader fuel [L], solve median / p99 [ms]",
                 f"{r[solver]['leader_fuel_l']:.4f}, {r[solver]['leader_solve_ms_median']:.3f} / "
                 f"{r[solver]['leader_solve_ms_p99']:.3f}",
             )
-        line("leader fuel ratio SQP / IPOPT", f"{r['leader_fuel_ratio_sqp_over_ipopt']:.5f}")
-        line("platoon fuel ratio SQP / IPOPT", f"{r['total_fuel_ratio_sqp_over_ipopt']:.5f}")
+        line(
+            "leader fuel ratio default / IPOPT", f"{r['leader_fuel_ratio_default_over_ipopt']:.5f}"
+        )
+        line(
+            "platoon fuel ratio default / IPOPT", f"{r['total_fuel_ratio_default_over_ipopt']:.5f}"
+        )
     r = results.get("sumo_overhead")
     if r:
         print(
@@ -276,7 +284,9 @@ def _print_table(results: dict) -> None:
         line("default run peak RSS [MB]", f"{r['default_run_peak_rss_mb']:.0f}")
 
 
-SECTIONS = ("loop", "ipopt", "sumo", "long", "memory")
+SECTIONS = ("loop", "ipopt", "sumo", "long", "memory", "solvers")
+DEFAULT_SECTIONS = ("loop", "ipopt", "sumo", "long", "memory")
+"""``solvers`` (the leader-solver comparison) runs only when asked for: it takes long."""
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -286,7 +296,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--quick", action="store_true", help="long platoons up to N = 25 over 120 s only"
     )
-    parser.add_argument("--only", nargs="+", choices=SECTIONS, default=list(SECTIONS))
+    parser.add_argument("--only", nargs="+", choices=SECTIONS, default=list(DEFAULT_SECTIONS))
     parser.add_argument("--out", type=Path, default=RESULTS)
     args = parser.parse_args(argv)
     results: dict = {
@@ -305,6 +315,16 @@ def main(argv: list[str] | None = None) -> int:
         long_platoons(results, sizes, 120.0 if args.quick else 600.0)
     if "memory" in args.only:
         memory(results)
+    if "solvers" in args.only:
+        import leader_solvers  # benchmarks/ is on sys.path when this script runs
+
+        comparison = leader_solvers.run()
+        leader_solvers.RESULTS.write_text(json.dumps(jsonable(comparison), indent=2) + "\n")
+        results["leader_solvers"] = {
+            "fastest_qualified": comparison["fastest_qualified"],
+            "file": leader_solvers.RESULTS.name,
+        }
+        leader_solvers.print_table(comparison)
     _print_table(results)
     args.out.write_text(json.dumps(jsonable(results), indent=2) + "\n")
     print(f"wrote {args.out}")
