@@ -1,0 +1,396 @@
+"""A lean SQP for the leader's small, dense NLP: CasADi derivatives, DAQP subproblems.
+
+``sqpmethod`` spends most of a leader step in qpOASES and in the generic machinery around it
+(benchmarks/leader_solvers.py). This solver keeps the same algorithm (exact Lagrangian Hessian
+with clipped eigenvalues, L1 merit line search, primal warm start) and cuts the cost of each
+iteration: one CasADi evaluation of every derivative through a preallocated buffer (no DM
+conversions), the QP solved by DAQP's dual active-set method in a workspace allocated once and
+warm-started from the previous active set, and the eigen-clip applied only to the Hessian's
+dense blocks. It is generic in the NLP: any cost or constraint added to ``leader_nlp`` is
+picked up without changes here.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import subprocess
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import casadi as ca
+import daqp
+import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import connected_components
+
+DAQP_INFINITY = 1e30
+"""DAQP reads bounds at or beyond this magnitude as absent."""
+
+
+@dataclass(frozen=True)
+class SqpSettings:
+    """Tolerances and limits of :class:`DaqpSqp`, in the NLP's own units."""
+
+    max_iterations: int = 50
+    """SQP iterations (QP solves) per call [-]."""
+    tol_primal: float = 1e-4
+    """Largest constraint violation at a solution (kW, m, m/s, m/s^2) [-]."""
+    tol_dual: float = 1e-4
+    """Largest entry of the Lagrangian's gradient at a solution (mL per unit of x) [-]."""
+    tol_step: float = 1e-9
+    """A QP step this small (infinity norm) at a feasible iterate is a KKT point [-]."""
+    hessian_margin: float = 1e-6
+    """Smallest eigenvalue of the convexified Hessian (eigen-clip) [-]; also the curvature
+    given to variables the Lagrangian is linear in (slacks), which DAQP needs positive."""
+    armijo: float = 1e-4
+    """Sufficient-decrease factor of the L1 merit line search [-]."""
+    max_line_search: int = 10
+    """Step halvings before a step is taken as it is [-]."""
+    merit_memory: int = 4
+    """Non-monotone line search: a step must beat the largest of the last this many merit
+    values [-] (as ``sqpmethod``'s ``merit_memory``)."""
+    penalty_margin: float = 1.01
+    """The merit's penalty stays at least this times the largest multiplier [-]."""
+    compile_functions: bool = True
+    """Compile the CasADi functions to C (cached, see :func:`compiled`); False: the SX virtual
+    machine."""
+
+    def __post_init__(self) -> None:
+        for name in ("max_iterations", "max_line_search", "merit_memory"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"SqpSettings.{name} must be >= 1")
+        for name in ("tol_primal", "tol_dual", "tol_step", "hessian_margin", "armijo"):
+            if not getattr(self, name) > 0:
+                raise ValueError(f"SqpSettings.{name} must be > 0")
+        if not self.penalty_margin >= 1:
+            raise ValueError("SqpSettings.penalty_margin must be >= 1")
+
+
+def compile_cache_dir() -> Path:
+    """Where compiled CasADi functions are kept: $SUMO_PLATOON_CACHE, else the user cache."""
+    if "SUMO_PLATOON_CACHE" in os.environ:
+        return Path(os.environ["SUMO_PLATOON_CACHE"])
+    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+    return Path(base) / "sumo-platoon" / "casadi"
+
+
+def compiled(function: ca.Function) -> ca.Function:
+    """``function`` as C code compiled to a shared library, else ``function`` itself.
+
+    The SX virtual machine spends ~10x the time of the compiled code on the SQP's derivatives.
+    Libraries are cached by a hash of the generated source (which holds every number of the
+    problem), so each distinct problem is compiled once per machine (about a second). Without
+    a C compiler (``$CC``, else ``cc``), or if compiling fails, the function is returned as it
+    is: slower, the same numbers.
+    """
+    compiler = shutil.which(os.environ.get("CC", "cc"))
+    if compiler is None:
+        return function
+    with tempfile.TemporaryDirectory() as tmp:
+        name = function.name()
+        source = Path(tmp) / f"{name}.c"
+        generator = ca.CodeGenerator(f"{name}.c", {"with_header": False})
+        generator.add(function)
+        generator.generate(f"{tmp}/")
+        text = source.read_bytes()
+        digest = hashlib.sha256(text + compiler.encode()).hexdigest()[:20]
+        cache = compile_cache_dir()
+        library = cache / f"{name}_{digest}.so"
+        if not library.exists():
+            try:
+                cache.mkdir(parents=True, exist_ok=True)
+                partial = Path(tmp) / "partial.so"
+                subprocess.run(
+                    [compiler, "-O2", "-fPIC", "-shared", str(source), "-o", str(partial)],
+                    check=True,
+                    capture_output=True,
+                )
+                shutil.move(partial, cache / f"{library.name}.{os.getpid()}")
+                os.replace(cache / f"{library.name}.{os.getpid()}", library)  # atomic
+            except (OSError, subprocess.CalledProcessError):
+                return function
+    return ca.external(name, str(library))
+
+
+class _Bound:
+    """A CasADi Function evaluated in place: its inputs and outputs are numpy arrays that
+    callers fill and read (no DM conversions). A matrix output of shape (r, c) is read as the
+    C array of shape (c, r) CasADi writes column by column, so outputs declared transposed
+    arrive row-major (as DAQP wants its matrices)."""
+
+    def __init__(self, function: ca.Function, inputs: list[np.ndarray]) -> None:
+        self._buffer, self._evaluate = function.buffer()
+        self.inputs = inputs
+        self.outputs = []
+        for i, array in enumerate(inputs):
+            if array.size != function.nnz_in(i) or not array.flags["C_CONTIGUOUS"]:
+                raise ValueError(f"input {i} of {function.name()} has the wrong size")
+            self._buffer.set_arg(i, memoryview(array))
+        for i in range(function.n_out()):
+            rows, cols = function.size_out(i)
+            out = np.zeros((cols, rows)) if cols > 1 else np.zeros(rows)
+            self.outputs.append(out)
+            self._buffer.set_res(i, memoryview(out))
+
+    def __call__(self) -> None:
+        self._evaluate()
+
+
+def _hessian_structure(sparsity: ca.Sparsity) -> tuple[np.ndarray, list[np.ndarray]]:
+    """Split the variables by the Hessian's sparsity: those with at most a diagonal entry, and
+    the dense blocks (connected components of more than one variable)."""
+    n = sparsity.size1()
+    rows, cols = sparsity.get_triplet()
+    graph = csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(n, n))
+    count, labels = connected_components(graph, directed=False)
+    diagonal, blocks = [], []
+    for label in range(count):
+        members = np.flatnonzero(labels == label)
+        if members.size == 1:
+            diagonal.append(int(members[0]))
+        else:
+            blocks.append(members)
+    return np.array(diagonal, dtype=int), blocks
+
+
+class DaqpSqp:
+    """SQP on ``min f(x, p) s.t. lbx <= x <= ubx, lbg <= g(x, p) <= ubg`` with DAQP QPs.
+
+    Built once from a CasADi NLP ``{"x", "p", "f", "g"}`` (SX); :meth:`solve` is called at every
+    control instant with the parameters, the bounds and a primal guess.
+
+    Each QP is handed to DAQP with a diagonal Hessian, which DAQP factors in O(n) instead of
+    O(n^3): the variables of each dense Hessian block are replaced by z = Lambda^(1/2) V' d,
+    where V Lambda V' is the block's clipped eigendecomposition (the eigen-clip), and their
+    bounds become general constraint rows. Everything but the eigendecomposition (the
+    derivatives, the QP's data in DAQP's layout, the merit and the convergence measures) is
+    one compiled CasADi function per purpose, evaluated in place: Python only moves vectors.
+
+    Parameters
+    ----------
+    nlp : the NLP as ``leader_nlp`` returns it
+    settings : tolerances and limits
+    """
+
+    def __init__(self, nlp: dict, settings: SqpSettings | None = None) -> None:
+        self.settings = settings or SqpSettings()
+        margin = self.settings.hessian_margin
+        x, p, f, g = nlp["x"], nlp["p"], nlp["f"], nlp["g"]
+        n, m = x.numel(), g.numel()
+        self.n_x, self.n_g = n, m
+        lam_g = ca.SX.sym("lam_g", m)
+        hessian = ca.hessian(f + ca.dot(lam_g, g), x)[0]
+        diagonal, blocks = _hessian_structure(hessian.sparsity())
+        # Internally x is permuted: the diagonal variables first (DAQP's simple bounds), then
+        # each dense block.
+        order = self._order = np.concatenate([diagonal, *blocks]).astype(int)
+        nd = self._n_diagonal = diagonal.size
+        nb = n - nd
+        offsets = np.cumsum([nd] + [b.size for b in blocks])
+        bounds = zip(offsets[:-1], offsets[1:], strict=True)
+        self._block_slices = [slice(int(a), int(b)) for a, b in bounds]
+
+        # Symbols in the permuted order.
+        xp = ca.SX.sym("x", n)
+        fg = ca.Function("fg", [x, p], [f, g])
+        f_p, g_p = fg(xp[np.argsort(order).tolist()], p)
+        lam_x = ca.SX.sym("lam_x", n)
+        lbx, ubx = ca.SX.sym("lbx", n), ca.SX.sym("ubx", n)
+        lbg, ubg = ca.SX.sym("lbg", m), ca.SX.sym("ubg", m)
+        grad = ca.gradient(f_p, xp)
+        jac = ca.jacobian(g_p, xp)
+        hess_p = ca.hessian(f_p + ca.dot(lam_g, g_p), xp)[0]
+        violation = ca.fmax(lbg - g_p, 0) + ca.fmax(g_p - ubg, 0)
+        # Blocks' transforms T (d_b = T z_b): a C array holding T, read column-major as T'.
+        transforms_t = [
+            ca.SX.sym(f"T{k}", sl.stop - sl.start, sl.stop - sl.start)
+            for k, sl in enumerate(self._block_slices)
+        ]
+        columns, bound_rows, gradient = [jac[:, :nd]], [], [grad[:nd]]
+        for sl, tt in zip(self._block_slices, transforms_t, strict=True):
+            t = tt.T
+            columns.append(jac[:, sl.start : sl.stop] @ t)
+            gradient.append(t.T @ grad[sl.start : sl.stop])
+            row = ca.SX(sl.stop - sl.start, n)
+            row[:, sl.start : sl.stop] = t
+            bound_rows.append(row)
+        qp_matrix = ca.vertcat(ca.horzcat(*columns), *bound_rows)
+        qp_hessian = ca.diag(ca.vertcat(ca.fmax(ca.diag(hess_p)[:nd], margin), ca.DM.ones(nb)))
+
+        def clipped(bound):
+            return ca.fmin(ca.fmax(bound, -DAQP_INFINITY), DAQP_INFINITY)
+
+        qp_upper = clipped(ca.vertcat(ubx[:nd] - xp[:nd], ubg - g_p, ubx[nd:] - xp[nd:]))
+        qp_lower = clipped(ca.vertcat(lbx[:nd] - xp[:nd], lbg - g_p, lbx[nd:] - xp[nd:]))
+        functions = {
+            # Hessian blocks, and the convergence measures of the point with its multipliers.
+            "sqp_curvature": ca.Function(
+                "sqp_curvature",
+                [xp, p, lam_g, lam_x, lbg, ubg],
+                [
+                    *[ca.densify(hess_p[sl, sl]) for sl in self._block_slices],
+                    ca.mmax(violation),
+                    ca.mmax(ca.fabs(grad + jac.T @ lam_g + lam_x)),
+                ],
+            ),
+            # The QP in DAQP's layout (matrices transposed: DAQP reads rows), and the merit.
+            "sqp_qp_data": ca.Function(
+                "sqp_qp_data",
+                [xp, p, *transforms_t, lbx, ubx, lbg, ubg],
+                [
+                    ca.densify(qp_hessian),
+                    ca.densify(ca.vertcat(*gradient)),
+                    ca.densify(qp_matrix.T),
+                    qp_upper,
+                    qp_lower,
+                    f_p,
+                    ca.sum1(violation),
+                    ca.densify(grad),
+                ],
+            ),
+            "sqp_merit": ca.Function(
+                "sqp_merit", [xp, p, lbg, ubg], [f_p, ca.sum1(violation), g_p]
+            ),
+        }
+        if self.settings.compile_functions:
+            functions = {name: compiled(function) for name, function in functions.items()}
+
+        # Shared input arrays (filled in place), then the bound functions.
+        self._x, self._p = np.zeros(n), np.zeros(p.numel())
+        self._lam_g, self._lam_x = np.zeros(m), np.zeros(n)
+        self._lbx, self._ubx = np.zeros(n), np.zeros(n)
+        self._lbg, self._ubg = np.zeros(m), np.zeros(m)
+        self._transforms_t = [np.eye(sl.stop - sl.start) for sl in self._block_slices]
+        self._trial = np.zeros(n)
+        self._curvature = _Bound(
+            functions["sqp_curvature"],
+            [self._x, self._p, self._lam_g, self._lam_x, self._lbg, self._ubg],
+        )
+        self._qp_data = _Bound(
+            functions["sqp_qp_data"],
+            [self._x, self._p, *self._transforms_t, self._lbx, self._ubx, self._lbg, self._ubg],
+        )
+        self._merit = _Bound(functions["sqp_merit"], [self._trial, self._p, self._lbg, self._ubg])
+        self._qp = daqp.Model()
+        self._qp_ready = False
+        self.iterations = 0
+        self.qp_iterations = 0
+        self.return_status = ""
+        self.evaluation_time_s = 0.0
+        """Wall time of the last call in CasADi evaluations [s]."""
+        self.qp_time_s = 0.0
+        """Wall time of the last call in DAQP (update and solve) [s]."""
+
+    def reset(self) -> None:
+        """Forget the multipliers and the QP's active set (a new trip)."""
+        self._lam_g[:] = 0.0
+        self._lam_x[:] = 0.0
+        self._qp = daqp.Model()
+        self._qp_ready = False
+
+    def _solve_qp(self) -> tuple[np.ndarray, np.ndarray, int, int]:
+        H, c, A, upper, lower = self._qp_data.outputs[:5]
+        started = time.perf_counter()
+        if self._qp_ready:
+            self._qp.update(H=H, f=c, A=A, bupper=upper, blower=lower)
+        else:
+            self._qp.setup(H, c, A, upper, lower)
+            self._qp_ready = True
+        z, _, exitflag, info = self._qp.solve()
+        self.qp_time_s += time.perf_counter() - started
+        return z, info["lam"], exitflag, int(info["iterations"])
+
+    def solve(
+        self,
+        x0: np.ndarray,
+        p: np.ndarray,
+        lbx: np.ndarray,
+        ubx: np.ndarray,
+        lbg: np.ndarray,
+        ubg: np.ndarray,
+    ) -> tuple[np.ndarray, float, np.ndarray, bool]:
+        """Solve from the guess ``x0``: returns (x, f, g, converged).
+
+        ``iterations``, ``qp_iterations`` and ``return_status`` describe the call. The
+        multipliers of this solution shape the Hessian of the first iteration of the next call
+        (there is no convergence test before a first QP step: the previous multipliers do not
+        belong to the new problem).
+        """
+        s = self.settings
+        order, nd, m = self._order, self._n_diagonal, self.n_g
+        x, lam_g, lam_x = self._x, self._lam_g, self._lam_x
+        self._p[:] = p
+        self._lbx[:], self._ubx[:] = lbx[order], ubx[order]
+        self._lbg[:], self._ubg[:] = lbg, ubg
+        np.clip(np.asarray(x0, dtype=float)[order], self._lbx, self._ubx, out=x)
+        curvature, qp_data, merit = self._curvature, self._qp_data, self._merit
+        *blocks, primal, dual = curvature.outputs
+        grad = qp_data.outputs[7]
+        f_now, violation_now = qp_data.outputs[5], qp_data.outputs[6]
+        sigma = 0.0
+        history: list[float] = []
+        self.iterations = self.qp_iterations = 0
+        self.evaluation_time_s = self.qp_time_s = 0.0
+        self.return_status = "Maximum_Iterations_Exceeded"
+        converged = False
+        for iteration in range(s.max_iterations):
+            started = time.perf_counter()
+            curvature()
+            self.evaluation_time_s += time.perf_counter() - started
+            if iteration > 0 and primal[0] <= s.tol_primal and dual[0] <= s.tol_dual:
+                converged = True
+                self.return_status = "Solve_Succeeded"
+                break
+            for block, transform_t in zip(blocks, self._transforms_t, strict=True):
+                values, vectors = np.linalg.eigh(block)
+                # T = V diag(1/sqrt(clipped values)), read by CasADi as tt = T' (_Bound).
+                np.divide(vectors, np.sqrt(np.maximum(values, s.hessian_margin)), out=transform_t)
+            started = time.perf_counter()
+            qp_data()
+            self.evaluation_time_s += time.perf_counter() - started
+            z, lam, exitflag, qp_iterations = self._solve_qp()
+            self.iterations += 1
+            self.qp_iterations += qp_iterations
+            if exitflag < 0:
+                self.return_status = f"QP_Failed_{exitflag}"
+                self.reset()
+                break
+            step = z
+            for sl, transform_t in zip(self._block_slices, self._transforms_t, strict=True):
+                step[sl] = transform_t @ z[sl]
+            lam_x_qp = np.concatenate([lam[:nd], lam[nd + m :]])
+            lam_g_qp = lam[nd : nd + m]
+            violation = float(violation_now[0])
+            if float(np.abs(step).max(initial=0.0)) <= s.tol_step:
+                lam_g[:], lam_x[:] = lam_g_qp, lam_x_qp
+                if violation <= s.tol_primal:
+                    converged = True
+                    self.return_status = "Search_Direction_Becomes_Too_Small"
+                    break
+            sigma = max(sigma, s.penalty_margin * float(np.abs(lam_g_qp).max(initial=0.0)))
+            history.append(float(f_now[0]) + sigma * violation)
+            reference = max(history[-s.merit_memory :])
+            slope = min(float(grad @ step) - sigma * violation, 0.0)
+            alpha = 1.0
+            started = time.perf_counter()
+            for _ in range(s.max_line_search):
+                np.multiply(step, alpha, out=self._trial)
+                self._trial += x
+                merit()
+                trial = float(merit.outputs[0][0]) + sigma * float(merit.outputs[1][0])
+                if trial <= reference + s.armijo * alpha * slope:
+                    break
+                alpha *= 0.5
+            self.evaluation_time_s += time.perf_counter() - started
+            x[:] = self._trial
+            lam_g += alpha * (lam_g_qp - lam_g)
+            lam_x += alpha * (lam_x_qp - lam_x)
+        merit.inputs[0][:] = x
+        merit()
+        solution = np.empty(self.n_x)
+        solution[order] = x
+        return solution, float(merit.outputs[0][0]), merit.outputs[2].copy(), converged
