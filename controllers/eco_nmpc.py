@@ -302,7 +302,9 @@ class EcoNmpcLeader:
             violation = float(solution[2 * N :].max(initial=0.0))
             status = STATUS_SOFTENED if violation > SOFT_VIOLATION_TOL_M else STATUS_OK
         else:
+            # Never warm-start the next solve from a failed one.
             self._warm = None
+            self._solver.reset()
             u = self._fallback_inputs(x0, predecessor_speed)
             violation = float(self._feasible_slacks(u, parameters)[2 * N :].max(initial=0.0))
             status = STATUS_FALLBACK

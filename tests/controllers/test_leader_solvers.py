@@ -35,7 +35,7 @@ def ipopt_leader() -> EcoNmpcLeader:
 
 def test_every_solver_is_registered_by_name():
     assert set(SOLVERS) == set(LEADER_SOLVERS)
-    assert EcoNmpcParams().solver == "sqp-daqp"
+    assert EcoNmpcParams().solver == "sqpmethod"
 
 
 @pytest.mark.parametrize("solver", AGREEING)
@@ -73,7 +73,7 @@ def test_sqp_counts_its_iterations_and_a_solution_needs_one_more_step():
 
 
 def test_reset_makes_the_sqp_exactly_reproducible():
-    leader = EcoNmpcLeader()
+    leader = EcoNmpcLeader(EcoNmpcParams(solver="sqp-daqp"))
     obs = Observation(43.0, 20.0, 0.5, 20.0, preview_speed_mps=20.0 + 0.8 * T)
     first = leader.step(obs)
     leader.step(Observation(10.0, 25.0, -1.0, 20.0, preview_speed_mps=np.full(N + 1, 18.0)))
