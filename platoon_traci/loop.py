@@ -144,6 +144,8 @@ def run_loop(
     foreign_steps = [0] * n_trucks
     truncated = False
     step = 0
+    # The cycle's speed at every step (the world's clock starts at 0 and advances by dt).
+    cycle_speeds = cycle.speed_at(dt * np.arange(n_steps + 1)).tolist()
     for step in range(n_steps):
         t = world.time_s()
         snaps = world.snapshot()
@@ -227,8 +229,8 @@ def run_loop(
 
         # The HDV announces its next speed (its cycle, which the leader's preview also trusts)
         # as long as it drives the cycle; once traffic holds it back, nothing is assumed.
-        hdv_next = float(cycle.speed_at(t + dt))
-        on_cycle = abs(hdv.speed_mps - float(cycle.speed_at(t))) <= OVERRIDE_TOL_MPS
+        cycle_now, hdv_next = cycle_speeds[step], cycle_speeds[step + 1]
+        on_cycle = abs(hdv.speed_mps - cycle_now) <= OVERRIDE_TOL_MPS
         hdv_announced = hdv_next if on_cycle else None
         next_speeds: list[float] | None = None
         if controlled:
@@ -286,7 +288,7 @@ def run_loop(
             status=["", *status],
             predecessor=[s.leader_id for s in snaps],
             follow_mode=["", *(f.mode for f in followed)],
-            cycle_speed=float(cycle.speed_at(t)),
+            cycle_speed=cycle_now,
         )
         speeds_now = [s.speed_mps for s in snaps]
         requests = lanes.decide(
