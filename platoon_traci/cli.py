@@ -14,7 +14,7 @@ from controllers.platoon import STRATEGIES, PlatoonParams
 from platoon_traci import experiments
 from platoon_traci.cycle import InputError
 from platoon_traci.run import OUTPUTS, SUMMARY, WORLDS, run_scenario
-from platoon_traci.scenario import SUMO_STRATEGY, ScenarioParams
+from platoon_traci.scenario import SUMO_STRATEGY, GuiParams, ScenarioParams
 from platoon_traci.sumocfg import read_sumocfg
 from sumo_scenarios import paths
 from sumo_scenarios.catalog import DEFAULT_SCENARIO, SCENARIOS
@@ -165,7 +165,26 @@ def add_scenario_arguments(parser: argparse.ArgumentParser, *, with_gap: bool = 
         default="sumo",
         help="'sumo', or 'ideal': a single-lane road without SUMO",
     )
-    parser.add_argument("--gui", action="store_true", help="run sumo-gui (needs a display)")
+    parser.add_argument(
+        "--gui",
+        action="store_true",
+        help="run sumo-gui (needs a display): it follows the platoon, coloured by role",
+    )
+    parser.add_argument(
+        "--gui-delay",
+        type=float,
+        default=None,
+        metavar="MS",
+        help="pause per simulation step in sumo-gui [ms] (default: real time; 0: as fast as "
+        "possible)",
+    )
+    parser.add_argument(
+        "--screenshot-every",
+        nargs=2,
+        default=None,
+        metavar=("S", "DIR"),
+        help="with --gui: a PNG of the tracked view every S simulated seconds into DIR",
+    )
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
 
 
@@ -242,8 +261,22 @@ def scenario_from_args(args: argparse.Namespace, strategy: str) -> ScenarioParam
         begin_s=begin,
         platoon_lane=args.lane,
         gui=args.gui,
+        gui_view=_gui_view(args),
         name=name,
         sumocfg_path=cfg_path,
+    )
+
+
+def _gui_view(args: argparse.Namespace) -> GuiParams:
+    every, folder = None, ""
+    if args.screenshot_every is not None:
+        text, folder = args.screenshot_every
+        try:
+            every = float(text)
+        except ValueError:
+            raise InputError(f"--screenshot-every: {text!r} is not a number of seconds") from None
+    return _checked(
+        GuiParams, delay_ms=args.gui_delay, screenshot_every_s=every, screenshot_dir=folder
     )
 
 

@@ -92,6 +92,7 @@ def make_world(world_kind: str, scenario: ScenarioParams, params: PlatoonParams)
         begin_s=scenario.begin_s,
         seed=scenario.seed,
         gui=scenario.gui,
+        gui_view=scenario.gui_view,
         controlled=scenario.strategy != SUMO_STRATEGY,
         truck_decel_mps2=params.vehicle.max_brake_decel_mps2,
         lookahead_m=scenario.lane_change.lookahead_m,

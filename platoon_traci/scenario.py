@@ -13,6 +13,34 @@ SUMO_STRATEGY = "sumo"
 
 
 @dataclass(frozen=True)
+class GuiParams:
+    """How sumo-gui shows a run (``--gui``)."""
+
+    delay_ms: float | None = None
+    """Pause per simulation step [ms]; None: real time (the step length), 0: as fast as
+    possible."""
+    screenshot_every_s: float | None = None
+    """Simulated time between screenshots of the tracked view [s]; None: no screenshots."""
+    screenshot_dir: str = ""
+    """Folder of the screenshots (``frame_0000.png``, ...)."""
+    window_size: tuple[int, int] = (1400, 800)
+    """sumo-gui's window [pixels]."""
+    screenshot_size: tuple[int, int] = (1400, 360)
+    """Screenshots [pixels]: a strip of road around the platoon."""
+
+    def __post_init__(self) -> None:
+        if self.delay_ms is not None and not (self.delay_ms >= 0 and math.isfinite(self.delay_ms)):
+            raise ValueError(f"--gui-delay must be >= 0 ms, got {self.delay_ms:g}")
+        if self.screenshot_every_s is not None:
+            if not (self.screenshot_every_s > 0 and math.isfinite(self.screenshot_every_s)):
+                raise ValueError(
+                    f"--screenshot-every must be > 0 s, got {self.screenshot_every_s:g}"
+                )
+            if not self.screenshot_dir:
+                raise ValueError("--screenshot-every needs a folder for the pictures")
+
+
+@dataclass(frozen=True)
 class ScenarioParams:
     """One simulated trip."""
 
@@ -59,6 +87,8 @@ class ScenarioParams:
     """When and how the platoon changes lanes."""
     gui: bool = False
     """Run sumo-gui instead of headless SUMO."""
+    gui_view: GuiParams = field(default_factory=GuiParams)
+    """How sumo-gui shows the run."""
     name: str = "highway"
     """Name of the shipped scenario these settings started from ("custom" otherwise)."""
     sumocfg_path: str = ""
@@ -83,6 +113,10 @@ class ScenarioParams:
             raise ValueError(f"--lane must be >= 0, got {self.platoon_lane}")
         if not (self.begin_s >= 0 and math.isfinite(self.begin_s)):
             raise ValueError(f"the begin time must be >= 0 s, got {self.begin_s:g}")
+        if not self.gui and (
+            self.gui_view.screenshot_every_s is not None or self.gui_view.delay_ms is not None
+        ):
+            raise ValueError("--gui-delay and --screenshot-every need --gui")
         for name in ("tail_margin_m", "route_end_margin_m", "hdv_length_m"):
             if not getattr(self, name) >= 0:
                 raise ValueError(f"ScenarioParams.{name} must be >= 0")

@@ -24,6 +24,7 @@ from pathlib import Path
 
 from platoon_traci.cycle import InputError
 from platoon_traci.network import RoutePlan
+from platoon_traci.scenario import GuiParams
 from platoon_traci.world import HDV_DECEL_MPS2, Neighbor, SideView, VehicleSnapshot
 
 HDV_TYPE = "platoon_hdv"
@@ -87,6 +88,7 @@ class SumoSetup:
     begin_s: float
     seed: int
     gui: bool
+    gui_view: GuiParams
     controlled: bool
     """The trucks are driven by the step loop (else by SUMO's car-following, the ``sumo``
     strategy)."""
@@ -175,7 +177,19 @@ class SumoWorld:
         if log_path is not None:
             command += ["--log", str(log_path)]
         if setup.gui:
-            command += ["--start", "true", "--quit-on-end", "true"]
+            view = setup.gui_view
+            delay = 1000.0 * setup.step_length_s if view.delay_ms is None else view.delay_ms
+            width, height = view.window_size
+            command += [
+                "--start",
+                "true",
+                "--quit-on-end",
+                "true",
+                "--delay",
+                f"{delay:g}",
+                "--window-size",
+                f"{width},{height}",
+            ]
         try:
             api.start(command)
         except Exception as exc:  # libsumo raises a bare TraCIException / FatalTraCIError
@@ -216,10 +230,10 @@ class SumoWorld:
             "<routes>",
             f'  <vType id="{HDV_TYPE}" vClass="passenger" length="{vehicles[0].length_m:g}" '
             f'minGap="{HDV_MIN_GAP_M:g}" accel="5" decel="{HDV_DECEL_MPS2:g}" '
-            f'emergencyDecel="9" tau="1" maxSpeed="60" color="230,230,230" {common}/>',
+            f'emergencyDecel="9" tau="1" maxSpeed="60" color="{ROLE_COLORS["hdv"]}" {common}/>',
             f'  <vType id="{TRUCK_TYPE}" vClass="truck" guiShape="truck/semitrailer" '
             f'length="{truck_length:g}" minGap="{TRUCK_MIN_GAP_M:g}" width="2.55" '
-            f'maxSpeed="40" color="30,120,220" {truck_dynamics} {common}/>',
+            f'maxSpeed="40" color="{ROLE_COLORS["follower"]}" {truck_dynamics} {common}/>',
         ]
         routes: dict[int, str] = {}
         for i, vehicle in enumerate(vehicles):
@@ -237,10 +251,11 @@ class SumoWorld:
                 raise InputError(
                     f"edge {edge_id!r} has no lane {lane} for the platoon (choose --lane)"
                 )
+            color = f' color="{ROLE_COLORS["leader"]}"' if i == 1 else ""
             lines.append(
                 f'  <vehicle id="{vehicle.vehicle_id}" type="{HDV_TYPE if i == 0 else TRUCK_TYPE}"'
                 f' route="{routes[edge_index]}" depart="{setup.begin_s:g}" departLane="{lane}"'
-                f' departPos="{lane_position:.3f}" departSpeed="0" insertionChecks="none"/>'
+                f' departPos="{lane_position:.3f}" departSpeed="0" insertionChecks="none"{color}/>'
             )
         lines.append("</routes>")
         return "\n".join(lines) + "\n"
@@ -290,6 +305,7 @@ class SumoWorld:
         for vid in self.vehicle_ids:
             api.vehicle.subscribe(vid, variables, parameters={tc.VAR_LEADER: lookahead})
         self._results = api.vehicle.getAllSubscriptionResults()
+        self._view = PlatoonView(api, self.setup, self.vehicle_ids) if self.setup.gui else None
 
     def _edge_at(self, route_position_m: float) -> tuple[int, float]:
         """Index of the route edge holding ``route_position_m`` and the lane position there."""
@@ -433,6 +449,8 @@ class SumoWorld:
         gone = [v for v in self.vehicle_ids if v not in self._results]
         if gone:
             raise RuntimeError(f"{', '.join(gone)} left the simulation before the run ended")
+        if self._view is not None:
+            self._view.update(self.time_s(), self._results, self._tc)
 
     def take_incidents(self) -> list[tuple[str, str, str]]:
         incidents, self._incidents = self._incidents, []
@@ -452,6 +470,50 @@ class SumoWorld:
         except Exception:  # already closed, or SUMO died: nothing left to release
             pass
         self._platoon_file.unlink(missing_ok=True)
+
+
+ROLE_COLORS = {"hdv": "40,200,60", "leader": "240,120,20", "follower": "30,120,220"}
+"""sumo-gui colours of the platoon's vehicles by role (R,G,B); background traffic keeps its own."""
+VIEW_ID = "View #0"
+VIEW_MARGIN_M = 60.0
+"""Road shown around the platoon in sumo-gui [m]."""
+VIEW_MIN_WIDTH_M = 160.0
+"""Narrowest view [m]: the HDV and four trucks at 5 m gaps span about 90 m."""
+
+
+class PlatoonView:
+    """sumo-gui follows the leader, zoomed so that the HDV and every truck are in view (wider
+    as they spread), and takes screenshots at a fixed interval of simulated time."""
+
+    def __init__(self, api, setup: SumoSetup, vehicle_ids: Sequence[str]) -> None:
+        self.api, self.view, self.ids = api, setup.gui_view, list(vehicle_ids)
+        leader = self.ids[1] if len(self.ids) > 1 else self.ids[0]
+        api.gui.trackVehicle(VIEW_ID, leader)
+        # The visible width at a reference zoom: the width scales with 1 / zoom.
+        api.gui.setZoom(VIEW_ID, 100.0)
+        (x0, _), (x1, _) = api.gui.getBoundary(VIEW_ID)
+        self._width_at_100 = max(x1 - x0, 1.0)
+        self._width = 0.0
+        self._next_shot = 0.0
+        self._shots = 0
+        if self.view.screenshot_every_s is not None:
+            Path(self.view.screenshot_dir).mkdir(parents=True, exist_ok=True)
+
+    def update(self, time_s: float, results: dict, tc) -> None:
+        xs = [results[v][tc.VAR_POSITION][0] for v in self.ids]
+        ys = [results[v][tc.VAR_POSITION][1] for v in self.ids]
+        spread = max(max(xs) - min(xs), max(ys) - min(ys))
+        width = max(VIEW_MIN_WIDTH_M, spread + 2.0 * VIEW_MARGIN_M)
+        if abs(width - self._width) > 0.1 * self._width:  # widen or narrow by steps
+            self._width = width
+            self.api.gui.setZoom(VIEW_ID, 100.0 * self._width_at_100 / width)
+        every = self.view.screenshot_every_s
+        if every is not None and time_s + 1e-9 >= self._next_shot:
+            width_px, height_px = self.view.screenshot_size
+            name = Path(self.view.screenshot_dir) / f"frame_{self._shots:04d}.png"
+            self.api.gui.screenshot(VIEW_ID, str(name), width_px, height_px)
+            self._shots += 1
+            self._next_shot += every
 
 
 def _one_line(exc: BaseException) -> str:

@@ -1,0 +1,70 @@
+"""--gui never changes the numbers; screenshots of the tracked view (under a virtual display)."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+pytestmark = [
+    pytest.mark.sumo,
+    pytest.mark.skipif(
+        shutil.which("xvfb-run") is None,
+        reason="needs a virtual display: xvfb-run (Debian package xvfb) is not installed",
+    ),
+]
+PLATOON = str(Path(sys.executable).with_name("platoon"))
+RUN = ["run", "--quiet", "--duration", "40", "--strategy", "eco"]
+
+
+def test_gui_and_headless_runs_give_the_same_trajectories(tmp_path):
+    shots = tmp_path / "shots"
+    gui = subprocess.run(
+        [
+            "xvfb-run",
+            "-a",
+            "-s",
+            "-screen 0 1600x1000x24",
+            PLATOON,
+            *RUN,
+            "--gui",
+            "--gui-delay",
+            "0",
+            "--screenshot-every",
+            "20",
+            str(shots),
+            "--out",
+            str(tmp_path / "gui"),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert gui.returncode == 0, gui.stderr
+    headless = subprocess.run(
+        [PLATOON, *RUN, "--out", str(tmp_path / "headless")],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert headless.returncode == 0, headless.stderr
+    a = pd.read_csv(tmp_path / "gui" / "trajectories.csv").drop(columns="solve_time_ms")
+    b = pd.read_csv(tmp_path / "headless" / "trajectories.csv").drop(columns="solve_time_ms")
+    pd.testing.assert_frame_equal(a, b, rtol=1e-9, atol=1e-9)
+    fuel_gui = json.loads((tmp_path / "gui" / "summary.json").read_text())["fuel_l"]
+    fuel = json.loads((tmp_path / "headless" / "summary.json").read_text())["fuel_l"]
+    assert fuel_gui == pytest.approx(fuel, rel=1e-9)
+    pictures = sorted(shots.glob("frame_*.png"))
+    assert len(pictures) == 2 and all(p.stat().st_size > 1000 for p in pictures)
+
+
+def test_screenshots_need_the_gui(tmp_path):
+    from platoon_traci.cli import main
+
+    code = main([*RUN, "--screenshot-every", "5", str(tmp_path), "--out", str(tmp_path / "o")])
+    assert code == 2
