@@ -14,12 +14,12 @@ from controllers.platoon import STRATEGIES, PlatoonParams
 from platoon_traci import experiments
 from platoon_traci.cycle import InputError
 from platoon_traci.run import OUTPUTS, SUMMARY, WORLDS, run_scenario
-from platoon_traci.scenario import SUMO_STRATEGY, GuiParams, ScenarioParams
+from platoon_traci.scenario import SUMO_DRIVEN, GuiParams, ScenarioParams
 from platoon_traci.sumocfg import read_sumocfg
 from sumo_scenarios import paths
 from sumo_scenarios.catalog import DEFAULT_SCENARIO, SCENARIOS
 
-RUN_STRATEGIES = (*STRATEGIES, SUMO_STRATEGY)
+RUN_STRATEGIES = (*STRATEGIES, *SUMO_DRIVEN)
 
 
 class _Parser(argparse.ArgumentParser):

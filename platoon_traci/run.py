@@ -14,7 +14,7 @@ from platoon_traci.cycle import DriveCycle, InputError
 from platoon_traci.ideal_world import IdealRoad
 from platoon_traci.loop import hdv_tracking_rms_mps, run_loop, steps_per_control
 from platoon_traci.records import summarize, write_csv_atomic, write_json_atomic
-from platoon_traci.scenario import SUMO_STRATEGY, ScenarioParams
+from platoon_traci.scenario import SUMO_DRIVEN, ScenarioParams
 from platoon_traci.world import World
 
 TRAJECTORIES = "trajectories.csv"
@@ -58,8 +58,10 @@ def make_world(world_kind: str, scenario: ScenarioParams, params: PlatoonParams)
     lengths = [scenario.hdv_length_m] + [params.vehicle.length_m] * scenario.n_trucks
     positions = scenario.initial_positions_m(params.vehicle.length_m, params.dmpc.desired_gap_m)
     if world_kind == "ideal":
-        if scenario.strategy == SUMO_STRATEGY:
-            raise InputError("the 'sumo' strategy needs the SUMO world (--world sumo)")
+        if scenario.strategy in SUMO_DRIVEN:
+            raise InputError(
+                f"the {scenario.strategy!r} strategy needs the SUMO world (--world sumo)"
+            )
         return IdealRoad(
             positions,
             lengths,
@@ -93,7 +95,8 @@ def make_world(world_kind: str, scenario: ScenarioParams, params: PlatoonParams)
         seed=scenario.seed,
         gui=scenario.gui,
         gui_view=scenario.gui_view,
-        controlled=scenario.strategy != SUMO_STRATEGY,
+        controlled=scenario.strategy not in SUMO_DRIVEN,
+        truck_model=SUMO_DRIVEN.get(scenario.strategy),
         truck_decel_mps2=params.vehicle.max_brake_decel_mps2,
         lookahead_m=scenario.lane_change.lookahead_m,
     )
@@ -148,7 +151,7 @@ def run_scenario(
     try:
         platoon = (
             None
-            if scenario.strategy == SUMO_STRATEGY
+            if scenario.strategy in SUMO_DRIVEN
             else build_platoon(scenario.strategy, scenario.n_trucks, params, road=world.road)
         )
         prepare_out_dir(out_dir)

@@ -13,6 +13,61 @@ SUMO_STRATEGY = "sumo"
 
 
 @dataclass(frozen=True)
+class SumoCarFollowing:
+    """A car-following model of SUMO that drives the trucks itself (no controllers of ours)."""
+
+    model: str
+    """SUMO's ``carFollowModel`` name."""
+    tau_s: float
+    """The vType's tau: Krauss' reaction time, ACC's and CACC's desired time gap [s]."""
+    parameters: tuple[tuple[str, float], ...] = ()
+    """The model's own vType attributes, by name."""
+    description: str = ""
+
+
+SUMO_DRIVEN: dict[str, SumoCarFollowing] = {
+    SUMO_STRATEGY: SumoCarFollowing("Krauss", 1.0, (), "SUMO's default model (timing floor)"),
+    # ACC after Milanes and Shladover (2014), as integrated in SUMO: the gains are SUMO's
+    # documented defaults (Car-Following-Models/ACC); tau is the desired time gap.
+    "acc": SumoCarFollowing(
+        "ACC",
+        1.0,
+        (
+            ("speedControlGain", -0.4),
+            ("gapClosingControlGainSpeed", 0.8),
+            ("gapClosingControlGainSpace", 0.04),
+            ("gapControlGainSpeed", 0.07),
+            ("gapControlGainSpace", 0.23),
+            ("collisionAvoidanceGainSpeed", 0.8),
+            ("collisionAvoidanceGainSpace", 0.23),
+        ),
+        "SUMO's ACC (Milanes & Shladover; Xiao, Wang & van Arem), 1.0 s time gap",
+    ),
+    # CACC after Milanes and Shladover (2014) and Xiao et al. (2017, 2018), as integrated in
+    # SUMO: SUMO's documented default gains (Car-Following-Models/CACC); tau, the desired time
+    # gap between CACC trucks, 0.1 s: the followers' mean gap over US06 is then 7.2 m, near the
+    # DMPC's 5.0 m (docs/choices.md has the scan); behind the HDV (no CACC) the leader keeps
+    # headwayTimeACC.
+    "cacc": SumoCarFollowing(
+        "CACC",
+        0.1,
+        (
+            ("speedControlGain", -0.4),
+            ("gapClosingControlGainGap", 0.005),
+            ("gapClosingControlGainGapDot", 0.05),
+            ("gapControlGainGap", 0.45),
+            ("gapControlGainGapDot", 0.0125),
+            ("collisionAvoidanceGainGap", 0.45),
+            ("collisionAvoidanceGainGapDot", 0.05),
+            ("headwayTimeACC", 1.0),
+        ),
+        "SUMO's CACC (Milanes & Shladover; Xiao et al.), 0.1 s time gap between trucks",
+    ),
+}
+"""Strategies whose trucks SUMO drives with one of its car-following models, by name."""
+
+
+@dataclass(frozen=True)
 class GuiParams:
     """How sumo-gui shows a run (``--gui``)."""
 
@@ -45,7 +100,8 @@ class ScenarioParams:
     """One simulated trip."""
 
     strategy: str = "eco"
-    """Controller strategy: eco, dmpc, idm, or sumo."""
+    """Strategy: a controller strategy (eco, dmpc, idm, ...) or one that SUMO drives with its
+    own car-following model (sumo, acc, cacc: ``SUMO_DRIVEN``)."""
     n_trucks: int = 4
     """Number of trucks: the leader and n_trucks - 1 followers [-]."""
     cycle_path: str = str(paths.us06_cycle())

@@ -24,7 +24,7 @@ from pathlib import Path
 
 from platoon_traci.cycle import InputError
 from platoon_traci.network import RoutePlan
-from platoon_traci.scenario import GuiParams
+from platoon_traci.scenario import GuiParams, SumoCarFollowing
 from platoon_traci.world import HDV_DECEL_MPS2, Neighbor, SideView, VehicleSnapshot
 
 HDV_TYPE = "platoon_hdv"
@@ -96,6 +96,8 @@ class SumoSetup:
     """The trucks' emergency deceleration (their SUMO decel when controlled) [m/s^2]."""
     lookahead_m: float
     """The lane plan's lookahead (``platoon_traci.lanes.LaneChangeParams``) [m]."""
+    truck_model: SumoCarFollowing | None = None
+    """SUMO's car-following model for trucks SUMO drives (None when controlled)."""
 
 
 class SumoWorld:
@@ -212,7 +214,7 @@ class SumoWorld:
         where nothing else is asked: a vClass alone would bring its own defaults.
         """
         setup, plan = self.setup, self.plan
-        common = 'carFollowModel="Krauss" sigma="0.5" speedFactor="1" speedDev="0"'
+        common = 'sigma="0.5" speedFactor="1" speedDev="0"'
         truck_length = vehicles[1].length_m if len(vehicles) > 1 else 16.5
         if setup.controlled:
             # What SUMO's checks assume about a controlled truck: it brakes as hard as its
@@ -222,14 +224,20 @@ class SumoWorld:
             b = setup.truck_decel_mps2
             truck_dynamics = (
                 f'accel="{CONTROLLED_TRUCK_ACCEL_CAP_MPS2:g}" decel="{b:g}" '
-                f'emergencyDecel="{b:g}" apparentDecel="{b:g}" tau="{setup.step_length_s:g}"'
+                f'emergencyDecel="{b:g}" apparentDecel="{b:g}" tau="{setup.step_length_s:g}" '
+                'carFollowModel="Krauss"'
             )
         else:
-            truck_dynamics = 'accel="2.6" decel="4.5" emergencyDecel="9" tau="1"'
+            model = setup.truck_model or SumoCarFollowing("Krauss", 1.0)
+            extra = "".join(f' {name}="{value:g}"' for name, value in model.parameters)
+            truck_dynamics = (
+                f'accel="2.6" decel="4.5" emergencyDecel="9" tau="{model.tau_s:g}" '
+                f'carFollowModel="{model.model}"{extra}'
+            )
         lines = [
             "<routes>",
             f'  <vType id="{HDV_TYPE}" vClass="passenger" length="{vehicles[0].length_m:g}" '
-            f'minGap="{HDV_MIN_GAP_M:g}" accel="5" decel="{HDV_DECEL_MPS2:g}" '
+            f'minGap="{HDV_MIN_GAP_M:g}" accel="5" decel="{HDV_DECEL_MPS2:g}" carFollowModel="Krauss" '
             f'emergencyDecel="9" tau="1" maxSpeed="60" color="{ROLE_COLORS["hdv"]}" {common}/>',
             f'  <vType id="{TRUCK_TYPE}" vClass="truck" guiShape="truck/semitrailer" '
             f'length="{truck_length:g}" minGap="{TRUCK_MIN_GAP_M:g}" width="2.55" '
