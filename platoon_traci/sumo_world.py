@@ -237,7 +237,8 @@ class SumoWorld:
         lines = [
             "<routes>",
             f'  <vType id="{HDV_TYPE}" vClass="passenger" length="{vehicles[0].length_m:g}" '
-            f'minGap="{HDV_MIN_GAP_M:g}" accel="5" decel="{HDV_DECEL_MPS2:g}" carFollowModel="Krauss" '
+            f'minGap="{HDV_MIN_GAP_M:g}" accel="5" decel="{HDV_DECEL_MPS2:g}" '
+            'carFollowModel="Krauss" '
             f'emergencyDecel="9" tau="1" maxSpeed="60" color="{ROLE_COLORS["hdv"]}" {common}/>',
             f'  <vType id="{TRUCK_TYPE}" vClass="truck" guiShape="truck/semitrailer" '
             f'length="{truck_length:g}" minGap="{TRUCK_MIN_GAP_M:g}" width="2.55" '

@@ -44,9 +44,9 @@ def _tool(name: str) -> str:
     return str(Path(sumo.SUMO_HOME) / "bin" / name)
 
 
-def _run(command: list[str]) -> None:
+def _run(command: list[str], cwd: Path | None = None) -> None:
     print("$ " + " ".join(shlex.quote(part) for part in command), flush=True)
-    subprocess.run(command, check=True)
+    subprocess.run(command, check=True, cwd=cwd)
 
 
 def import_osm(osm_path: Path, out_dir: Path) -> Path:
@@ -74,9 +74,9 @@ def random_trips(network: Path, out_dir: Path, period_s: float, seed: int, end_s
             sys.executable,
             str(Path(sumo.SUMO_HOME) / "tools" / "randomTrips.py"),
             "--net-file",
-            str(network),
+            str(network.resolve()),
             "--output-trip-file",
-            str(trips),
+            str(trips.resolve()),
             "--begin",
             "0",
             "--end",
@@ -92,7 +92,8 @@ def random_trips(network: Path, out_dir: Path, period_s: float, seed: int, end_s
             "--validate",
             "--seed",
             str(seed),
-        ]
+        ],
+        cwd=out_dir,  # duarouter's validation leaves routes.rou.xml in the working folder
     )
     return trips
 
