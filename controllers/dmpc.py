@@ -18,6 +18,7 @@ import scipy.sparse as sp
 from controllers.dynamics import LinearModel, discretize_zoh, follower_model, prediction_matrices
 from controllers.fuel import accel_at_power_mps2
 from controllers.interface import (
+    FALLBACK_INJECTED,
     SOFT_VIOLATION_TOL_M,
     STATUS_FALLBACK,
     STATUS_OK,
@@ -26,8 +27,15 @@ from controllers.interface import (
     Observation,
     Plan,
 )
-from controllers.params import DmpcParams, FuelParams, VehicleParams
+from controllers.params import (
+    ActuationLimits,
+    DmpcParams,
+    FuelParams,
+    SolverFaultParams,
+    VehicleParams,
+)
 from controllers.road import RoadProfile, positions_ahead_m
+from controllers.solver_faults import FailureCounter, FaultInjector
 
 SLACK_QUADRATIC_WEIGHT = 1000.0
 """Quadratic weight on the spacing slack, beside the exact L1 penalty: it does not change the
@@ -76,23 +84,25 @@ class QpKernel:
 
     def solve(
         self, q: np.ndarray, lower: np.ndarray, upper: np.ndarray, x_warm: np.ndarray | None
-    ) -> tuple[np.ndarray, bool, int]:
-        """Solution, whether it solved, iterations. ``lower``/``upper`` must be clipped."""
+    ) -> tuple[np.ndarray, bool, int, str]:
+        """Solution, whether it solved, iterations, OSQP's status text. ``lower``/``upper``
+        must be clipped; ``x_warm=None`` starts from OSQP's current iterate."""
         if self._raw is not None:
             self._raw.update_data_vec(q=q, l=lower, u=upper)
             if x_warm is not None:
                 self._raw.warm_start(x_warm, None)
             self._raw.solve()
             info = self._raw.info
-            x, status, iterations = np.array(self._raw.solution.x), info.status_val, info.iter
+            x = np.array(self._raw.solution.x)
         else:
             self._public.update(q=q, l=lower, u=upper)
             if x_warm is not None:
                 self._public.warm_start(x=x_warm)
             result = self._public.solve(raise_error=False)
-            x, status, iterations = result.x, result.info.status_val, result.info.iter
+            x, info = result.x, result.info
         # "Solved inaccurate" is not accepted: its iterate may break the hard bounds.
-        return x, status == osqp.SolverStatus.OSQP_SOLVED, int(iterations)
+        solved = info.status_val == osqp.SolverStatus.OSQP_SOLVED
+        return x, solved, int(info.iter), str(info.status)
 
 
 class SpacingBound(Enum):
@@ -113,6 +123,79 @@ def terminal_weight(model: LinearModel, Q: np.ndarray, input_weight: float) -> n
     return scipy.linalg.solve_discrete_are(model.A, model.B, Q, np.array([[input_weight]]))
 
 
+class GapKeepingLaw:
+    """The DMPC's cost (eq. 15-16) without its constraints, minimised in closed form.
+
+    Condensed over the horizon, the cost is U'HU/2 + (L z)'U + const in the inputs U, with
+    z = [x0, v_pred(k..k+N)] the error state and the predecessor's predicted speeds (its
+    acceleration is their interval mean). H and L are built once, and the unconstrained
+    minimiser is linear in z. With the DARE terminal weight its first input is the LQR law
+    u = -K x0 when the predecessor holds its speed, plus the optimal feedforward of the
+    predecessor's predicted speeds otherwise.
+
+    It is the DMPC's QP cost, and the fallback of the MPC controllers when a solve fails: closed
+    loop on the measured x0, the inputs clipped into the acceleration bounds (a' = (u - a)/tau
+    moves a monotonically toward a held u, so an input inside [a_min, a_max] keeps a inside).
+
+    Parameters
+    ----------
+    model : discrete error model x+ = A x + B u + D w of eq. 9 (w the predecessor's acceleration)
+    state_weights : diagonal of Q on (spacing error [m], speed error [m/s], acceleration [m/s^2])
+    input_weight : W [(m/s^2)^-2]
+    horizon_steps : N [steps]
+    limits : actuation bounds [m/s^2]
+    """
+
+    def __init__(
+        self,
+        model: LinearModel,
+        state_weights: tuple[float, float, float],
+        input_weight: float,
+        horizon_steps: int,
+        limits: ActuationLimits,
+    ) -> None:
+        N = horizon_steps
+        self.limits = limits
+        self.Q = np.diag(state_weights)
+        self.terminal_Q = terminal_weight(model, self.Q, input_weight)
+        self.prediction = prediction_matrices(model, N)
+        Gamma = self.prediction.Gamma
+        stage_weights = [self.Q] * (N - 1) + [self.Q + self.terminal_Q]
+        Qbar = scipy.linalg.block_diag(*stage_weights)
+        self.hessian = 2.0 * (Gamma.T @ Qbar @ Gamma + input_weight * np.eye(N))
+        """H [(m/s^2)^-2]."""
+        # The states with U = 0 are affine in z; the disturbance is diff(speeds) / Ts.
+        differences = (np.eye(N + 1, k=1) - np.eye(N + 1))[:N] / model.sample_time_s
+        self.free_map = np.hstack([self.prediction.Phi, self.prediction.Lambda @ differences])
+        """Free response: the stacked states x_{k+1}..x_{k+N} with U = 0 are free_map @ z."""
+        self.linear_map = 2.0 * Gamma.T @ Qbar @ self.free_map
+        """L: the linear cost of U is linear_map @ z."""
+        self._minimiser = -np.linalg.solve(self.hessian, self.linear_map)
+        B, A, P = model.B, model.A, self.terminal_Q
+        self.gain = np.linalg.solve(input_weight + B.T @ P @ B, B.T @ P @ A)[0]
+        """The LQR gain K of the DARE, shape (3,)."""
+
+    def inputs(
+        self,
+        state: np.ndarray,
+        predecessor_speeds_mps: np.ndarray,
+        accel_max_mps2: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """Inputs u_k..u_{k+N-1} [m/s^2] clipped to [a_min, a_max] (and ``accel_max_mps2``).
+
+        Parameters
+        ----------
+        state : error state x_k [m, m/s, m/s^2]
+        predecessor_speeds_mps : the predecessor's predicted speeds at k..k+N [m/s]
+        accel_max_mps2 : upper acceleration bounds per step (the engine), shape (N,) or None
+        """
+        u = self._minimiser @ np.concatenate([state, predecessor_speeds_mps])
+        upper = self.limits.a_max_mps2
+        if accel_max_mps2 is not None:
+            upper = np.minimum(accel_max_mps2, upper)
+        return np.minimum(np.maximum(u, self.limits.a_min_mps2), upper)
+
+
 class DmpcFollower:
     """Local MPC of one truck keeping a constant gap to its predecessor (eq. 15-18).
 
@@ -124,6 +207,9 @@ class DmpcFollower:
     road : the route's grade, for the engine's power limit (None: a level road)
     fuel : the fuel model's resistance terms, for the power limit
     drag_coeff : the truck's drag coefficient at its desired gap, for the power limit [-]
+    solver_faults : forced solver failures (None: none)
+    fault_stream : (truck index in the platoon, controller of the truck): the stream of forced
+        failures
     """
 
     def __init__(
@@ -136,6 +222,8 @@ class DmpcFollower:
         road: RoadProfile | None = None,
         fuel: FuelParams | None = None,
         drag_coeff: float | None = None,
+        solver_faults: SolverFaultParams | None = None,
+        fault_stream: tuple[int, ...] = (0, 0),
     ) -> None:
         self.params = params or DmpcParams()
         self.vehicle = vehicle or VehicleParams()
@@ -148,22 +236,20 @@ class DmpcFollower:
         self.model = discretize_zoh(
             follower_model(self.vehicle.tau_s, p.time_headway_s), p.sample_time_s
         )
-        self.Q = np.diag(p.state_weights)
-        self.terminal_Q = terminal_weight(self.model, self.Q, p.input_weight)
-        self.prediction = prediction_matrices(self.model, N)
+        # The QP's cost, and the fallback law when a solve fails.
+        self.law = GapKeepingLaw(self.model, p.state_weights, p.input_weight, N, p.limits)
+        self.Q = self.law.Q
+        self.terminal_Q = self.law.terminal_Q
+        self.prediction = self.law.prediction
+        self._faults = FaultInjector(solver_faults, fault_stream)
+        self._failures = FailureCounter()
         Gamma = self.prediction.Gamma
-
-        stage_weights = [self.Q] * (N - 1) + [self.Q + self.terminal_Q]
-        self._Qbar = scipy.linalg.block_diag(*stage_weights)
-        hessian_u = 2.0 * (Gamma.T @ self._Qbar @ Gamma + p.input_weight * np.eye(N))
+        hessian_u = self.law.hessian
         # Everything a step needs from (x0, predecessor speeds) is affine in them: one product
         # gives the linear cost, the acceleration and spacing-error offsets, and the free
-        # response. The disturbance is the interval-mean acceleration diff(speeds) / Ts.
-        differences = (np.eye(N + 1, k=1) - np.eye(N + 1))[:N] / p.sample_time_s
-        free_map = np.hstack([self.prediction.Phi, self.prediction.Lambda @ differences])
-        self._affine = np.vstack(
-            [2.0 * Gamma.T @ self._Qbar @ free_map, free_map[2::3], free_map[0::3], free_map]
-        )
+        # response.
+        free_map = self.law.free_map
+        self._affine = np.vstack([self.law.linear_map, free_map[2::3], free_map[0::3], free_map])
         self._affine_input = np.empty(N + 4)
         self._warm = np.zeros(2 * N)
         self._product = np.empty(self._affine.shape[0])
@@ -215,6 +301,8 @@ class DmpcFollower:
 
     def reset(self) -> None:
         self._predecessor_error_peak_m = 0.0
+        self._faults.reset()
+        self._failures.reset()
         self.forget_plan()
 
     def forget_plan(self) -> None:
@@ -306,17 +394,26 @@ class DmpcFollower:
             warm = self._warm  # the shifted previous inputs; the slacks stay 0
             warm[: N - 1] = self._previous_u[1:]
             warm[N - 1] = self._previous_u[-1]
-        x, solved, iterations = self._qp.solve(self._q, lo, hi, warm)
+        if self._faults.inject():
+            solved, iterations, reason = False, 0, FALLBACK_INJECTED
+        else:
+            x, solved, iterations, reason = self._qp.solve(self._q, lo, hi, warm)
 
         if solved:
             # np.minimum/np.maximum: np.clip costs several microseconds on short arrays.
             u = np.minimum(np.maximum(x[:N], p.limits.u_min_mps2), p.limits.u_max_mps2)
             violation = float(max(0.0, x[N:].max()))
             status = STATUS_SOFTENED if violation > SOFT_VIOLATION_TOL_M else STATUS_OK
+            reason = ""
+            self._previous_u = u
         else:
-            u = self._fallback_inputs(x0)
+            u = self.law.inputs(x0, predecessor_speeds, engine)
             violation, status = math.nan, STATUS_FALLBACK
-        self._previous_u = u
+            # Never warm-start from a fallback, nor from the failed iterate: the next solve
+            # starts cold.
+            self._previous_u = None
+            self._qp.reset()
+        failures = self._failures.record(not solved)
         plan = self._plan(x0, u, free, predecessor_speeds)
         self._previous_speeds = plan.speed_mps
         if not solved:
@@ -335,23 +432,9 @@ class DmpcFollower:
             violation,
             iterations,
             {"spacing_error_bounds_m": (error_min, error_max)},
+            reason,
+            failures,
         )
-
-    def _fallback_inputs(self, x0: np.ndarray) -> np.ndarray:
-        """Shifted previous plan, else the unconstrained LQR law.
-
-        Clipped to the acceleration bounds: a' = (u - a)/tau moves a monotonically toward a
-        held u, so an input inside [a_min, a_max] keeps a inside too.
-        """
-        N, lim = self.params.horizon_steps, self.params.limits
-        if self._previous_u is not None:
-            u = np.concatenate([self._previous_u[1:], self._previous_u[-1:]])
-        else:
-            R = np.array([[self.params.input_weight]])
-            B, A, P = self.model.B, self.model.A, self.terminal_Q
-            gain = np.linalg.solve(R + B.T @ P @ B, B.T @ P @ A)
-            u = np.full(N, -(gain @ x0)[0])
-        return np.clip(u, lim.a_min_mps2, lim.a_max_mps2)
 
     def _plan(
         self, x0: np.ndarray, u: np.ndarray, free: np.ndarray, predecessor_speeds: np.ndarray

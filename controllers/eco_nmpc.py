@@ -14,14 +14,17 @@ import time
 import casadi as ca
 import numpy as np
 
+from controllers.dmpc import GapKeepingLaw
 from controllers.dynamics import (
     PredictionMatrices,
     discretize_zoh,
+    follower_model,
     leader_model,
     prediction_matrices,
 )
 from controllers.fuel import accel_at_power_mps2, fuel_polynomial_lps, tractive_power_kw
 from controllers.interface import (
+    FALLBACK_INJECTED,
     SOFT_VIOLATION_TOL_M,
     STATUS_FALLBACK,
     STATUS_OK,
@@ -39,10 +42,12 @@ from controllers.leader_solvers import (
 from controllers.params import (
     EcoNmpcParams,
     FuelParams,
+    SolverFaultParams,
     UnconnectedFollowingParams,
     VehicleParams,
 )
 from controllers.road import RoadProfile, positions_ahead_m
+from controllers.solver_faults import FailureCounter, FaultInjector
 
 MILLILITRES_PER_LITRE = 1000.0
 """The cost is in mL: fuel rates in L/s are ~1e-3, too small for solver tolerances."""
@@ -108,6 +113,13 @@ class EcoNmpcLeader:
     unconnected : the spacing policy behind a predecessor without V2V (a vehicle that cut in,
         a stop point): gap - time gap x speed within [standstill gap, standstill gap + eq. 14's
         band width] instead of eq. 14's gap bounds
+    solver_faults : forced solver failures (None: none)
+    fault_stream : (truck index in the platoon, controller of the truck): the stream of forced
+        failures
+
+    When a solve fails, the command comes from the unconstrained DMPC law (``GapKeepingLaw``) of
+    a follower of the HDV at the middle of [gap_min, gap_max], or at the ``unconnected`` time gap
+    behind a vehicle without V2V.
     """
 
     def __init__(
@@ -118,6 +130,8 @@ class EcoNmpcLeader:
         solver: str | None = None,
         road: RoadProfile | None = None,
         unconnected: UnconnectedFollowingParams | None = None,
+        solver_faults: SolverFaultParams | None = None,
+        fault_stream: tuple[int, ...] = (0, 0),
     ) -> None:
         self.params = params or EcoNmpcParams()
         self.vehicle = vehicle or VehicleParams()
@@ -129,6 +143,10 @@ class EcoNmpcLeader:
         solver = solver or p.solver
         self.model = discretize_zoh(leader_model(self.vehicle.tau_s), p.sample_time_s)
         self.prediction = prediction_matrices(self.model, N)
+        self.fallback_connected = self._fallback_law(0.0)
+        self.fallback_unconnected = self._fallback_law(self.unconnected.time_gap_s)
+        self._faults = FaultInjector(solver_faults, fault_stream)
+        self._failures = FailureCounter()
 
         nlp = leader_nlp(self.params, self.fuel, self.prediction)
         self.solver_name = solver
@@ -170,13 +188,23 @@ class EcoNmpcLeader:
             self._solver(x0=np.zeros(4 * N), p=warm_up, **bounds)
         self.reset()
 
+    def _fallback_law(self, time_gap_s: float) -> GapKeepingLaw:
+        """LQR on the gap error to the HDV (the follower error model of eq. 8, the HDV as the
+        predecessor) with the spacing policy gap = d + h v."""
+        p = self.params
+        model = discretize_zoh(follower_model(self.vehicle.tau_s, time_gap_s), p.sample_time_s)
+        return GapKeepingLaw(
+            model, p.fallback_state_weights, p.fallback_input_weight, p.horizon_steps, p.limits
+        )
+
     def reset(self) -> None:
+        self._faults.reset()
+        self._failures.reset()
         self.forget_plan()
 
     def forget_plan(self) -> None:
         self._solver.reset()
         self._warm: dict | None = None
-        self._previous_u: np.ndarray | None = None
         self._previous_speeds: np.ndarray | None = None
 
     def state(self, observation: Observation) -> np.ndarray:
@@ -290,25 +318,31 @@ class EcoNmpcLeader:
         parameters[3 : 3 + N] = predecessor_speed
         parameters[3 + N] = 0.0 if observation.connected else self.unconnected.time_gap_s
         parameters[4 + N :] = grade
-        guess = self._initial_guess(x0, parameters)
-        result = self._solver(p=parameters, **bounds, **guess)
-        stats = self._solver.stats()
-        solution = np.asarray(result["x"]).ravel()
-        if self._converged(stats, result, solution):
+        stats: dict = {}
+        if self._faults.inject():
+            solved, reason = False, FALLBACK_INJECTED
+        else:
+            guess = self._initial_guess(x0, parameters)
+            result = self._solver(p=parameters, **bounds, **guess)
+            stats = self._solver.stats()
+            solution = np.asarray(result["x"]).ravel()
+            solved = self._converged(stats, result, solution)
+            reason = "" if solved else str(stats.get("return_status") or "unknown")
+        if solved:
             # Primal warm start only: sqpmethod tests convergence with the multipliers it is
             # given, and shifted ones can declare a new problem solved at iteration 0.
             self._warm = {"x": solution}
             u = np.clip(solution[:N], lim.u_min_mps2, lim.u_max_mps2)
             violation = float(solution[2 * N :].max(initial=0.0))
             status = STATUS_SOFTENED if violation > SOFT_VIOLATION_TOL_M else STATUS_OK
+            fuel_ml = float(result["f"])
         else:
-            # Never warm-start the next solve from a failed one.
+            # Never warm-start the next solve from a failed one, nor from the fallback.
             self._warm = None
             self._solver.reset()
-            u = self._fallback_inputs(x0, predecessor_speed)
+            u = self._fallback_inputs(observation, accel_max)
             violation = float(self._feasible_slacks(u, parameters)[2 * N :].max(initial=0.0))
-            status = STATUS_FALLBACK
-        self._previous_u = u
+            status, fuel_ml = STATUS_FALLBACK, math.nan
         plan = self._plan(x0, u, parameters)
         self._previous_speeds = plan.speed_mps
         return Command(
@@ -318,10 +352,9 @@ class EcoNmpcLeader:
             time.perf_counter() - started,
             violation,
             int(stats.get("iter_count", 0)),
-            {
-                "return_status": stats.get("return_status", ""),
-                "fuel_ml": float(result["f"]) if status != STATUS_FALLBACK else math.nan,
-            },
+            {"return_status": stats.get("return_status", ""), "fuel_ml": fuel_ml},
+            reason,
+            self._failures.record(not solved),
         )
 
     def _converged(self, stats: dict, result: dict, solution: np.ndarray) -> bool:
@@ -342,14 +375,27 @@ class EcoNmpcLeader:
             and np.all(solution <= self._ubx + tol)
         )
 
-    def _fallback_inputs(self, x0: np.ndarray, hdv_speed: np.ndarray) -> np.ndarray:
-        """Shifted previous inputs, else a gap-keeping law toward mid-range, clipped."""
-        lim, N, p = self.params.limits, self.params.horizon_steps, self.params
-        if self._previous_u is not None:
-            return np.concatenate([self._previous_u[1:], self._previous_u[-1:]])
-        gap_target = 0.5 * (p.gap_min_m + p.gap_max_m)
-        u = 0.2 * (x0[0] - gap_target) + 0.8 * (hdv_speed[0] - x0[1]) - 0.5 * x0[2]
-        return np.full(N, float(np.clip(u, lim.a_min_mps2, lim.a_max_mps2)))
+    def _fallback_inputs(self, observation: Observation, accel_max: np.ndarray) -> np.ndarray:
+        """The gap-keeping law on this instant's measurements, in closed loop over the horizon.
+
+        Behind the HDV it steers the gap to the middle of [gap_min, gap_max] (as far from both
+        bounds as it can be), taking the HDV's acceleration from the preview; behind a vehicle
+        without V2V it keeps the ``unconnected`` time gap, the predecessor assumed at its speed.
+        """
+        p, N = self.params, self.params.horizon_steps
+        speed_error = observation.predecessor_speed_mps - observation.speed_mps
+        if observation.connected:
+            law = self.fallback_connected
+            gap_error = observation.gap_m - 0.5 * (p.gap_min_m + p.gap_max_m)
+        else:
+            law = self.fallback_unconnected
+            gap_error = (
+                observation.gap_m
+                - self.unconnected.standstill_gap_m
+                - self.unconnected.time_gap_s * observation.speed_mps
+            )
+        state = np.array([gap_error, speed_error, observation.accel_mps2])
+        return law.inputs(state, observation.predecessor_speed_profile(N), accel_max)
 
     def _plan(self, x0: np.ndarray, u: np.ndarray, parameters: np.ndarray) -> Plan:
         future = self._predicted_states(u, parameters)

@@ -19,6 +19,8 @@ STATUS_SOFTENED = "softened"
 """Solved, but a softened state constraint is violated (see ``constraint_violation_m``)."""
 STATUS_FALLBACK = "fallback"
 """The solver failed; the command comes from the fallback law. Counts as a solver failure."""
+FALLBACK_INJECTED = "injected"
+"""``Command.fallback_reason`` of a failure forced by ``SolverFaultParams`` (no solve was run)."""
 
 SOFT_VIOLATION_TOL_M = 1e-3
 """Violations below this [m or m/s] are solver tolerance, not a softened constraint."""
@@ -106,6 +108,13 @@ class Command:
     """Solver iterations (SQP iterations or QP iterations)."""
     info: dict = field(default_factory=dict)
     """Solver-specific diagnostics."""
+    fallback_reason: str = ""
+    """Why the command comes from the fallback law (``STATUS_FALLBACK``): the solver's own status
+    (OSQP's, e.g. ``maximum iterations reached``; CasADi's ``return_status``, e.g.
+    ``Maximum_Iterations_Exceeded``), or ``FALLBACK_INJECTED``. Empty when the solver succeeded."""
+    consecutive_failures: int = 0
+    """Control instants in a row, this one included, at which this controller fell back [-]; 0
+    when it solved."""
 
 
 class Controller(Protocol):

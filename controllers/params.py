@@ -227,6 +227,26 @@ LEADER_SOLVERS = (
 
 
 @dataclass(frozen=True)
+class SolverFaultParams:
+    """Forced solver failures, to study the fallback law (``--solver-fault-rate``). Every
+    controller with a solver (the Eco-NMPC, the DMPC) fails each solve with this probability,
+    from its own seeded stream, and drives that control period on its fallback law."""
+
+    failure_rate: float = 0.0
+    """Probability that a solve is forced to fail [-], 0 <= P <= 1; 0: no failure is forced."""
+    seed: int = 0
+    """Seed of the forced failures [-]; a run sets it to its scenario's seed (``--seed``)."""
+
+    def __post_init__(self) -> None:
+        _require_finite(self)
+        _require(
+            0.0 <= self.failure_rate <= 1.0,
+            "SolverFaultParams.failure_rate (--solver-fault-rate) must be in [0, 1], "
+            f"got {self.failure_rate!r}",
+        )
+
+
+@dataclass(frozen=True)
 class EcoNmpcParams:
     """Leader Eco-NMPC of eq. 14 (Table II)."""
 
@@ -262,11 +282,26 @@ class EcoNmpcParams:
     """Weight on u^2 added to the fuel cost [mL per (m/s^2)^2 per step]. OPEN CHOICE: eq. 14 is
     flat wherever P <= 0 (every coasting plan burns psi_0), so its minimiser is not unique; this
     picks the smoothest one and changes the fuel by far less than 0.1 %."""
+    fallback_state_weights: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    """Q of the LQR fallback law used when the solver fails, on (gap error [m], speed error
+    [m/s], acceleration [m/s^2]). OPEN CHOICE: the DMPC's beta_1..3 (Table II)."""
+    fallback_input_weight: float = 2.0
+    """W of the LQR fallback law [(m/s^2)^-2]. OPEN CHOICE: the DMPC's W (Table II)."""
 
     def __post_init__(self) -> None:
         _require_finite(self)
         _require_positive(
-            self, "sample_time_s", "horizon_steps", "state_violation_penalty", "max_sqp_iterations"
+            self,
+            "sample_time_s",
+            "horizon_steps",
+            "state_violation_penalty",
+            "max_sqp_iterations",
+            "fallback_input_weight",
+        )
+        _require(
+            len(self.fallback_state_weights) == 3
+            and all(w > 0 for w in self.fallback_state_weights),
+            "EcoNmpcParams.fallback_state_weights must be three positive numbers",
         )
         _require_ordered(self, "gap_min_m", "gap_max_m")
         _require_ordered(self, "speed_min_mps", "speed_max_mps")

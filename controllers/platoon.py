@@ -29,6 +29,7 @@ from controllers.params import (
     FuelParams,
     IdmParams,
     SafetyParams,
+    SolverFaultParams,
     UnconnectedFollowingParams,
     VehicleParams,
 )
@@ -178,6 +179,8 @@ class PlatoonParams:
     idm: IdmParams = field(default_factory=IdmParams)
     unconnected: UnconnectedFollowingParams = field(default_factory=UnconnectedFollowingParams)
     safety: SafetyParams = field(default_factory=SafetyParams)
+    solver_faults: SolverFaultParams = field(default_factory=SolverFaultParams)
+    """Forced solver failures of the Eco-NMPC and DMPC controllers (none by default)."""
 
     def __post_init__(self) -> None:
         periods = {self.eco.sample_time_s, self.dmpc.sample_time_s, self.idm.sample_time_s}
@@ -200,12 +203,23 @@ def _dmpc_truck(
 ) -> TruckControl:
     drag = float(drag_coefficient(position, params.dmpc.desired_gap_m, params.fuel))
     common = dict(vehicle=params.vehicle, road=road, fuel=params.fuel)
+    # Forced failures: each controller of each truck draws from its own stream.
+    faults = params.solver_faults
     return TruckControl(
-        DmpcFollower(params.dmpc, spacing_bound=bound, drag_coeff=drag, **common),
+        DmpcFollower(
+            params.dmpc,
+            spacing_bound=bound,
+            drag_coeff=drag,
+            solver_faults=faults,
+            fault_stream=(position, 0),
+            **common,
+        ),
         DmpcFollower(
             params.unconnected_dmpc(),
             spacing_bound=SpacingBound.FIRST_FOLLOWER,
             drag_coeff=params.fuel.nominal_drag_coeff,
+            solver_faults=faults,
+            fault_stream=(position, 1),
             **common,
         ),
     )
@@ -220,7 +234,13 @@ def _dmpc_followers(
 
 def _eco(params: PlatoonParams, n_trucks: int, road: RoadProfile | None) -> PlatoonController:
     leader = EcoNmpcLeader(
-        params.eco, params.vehicle, params.fuel, road=road, unconnected=params.unconnected
+        params.eco,
+        params.vehicle,
+        params.fuel,
+        road=road,
+        unconnected=params.unconnected,
+        solver_faults=params.solver_faults,
+        fault_stream=(0, 0),
     )
     return PlatoonController(
         [TruckControl(leader, leader), *_dmpc_followers(params, n_trucks - 1, road)],

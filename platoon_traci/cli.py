@@ -9,7 +9,7 @@ from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
 
-from controllers.params import DmpcParams, VehicleParams
+from controllers.params import DmpcParams, SolverFaultParams, VehicleParams
 from controllers.platoon import STRATEGIES, PlatoonParams
 from platoon_traci import experiments
 from platoon_traci.cycle import InputError
@@ -160,6 +160,14 @@ def add_scenario_arguments(parser: argparse.ArgumentParser, *, with_gap: bool = 
         "speed preview (the paper does not say which)",
     )
     parser.add_argument(
+        "--solver-fault-rate",
+        type=float,
+        default=SolverFaultParams().failure_rate,
+        metavar="P",
+        help="probability that each solve of the Eco-NMPC and DMPC controllers is forced to "
+        "fail (the truck then drives on its fallback law), drawn from --seed",
+    )
+    parser.add_argument(
         "--world",
         choices=WORLDS,
         default="sumo",
@@ -270,6 +278,7 @@ def controllers_from_args(args: argparse.Namespace) -> PlatoonParams:
         dmpc=replace(
             base.dmpc, desired_gap_m=gap, use_hdv_preview=not getattr(args, "no_hdv_preview", False)
         ),
+        solver_faults=_checked(SolverFaultParams, failure_rate=args.solver_fault_rate),
     )
 
 

@@ -39,6 +39,7 @@ from controllers.platoon import (
     spacing_error_m,
 )
 from controllers.safety import safe_speed_mps
+from controllers.solver_faults import FallbackTally
 from platoon_traci import following, lanes
 from platoon_traci.cycle import DriveCycle
 from platoon_traci.lanes import LaneChangeParams
@@ -61,7 +62,7 @@ class LoopResult:
     events: EventLog
     steps: int
     truncated: bool
-    solver_failures: int
+    fallbacks: FallbackTally
     constraint_violation_max_m: float
     gap_mismatches: int
     wall_time_s: float
@@ -139,7 +140,7 @@ def run_loop(
     previous_lanes: list[tuple[str, int]] | None = None
     safety_episodes, sumo_episodes = _Episodes(n_trucks), _Episodes(n_trucks)
     fallback_episodes = _Episodes(n_trucks)
-    failures, violation_max, mismatches = 0, 0.0, 0
+    fallbacks, violation_max, mismatches = FallbackTally(), 0.0, 0
     safety_steps = sumo_steps = 0
     foreign_steps = [0] * n_trucks
     truncated = False
@@ -219,11 +220,9 @@ def run_loop(
                 held_u[k] = command.u_mps2
                 solve_ms[k] = 1e3 * command.solve_time_s
                 status[k] = command.status
-                fell_back = command.status == STATUS_FALLBACK
-                failures += fell_back
-                if fallback_episodes.update(k, fell_back):
-                    reason = command.info.get("return_status", "")
-                    events.add(t, ids[k + 1], "solver_fallback", str(reason))
+                fallbacks.add(command)
+                if fallback_episodes.update(k, command.status == STATUS_FALLBACK):
+                    events.add(t, ids[k + 1], "solver_fallback", command.fallback_reason)
                 if math.isfinite(command.constraint_violation_m):
                     violation_max = max(violation_max, command.constraint_violation_m)
 
@@ -318,7 +317,7 @@ def run_loop(
         events,
         step,
         truncated,
-        failures,
+        fallbacks,
         violation_max,
         mismatches,
         time.perf_counter() - started,

@@ -53,6 +53,11 @@ def with_idm_cruise_speed(params: PlatoonParams, cycle: DriveCycle) -> PlatoonPa
     return replace(params, idm=replace(params.idm, desired_speed_mps=cycle.max_speed_mps))
 
 
+def with_run_seed(params: PlatoonParams, scenario: ScenarioParams) -> PlatoonParams:
+    """Forced solver failures draw from the run's seed: a rerun fails at the same instants."""
+    return replace(params, solver_faults=replace(params.solver_faults, seed=scenario.seed))
+
+
 def make_world(world_kind: str, scenario: ScenarioParams, params: PlatoonParams) -> World:
     """The SUMO world on the scenario's network and route, or the ideal road."""
     lengths = [scenario.hdv_length_m] + [params.vehicle.length_m] * scenario.n_trucks
@@ -135,7 +140,7 @@ def run_scenario(
     if world_kind not in WORLDS:
         raise InputError(f"unknown world {world_kind!r}; choose one of {', '.join(WORLDS)}")
     cycle = DriveCycle.from_csv(scenario.cycle_path)
-    params = with_idm_cruise_speed(params, cycle)
+    params = with_run_seed(with_idm_cruise_speed(params, cycle), scenario)
     try:
         steps_per_control(params.dmpc.sample_time_s, scenario.step_length_s)
     except ValueError as exc:
@@ -188,7 +193,9 @@ def run_scenario(
         **summarize(frame),
         "collisions": collisions,
         "teleports": teleports,
-        "solver_failures": result.solver_failures,
+        "solver_failures": result.fallbacks.failures,
+        "solver_failures_consecutive_max": result.fallbacks.consecutive_max,
+        "solver_faults_injected": result.fallbacks.injected,
         "constraint_violation_max_m": result.constraint_violation_max_m,
         "gap_cross_check_mismatches": result.gap_mismatches,
         "lane_changes": events.count("lane_change"),
