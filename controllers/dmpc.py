@@ -129,9 +129,9 @@ class GapKeepingLaw:
     Condensed over the horizon, the cost is U'HU/2 + (L z)'U + const in the inputs U, with
     z = [x0, v_pred(k..k+N)] the error state and the predecessor's predicted speeds (its
     acceleration is their interval mean). H and L are built once, and the unconstrained
-    minimiser is linear in z. With the DARE terminal weight its first input is the LQR law
-    u = -K x0 when the predecessor holds its speed, plus the optimal feedforward of the
-    predecessor's predicted speeds otherwise.
+    minimiser is linear in z: its first input is the finite-horizon LQR law u = -K x0 (K within
+    1e-4 of the DARE's infinite-horizon gain) when the predecessor holds its speed, plus the
+    optimal feedforward of the predecessor's predicted speeds otherwise.
 
     It is the DMPC's QP cost, and the fallback of the MPC controllers when a solve fails: closed
     loop on the measured x0, the inputs clipped into the acceleration bounds (a' = (u - a)/tau
@@ -171,9 +171,8 @@ class GapKeepingLaw:
         self.linear_map = 2.0 * Gamma.T @ Qbar @ self.free_map
         """L: the linear cost of U is linear_map @ z."""
         self._minimiser = -np.linalg.solve(self.hessian, self.linear_map)
-        B, A, P = model.B, model.A, self.terminal_Q
-        self.gain = np.linalg.solve(input_weight + B.T @ P @ B, B.T @ P @ A)[0]
-        """The LQR gain K of the DARE, shape (3,)."""
+        self.gain = -self._minimiser[0, :3]
+        """K of the first input u_k = -K x_k + (feedforward), shape (3,)."""
 
     def inputs(
         self,

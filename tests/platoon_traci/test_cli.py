@@ -59,6 +59,7 @@ def bad_inputs(tmp: Path) -> dict[str, list[str]]:
         "missing traffic file": ["--traffic", str(tmp / "none.rou.xml")],
         "negative gap": ["--gap", "-1"],
         "zero duration": ["--duration", "0"],
+        "solver fault rate above 1": ["--solver-fault-rate", "1.5"],
         "unknown strategy": ["--strategy", "cruise"],
     }
 

@@ -1,0 +1,128 @@
+"""Forced solver failures: seeded streams, counters, the tally a run reports, the wiring."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from controllers.dmpc import DmpcFollower
+from controllers.eco_nmpc import EcoNmpcLeader
+from controllers.interface import FALLBACK_INJECTED, STATUS_FALLBACK, STATUS_OK, Command, Plan
+from controllers.params import SolverFaultParams
+from controllers.platoon import PlatoonParams, TruckMeasurement, build_platoon
+from controllers.solver_faults import FailureCounter, FallbackTally, FaultInjector
+
+
+def draws(injector: FaultInjector, n: int) -> list[bool]:
+    return [injector.inject() for _ in range(n)]
+
+
+def test_the_same_seed_and_stream_fail_at_the_same_solves():
+    params = SolverFaultParams(failure_rate=0.3, seed=7)
+    assert draws(FaultInjector(params, 2), 200) == draws(FaultInjector(params, 2), 200)
+
+
+def test_streams_and_seeds_are_independent():
+    params = SolverFaultParams(failure_rate=0.5, seed=7)
+    reference = draws(FaultInjector(params, 0), 200)
+    assert draws(FaultInjector(params, 1), 200) != reference
+    assert draws(FaultInjector(SolverFaultParams(0.5, 8), 0), 200) != reference
+
+
+def test_reset_restarts_the_stream():
+    injector = FaultInjector(SolverFaultParams(failure_rate=0.5, seed=1))
+    first = draws(injector, 50)
+    injector.reset()
+    assert draws(injector, 50) == first
+
+
+@pytest.mark.parametrize("rate", [0.1, 0.5, 0.9])
+def test_the_failure_frequency_is_the_rate(rate):
+    n = 20_000
+    frequency = np.mean(draws(FaultInjector(SolverFaultParams(rate, 11)), n))
+    # Binomial standard deviation sqrt(p (1 - p) / n) <= 0.0036; 5 sigma.
+    assert frequency == pytest.approx(rate, abs=5 * math.sqrt(rate * (1 - rate) / n))
+
+
+def test_rates_zero_and_one():
+    assert not any(draws(FaultInjector(SolverFaultParams(0.0, 3)), 500))
+    assert all(draws(FaultInjector(SolverFaultParams(1.0, 3)), 500))
+
+
+@pytest.mark.parametrize("rate", [-0.1, 1.5, math.nan, math.inf])
+def test_the_rate_must_be_a_probability(rate):
+    with pytest.raises(ValueError, match="failure_rate"):
+        SolverFaultParams(failure_rate=rate)
+
+
+def test_the_counter_counts_failures_in_a_row():
+    counter = FailureCounter()
+    sequence = [True, True, False, True, True, True, False, False, True]
+    assert [counter.record(f) for f in sequence] == [1, 2, 0, 1, 2, 3, 0, 0, 1]
+    counter.reset()
+    assert counter.record(True) == 1
+
+
+def _command(status: str, reason: str = "", consecutive: int = 0) -> Command:
+    plan = Plan(np.zeros(1), np.zeros(2), np.zeros(2), np.zeros(2))
+    return Command(0.0, plan, status, fallback_reason=reason, consecutive_failures=consecutive)
+
+
+def test_the_tally_counts_failures_injections_and_the_longest_run():
+    tally = FallbackTally()
+    for command in [
+        _command(STATUS_OK),
+        _command(STATUS_FALLBACK, FALLBACK_INJECTED, 1),
+        _command(STATUS_FALLBACK, "maximum iterations reached", 2),
+        _command(STATUS_FALLBACK, FALLBACK_INJECTED, 3),
+        _command(STATUS_OK),
+        _command(STATUS_FALLBACK, FALLBACK_INJECTED, 1),
+    ]:
+        tally.add(command)
+    assert (tally.failures, tally.injected, tally.consecutive_max) == (4, 3, 3)
+
+
+# --- the platoon -----------------------------------------------------------------------------
+
+
+def _step_platoon(platoon, steps: int) -> list[list[Command]]:
+    measurements = [TruckMeasurement(5.0, 20.0, 0.0, 20.0)] * len(platoon)
+    preview = np.full(11, 20.0)
+    return [platoon.step(measurements, preview) for _ in range(steps)]
+
+
+@pytest.mark.parametrize("strategy", ["eco", "dmpc"])
+def test_build_platoon_gives_every_solver_its_own_stream(strategy):
+    params = PlatoonParams(solver_faults=SolverFaultParams(failure_rate=0.5, seed=5))
+    platoon = build_platoon(strategy, 4, params)
+    failed = np.array(
+        [[c.status == STATUS_FALLBACK for c in cs] for cs in _step_platoon(platoon, 40)]
+    )
+    for index in range(4):
+        expected = draws(FaultInjector(params.solver_faults, index), 40)
+        assert failed[:, index].tolist() == expected, f"truck {index}"
+    assert len({tuple(column) for column in failed.T}) == 4  # no two trucks fail together
+
+
+def test_the_leader_and_the_followers_are_built_with_the_fault_params():
+    params = PlatoonParams(solver_faults=SolverFaultParams(failure_rate=1.0))
+    leader, *followers = build_platoon("eco", 3, params).controllers
+    assert isinstance(leader, EcoNmpcLeader)
+    assert all(isinstance(f, DmpcFollower) for f in followers)
+    commands = _step_platoon(build_platoon("eco", 3, params), 3)
+    assert [c.consecutive_failures for c in commands[-1]] == [3, 3, 3]
+    assert {c.fallback_reason for cs in commands for c in cs} == {FALLBACK_INJECTED}
+
+
+def test_idm_drivers_have_no_solver_to_fail():
+    params = PlatoonParams(solver_faults=SolverFaultParams(failure_rate=1.0))
+    commands = _step_platoon(build_platoon("idm", 3, params), 3)
+    assert all(c.status == STATUS_OK and c.consecutive_failures == 0 for cs in commands for c in cs)
+
+
+def test_no_faults_by_default():
+    assert PlatoonParams().solver_faults == SolverFaultParams(failure_rate=0.0)
+    commands = _step_platoon(build_platoon("eco", 4), 5)
+    assert all(c.status != STATUS_FALLBACK for cs in commands for c in cs)

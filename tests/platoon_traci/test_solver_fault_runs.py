@@ -1,0 +1,112 @@
+"""Runs with forced solver failures (--solver-fault-rate): no collision, and counts that agree
+with the trajectories."""
+
+from __future__ import annotations
+
+import itertools
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from controllers.interface import STATUS_FALLBACK
+from controllers.params import DmpcParams, SolverFaultParams
+from controllers.platoon import PlatoonParams
+from platoon_traci.cli import build_parser, controllers_from_args, main
+from platoon_traci.run import run_scenario
+from platoon_traci.scenario import ScenarioParams
+
+
+def faulty_run(out: Path, strategy: str, rate: float, world: str, duration_s: float, seed=42):
+    params = PlatoonParams(solver_faults=SolverFaultParams(failure_rate=rate))
+    outcome = run_scenario(
+        ScenarioParams(strategy=strategy, duration_s=duration_s, seed=seed),
+        params,
+        out,
+        world_kind=world,
+        quiet=True,
+    )
+    frame = pd.read_csv(out / "trajectories.csv")
+    frame["solver_status"] = frame["solver_status"].fillna("")
+    return outcome.summary, frame
+
+
+def longest_fallback_run(frame: pd.DataFrame) -> int:
+    """Largest number of consecutive control instants on the fallback of any one truck."""
+    instants = frame[(frame["index"] >= 0) & (frame["solver_status"] != "")]
+    longest = 0
+    for _, truck in instants.groupby("vehicle_id"):
+        for failed, run in itertools.groupby(truck["solver_status"] == STATUS_FALLBACK):
+            if failed:
+                longest = max(longest, len(list(run)))
+    return longest
+
+
+def test_the_ideal_road_counts_collisions(tmp_path):
+    """Precondition of the tests below: the DMPC leader without the HDV preview runs into the
+    HDV in US06's first hard braking (35 s), so a count of 0 there means something."""
+    params = PlatoonParams(dmpc=DmpcParams(use_hdv_preview=False))
+    scenario = ScenarioParams(strategy="dmpc", duration_s=60.0)
+    summary = run_scenario(scenario, params, tmp_path, world_kind="ideal", quiet=True).summary
+    assert summary["collisions"] > 0
+
+
+@pytest.mark.parametrize("strategy", ["eco", "dmpc"])
+@pytest.mark.parametrize("rate", [0.5, 1.0])
+def test_frequent_solver_failures_cause_no_collision_on_the_ideal_road(tmp_path, strategy, rate):
+    summary, frame = faulty_run(tmp_path, strategy, rate, "ideal", 120.0)
+    assert summary["collisions"] == 0
+    trucks = frame[frame["index"] >= 0]
+    assert trucks["gap_m"].min() > 2.0  # d_s - d_m: the spacing bound of follower 1 holds
+    fallbacks = int((trucks["solver_status"] == STATUS_FALLBACK).sum())
+    assert summary["solver_failures"] == summary["solver_faults_injected"] == fallbacks
+    assert summary["solver_failures_consecutive_max"] == longest_fallback_run(frame)
+    if rate == 1.0:
+        assert summary["solver_failures_consecutive_max"] == 120  # every control instant
+    else:
+        assert 2 <= summary["solver_failures_consecutive_max"] < 120
+        assert 0.4 < fallbacks / (4 * 120) < 0.6
+
+
+def test_no_fault_rate_no_fallback(tmp_path):
+    summary, _ = faulty_run(tmp_path, "eco", 0.0, "ideal", 60.0)
+    assert summary["solver_failures"] == summary["solver_faults_injected"] == 0
+    assert summary["solver_failures_consecutive_max"] == 0
+
+
+def test_the_run_seed_moves_the_failures(tmp_path):
+    _, first = faulty_run(tmp_path / "a", "dmpc", 0.3, "ideal", 30.0, seed=1)
+    _, again = faulty_run(tmp_path / "b", "dmpc", 0.3, "ideal", 30.0, seed=1)
+    _, other = faulty_run(tmp_path / "c", "dmpc", 0.3, "ideal", 30.0, seed=2)
+    status = "solver_status"
+    assert first[status].tolist() == again[status].tolist()
+    assert first[status].tolist() != other[status].tolist()
+
+
+@pytest.mark.sumo
+def test_frequent_solver_failures_cause_no_collision_in_sumo(tmp_path):
+    summary, frame = faulty_run(tmp_path, "eco", 0.5, "sumo", 60.0)
+    assert summary["collisions"] == 0 and summary["teleports"] == 0
+    assert summary["solver_faults_injected"] > 50
+    assert frame[frame["index"] >= 0]["gap_m"].min() > 2.0
+
+
+def test_the_option_reaches_the_controllers(tmp_path, capsys):
+    args = build_parser().parse_args(["run", "--solver-fault-rate", "0.25"])
+    assert controllers_from_args(args).solver_faults.failure_rate == 0.25
+    code = main(
+        [
+            "run",
+            "--world",
+            "ideal",
+            "--duration",
+            "20",
+            "--quiet",
+            "--solver-fault-rate",
+            "1",
+            "--out",
+            str(tmp_path),
+        ]
+    )
+    assert code == 0
+    assert "solver failures 80" in capsys.readouterr().out
