@@ -8,7 +8,7 @@ from __future__ import annotations
 import json
 import math
 import os
-import tempfile
+import secrets
 from collections.abc import Sequence
 from dataclasses import asdict, is_dataclass
 from pathlib import Path
@@ -231,14 +231,22 @@ def jsonable(value: Any) -> Any:
 
 
 def _atomic_write(path: Path, write: Any) -> None:
+    """Write through ``write(handle)`` to a temporary file beside ``path``, then rename it.
+
+    The temporary file is created with mode 0o666 and the kernel applies the user's umask, as
+    for any new file (``tempfile.mkstemp`` would make it 0o600); reading the umask instead would
+    mean setting it, which is not thread-safe.
+    """
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    tmp = path.parent / f".{path.name}.{secrets.token_hex(8)}.tmp"
+    # O_EXCL: never write into a file that is already there.
+    fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_CLOEXEC, 0o666)
     try:
         with os.fdopen(fd, "w", newline="") as handle:
             write(handle)
         os.replace(tmp, path)
     except BaseException:
-        Path(tmp).unlink(missing_ok=True)
+        tmp.unlink(missing_ok=True)
         raise
 
 
