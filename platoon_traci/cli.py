@@ -11,7 +11,7 @@ from pathlib import Path
 
 from controllers.params import DmpcParams, SolverFaultParams, VehicleParams
 from controllers.platoon import STRATEGIES, PlatoonParams
-from platoon_traci import experiments
+from platoon_traci import experiments, interrupts
 from platoon_traci.cycle import InputError
 from platoon_traci.run import OUTPUTS, SUMMARY, WORLDS, run_scenario
 from platoon_traci.scenario import SUMO_STRATEGY, ScenarioParams
@@ -308,9 +308,17 @@ def _print_summary(summary: dict, out_dir: Path) -> None:
 
 def cmd_run(args: argparse.Namespace) -> int:
     scenario = scenario_from_args(args, args.strategy)
-    outcome = run_scenario(
-        scenario, controllers_from_args(args), Path(args.out), args.world, quiet=args.quiet
-    )
+    with interrupts.handling_signals():
+        try:
+            outcome = run_scenario(
+                scenario, controllers_from_args(args), Path(args.out), args.world, args.quiet
+            )
+        except interrupts.Interrupted as exc:
+            if exc.detail:  # the run wrote its outputs and says how far it got
+                raise
+            raise interrupts.Interrupted(
+                exc.signal_number, "before the run wrote outputs"
+            ) from None
     if outcome.summary["truncated"]:
         print(
             f"warning: the route ended before the cycle; stopped at "
@@ -635,6 +643,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except InputError as exc:
         print(f"platoon: error: {exc}", file=sys.stderr)
         return 2
+    except interrupts.Interrupted as exc:
+        print(f"platoon: {exc}", file=sys.stderr)
+        return exc.exit_code
     except KeyboardInterrupt:
         print("platoon: interrupted; unfinished runs wrote no output", file=sys.stderr)
         return 130

@@ -71,6 +71,8 @@ class LoopResult:
     foreign_time_s: dict[str, float] = field(default_factory=dict)
     hdv_behind_cycle_max_m: float = 0.0
     hdv_behind_cycle_final_m: float = 0.0
+    interrupted: bool = False
+    """``should_stop`` ended the loop before ``n_steps``."""
 
 
 def steps_per_control(sample_time_s: float, step_length_s: float) -> int:
@@ -107,8 +109,12 @@ def run_loop(
     lane_change: LaneChangeParams | None = None,
     *,
     unsafe_without_safety_layer: bool = False,
+    should_stop: Callable[[], bool] | None = None,
 ) -> LoopResult:
-    """Drive ``world`` for ``n_steps``; ``platoon=None`` leaves the trucks to the world."""
+    """Drive ``world`` for ``n_steps``; ``platoon=None`` leaves the trucks to the world.
+
+    ``should_stop`` is asked before every step; when it answers True the loop ends there
+    (``interrupted``), with every step so far recorded."""
     started = time.perf_counter()
     dt = world.step_length_s
     ids = world.vehicle_ids
@@ -143,11 +149,14 @@ def run_loop(
     fallbacks, violation_max, mismatches = FallbackTally(), 0.0, 0
     safety_steps = sumo_steps = 0
     foreign_steps = [0] * n_trucks
-    truncated = False
+    truncated = interrupted = False
     step = 0
     # The cycle's speed at every step (the world's clock starts at 0 and advances by dt).
     cycle_speeds = cycle.speed_at(dt * np.arange(n_steps + 1)).tolist()
     for step in range(n_steps):
+        if should_stop is not None and should_stop():
+            interrupted = True
+            break
         t = world.time_s()
         snaps = world.snapshot()
         hdv = snaps[0]
@@ -326,6 +335,7 @@ def run_loop(
         foreign_time_s={ids[k + 1]: foreign_steps[k] * dt for k in range(n_trucks)},
         hdv_behind_cycle_max_m=float(behind.max(initial=0.0)),
         hdv_behind_cycle_final_m=float(behind[-1]) if behind.size else 0.0,
+        interrupted=interrupted,
     )
 
 

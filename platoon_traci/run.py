@@ -10,6 +10,7 @@ from typing import Any
 from tqdm import tqdm
 
 from controllers.platoon import PlatoonParams, build_platoon
+from platoon_traci import interrupts
 from platoon_traci.cycle import DriveCycle, InputError
 from platoon_traci.ideal_world import IdealRoad
 from platoon_traci.loop import hdv_tracking_rms_mps, run_loop, steps_per_control
@@ -136,7 +137,10 @@ def run_scenario(
     quiet: bool = False,
 ) -> RunOutcome:
     """Run one trip and write ``trajectories.csv``, ``events.csv`` and ``summary.json`` into
-    ``out_dir``."""
+    ``out_dir``.
+
+    Within ``interrupts.handling_signals()``, SIGINT or SIGTERM ends the trip at the next step;
+    the steps so far are written (``"interrupted": true``), then ``Interrupted`` is raised."""
     if world_kind not in WORLDS:
         raise InputError(f"unknown world {world_kind!r}; choose one of {', '.join(WORLDS)}")
     cycle = DriveCycle.from_csv(scenario.cycle_path)
@@ -168,16 +172,18 @@ def run_scenario(
         mininterval=0.5,
     )
     try:
-        result = run_loop(
-            world,
-            platoon,
-            cycle,
-            n_steps,
-            params,
-            scenario.route_end_margin_m,
-            on_step=lambda _: bar.update(),
-            lane_change=scenario.lane_change,
-        )
+        with interrupts.deferred():
+            result = run_loop(
+                world,
+                platoon,
+                cycle,
+                n_steps,
+                params,
+                scenario.route_end_margin_m,
+                on_step=lambda _: bar.update(),
+                lane_change=scenario.lane_change,
+                should_stop=interrupts.requested,
+            )
         collisions, teleports = world.collisions, world.teleports
         road = road_summary(world)
     finally:
@@ -189,7 +195,9 @@ def run_scenario(
     summary = {
         "config": {"scenario": scenario, "controllers": params, "world": world_kind},
         "duration_s": duration,
+        "steps": result.steps,
         "truncated": result.truncated,
+        "interrupted": result.interrupted,
         **summarize(frame),
         "collisions": collisions,
         "teleports": teleports,
@@ -212,7 +220,15 @@ def run_scenario(
         "wall_time_s": time.perf_counter() - started,
         "loop_wall_time_s": result.wall_time_s,
     }
-    write_csv_atomic(frame, out_dir / TRAJECTORIES)
-    write_csv_atomic(events.to_frame(), out_dir / EVENTS)
-    write_json_atomic(summary, out_dir / SUMMARY)
+    with interrupts.deferred():  # every file, whole, or none
+        write_csv_atomic(frame, out_dir / TRAJECTORIES)
+        write_csv_atomic(events.to_frame(), out_dir / EVENTS)
+        write_json_atomic(summary, out_dir / SUMMARY)
+    written = ", ".join(OUTPUTS)
+    interrupts.raise_if_requested(
+        f"at {duration:.1f} s simulated ({result.steps} steps); wrote the steps so far to "
+        f"{out_dir} ({written})"
+        if result.interrupted
+        else f"after the run finished; wrote {out_dir} ({written})"
+    )
     return RunOutcome(summary, out_dir)

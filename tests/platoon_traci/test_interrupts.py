@@ -1,0 +1,187 @@
+"""SIGINT and SIGTERM: the mechanism in-process, then sent to a real `platoon run`."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from controllers.platoon import PlatoonParams, build_platoon
+from platoon_traci import interrupts
+from platoon_traci.cycle import DriveCycle
+from platoon_traci.ideal_world import IdealRoad
+from platoon_traci.loop import run_loop
+from platoon_traci.records import COLUMNS
+from platoon_traci.run import SUMMARY, TRAJECTORIES
+from platoon_traci.scenario import ScenarioParams
+
+EXIT_CODES = {signal.SIGINT: 130, signal.SIGTERM: 143}
+
+
+def send(signal_number: int) -> None:
+    os.kill(os.getpid(), signal_number)
+
+
+# --- the mechanism ---------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("signal_number", [signal.SIGINT, signal.SIGTERM])
+def test_a_signal_outside_a_deferred_block_raises_at_once(signal_number):
+    with pytest.raises(interrupts.Interrupted) as raised, interrupts.handling_signals():
+        send(signal_number)
+        time.sleep(5)  # the handler runs at the next bytecode: never reached
+        pytest.fail("the signal did not interrupt")
+    assert raised.value.signal_number == signal_number
+    assert raised.value.exit_code == EXIT_CODES[signal_number]
+    assert raised.value.signal_name in str(raised.value)
+
+
+def test_inside_a_deferred_block_a_signal_is_recorded_for_the_code_to_poll():
+    with interrupts.handling_signals():
+        with interrupts.deferred():
+            assert not interrupts.requested()
+            send(signal.SIGTERM)
+            time.sleep(0.01)
+            assert interrupts.requested()
+            send(signal.SIGINT)  # a second one is recorded, not raised
+            time.sleep(0.01)
+        with pytest.raises(interrupts.Interrupted) as raised:
+            interrupts.raise_if_requested("at 3.0 s")
+    assert raised.value.signal_number == signal.SIGTERM  # the first one counts
+    assert str(raised.value) == "interrupted by SIGTERM at 3.0 s"
+    assert not interrupts.requested()  # forgotten with the handlers
+
+
+def test_the_previous_handlers_come_back():
+    before = {s: signal.getsignal(s) for s in interrupts.SIGNALS}
+    with interrupts.handling_signals():
+        assert all(signal.getsignal(s) is not before[s] for s in interrupts.SIGNALS)
+    assert {s: signal.getsignal(s) for s in interrupts.SIGNALS} == before
+
+
+def test_without_handling_nothing_is_requested_and_nothing_raises():
+    assert not interrupts.requested()
+    with interrupts.deferred():
+        interrupts.raise_if_requested()
+
+
+def test_interrupted_is_not_an_ordinary_exception():
+    """``except Exception`` must not swallow the user's request to stop."""
+    assert issubclass(interrupts.Interrupted, KeyboardInterrupt)
+    assert not issubclass(interrupts.Interrupted, Exception)
+
+
+def test_the_loop_stops_before_the_step_at_which_a_stop_is_requested():
+    scenario = ScenarioParams(strategy="dmpc", duration_s=30.0)
+    params = PlatoonParams()
+    cycle = DriveCycle.from_csv(scenario.cycle_path)
+    world = IdealRoad(
+        scenario.initial_positions_m(params.vehicle.length_m, params.dmpc.desired_gap_m),
+        [scenario.hdv_length_m] + [params.vehicle.length_m] * 4,
+        scenario.step_length_s,
+    )
+    steps = []
+    result = run_loop(
+        world,
+        build_platoon("dmpc", 4, params),
+        cycle,
+        300,
+        params,
+        on_step=steps.append,
+        should_stop=lambda: len(steps) >= 57,
+    )
+    assert result.interrupted and not result.truncated
+    assert result.steps == result.recorder.steps == 57
+    assert result.recorder.to_frame()["fuel_l"].notna().any()
+
+
+# --- a real `platoon run` --------------------------------------------------------------------
+
+PLATOON = Path(sys.executable).with_name("platoon")
+
+
+def start_run(out: Path) -> subprocess.Popen:
+    return subprocess.Popen(
+        [str(PLATOON), "run", "--quiet", "--out", str(out)],  # the default scenario, in SUMO
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+
+
+def catches(pid: int, signal_number: int) -> bool:
+    """The process has installed a handler for ``signal_number`` (SigCgt of /proc)."""
+    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+        if line.startswith("SigCgt:"):
+            return bool(int(line.split()[1], 16) >> (signal_number - 1) & 1)
+    return False
+
+
+def wait_for(condition, proc: subprocess.Popen, timeout_s: float = 120.0) -> None:
+    deadline = time.monotonic() + timeout_s
+    while not condition():
+        assert proc.poll() is None, f"the run ended first: {proc.communicate()}"
+        assert time.monotonic() < deadline, "timed out"
+        time.sleep(0.01)
+
+
+def stray_files(out: Path) -> list[str]:
+    return sorted(p.name for p in out.iterdir() if p.name not in (TRAJECTORIES, SUMMARY))
+
+
+@pytest.mark.sumo
+@pytest.mark.slow
+@pytest.mark.parametrize("signal_number", [signal.SIGTERM, signal.SIGINT])
+def test_a_signal_during_the_run_leaves_the_steps_so_far(tmp_path, signal_number):
+    out = tmp_path / "run"
+    out.mkdir()
+    (out / TRAJECTORIES).write_text("stale output of an earlier run\n")
+    proc = start_run(out)
+    # The run removes stale outputs once SUMO and the controllers are up, just before its loop.
+    wait_for(lambda: not (out / TRAJECTORIES).exists(), proc)
+    time.sleep(0.5)
+    proc.send_signal(signal_number)
+    _, stderr = proc.communicate(timeout=60)
+
+    assert proc.returncode == EXIT_CODES[signal_number], stderr
+    lines = stderr.strip().splitlines()
+    assert len(lines) == 1, stderr
+    assert f"interrupted by {signal.Signals(signal_number).name}" in lines[0]
+    summary = json.loads((out / SUMMARY).read_text())
+    frame = pd.read_csv(out / TRAJECTORIES)
+    assert summary["interrupted"] is True and summary["truncated"] is False
+    assert 0 < summary["steps"] < 6000
+    assert summary["duration_s"] == pytest.approx(summary["steps"] * 0.1)
+    assert f"({summary['steps']} steps)" in lines[0]
+    assert tuple(frame.columns) == COLUMNS
+    assert len(frame) == 5 * summary["steps"]  # every step so far, for every vehicle
+    assert frame["time_s"].max() == pytest.approx((summary["steps"] - 1) * 0.1)
+    assert summary["fuel_l"]["total"] == pytest.approx(
+        frame.groupby("vehicle_id")["fuel_l"].last().sum()
+    )
+    assert stray_files(out) == []
+
+
+@pytest.mark.sumo
+@pytest.mark.slow
+def test_a_signal_while_the_run_starts_leaves_no_outputs(tmp_path):
+    out = tmp_path / "run"
+    proc = start_run(out)
+    # As soon as the command handles SIGTERM: it is still loading its modules.
+    wait_for(lambda: catches(proc.pid, signal.SIGTERM), proc)
+    proc.send_signal(signal.SIGTERM)
+    _, stderr = proc.communicate(timeout=60)
+
+    assert proc.returncode == 143, stderr
+    lines = stderr.strip().splitlines()
+    assert len(lines) == 1 and "interrupted by SIGTERM" in lines[0], stderr
+    assert "Traceback" not in stderr
+    written = sorted(p.name for p in out.iterdir()) if out.exists() else []
+    assert written == []
