@@ -2,13 +2,16 @@
 
     .venv/bin/python tests/platoon_traci/make_references.py
 
-Run it only when a change is meant to move the numbers, and say so in the commit.
+Run it only when a change is meant to move the numbers, and say so in the commit. The
+references hold for the versions of requirements-lock.txt: it refuses to run with others.
 """
 
 from __future__ import annotations
 
+import re
 import sys
 import tempfile
+from importlib import metadata
 from pathlib import Path
 
 import pandas as pd
@@ -19,10 +22,33 @@ from platoon_traci.run import run_scenario
 from platoon_traci.scenario import ScenarioParams
 
 REFERENCE = Path(__file__).with_name("references") / "short_runs.csv"
+LOCK = Path(__file__).resolve().parents[2] / "requirements-lock.txt"
+NUMERIC_PACKAGES = ("casadi", "osqp", "numpy", "scipy", "pandas", "eclipse-sumo", "libsumo")
+"""The dependencies whose version can move the numbers: solvers, linear algebra, SUMO."""
 DURATION_S = 120.0
 CASES = [("ideal", s) for s in ("eco", "dmpc", "idm")] + [
     ("sumo", s) for s in ("eco", "dmpc", "idm", "sumo")
 ]
+
+
+def locked_versions(lock: Path = LOCK) -> dict[str, str]:
+    """``{name: version}`` of the ``name==version`` lines of a pip-compile lock file."""
+    pins = re.findall(r"^([A-Za-z0-9][A-Za-z0-9._-]*)==([^\s;\\]+)", lock.read_text(), re.M)
+    return {name.lower().replace("_", "-"): version for name, version in pins}
+
+
+def lock_mismatches(packages=NUMERIC_PACKAGES, lock: Path = LOCK) -> list[str]:
+    """``"name installed (lock locked)"`` for every package whose installed version differs."""
+    locked = locked_versions(lock)
+    differ = []
+    for name in packages:
+        try:
+            installed = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            installed = "missing"
+        if installed != locked.get(name, "unlocked"):
+            differ.append(f"{name} {installed} (lock {locked.get(name, 'none')})")
+    return differ
 
 
 def summarize_case(world: str, strategy: str) -> list[dict]:
@@ -51,6 +77,13 @@ def summarize_case(world: str, strategy: str) -> list[dict]:
 
 
 def main() -> int:
+    if differ := lock_mismatches():
+        print(
+            f"refusing to store references made with unlocked versions: {', '.join(differ)}; "
+            f"install {LOCK.name} first",
+            file=sys.stderr,
+        )
+        return 1
     rows = [row for world, strategy in CASES for row in summarize_case(world, strategy)]
     write_csv_atomic(pd.DataFrame(rows), REFERENCE)
     print(f"wrote {REFERENCE}")
