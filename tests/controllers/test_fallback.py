@@ -89,7 +89,7 @@ def lqr_gain(tau_s: float, time_gap_s: float = 0.0) -> np.ndarray:
     return K[0]
 
 
-def seed_with_pattern(rate: float, pattern: list[bool], stream: int = 0) -> int:
+def seed_with_pattern(rate: float, pattern: list[bool], stream=(0, 0)) -> int:
     """A seed whose first forced failures follow ``pattern``."""
     for seed in range(10_000):
         injector = FaultInjector(SolverFaultParams(rate, seed), stream)
@@ -204,8 +204,8 @@ OBS_NEXT = Observation(D_S + 0.2, 20.3, 0.4, 20.0)
 
 def test_the_dmpc_does_not_warm_start_from_a_fallback():
     """After a failure the next solve starts cold: it is the solve of a fresh follower."""
-    seed = seed_with_pattern(0.5, [False, True, False], stream=1)
-    follower = DmpcFollower(solver_faults=SolverFaultParams(0.5, seed), fault_stream=1)
+    seed = seed_with_pattern(0.5, [False, True, False], stream=(1, 0))
+    follower = DmpcFollower(solver_faults=SolverFaultParams(0.5, seed), fault_stream=(1, 0))
     first, failed, after = (follower.step(o) for o in (OBS_SOLVED, OBS_FAILED, OBS_NEXT))
     assert [c.status for c in (first, failed, after)] == [STATUS_OK, STATUS_FALLBACK, STATUS_OK]
     fresh = DmpcFollower().step(OBS_NEXT)
@@ -231,7 +231,7 @@ def test_the_eco_nmpc_does_not_warm_start_from_a_fallback():
 # --- counts and reasons ----------------------------------------------------------------------
 
 
-def injected_pattern(params: SolverFaultParams, stream: int, steps: int) -> list[bool]:
+def injected_pattern(params: SolverFaultParams, stream, steps: int) -> list[bool]:
     injector = FaultInjector(params, stream)
     return [injector.inject() for _ in range(steps)]
 
@@ -247,7 +247,7 @@ def expected_runs(pattern: list[bool]) -> list[int]:
 @pytest.mark.parametrize("make", [DmpcFollower, EcoNmpcLeader], ids=["dmpc", "eco"])
 def test_commands_count_consecutive_failures_and_give_their_reason(make):
     params = SolverFaultParams(failure_rate=0.6, seed=3)
-    pattern = injected_pattern(params, 0, 12)
+    pattern = injected_pattern(params, (0, 0), 12)
     assert max(expected_runs(pattern)) >= 2 and not all(pattern)  # a sequence worth checking
     controller = make(solver_faults=params)
     preview = np.full(N + 1, 20.0)

@@ -9,7 +9,14 @@ import pytest
 
 from controllers.dmpc import DmpcFollower
 from controllers.eco_nmpc import EcoNmpcLeader
-from controllers.interface import FALLBACK_INJECTED, STATUS_FALLBACK, STATUS_OK, Command, Plan
+from controllers.interface import (
+    FALLBACK_INJECTED,
+    STATUS_FALLBACK,
+    STATUS_OK,
+    Command,
+    Observation,
+    Plan,
+)
 from controllers.params import SolverFaultParams
 from controllers.platoon import PlatoonParams, TruckMeasurement, build_platoon
 from controllers.solver_faults import FailureCounter, FallbackTally, FaultInjector
@@ -21,14 +28,15 @@ def draws(injector: FaultInjector, n: int) -> list[bool]:
 
 def test_the_same_seed_and_stream_fail_at_the_same_solves():
     params = SolverFaultParams(failure_rate=0.3, seed=7)
-    assert draws(FaultInjector(params, 2), 200) == draws(FaultInjector(params, 2), 200)
+    assert draws(FaultInjector(params, (2, 0)), 200) == draws(FaultInjector(params, (2, 0)), 200)
 
 
 def test_streams_and_seeds_are_independent():
     params = SolverFaultParams(failure_rate=0.5, seed=7)
-    reference = draws(FaultInjector(params, 0), 200)
-    assert draws(FaultInjector(params, 1), 200) != reference
-    assert draws(FaultInjector(SolverFaultParams(0.5, 8), 0), 200) != reference
+    reference = draws(FaultInjector(params, (0, 0)), 200)
+    assert draws(FaultInjector(params, (1, 0)), 200) != reference
+    assert draws(FaultInjector(params, (0, 1)), 200) != reference
+    assert draws(FaultInjector(SolverFaultParams(0.5, 8), (0, 0)), 200) != reference
 
 
 def test_reset_restarts_the_stream():
@@ -101,7 +109,7 @@ def test_build_platoon_gives_every_solver_its_own_stream(strategy):
         [[c.status == STATUS_FALLBACK for c in cs] for cs in _step_platoon(platoon, 40)]
     )
     for index in range(4):
-        expected = draws(FaultInjector(params.solver_faults, index), 40)
+        expected = draws(FaultInjector(params.solver_faults, (index, 0)), 40)
         assert failed[:, index].tolist() == expected, f"truck {index}"
     assert len({tuple(column) for column in failed.T}) == 4  # no two trucks fail together
 
@@ -126,3 +134,13 @@ def test_no_faults_by_default():
     assert PlatoonParams().solver_faults == SolverFaultParams(failure_rate=0.0)
     commands = _step_platoon(build_platoon("eco", 4), 5)
     assert all(c.status != STATUS_FALLBACK for cs in commands for c in cs)
+
+
+def test_the_unconnected_controller_of_a_truck_fails_from_its_own_stream():
+    params = PlatoonParams(solver_faults=SolverFaultParams(failure_rate=1.0))
+    truck = build_platoon("eco", 2, params).trucks[1]
+    assert truck.unconnected is not truck.connected
+    command = truck.unconnected.step(Observation(20.0, 15.0, 0.0, 15.0, connected=False))
+    assert (command.status, command.fallback_reason) == (STATUS_FALLBACK, FALLBACK_INJECTED)
+    assert truck.unconnected._faults.stream == (1, 1)
+    assert truck.connected._faults.stream == (1, 0)

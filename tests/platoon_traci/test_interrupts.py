@@ -16,10 +16,9 @@ import pytest
 from controllers.platoon import PlatoonParams, build_platoon
 from platoon_traci import interrupts
 from platoon_traci.cycle import DriveCycle
-from platoon_traci.ideal_world import IdealRoad
 from platoon_traci.loop import run_loop
 from platoon_traci.records import COLUMNS
-from platoon_traci.run import SUMMARY, TRAJECTORIES
+from platoon_traci.run import EVENTS, OUTPUTS, SUMMARY, TRAJECTORIES, make_world
 from platoon_traci.scenario import ScenarioParams
 
 EXIT_CODES = {signal.SIGINT: 130, signal.SIGTERM: 143}
@@ -82,15 +81,11 @@ def test_the_loop_stops_before_the_step_at_which_a_stop_is_requested():
     scenario = ScenarioParams(strategy="dmpc", duration_s=30.0)
     params = PlatoonParams()
     cycle = DriveCycle.from_csv(scenario.cycle_path)
-    world = IdealRoad(
-        scenario.initial_positions_m(params.vehicle.length_m, params.dmpc.desired_gap_m),
-        [scenario.hdv_length_m] + [params.vehicle.length_m] * 4,
-        scenario.step_length_s,
-    )
+    world = make_world("ideal", scenario, params)
     steps = []
     result = run_loop(
         world,
-        build_platoon("dmpc", 4, params),
+        build_platoon("dmpc", 4, params, road=world.road),
         cycle,
         300,
         params,
@@ -133,7 +128,7 @@ def wait_for(condition, proc: subprocess.Popen, timeout_s: float = 120.0) -> Non
 
 
 def stray_files(out: Path) -> list[str]:
-    return sorted(p.name for p in out.iterdir() if p.name not in (TRAJECTORIES, SUMMARY))
+    return sorted(p.name for p in out.iterdir() if p.name not in OUTPUTS)
 
 
 @pytest.mark.sumo
@@ -166,6 +161,8 @@ def test_a_signal_during_the_run_leaves_the_steps_so_far(tmp_path, signal_number
     assert summary["fuel_l"]["total"] == pytest.approx(
         frame.groupby("vehicle_id")["fuel_l"].last().sum()
     )
+    events = pd.read_csv(out / EVENTS)  # parses, possibly with no event yet
+    assert (events["time_s"].astype(float) < summary["steps"] * 0.1).all()
     assert stray_files(out) == []
 
 
