@@ -326,8 +326,8 @@ class EcoNmpcLeader:
             result = self._solver(p=parameters, **bounds, **guess)
             stats = self._solver.stats()
             solution = np.asarray(result["x"]).ravel()
-            solved = self._converged(stats, result, solution)
-            reason = "" if solved else str(stats.get("return_status") or "unknown")
+            reason = self._failure(stats, result, solution)
+            solved = not reason
         if solved:
             # Primal warm start only: sqpmethod tests convergence with the multipliers it is
             # given, and shifted ones can declare a new problem solved at iteration 0.
@@ -357,23 +357,26 @@ class EcoNmpcLeader:
             self._failures.record(not solved),
         )
 
-    def _converged(self, stats: dict, result: dict, solution: np.ndarray) -> bool:
+    def _failure(self, stats: dict, result: dict, solution: np.ndarray) -> str:
+        """Why the solve failed (CasADi's return status, qualified), or "" if it converged."""
+        status = str(stats.get("return_status") or "unknown")
         if not np.all(np.isfinite(solution)):
-            return False
+            return f"non-finite solution ({status})"
         if stats["success"]:
-            return True
+            return ""
         # A vanishing SQP step means the convexified QP's solution is d = 0: a KKT point,
         # provided the iterate is feasible.
-        if stats.get("return_status") != "Search_Direction_Becomes_Too_Small":
-            return False
+        if status != "Search_Direction_Becomes_Too_Small":
+            return status
         g = np.asarray(result["g"]).ravel()
         tol = 1e-6
-        return bool(
+        feasible = (
             np.all(g >= self._lbg - tol)
             and np.all(g <= self._ubg + tol)
             and np.all(solution >= self._lbx - tol)
             and np.all(solution <= self._ubx + tol)
         )
+        return "" if feasible else f"infeasible iterate ({status})"
 
     def _fallback_inputs(self, observation: Observation, accel_max: np.ndarray) -> np.ndarray:
         """The gap-keeping law on this instant's measurements, in closed loop over the horizon.
