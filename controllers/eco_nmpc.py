@@ -117,9 +117,9 @@ class EcoNmpcLeader:
     fault_stream : (truck index in the platoon, controller of the truck): the stream of forced
         failures
 
-    When a solve fails, the command comes from the unconstrained DMPC law (``GapKeepingLaw``) of
-    a follower of the HDV at the middle of [gap_min, gap_max], or at the ``unconnected`` time gap
-    behind a vehicle without V2V.
+    When a solve fails, the command comes from the unconstrained DMPC law (``GapKeepingLaw``)
+    toward the middle of the gap band: of a follower of the HDV at the middle of [gap_min,
+    gap_max], or, behind a vehicle without V2V, at the middle of the time-gap band.
     """
 
     def __init__(
@@ -381,20 +381,23 @@ class EcoNmpcLeader:
     def _fallback_inputs(self, observation: Observation, accel_max: np.ndarray) -> np.ndarray:
         """The gap-keeping law on this instant's measurements, in closed loop over the horizon.
 
-        Behind the HDV it steers the gap to the middle of [gap_min, gap_max] (as far from both
-        bounds as it can be), taking the HDV's acceleration from the preview; behind a vehicle
-        without V2V it keeps the ``unconnected`` time gap, the predecessor assumed at its speed.
+        It steers the gap to the middle of the band the NMPC keeps (as far from both bounds as
+        it can be): [gap_min, gap_max] behind the HDV, whose acceleration comes from the preview;
+        the same width above the ``unconnected`` time-gap distance behind a vehicle without V2V,
+        the predecessor assumed at its speed.
         """
         p, N = self.params, self.params.horizon_steps
         speed_error = observation.predecessor_speed_mps - observation.speed_mps
+        half_band = 0.5 * (p.gap_max_m - p.gap_min_m)
         if observation.connected:
             law = self.fallback_connected
-            gap_error = observation.gap_m - 0.5 * (p.gap_min_m + p.gap_max_m)
+            gap_error = observation.gap_m - p.gap_min_m - half_band
         else:
             law = self.fallback_unconnected
             gap_error = (
                 observation.gap_m
                 - self.unconnected.standstill_gap_m
+                - half_band
                 - self.unconnected.time_gap_s * observation.speed_mps
             )
         state = np.array([gap_error, speed_error, observation.accel_mps2])

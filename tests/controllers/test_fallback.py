@@ -183,15 +183,16 @@ def test_leader_on_the_fallback_steers_to_mid_range_behind_a_constant_speed_hdv(
     assert gaps[-1] == pytest.approx(25.0, abs=1e-2)
 
 
-def test_leader_on_the_fallback_keeps_the_time_gap_behind_an_unconnected_vehicle():
+def test_leader_on_the_fallback_keeps_the_middle_of_the_time_gap_band_behind_an_unconnected_car():
     leader = EcoNmpcLeader(solver_faults=ALWAYS_FAIL)
 
     def unconnected(gap, v, a, preview):
         return Observation(gap, v, a, float(preview[0]), connected=False)
 
-    gaps, v, _ = closed_loop(leader, constant(15.0), unconnected, 20.0, 15.0, steps=80)
-    assert gaps[-1] == pytest.approx(5.0 + 1.5 * 15.0, abs=1e-2)
-    assert gaps.min() > 20.0 - 1e-6
+    gaps, v, _ = closed_loop(leader, constant(15.0), unconnected, 30.0, 15.0, steps=80)
+    # standstill gap + half of eq. 14's band width + time gap x speed
+    assert gaps[-1] == pytest.approx(5.0 + 20.0 + 1.5 * 15.0, abs=1e-2)
+    assert gaps.min() > 30.0 - 1e-6
 
 
 # --- warm starts -----------------------------------------------------------------------------
