@@ -337,7 +337,8 @@ class EcoNmpcLeader:
             status = STATUS_SOFTENED if violation > SOFT_VIOLATION_TOL_M else STATUS_OK
             fuel_ml = float(result["f"])
         else:
-            # Never warm-start the next solve from a failed one, nor from the fallback.
+            # Never warm-start from a fallback, nor from a failed solve's multipliers and active
+            # set: the next solve starts cold.
             self._warm = None
             self._solver.reset()
             u = self._fallback_inputs(observation, accel_max)

@@ -23,7 +23,16 @@ from platoon_traci.scenario import ScenarioParams
 
 REFERENCE = Path(__file__).with_name("references") / "short_runs.csv"
 LOCK = Path(__file__).resolve().parents[2] / "requirements-lock.txt"
-NUMERIC_PACKAGES = ("casadi", "osqp", "numpy", "scipy", "pandas", "eclipse-sumo", "libsumo")
+NUMERIC_PACKAGES = (
+    "casadi",
+    "daqp",
+    "osqp",
+    "numpy",
+    "scipy",
+    "pandas",
+    "eclipse-sumo",
+    "libsumo",
+)
 """The dependencies whose version can move the numbers: solvers, linear algebra, SUMO."""
 DURATION_S = 120.0
 CASES = [("ideal", s) for s in ("eco", "dmpc", "idm")] + [
