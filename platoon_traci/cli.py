@@ -9,9 +9,9 @@ from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
 
-from controllers.params import DmpcParams, VehicleParams
+from controllers.params import DmpcParams, SolverFaultParams, VehicleParams
 from controllers.platoon import STRATEGIES, PlatoonParams
-from platoon_traci import experiments
+from platoon_traci import experiments, interrupts
 from platoon_traci.cycle import InputError
 from platoon_traci.run import OUTPUTS, SUMMARY, WORLDS, run_scenario
 from platoon_traci.scenario import SUMO_DRIVEN, GuiParams, ScenarioParams
@@ -160,6 +160,14 @@ def add_scenario_arguments(parser: argparse.ArgumentParser, *, with_gap: bool = 
         "speed preview (the paper does not say which)",
     )
     parser.add_argument(
+        "--solver-fault-rate",
+        type=float,
+        default=SolverFaultParams().failure_rate,
+        metavar="P",
+        help="probability that each solve of the Eco-NMPC and DMPC controllers is forced to "
+        "fail (the truck then drives on its fallback law), drawn from --seed",
+    )
+    parser.add_argument(
         "--world",
         choices=WORLDS,
         default="sumo",
@@ -303,6 +311,7 @@ def controllers_from_args(args: argparse.Namespace) -> PlatoonParams:
         dmpc=replace(
             base.dmpc, desired_gap_m=gap, use_hdv_preview=not getattr(args, "no_hdv_preview", False)
         ),
+        solver_faults=_checked(SolverFaultParams, failure_rate=args.solver_fault_rate),
     )
 
 
@@ -332,9 +341,17 @@ def _print_summary(summary: dict, out_dir: Path) -> None:
 
 def cmd_run(args: argparse.Namespace) -> int:
     scenario = scenario_from_args(args, args.strategy)
-    outcome = run_scenario(
-        scenario, controllers_from_args(args), Path(args.out), args.world, quiet=args.quiet
-    )
+    with interrupts.handling_signals():
+        try:
+            outcome = run_scenario(
+                scenario, controllers_from_args(args), Path(args.out), args.world, args.quiet
+            )
+        except interrupts.Interrupted as exc:
+            if exc.detail:  # the run wrote its outputs and says how far it got
+                raise
+            raise interrupts.Interrupted(
+                exc.signal_number, "before the run wrote outputs"
+            ) from None
     if outcome.summary["truncated"]:
         print(
             f"warning: the route ended before the cycle; stopped at "
@@ -659,6 +676,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except InputError as exc:
         print(f"platoon: error: {exc}", file=sys.stderr)
         return 2
+    except interrupts.Interrupted as exc:
+        print(f"platoon: {exc}", file=sys.stderr)
+        return exc.exit_code
     except KeyboardInterrupt:
         print("platoon: interrupted; unfinished runs wrote no output", file=sys.stderr)
         return 130

@@ -39,6 +39,7 @@ from controllers.platoon import (
     spacing_error_m,
 )
 from controllers.safety import safe_speed_mps
+from controllers.solver_faults import FallbackTally
 from platoon_traci import following, lanes
 from platoon_traci.cycle import DriveCycle
 from platoon_traci.lanes import LaneChangeParams
@@ -61,7 +62,7 @@ class LoopResult:
     events: EventLog
     steps: int
     truncated: bool
-    solver_failures: int
+    fallbacks: FallbackTally
     constraint_violation_max_m: float
     gap_mismatches: int
     wall_time_s: float
@@ -70,6 +71,8 @@ class LoopResult:
     foreign_time_s: dict[str, float] = field(default_factory=dict)
     hdv_behind_cycle_max_m: float = 0.0
     hdv_behind_cycle_final_m: float = 0.0
+    interrupted: bool = False
+    """``should_stop`` ended the loop before ``n_steps``."""
 
 
 def steps_per_control(sample_time_s: float, step_length_s: float) -> int:
@@ -106,8 +109,12 @@ def run_loop(
     lane_change: LaneChangeParams | None = None,
     *,
     unsafe_without_safety_layer: bool = False,
+    should_stop: Callable[[], bool] | None = None,
 ) -> LoopResult:
-    """Drive ``world`` for ``n_steps``; ``platoon=None`` leaves the trucks to the world."""
+    """Drive ``world`` for ``n_steps``; ``platoon=None`` leaves the trucks to the world.
+
+    ``should_stop`` is asked before every step; when it answers True the loop ends there
+    (``interrupted``), with every step so far recorded."""
     started = time.perf_counter()
     dt = world.step_length_s
     ids = world.vehicle_ids
@@ -139,14 +146,17 @@ def run_loop(
     previous_lanes: list[tuple[str, int]] | None = None
     safety_episodes, sumo_episodes = _Episodes(n_trucks), _Episodes(n_trucks)
     fallback_episodes = _Episodes(n_trucks)
-    failures, violation_max, mismatches = 0, 0.0, 0
+    fallbacks, violation_max, mismatches = FallbackTally(), 0.0, 0
     safety_steps = sumo_steps = 0
     foreign_steps = [0] * n_trucks
-    truncated = False
+    truncated = interrupted = False
     step = 0
     # The cycle's speed at every step (the world's clock starts at 0 and advances by dt).
     cycle_speeds = cycle.speed_at(dt * np.arange(n_steps + 1)).tolist()
     for step in range(n_steps):
+        if should_stop is not None and should_stop():
+            interrupted = True
+            break
         t = world.time_s()
         snaps = world.snapshot()
         hdv = snaps[0]
@@ -219,11 +229,9 @@ def run_loop(
                 held_u[k] = command.u_mps2
                 solve_ms[k] = 1e3 * command.solve_time_s
                 status[k] = command.status
-                fell_back = command.status == STATUS_FALLBACK
-                failures += fell_back
-                if fallback_episodes.update(k, fell_back):
-                    reason = command.info.get("return_status", "")
-                    events.add(t, ids[k + 1], "solver_fallback", str(reason))
+                fallbacks.add(command)
+                if fallback_episodes.update(k, command.status == STATUS_FALLBACK):
+                    events.add(t, ids[k + 1], "solver_fallback", command.fallback_reason)
                 if math.isfinite(command.constraint_violation_m):
                     violation_max = max(violation_max, command.constraint_violation_m)
 
@@ -318,7 +326,7 @@ def run_loop(
         events,
         step,
         truncated,
-        failures,
+        fallbacks,
         violation_max,
         mismatches,
         time.perf_counter() - started,
@@ -327,6 +335,7 @@ def run_loop(
         foreign_time_s={ids[k + 1]: foreign_steps[k] * dt for k in range(n_trucks)},
         hdv_behind_cycle_max_m=float(behind.max(initial=0.0)),
         hdv_behind_cycle_final_m=float(behind[-1]) if behind.size else 0.0,
+        interrupted=interrupted,
     )
 
 

@@ -10,6 +10,7 @@ from typing import Any
 from tqdm import tqdm
 
 from controllers.platoon import PlatoonParams, build_platoon
+from platoon_traci import interrupts
 from platoon_traci.cycle import DriveCycle, InputError
 from platoon_traci.ideal_world import IdealRoad
 from platoon_traci.loop import hdv_tracking_rms_mps, run_loop, steps_per_control
@@ -51,6 +52,11 @@ def prepare_out_dir(out_dir: Path) -> None:
 def with_idm_cruise_speed(params: PlatoonParams, cycle: DriveCycle) -> PlatoonParams:
     """v_s of the IDM is the maximum HDV speed over the trip (Section IV.A)."""
     return replace(params, idm=replace(params.idm, desired_speed_mps=cycle.max_speed_mps))
+
+
+def with_run_seed(params: PlatoonParams, scenario: ScenarioParams) -> PlatoonParams:
+    """Forced solver failures draw from the run's seed: a rerun fails at the same instants."""
+    return replace(params, solver_faults=replace(params.solver_faults, seed=scenario.seed))
 
 
 def make_world(world_kind: str, scenario: ScenarioParams, params: PlatoonParams) -> World:
@@ -135,11 +141,14 @@ def run_scenario(
     quiet: bool = False,
 ) -> RunOutcome:
     """Run one trip and write ``trajectories.csv``, ``events.csv`` and ``summary.json`` into
-    ``out_dir``."""
+    ``out_dir``.
+
+    Within ``interrupts.handling_signals()``, SIGINT or SIGTERM ends the trip at the next step;
+    the steps so far are written (``"interrupted": true``), then ``Interrupted`` is raised."""
     if world_kind not in WORLDS:
         raise InputError(f"unknown world {world_kind!r}; choose one of {', '.join(WORLDS)}")
     cycle = DriveCycle.from_csv(scenario.cycle_path)
-    params = with_idm_cruise_speed(params, cycle)
+    params = with_run_seed(with_idm_cruise_speed(params, cycle), scenario)
     try:
         steps_per_control(params.dmpc.sample_time_s, scenario.step_length_s)
     except ValueError as exc:
@@ -167,16 +176,18 @@ def run_scenario(
         mininterval=0.5,
     )
     try:
-        result = run_loop(
-            world,
-            platoon,
-            cycle,
-            n_steps,
-            params,
-            scenario.route_end_margin_m,
-            on_step=lambda _: bar.update(),
-            lane_change=scenario.lane_change,
-        )
+        with interrupts.deferred():
+            result = run_loop(
+                world,
+                platoon,
+                cycle,
+                n_steps,
+                params,
+                scenario.route_end_margin_m,
+                on_step=lambda _: bar.update(),
+                lane_change=scenario.lane_change,
+                should_stop=interrupts.requested,
+            )
         collisions, teleports = world.collisions, world.teleports
         road = road_summary(world)
     finally:
@@ -188,11 +199,15 @@ def run_scenario(
     summary = {
         "config": {"scenario": scenario, "controllers": params, "world": world_kind},
         "duration_s": duration,
+        "steps": result.steps,
         "truncated": result.truncated,
+        "interrupted": result.interrupted,
         **summarize(frame),
         "collisions": collisions,
         "teleports": teleports,
-        "solver_failures": result.solver_failures,
+        "solver_failures": result.fallbacks.failures,
+        "solver_failures_consecutive_max": result.fallbacks.consecutive_max,
+        "solver_faults_injected": result.fallbacks.injected,
         "constraint_violation_max_m": result.constraint_violation_max_m,
         "gap_cross_check_mismatches": result.gap_mismatches,
         "lane_changes": events.count("lane_change"),
@@ -209,7 +224,15 @@ def run_scenario(
         "wall_time_s": time.perf_counter() - started,
         "loop_wall_time_s": result.wall_time_s,
     }
-    write_csv_atomic(frame, out_dir / TRAJECTORIES)
-    write_csv_atomic(events.to_frame(), out_dir / EVENTS)
-    write_json_atomic(summary, out_dir / SUMMARY)
+    with interrupts.deferred():  # every file, whole, or none
+        write_csv_atomic(frame, out_dir / TRAJECTORIES)
+        write_csv_atomic(events.to_frame(), out_dir / EVENTS)
+        write_json_atomic(summary, out_dir / SUMMARY)
+    written = ", ".join(OUTPUTS)
+    interrupts.raise_if_requested(
+        f"at {duration:.1f} s simulated ({result.steps} steps); wrote the steps so far to "
+        f"{out_dir} ({written})"
+        if result.interrupted
+        else f"after the run finished; wrote {out_dir} ({written})"
+    )
     return RunOutcome(summary, out_dir)
