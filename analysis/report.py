@@ -20,11 +20,8 @@ Optional inputs:
 
 from __future__ import annotations
 
-import json
 import math
-import os
 import re
-import tempfile
 from collections.abc import Mapping
 from os import PathLike
 from pathlib import Path
@@ -35,10 +32,9 @@ import pandas as pd
 
 from analysis import figures, paper, tables
 from analysis.runs import Run, load_runs
+from outputs.names import COMPARISON, FIGURES_DIR, REPORT
+from outputs.writing import jsonable, write_json_atomic, write_text_atomic
 
-REPORT = "report.md"
-COMPARISON = "comparison.json"
-FIGURES_DIR = "figures"
 NOTES_BEGIN = "<!-- BEGIN CALLER NOTES: text passed as build_report(notes=...) -->"
 NOTES_END = "<!-- END CALLER NOTES -->"
 
@@ -104,15 +100,7 @@ def _md(frame: pd.DataFrame) -> str:
 
 
 def _records(frame: pd.DataFrame) -> list[dict[str, Any]]:
-    return [{k: _json_value(v) for k, v in row.items()} for row in frame.to_dict("records")]
-
-
-def _json_value(value: Any) -> Any:
-    if isinstance(value, (np.generic,)):
-        value = value.item()
-    if isinstance(value, float) and not math.isfinite(value):
-        return None if math.isnan(value) else ("inf" if value > 0 else "-inf")
-    return value
+    return jsonable(frame.to_dict("records"))
 
 
 def _where(row: Mapping[str, Any]) -> str:
@@ -254,17 +242,6 @@ def _claims(runs: Mapping[str, Run], sweep: pd.DataFrame | None) -> list[dict[st
     return claims
 
 
-def _atomic_write_text(path: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w") as handle:
-            handle.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
 def build_report(
     run_dirs_by_strategy: Mapping[str, str | PathLike[str] | Run],
     out_dir: str | PathLike[str],
@@ -366,7 +343,7 @@ def build_report(
         improvement_threshold_pp,
     )
     report = out / REPORT
-    _atomic_write_text(report, text)
+    write_text_atomic(text, report)
     comparison = {
         "runs": {
             row["strategy"]: {k: v for k, v in row.items() if k != "strategy"}
@@ -396,7 +373,7 @@ def build_report(
         "figures": figs,
         "notes": notes,
     }
-    _atomic_write_text(out / COMPARISON, json.dumps(comparison, indent=2, allow_nan=False) + "\n")
+    write_json_atomic(comparison, out / COMPARISON)
     return report
 
 

@@ -15,8 +15,7 @@ from typing import Any
 
 import pandas as pd
 
-SUMMARY = "summary.json"
-TRAJECTORIES = "trajectories.csv"
+from outputs.names import SUMMARY, TRAJECTORIES
 
 REQUIRED_SUMMARY_KEYS = ("fuel_l", "avg_gap_m", "linf_spacing_error_m")
 """Summary keys every table needs."""

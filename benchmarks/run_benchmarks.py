@@ -24,7 +24,7 @@ import numpy as np
 import pandas as pd
 
 from controllers.platoon import PlatoonParams
-from platoon_traci.records import jsonable
+from outputs.writing import jsonable
 from platoon_traci.run import run_scenario
 from platoon_traci.scenario import ScenarioParams
 

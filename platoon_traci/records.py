@@ -1,17 +1,11 @@
-"""Per-step records of every vehicle, the run summary, and atomic output files.
+"""Per-step records of every vehicle and the run summary.
 
 Columns and keys are documented in ``docs/outputs.md``.
 """
 
 from __future__ import annotations
 
-import json
-import math
-import os
-import tempfile
 from collections.abc import Sequence
-from dataclasses import asdict, is_dataclass
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -143,38 +137,3 @@ def summarize(frame: pd.DataFrame) -> dict[str, Any]:
         "avg_gap_m": float(trucks["gap_m"].mean()),
         "linf_spacing_error_m": {vid: float(v) for vid, v in linf.items()},
     }
-
-
-def jsonable(value: Any) -> Any:
-    """Dataclasses, tuples, numpy scalars and non-finite floats made JSON-safe."""
-    if is_dataclass(value) and not isinstance(value, type):
-        return jsonable(asdict(value))
-    if isinstance(value, dict):
-        return {str(k): jsonable(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [jsonable(v) for v in value]
-    if isinstance(value, np.generic):
-        value = value.item()
-    if isinstance(value, float) and not math.isfinite(value):
-        return None if math.isnan(value) else ("inf" if value > 0 else "-inf")
-    return value
-
-
-def _atomic_write(path: Path, write: Any) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", newline="") as handle:
-            write(handle)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
-def write_csv_atomic(frame: pd.DataFrame, path: Path) -> None:
-    _atomic_write(path, lambda h: frame.to_csv(h, index=False, float_format="%.9g"))
-
-
-def write_json_atomic(data: dict[str, Any], path: Path) -> None:
-    _atomic_write(path, lambda h: json.dump(jsonable(data), h, indent=2, allow_nan=False))

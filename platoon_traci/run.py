@@ -10,15 +10,15 @@ from typing import Any
 from tqdm import tqdm
 
 from controllers.platoon import PlatoonParams, build_platoon
+from outputs.names import SUMMARY, TRAJECTORIES
+from outputs.writing import write_csv_atomic, write_json_atomic
 from platoon_traci.cycle import DriveCycle, InputError
 from platoon_traci.ideal_world import IdealRoad
 from platoon_traci.loop import hdv_tracking_rms_mps, run_loop, steps_per_control
-from platoon_traci.records import summarize, write_csv_atomic, write_json_atomic
+from platoon_traci.records import summarize
 from platoon_traci.scenario import SUMO_STRATEGY, ScenarioParams
 from platoon_traci.world import World
 
-TRAJECTORIES = "trajectories.csv"
-SUMMARY = "summary.json"
 WORLDS = ("sumo", "ideal")
 
 

@@ -14,7 +14,7 @@ from pathlib import Path
 import pandas as pd
 
 from controllers.platoon import PlatoonParams
-from platoon_traci.records import write_csv_atomic
+from outputs.writing import write_csv_atomic
 from platoon_traci.run import run_scenario
 from platoon_traci.scenario import ScenarioParams
 

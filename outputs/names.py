@@ -1,0 +1,38 @@
+"""Names of every file and folder the tools write, in one table (formats: docs/outputs.md)."""
+
+from __future__ import annotations
+
+# One run (`platoon run --out DIR`).
+TRAJECTORIES = "trajectories.csv"
+"""Per-step records of every vehicle."""
+SUMMARY = "summary.json"
+"""The run's configuration and summary numbers."""
+RUN_LOG = "run.log"
+"""Console output of a run executed by the sweep engine."""
+
+# A sweep (`platoon sweep SPEC --out DIR`).
+RESULTS_PARQUET = "results.parquet"
+"""One row per case."""
+RESULTS_CSV = "results.csv"
+"""The same table as CSV."""
+CASES_DIR = "cases"
+"""Parent of the case run folders ``cases/<case id>/``."""
+SPEC_COPY = "spec.toml"
+"""Copy of the spec the sweep was last run with."""
+
+# Studies.
+SWEEP_CSV = "sweep.csv"
+"""Fig. 2 table of `platoon sweep-gap`."""
+FIG2_PNG = "fig2_fuel_vs_gap.png"
+SENSITIVITY_CSV = "sensitivity.csv"
+"""Long sensitivity table of `platoon sensitivity`."""
+SAVINGS_CSV = "sensitivity_savings.csv"
+"""Table IV savings per sensitivity setting."""
+SENSITIVITY_PNG = "sensitivity.png"
+
+# Reports.
+REPORT = "report.md"
+COMPARISON = "comparison.json"
+FIGURES_DIR = "figures"
+RESULTS_MD = "results.md"
+"""The published report, ``docs/results.md``."""

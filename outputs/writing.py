@@ -1,0 +1,69 @@
+"""Atomic output files (temporary file in the target folder, then rename) and JSON-safe values.
+
+A reader never sees a half-written file: an interrupted write leaves the previous file, or none.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import tempfile
+from collections.abc import Callable
+from dataclasses import asdict, is_dataclass
+from pathlib import Path
+from typing import IO, Any
+
+import numpy as np
+import pandas as pd
+
+
+def jsonable(value: Any) -> Any:
+    """Dataclasses, tuples, numpy scalars and non-finite floats made JSON-safe: NaN becomes
+    ``null``, infinities the strings ``"inf"`` and ``"-inf"``."""
+    if is_dataclass(value) and not isinstance(value, type):
+        return jsonable(asdict(value))
+    if isinstance(value, dict):
+        return {str(k): jsonable(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [jsonable(v) for v in value]
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return None if math.isnan(value) else ("inf" if value > 0 else "-inf")
+    return value
+
+
+def write_atomic(path: Path, write: Callable[[IO[Any]], object], binary: bool = False) -> None:
+    """Call ``write(handle)`` on a temporary file beside ``path``, then rename it to ``path``.
+
+    The parent folder is created if needed; on any error the temporary file is removed and
+    ``path`` is left as it was.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb" if binary else "w", **({} if binary else {"newline": ""})) as f:
+            write(f)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def write_text_atomic(text: str, path: Path) -> None:
+    write_atomic(path, lambda h: h.write(text))
+
+
+def write_csv_atomic(frame: pd.DataFrame, path: Path) -> None:
+    write_atomic(path, lambda h: frame.to_csv(h, index=False, float_format="%.9g"))
+
+
+def write_json_atomic(data: Any, path: Path) -> None:
+    """``data`` through ``jsonable``, indented, NaN never written as a bare ``NaN``."""
+    write_text_atomic(json.dumps(jsonable(data), indent=2, allow_nan=False) + "\n", path)
+
+
+def write_parquet_atomic(frame: pd.DataFrame, path: Path) -> None:
+    write_atomic(path, lambda h: frame.to_parquet(h, index=False), binary=True)
