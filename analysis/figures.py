@@ -204,3 +204,33 @@ def plot_sensitivity(frame: pd.DataFrame, path: str | PathLike[str]) -> Path:
             ax.legend(fontsize="small")
     axes[0].set_title("Sensitivity of the platoon fuel")
     return _save(fig, path)
+
+
+def plot_sweep_axis(
+    frame: pd.DataFrame,
+    parameter: str,
+    path: str | PathLike[str],
+    metric: str = "fuel_total_l",
+    split: str | None = "strategy",
+) -> Path:
+    """A sweep's ``metric`` against a numeric parameter: the mean over the other parameters,
+    with their minimum-maximum band; one line per value of ``split`` when it varies."""
+    ok = frame[frame["status"] == "ok"]
+    if split is not None and (split == parameter or split not in ok or ok[split].nunique() < 2):
+        split = None
+    groups = ok.groupby(split, sort=False) if split is not None else [("", ok)]
+    fig, (ax,) = _figure(1, height_per_row=3.2)
+    for i, (key, group) in enumerate(groups):
+        stats = group.groupby(parameter)[metric].agg(["mean", "min", "max"]).sort_index()
+        x = pd.to_numeric(stats.index.to_series())
+        color = _color(str(key), i)
+        label = paper.strategy_label(str(key)) if split == "strategy" else str(key)
+        ax.plot(x, stats["mean"], marker="o", color=color, label=label or None)
+        if (stats["max"] > stats["min"]).any():
+            ax.fill_between(x, stats["min"], stats["max"], color=color, alpha=0.15, lw=0)
+    ax.set_xlabel(parameter)
+    ax.set_ylabel("platoon fuel [L]" if metric == "fuel_total_l" else metric)
+    ax.set_title(f"{metric} against {parameter} (mean, min-max over the other parameters)")
+    if split is not None:
+        ax.legend(fontsize="small", title=split)
+    return _save(fig, path)

@@ -16,6 +16,7 @@ from typing import Any
 import pandas as pd
 
 from outputs.names import SUMMARY, TRAJECTORIES
+from outputs.writing import number
 
 REQUIRED_SUMMARY_KEYS = ("fuel_l", "avg_gap_m", "linf_spacing_error_m")
 """Summary keys every table needs."""
@@ -37,13 +38,6 @@ _TEXT_COLUMNS = {"vehicle_id": str, "role": str, "edge_id": str, "solver_status"
 
 class RunFormatError(ValueError):
     """A run folder is missing a file, or a file does not follow ``docs/outputs.md``."""
-
-
-def number(value: Any) -> float:
-    """A summary number as a float: JSON ``null`` is NaN, ``"inf"``/``"-inf"`` are infinite."""
-    if value is None:
-        return math.nan
-    return float(value)
 
 
 class Run:

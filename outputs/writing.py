@@ -1,4 +1,4 @@
-"""Atomic output files (temporary file in the target folder, then rename) and JSON-safe values.
+"""Atomic output files (temporary file in the target folder, then rename) and JSON-safe numbers.
 
 A reader never sees a half-written file: an interrupted write leaves the previous file, or none.
 """
@@ -32,6 +32,14 @@ def jsonable(value: Any) -> Any:
     if isinstance(value, float) and not math.isfinite(value):
         return None if math.isnan(value) else ("inf" if value > 0 else "-inf")
     return value
+
+
+def number(value: Any) -> float:
+    """A number written by ``jsonable`` read back as a float: ``null`` is NaN, ``"inf"`` and
+    ``"-inf"`` are infinite."""
+    if value is None:
+        return math.nan
+    return float(value)
 
 
 def write_atomic(path: Path, write: Callable[[IO[Any]], object], binary: bool = False) -> None:

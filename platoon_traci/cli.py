@@ -1,28 +1,43 @@
-"""`platoon` command line: run one scenario, compare strategies, sweep the gap, rebuild reports."""
+"""`platoon run` (one scenario) and `platoon sweep` (many, on Dask): the simulation commands.
+
+The `platoon` entry point (``studies.cli``) adds the studies and the reports, which need
+``analysis``; this module never imports it. ``run_parser`` is the very parser of `platoon run`:
+the sweep engine builds and checks every case with it, so a new `run` option works in sweeps
+without a change there.
+"""
 
 from __future__ import annotations
 
 import argparse
-import shlex
+import signal
 import sys
 from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 from controllers.params import DmpcParams, VehicleParams
 from controllers.platoon import STRATEGIES, PlatoonParams
-from platoon_traci import experiments
+from outputs.names import SUMMARY, TRAJECTORIES
 from platoon_traci.cycle import InputError
-from platoon_traci.run import SUMMARY, WORLDS, run_scenario
+from platoon_traci.overrides import apply_assignments, parse_assignment
+from platoon_traci.run import WORLDS, run_scenario
 from platoon_traci.scenario import SUMO_STRATEGY, ScenarioParams
 
 RUN_STRATEGIES = (*STRATEGIES, SUMO_STRATEGY)
 
 
 class _Parser(argparse.ArgumentParser):
-    """argparse that reports a usage error on one line."""
+    """argparse that reports a usage error on one line, or raises it as ``InputError`` when
+    ``raise_errors`` is set (the sweep checks its cases with the `run` parser)."""
+
+    raise_errors = False
+    commands: argparse._SubParsersAction | None = None
+    """The subcommands, on the top-level parser: `studies.cli` adds its own."""
 
     def error(self, message: str) -> None:  # type: ignore[override]
+        if self.raise_errors:
+            raise InputError(message)
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
@@ -111,8 +126,25 @@ def add_scenario_arguments(parser: argparse.ArgumentParser, *, with_gap: bool = 
         default="sumo",
         help="'sumo', or 'ideal': a single-lane road without SUMO",
     )
+    parser.add_argument(
+        "--param",
+        action="append",
+        type=_assignment,
+        default=None,
+        metavar="SECTION.FIELD=VALUE",
+        help="set any controller parameter (repeatable), e.g. fuel.rolling_lambda0=1.0 or "
+        "eco.limits.u_max_mps2=3.5; sections: vehicle, fuel, eco, dmpc, idm "
+        "(controllers/params.py); applied after --tau and --gap",
+    )
     parser.add_argument("--gui", action="store_true", help="run sumo-gui (needs a display)")
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
+def _assignment(text: str) -> tuple[str, Any]:
+    try:
+        return parse_assignment(text)
+    except InputError as exc:  # argparse reports ArgumentTypeError's message as it is
+        raise argparse.ArgumentTypeError(str(exc)) from None
 
 
 def scenario_from_args(args: argparse.Namespace, strategy: str) -> ScenarioParams:
@@ -152,7 +184,7 @@ def controllers_from_args(args: argparse.Namespace) -> PlatoonParams:
     if not args.tau > 0:
         raise InputError(f"--tau must be > 0 s, got {args.tau:g}")
     base = PlatoonParams()
-    return _checked(
+    params = _checked(
         replace,
         base,
         vehicle=replace(base.vehicle, tau_s=args.tau),
@@ -160,6 +192,7 @@ def controllers_from_args(args: argparse.Namespace) -> PlatoonParams:
             base.dmpc, desired_gap_m=gap, use_hdv_preview=not getattr(args, "no_hdv_preview", False)
         ),
     )
+    return apply_assignments(params, getattr(args, "param", None) or ())
 
 
 def _checked(build, *args, **kwargs):
@@ -179,7 +212,7 @@ def _print_summary(summary: dict, out_dir: Path) -> None:
         f"teleports {summary['teleports']}, solver failures {summary['solver_failures']}; "
         f"{summary['duration_s']:.1f} s simulated in {summary['wall_time_s']:.1f} s"
     )
-    print(f"wrote {out_dir / 'trajectories.csv'} and {out_dir / 'summary.json'}")
+    print(f"wrote {out_dir / TRAJECTORIES} and {out_dir / SUMMARY}")
 
 
 def cmd_run(args: argparse.Namespace) -> int:
@@ -197,188 +230,60 @@ def cmd_run(args: argparse.Namespace) -> int:
     return 0
 
 
-def _experiment_inputs(args: argparse.Namespace) -> tuple[ScenarioParams, PlatoonParams]:
-    if args.gui:
-        raise InputError(
-            "--gui is only for `platoon run` (experiments run several simulations at once)"
-        )
-    experiments.check_jobs(args.jobs)
-    return scenario_from_args(args, "eco"), controllers_from_args(args)
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from platoon_traci.engine import Engine
+    from platoon_traci.sweep_spec import load_spec
 
-
-def _echo(args: argparse.Namespace):
-    return (lambda _: None) if args.quiet else (lambda line: print(line, flush=True))
-
-
-def _print_report(report: Path) -> None:
-    print(f"wrote {report}, {report.with_name('comparison.json')} and {report.parent / 'figures'}/")
-
-
-def cmd_compare(args: argparse.Namespace) -> int:
-    scenario, params = _experiment_inputs(args)
+    spec = load_spec(Path(args.spec))
     out = Path(args.out)
-    runs = experiments.compare(
-        scenario, params, out, args.world, args.quiet, args.jobs, echo=_echo(args)
-    )
-    _print_report(experiments.write_report({k: r.out_dir for k, r in runs.items()}, out))
-    return 0
-
-
-def cmd_sweep_gap(args: argparse.Namespace) -> int:
-    from analysis.figures import plot_fuel_vs_gap
-
-    gaps = experiments.parse_gaps(args.gaps)
-    scenario, params = _experiment_inputs(args)
-    out = Path(args.out)
-    frame = experiments.sweep_gap(
-        gaps, scenario, params, out, args.world, args.quiet, args.jobs, echo=_echo(args)
-    )
-    figure = plot_fuel_vs_gap(frame, out / "fig2_fuel_vs_gap.png")
-    print(
-        "d_s [m] -> platoon fuel [L]: "
-        + ", ".join(
-            f"{g:g} -> {f:.2f}"
-            for g, f in zip(frame["desired_gap_m"], frame["total_fuel_l"], strict=True)
+    with Engine(args.workers, args.scheduler, quiet=args.quiet) as engine:
+        outcome = engine.run(
+            spec.cases, out, resume=True, retry_failed=args.retry_failed, spec_text=spec.text
         )
-    )
-    print(f"wrote {out / experiments.SWEEP_CSV} and {figure}")
-    return 0
+    print(outcome.describe())
+    return 1 if outcome.failed else 0
 
 
-def cmd_sensitivity(args: argparse.Namespace) -> int:
-    from analysis.figures import plot_sensitivity
+def add_engine_arguments(parser: argparse.ArgumentParser) -> None:
+    """Where the cases of a sweep or a study run: `--workers`/`--jobs`, `--scheduler`."""
+    from platoon_traci.engine import DEFAULT_WORKERS
 
-    scenario, params = _experiment_inputs(args)
-    out = Path(args.out)
-    table, savings = experiments.sensitivity(
-        scenario, params, out, args.world, args.quiet, args.jobs, echo=_echo(args)
-    )
-    figure = plot_sensitivity(table, out / "sensitivity.png")
-    for row in savings.to_dict("records"):
-        print(
-            f"{row['parameter']} = {row['value']:g}{' (base)' if row['baseline'] else ''}: "
-            f"Eco vs DMPC {row['eco_vs_dmpc_pct']:+.2f} %, "
-            f"Eco vs IDM {row['eco_vs_idm_pct']:+.2f} %, "
-            f"DMPC vs IDM {row['dmpc_vs_idm_pct']:+.2f} %"
-        )
-    print(
-        f"wrote {out / experiments.SENSITIVITY_CSV}, {out / experiments.SAVINGS_CSV} and {figure}"
-    )
-    return 0
-
-
-def _runs_by_strategy(folders: Sequence[str]) -> dict[str, Path]:
-    """Run folders keyed by the strategy their ``summary.json`` records; a folder without a
-    summary stands for its sub-folders that have one (the output of `platoon compare`)."""
-    from analysis.paper import STRATEGIES as PAPER_ORDER
-    from analysis.runs import RunFormatError, load_run
-
-    found: dict[str, Path] = {}
-    for name in folders:
-        folder = Path(name)
-        if not folder.is_dir():
-            raise InputError(f"{folder} is not a run folder: no such directory")
-        candidates = (
-            [folder]
-            if (folder / SUMMARY).is_file()
-            else sorted(p.parent for p in folder.glob(f"*/{SUMMARY}"))
-        )
-        if not candidates:
-            raise InputError(
-                f"{folder} is not a run folder: no {SUMMARY} in it or in its sub-folders"
-            )
-        for candidate in candidates:
-            try:
-                run = load_run(candidate)
-            except RunFormatError as exc:
-                raise InputError(str(exc)) from None
-            if run.strategy is None:
-                raise InputError(
-                    f"{candidate / SUMMARY} records no strategy (config.scenario.strategy)"
-                )
-            if run.strategy in found:
-                raise InputError(
-                    f"two runs of strategy {run.strategy!r}: {found[run.strategy]} and {candidate}"
-                )
-            found[run.strategy] = candidate
-    return dict(
-        sorted(
-            found.items(),
-            key=lambda kv: (
-                PAPER_ORDER.index(kv[0]) if kv[0] in PAPER_ORDER else len(PAPER_ORDER),
-                kv[0],
-            ),
-        )
-    )
-
-
-def _table_file(name: str | None, option: str, columns: Sequence[str]) -> Path | None:
-    """A CSV given on the command line, checked to be readable and to have ``columns``."""
-    import pandas as pd
-
-    if name is None:
-        return None
-    path = Path(name)
-    if not path.is_file():
-        raise InputError(f"{option}: no such file {path}")
-    try:
-        header = pd.read_csv(path, nrows=1)
-    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
-        raise InputError(f"{option} {path}: not a CSV table ({str(exc).splitlines()[0]})") from None
-    missing = [c for c in columns if c not in header.columns]
-    if missing:
-        raise InputError(f"{option} {path}: lacks column(s) {', '.join(missing)}")
-    return path
-
-
-def cmd_report(args: argparse.Namespace) -> int:
-    from analysis.figures import SENSITIVITY_COLUMNS, SWEEP_COLUMNS
-
-    sweep = _table_file(args.sweep, "--sweep", SWEEP_COLUMNS)
-    sens = _table_file(args.sensitivity, "--sensitivity", (*SENSITIVITY_COLUMNS, "strategy"))
-    runs = _runs_by_strategy(args.run_dirs)
-    try:
-        report = experiments.write_report(runs, Path(args.out), sweep, sens)
-    except OSError as exc:
-        raise InputError(f"cannot write the report to {args.out}: {exc.strerror or exc}") from None
-    except ValueError as exc:  # a malformed run, sweep or sensitivity file
-        raise InputError(str(exc).splitlines()[0]) from None
-    _print_report(report)
-    return 0
-
-
-def cmd_reproduce(args: argparse.Namespace) -> int:
-    scenario, params = _experiment_inputs(args)
-    command = "platoon " + " ".join(shlex.quote(a) for a in args.argv)
-    results = experiments.reproduce(
-        scenario,
-        params,
-        Path(args.out),
-        Path(args.docs),
-        args.world,
-        args.quiet,
-        args.jobs,
-        command=command,
-        echo=_echo(args),
-    )
-    print(f"wrote {results} and {results.parent / 'figures'}/ (runs and report under {args.out})")
-    return 0
-
-
-def _add_jobs(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
+        "--workers",
         "--jobs",
+        dest="workers",
         type=_positive_int,
-        default=experiments.DEFAULT_JOBS,
-        help="worker processes (each run in its own process)",
+        default=DEFAULT_WORKERS,
+        help="worker processes of the local Dask cluster (default: the number of cores); "
+        "each case runs in a fresh process",
+    )
+    parser.add_argument(
+        "--scheduler",
+        default=None,
+        metavar="tcp://HOST:PORT",
+        help="run the cases on an existing Dask cluster (`dask scheduler`, `dask worker`) "
+        "instead of a local one; the workers must see the output folder",
+    )
+
+
+def _subcommand(
+    commands: argparse._SubParsersAction, name: str, help_text: str
+) -> argparse.ArgumentParser:
+    return commands.add_parser(
+        name,
+        help=help_text,
+        description=help_text,
+        formatter_class=argparse.ArgumentDefaultsHelpFormatter,
     )
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """`platoon run` and `platoon sweep`; ``parser.commands`` takes further subcommands."""
     parser = _Parser(
         prog="platoon", description=__doc__, formatter_class=argparse.ArgumentDefaultsHelpFormatter
     )
     commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    parser.commands = commands
     run = commands.add_parser(
         "run",
         help="run one strategy on one scenario",
@@ -395,92 +300,38 @@ def build_parser() -> argparse.ArgumentParser:
     add_scenario_arguments(run)
     run.set_defaults(handler=cmd_run)
 
-    def sub(name: str, help_text: str) -> argparse.ArgumentParser:
-        return commands.add_parser(
-            name,
-            help=help_text,
-            description=help_text,
-            formatter_class=argparse.ArgumentDefaultsHelpFormatter,
-        )
-
-    compare = sub(
-        "compare",
-        "run eco, dmpc and idm on one scenario into OUT/<strategy>/, then "
-        "OUT/report.md, OUT/comparison.json and OUT/figures/",
+    sweep = _subcommand(
+        commands,
+        "sweep",
+        "run every case of a TOML spec ([base], [grid], [[case]]: `platoon run` options by "
+        "their long names) on Dask; OUT/results.parquet, OUT/results.csv, OUT/cases/<id>/. "
+        "Rerunning resumes: finished cases are skipped",
     )
-    compare.add_argument("--out", default="runs/compare", help="output folder")
-    add_scenario_arguments(compare)
-    _add_jobs(compare)
-    compare.set_defaults(handler=cmd_compare)
-
-    sweep = sub(
-        "sweep-gap",
-        "Fig. 2: Eco-DMPC for each desired gap d_s; OUT/sweep.csv and OUT/fig2_fuel_vs_gap.png",
-    )
+    sweep.add_argument("spec", metavar="SPEC.toml", help="the sweep spec (docs/sweeps.md)")
+    sweep.add_argument("--out", required=True, help="output folder of the sweep")
     sweep.add_argument(
-        "--gaps",
-        default=",".join(f"{g:g}" for g in experiments.DEFAULT_GAPS_M),
-        help="comma-separated desired gaps d_s [m]",
+        "--retry-failed", action="store_true", help="rerun the cases that failed last time"
     )
-    sweep.add_argument("--out", default="runs/sweep-gap", help="output folder")
-    add_scenario_arguments(sweep, with_gap=False)
-    _add_jobs(sweep)
-    sweep.set_defaults(handler=cmd_sweep_gap)
-
-    sens = sub(
-        "sensitivity",
-        "Table III totals and Table IV savings as tau, lambda_0, the "
-        "leader's initial gap and the SUMO step move one at a time; "
-        "OUT/sensitivity.csv, OUT/sensitivity_savings.csv, "
-        "OUT/sensitivity.png",
-    )
-    sens.add_argument("--out", default="runs/sensitivity", help="output folder")
-    add_scenario_arguments(sens)
-    _add_jobs(sens)
-    sens.set_defaults(handler=cmd_sensitivity)
-
-    report = sub(
-        "report",
-        "rebuild report.md, comparison.json and figures/ from existing run "
-        "folders, without simulating",
-    )
-    report.add_argument(
-        "run_dirs",
-        nargs="+",
-        metavar="RUN_DIR",
-        help="run folders (recognised by the strategy in their summary.json), "
-        "or a folder written by `platoon compare`",
-    )
-    report.add_argument("--out", required=True, help="output folder of the report")
-    report.add_argument(
-        "--sweep",
-        default=None,
-        metavar="CSV",
-        help="Fig. 2 sweep (sweep.csv of `platoon sweep-gap`)",
-    )
-    report.add_argument(
-        "--sensitivity",
-        default=None,
-        metavar="CSV",
-        help="sensitivity.csv of `platoon sensitivity`",
-    )
-    report.set_defaults(handler=cmd_report)
-
-    repro = sub(
-        "reproduce",
-        "compare + sweep-gap + sensitivity + report on one scenario, then "
-        "DOCS/results.md and DOCS/figures/",
-    )
-    repro.add_argument("--out", default="runs/paper", help="folder of the runs and the report")
-    repro.add_argument("--docs", default="docs", help="folder of results.md and figures/")
-    add_scenario_arguments(repro)
-    _add_jobs(repro)
-    repro.set_defaults(handler=cmd_reproduce)
+    add_engine_arguments(sweep)
+    sweep.add_argument("--quiet", action="store_true", help="no progress bar")
+    sweep.set_defaults(handler=cmd_sweep)
     return parser
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    parser = build_parser()
+def run_parser() -> argparse.ArgumentParser:
+    """The parser of `platoon run`, raising ``InputError`` on bad arguments."""
+    commands = build_parser().commands
+    assert commands is not None
+    parser = commands.choices["run"]
+    parser.raise_errors = True
+    return parser
+
+
+def main(argv: Sequence[str] | None = None, parser: argparse.ArgumentParser | None = None) -> int:
+    """Run a `platoon` command; bad input: one line on stderr and exit code 2."""
+    from platoon_traci.engine import CasesFailed, SweepInterrupted
+
+    parser = parser or build_parser()
     argv = list(sys.argv[1:] if argv is None else argv)
     args = parser.parse_args(argv)
     args.argv = argv
@@ -489,9 +340,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     except InputError as exc:
         print(f"platoon: error: {exc}", file=sys.stderr)
         return 2
+    except CasesFailed as exc:
+        print(f"platoon: error: {exc}", file=sys.stderr)
+        return 1
+    except SweepInterrupted as exc:
+        print(f"platoon: {exc}", file=sys.stderr)
+        return 128 + exc.signum
     except KeyboardInterrupt:
         print("platoon: interrupted; unfinished runs wrote no output", file=sys.stderr)
-        return 130
+        return 128 + signal.SIGINT
 
 
 if __name__ == "__main__":

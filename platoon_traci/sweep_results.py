@@ -1,0 +1,116 @@
+"""The results table of a sweep: one row per case, ``results.parquet`` and ``results.csv``.
+
+Columns, in order (documented in ``docs/outputs.md``): ``case_id``; the parameter columns
+(``cases.parameter_columns``); ``status`` and ``error``; the run's summary numbers, flattened
+(``fuel_l: {"truck0": ...}`` becomes ``fuel_truck0_l``, every scalar key stays as it is, so a key a
+run adds later becomes a column by itself); ``case_wall_time_s``; ``run_dir``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from outputs.names import RESULTS_CSV, RESULTS_PARQUET
+from outputs.writing import number, write_csv_atomic, write_parquet_atomic
+from platoon_traci.cases import Case, parameter_values
+from platoon_traci.cycle import InputError
+
+STATUSES = ("ok", "failed", "interrupted")
+"""A case's status: finished, failed (``error`` says why), or not finished when the sweep
+stopped (rerunning the sweep runs it)."""
+UNIT_SUFFIXES = ("_mps2", "_mps", "_pct", "_ms", "_l", "_m", "_s")
+"""Unit suffixes kept last when a summary dict is flattened (``fuel_l`` -> ``fuel_truck0_l``)."""
+ENGINE_COLUMNS = ("case_wall_time_s", "run_dir")
+"""Columns the engine adds after the summary's."""
+
+
+def _scalar(value: Any) -> Any:
+    if value in ("inf", "-inf"):  # how summary.json writes infinities
+        return number(value)
+    return value
+
+
+def flatten_summary(summary: Mapping[str, Any]) -> dict[str, Any]:
+    """The summary's numbers as columns: scalars as they are, dicts of scalars as
+    ``<stem>_<key><unit suffix>``; ``config`` and other nested values are left out."""
+    columns: dict[str, Any] = {}
+    for key, value in summary.items():
+        if key == "config":
+            continue
+        if isinstance(value, Mapping):
+            suffix = next((s for s in UNIT_SUFFIXES if key.endswith(s)), "")
+            stem = key.removesuffix(suffix) if suffix else key
+            for sub, item in value.items():
+                if item is None or isinstance(item, (bool, int, float, str)):
+                    columns[f"{stem}_{sub}{suffix}"] = _scalar(item)
+        elif value is None or isinstance(value, (bool, int, float, str)):
+            columns[key] = _scalar(value)
+    return columns
+
+
+def result_row(
+    case: Case,
+    parameters: Sequence[str],
+    status: str,
+    error: str | None = None,
+    summary: Mapping[str, Any] | None = None,
+    case_wall_time_s: float | None = None,
+) -> dict[str, Any]:
+    """One row of the table (see the module docstring)."""
+    if status not in STATUSES:
+        raise ValueError(f"unknown status {status!r}")
+    row: dict[str, Any] = {"case_id": case.case_id, **parameter_values(case, parameters)}
+    row["status"] = status
+    row["error"] = error
+    row.update(flatten_summary(summary or {}))
+    row["case_wall_time_s"] = case_wall_time_s
+    row["run_dir"] = case.folder
+    return row
+
+
+def results_frame(rows: Sequence[Mapping[str, Any]]) -> pd.DataFrame:
+    """The table, engine columns last; boolean columns with gaps stay boolean (nullable)."""
+    frame = pd.DataFrame(list(rows))
+    if frame.empty:
+        return pd.DataFrame(columns=["case_id", "status", "error", *ENGINE_COLUMNS])
+    frame = frame[[c for c in frame.columns if c not in ENGINE_COLUMNS] + list(ENGINE_COLUMNS)]
+    for column in frame.columns:
+        values = frame[column].dropna()
+        if frame[column].dtype == object and len(values) and values.map(type).eq(bool).all():
+            frame[column] = frame[column].astype("boolean")
+    return frame
+
+
+def write_results(frame: pd.DataFrame, out_dir: Path) -> tuple[Path, Path]:
+    """``results.parquet`` and ``results.csv`` in ``out_dir``, each atomically."""
+    parquet, csv = out_dir / RESULTS_PARQUET, out_dir / RESULTS_CSV
+    write_parquet_atomic(frame, parquet)
+    write_csv_atomic(frame, csv)
+    return parquet, csv
+
+
+def read_results(out_dir: Path) -> dict[str, dict[str, Any]]:
+    """The outcome columns (``status`` and those after it) of the rows an earlier run of the
+    sweep wrote, by case id; empty when there is none."""
+    path = out_dir / RESULTS_PARQUET
+    if not path.is_file():
+        return {}
+    try:
+        frame = pd.read_parquet(path)
+    except (OSError, ValueError) as exc:
+        raise InputError(f"cannot read {path} ({exc}); delete it to start the sweep over") from None
+    if "case_id" not in frame.columns or "status" not in frame.columns:
+        raise InputError(
+            f"{path} is not a sweep's results table; delete it or choose another --out"
+        )
+    outcome = list(frame.columns[list(frame.columns).index("status") :])
+    return {
+        case_id: dict(zip(outcome, values, strict=True))
+        for case_id, values in zip(
+            frame["case_id"], frame[outcome].itertuples(index=False), strict=True
+        )
+    }

@@ -1,0 +1,338 @@
+"""The `platoon` command: `run` and `sweep` (``platoon_traci.cli``), the paper's studies
+(`compare`, `sweep-gap`, `sensitivity`, `reproduce`) and `report`, which need ``analysis``."""
+
+from __future__ import annotations
+
+import argparse
+import shlex
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from analysis.figures import (
+    SENSITIVITY_COLUMNS,
+    SWEEP_COLUMNS,
+    plot_fuel_vs_gap,
+    plot_sensitivity,
+)
+from analysis.paper import STRATEGIES as PAPER_ORDER
+from analysis.runs import RunFormatError, load_run
+from analysis.sweep_report import SUMMARY_CSV, build_sweep_report
+from analysis.sweeps import SweepFormatError, is_sweep
+from outputs.names import (
+    COMPARISON,
+    FIG2_PNG,
+    FIGURES_DIR,
+    SAVINGS_CSV,
+    SENSITIVITY_CSV,
+    SENSITIVITY_PNG,
+    SUMMARY,
+    SWEEP_CSV,
+)
+from platoon_traci import cli as simulation_cli
+from platoon_traci.cases import options_of
+from platoon_traci.cli import add_engine_arguments, add_scenario_arguments
+from platoon_traci.cycle import InputError
+from platoon_traci.engine import Engine
+from studies import run as study_runs
+from studies.specs import DEFAULT_GAPS_M, parse_gaps
+
+
+def _base(args: argparse.Namespace) -> dict[str, Any]:
+    """The study's `run` options (those that differ from the defaults)."""
+    if args.gui:
+        raise InputError(
+            "--gui is only for `platoon run` (experiments run several simulations at once)"
+        )
+    return options_of(args)
+
+
+def _engine(args: argparse.Namespace) -> Engine:
+    return Engine(args.workers, args.scheduler, quiet=args.quiet)
+
+
+def _echo(args: argparse.Namespace) -> study_runs.Echo | None:
+    return None if args.quiet else (lambda line: print(line, flush=True))
+
+
+def _print_report(report: Path) -> None:
+    print(f"wrote {report}, {report.with_name(COMPARISON)} and {report.parent / FIGURES_DIR}/")
+
+
+def cmd_compare(args: argparse.Namespace) -> int:
+    base, out = _base(args), Path(args.out)
+    with _engine(args) as engine:
+        runs = study_runs.compare(base, out, engine, _echo(args))
+    _print_report(study_runs.write_report(runs, out))
+    return 0
+
+
+def cmd_sweep_gap(args: argparse.Namespace) -> int:
+    gaps = parse_gaps(args.gaps)
+    base, out = _base(args), Path(args.out)
+    with _engine(args) as engine:
+        frame = study_runs.sweep_gap(base, gaps, out, engine, _echo(args))
+    figure = plot_fuel_vs_gap(frame, out / FIG2_PNG)
+    print(
+        "d_s [m] -> platoon fuel [L]: "
+        + ", ".join(
+            f"{g:g} -> {f:.2f}"
+            for g, f in zip(frame["desired_gap_m"], frame["total_fuel_l"], strict=True)
+        )
+    )
+    print(f"wrote {out / SWEEP_CSV} and {figure}")
+    return 0
+
+
+def cmd_sensitivity(args: argparse.Namespace) -> int:
+    base, out = _base(args), Path(args.out)
+    with _engine(args) as engine:
+        table, savings = study_runs.sensitivity(base, out, engine, _echo(args))
+    figure = plot_sensitivity(table, out / SENSITIVITY_PNG)
+    for row in savings.to_dict("records"):
+        print(
+            f"{row['parameter']} = {row['value']:g}{' (base)' if row['baseline'] else ''}: "
+            f"Eco vs DMPC {row['eco_vs_dmpc_pct']:+.2f} %, "
+            f"Eco vs IDM {row['eco_vs_idm_pct']:+.2f} %, "
+            f"DMPC vs IDM {row['dmpc_vs_idm_pct']:+.2f} %"
+        )
+    print(f"wrote {out / SENSITIVITY_CSV}, {out / SAVINGS_CSV} and {figure}")
+    return 0
+
+
+def _candidates(folder: Path) -> list[Path]:
+    """The run folders a folder stands for: itself, or its sub-folders with a summary (the
+    output of `platoon compare`)."""
+    if (folder / SUMMARY).is_file():
+        return [folder]
+    return sorted(p.parent for p in folder.glob(f"*/{SUMMARY}"))
+
+
+def _is_strategy_comparison(folder: Path) -> bool:
+    """True when a folder is one run, or sub-folders of pairwise different strategies."""
+    strategies = []
+    for candidate in _candidates(folder):
+        try:
+            strategies.append(load_run(candidate).strategy)
+        except RunFormatError:
+            return True  # let the paper report say what is wrong with it
+    return bool(strategies) and len(set(strategies)) == len(strategies)
+
+
+def _runs_by_strategy(folders: Sequence[str]) -> dict[str, Path]:
+    """Run folders keyed by the strategy their ``summary.json`` records (``_candidates``)."""
+    found: dict[str, Path] = {}
+    for name in folders:
+        folder = Path(name)
+        if not folder.is_dir():
+            raise InputError(f"{folder} is not a run folder: no such directory")
+        candidates = _candidates(folder)
+        if not candidates:
+            raise InputError(
+                f"{folder} is not a run folder: no {SUMMARY} in it or in its sub-folders"
+            )
+        for candidate in candidates:
+            try:
+                run = load_run(candidate)
+            except RunFormatError as exc:
+                raise InputError(str(exc)) from None
+            if run.strategy is None:
+                raise InputError(
+                    f"{candidate / SUMMARY} records no strategy (config.scenario.strategy)"
+                )
+            if run.strategy in found:
+                raise InputError(
+                    f"two runs of strategy {run.strategy!r}: {found[run.strategy]} and {candidate}"
+                )
+            found[run.strategy] = candidate
+    return dict(
+        sorted(
+            found.items(),
+            key=lambda kv: (
+                PAPER_ORDER.index(kv[0]) if kv[0] in PAPER_ORDER else len(PAPER_ORDER),
+                kv[0],
+            ),
+        )
+    )
+
+
+def _table_file(name: str | None, option: str, columns: Sequence[str]) -> Path | None:
+    """A CSV given on the command line, checked to be readable and to have ``columns``."""
+    import pandas as pd
+
+    if name is None:
+        return None
+    path = Path(name)
+    if not path.is_file():
+        raise InputError(f"{option}: no such file {path}")
+    try:
+        header = pd.read_csv(path, nrows=1)
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
+        raise InputError(f"{option} {path}: not a CSV table ({str(exc).splitlines()[0]})") from None
+    missing = [c for c in columns if c not in header.columns]
+    if missing:
+        raise InputError(f"{option} {path}: lacks column(s) {', '.join(missing)}")
+    return path
+
+
+def _report_out(args: argparse.Namespace) -> Path:
+    if args.out is not None:
+        return Path(args.out)
+    if len(args.run_dirs) == 1:
+        return Path(args.run_dirs[0]) / "report"
+    raise InputError("--out is needed with several run folders")
+
+
+def cmd_report(args: argparse.Namespace) -> int:
+    folder = Path(args.run_dirs[0])
+    paper_inputs = args.sweep is not None or args.sensitivity is not None
+    if (
+        len(args.run_dirs) == 1
+        and is_sweep(folder)
+        and not paper_inputs
+        and (args.by or not _is_strategy_comparison(folder))
+    ):
+        out = _report_out(args)
+        try:
+            report = build_sweep_report(folder, out, args.by)
+        except SweepFormatError as exc:
+            raise InputError(str(exc)) from None
+        except OSError as exc:
+            raise InputError(f"cannot write the report to {out}: {exc.strerror or exc}") from None
+        print(f"wrote {report}, {out / SUMMARY_CSV} and {out / FIGURES_DIR}/")
+        return 0
+    if args.by:
+        raise InputError("--by needs one sweep folder (with results.parquet)")
+    sweep = _table_file(args.sweep, "--sweep", SWEEP_COLUMNS)
+    sens = _table_file(args.sensitivity, "--sensitivity", (*SENSITIVITY_COLUMNS, "strategy"))
+    runs = _runs_by_strategy(args.run_dirs)
+    out = _report_out(args)
+    try:
+        report = study_runs.write_report(runs, out, sweep, sens)
+    except OSError as exc:
+        raise InputError(f"cannot write the report to {out}: {exc.strerror or exc}") from None
+    except ValueError as exc:  # a malformed run, sweep or sensitivity file
+        raise InputError(str(exc).splitlines()[0]) from None
+    _print_report(report)
+    return 0
+
+
+def cmd_reproduce(args: argparse.Namespace) -> int:
+    base = _base(args)
+    command = "platoon " + " ".join(shlex.quote(a) for a in args.argv)
+    with _engine(args) as engine:
+        results = study_runs.reproduce(
+            base, Path(args.out), Path(args.docs), engine, command=command, echo=_echo(args)
+        )
+    print(f"wrote {results} and {results.parent / FIGURES_DIR}/ (runs and report under {args.out})")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """`platoon run` and `sweep`, then the studies and `report`."""
+    parser = simulation_cli.build_parser()
+    commands = parser.commands
+    assert commands is not None
+
+    def sub(name: str, help_text: str) -> argparse.ArgumentParser:
+        return commands.add_parser(
+            name,
+            help=help_text,
+            description=help_text,
+            formatter_class=argparse.ArgumentDefaultsHelpFormatter,
+        )
+
+    compare = sub(
+        "compare",
+        "run eco, dmpc and idm on one scenario into OUT/<strategy>/, then "
+        "OUT/report.md, OUT/comparison.json and OUT/figures/",
+    )
+    compare.add_argument("--out", default="runs/compare", help="output folder")
+    add_scenario_arguments(compare)
+    add_engine_arguments(compare)
+    compare.set_defaults(handler=cmd_compare)
+
+    sweep = sub(
+        "sweep-gap",
+        "Fig. 2: Eco-DMPC for each desired gap d_s; OUT/sweep.csv and OUT/fig2_fuel_vs_gap.png",
+    )
+    sweep.add_argument(
+        "--gaps",
+        default=",".join(f"{g:g}" for g in DEFAULT_GAPS_M),
+        help="comma-separated desired gaps d_s [m]",
+    )
+    sweep.add_argument("--out", default="runs/sweep-gap", help="output folder")
+    add_scenario_arguments(sweep, with_gap=False)
+    add_engine_arguments(sweep)
+    sweep.set_defaults(handler=cmd_sweep_gap)
+
+    sens = sub(
+        "sensitivity",
+        "Table III totals and Table IV savings as tau, lambda_0, the "
+        "leader's initial gap and the SUMO step move one at a time; "
+        "OUT/sensitivity.csv, OUT/sensitivity_savings.csv, "
+        "OUT/sensitivity.png",
+    )
+    sens.add_argument("--out", default="runs/sensitivity", help="output folder")
+    add_scenario_arguments(sens)
+    add_engine_arguments(sens)
+    sens.set_defaults(handler=cmd_sensitivity)
+
+    report = sub(
+        "report",
+        "rebuild report.md, comparison.json and figures/ from existing run folders, without "
+        "simulating; on a sweep's folder, summary tables by parameter and a figure per "
+        "numeric parameter",
+    )
+    report.add_argument(
+        "run_dirs",
+        nargs="+",
+        metavar="RUN_DIR",
+        help="run folders (recognised by the strategy in their summary.json), a folder "
+        "written by `platoon compare`, or a sweep's folder (with results.parquet)",
+    )
+    report.add_argument(
+        "--out", default=None, help="output folder of the report (default: RUN_DIR/report)"
+    )
+    report.add_argument(
+        "--sweep",
+        default=None,
+        metavar="CSV",
+        help="Fig. 2 sweep (sweep.csv of `platoon sweep-gap`)",
+    )
+    report.add_argument(
+        "--sensitivity",
+        default=None,
+        metavar="CSV",
+        help="sensitivity.csv of `platoon sensitivity`",
+    )
+    report.add_argument(
+        "--by",
+        action="append",
+        default=None,
+        metavar="PARAMETER",
+        help="sweep report: group the summary tables by this parameter column (repeatable; "
+        "default: every parameter that varies)",
+    )
+    report.set_defaults(handler=cmd_report)
+
+    repro = sub(
+        "reproduce",
+        "compare + sweep-gap + sensitivity + report on one scenario, then "
+        "DOCS/results.md and DOCS/figures/",
+    )
+    repro.add_argument("--out", default="runs/paper", help="folder of the runs and the report")
+    repro.add_argument("--docs", default="docs", help="folder of results.md and figures/")
+    add_scenario_arguments(repro)
+    add_engine_arguments(repro)
+    repro.set_defaults(handler=cmd_reproduce)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    return simulation_cli.main(argv, build_parser())
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,210 @@
+"""Running a study: its cases on the sweep engine, then its tables, figures and report.
+
+Every study checks all its cases before the first one runs, runs them on one ``Engine`` (a
+local Dask cluster or an existing scheduler), writes the engine's ``results.parquet`` and
+``results.csv`` into its folder, and builds its own outputs from that table and the run folders.
+A study needs all its runs: if one fails, the others still finish, then ``CasesFailed`` says
+which failed and why.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Iterable, Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from analysis.explanations import differences_notes
+from analysis.report import build_report
+from outputs.names import RESULTS_CSV, RUN_LOG, SAVINGS_CSV, SENSITIVITY_CSV, SWEEP_CSV
+from outputs.writing import write_csv_atomic
+from platoon_traci.cases import Case
+from platoon_traci.cycle import InputError
+from platoon_traci.engine import CasesFailed, Engine, OnResult
+from studies.publish import publish_report
+from studies.specs import (
+    COMPARE_STRATEGIES,
+    DEFAULT_GAPS_M,
+    OPEN_PARAMETERS,
+    OpenParameter,
+    compare_cases,
+    grid_notes,
+    sensitivity_cases,
+    sweep_gap_cases,
+)
+from studies.tables import sensitivity_frames, sweep_frame
+
+Echo = Callable[[str], None]
+Options = Mapping[str, Any]
+REPRODUCE_DIRS = {
+    "compare": "compare",
+    "sweep": "sweep-gap",
+    "sensitivity": "sensitivity",
+    "report": "report",
+}
+"""Sub-folders of ``reproduce``'s output folder."""
+
+
+def progress_lines(out_dir: Path, echo: Echo | None) -> OnResult:
+    """One line per finished run (``[3/9] tau_s=0.3/idm: fuel 45.12 L, ...``), or silence."""
+
+    def on_result(done: int, total: int, case: Case, row: Mapping[str, Any]) -> None:
+        if echo is None:
+            return
+        if row["status"] != "ok":
+            echo(f"[{done}/{total}] {case.label}: {row['status']}: {row['error']}")
+            return
+        echo(
+            f"[{done}/{total}] {case.label}: fuel {row['fuel_total_l']:.2f} L, "
+            f"average gap {row['avg_gap_m']:.2f} m, {row['duration_s']:.0f} s simulated in "
+            f"{row['wall_time_s']:.1f} s -> {out_dir / case.folder}"
+        )
+
+    return on_result
+
+
+def run_cases(
+    engine: Engine, cases: Sequence[Case], out_dir: Path, echo: Echo | None
+) -> pd.DataFrame:
+    """Run a study's cases (never resumed: a study always recomputes), all of which must succeed.
+
+    Returns
+    -------
+    DataFrame
+        The engine's results table.
+
+    Raises
+    ------
+    CasesFailed
+        When a case did not finish; its error and its ``run.log`` are named.
+    """
+    outcome = engine.run(cases, out_dir, resume=False, on_result=progress_lines(out_dir, echo))
+    table = outcome.table
+    bad = table[table["status"] != "ok"]
+    if len(bad):
+        first = bad.iloc[0]
+        label = next(c.label for c in cases if c.case_id == first["case_id"])
+        raise CasesFailed(
+            f"{len(bad)} of {len(table)} runs failed; {label}: {first['error']} "
+            f"(see {out_dir / RESULTS_CSV} and {out_dir / first['run_dir'] / RUN_LOG})"
+        )
+    return table
+
+
+def compare(
+    base: Options, out_dir: Path, engine: Engine, echo: Echo | None = print
+) -> dict[str, Path]:
+    """eco, dmpc and idm on the same scenario into ``out_dir/<strategy>/``; run folders by
+    strategy."""
+    cases = compare_cases(base)
+    run_cases(engine, cases, out_dir, echo)
+    return {s: out_dir / c.folder for s, c in zip(COMPARE_STRATEGIES, cases, strict=True)}
+
+
+def sweep_gap(
+    base: Options,
+    gaps: Iterable[float],
+    out_dir: Path,
+    engine: Engine,
+    echo: Echo | None = print,
+) -> pd.DataFrame:
+    """Fig. 2: Eco-DMPC for each desired gap d_s into ``out_dir/gap_<d_s>m/``; writes and returns
+    ``sweep.csv``: one row per gap, sorted, ``desired_gap_m`` [m], ``total_fuel_l`` [L],
+    ``fuel_<truck>_l`` [L], ``avg_gap_m`` [m]."""
+    gap_cases = sweep_gap_cases(base, gaps)
+    table = run_cases(engine, [c for _, c in gap_cases], out_dir, echo)
+    frame = sweep_frame(gap_cases, table)
+    write_csv_atomic(frame, out_dir / SWEEP_CSV)
+    return frame
+
+
+def sensitivity(
+    base: Options,
+    out_dir: Path,
+    engine: Engine,
+    echo: Echo | None = print,
+    open_parameters: Sequence[OpenParameter] = OPEN_PARAMETERS,
+) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Table III totals and Table IV savings as each open parameter moves alone.
+
+    The base setting runs once, into ``out_dir/baseline/<strategy>/``; every other value of a
+    parameter runs the three strategies into ``out_dir/<parameter>=<value>/<strategy>/``.
+    Writes ``sensitivity.csv`` and ``sensitivity_savings.csv`` (columns in docs/outputs.md).
+    """
+    cases, cells = sensitivity_cases(base, open_parameters)
+    table = run_cases(engine, cases, out_dir, echo)
+    long, savings = sensitivity_frames(cells, table)
+    write_csv_atomic(long, out_dir / SENSITIVITY_CSV)
+    write_csv_atomic(savings, out_dir / SAVINGS_CSV)
+    return long, savings
+
+
+def write_report(
+    run_dirs: Mapping[str, Path],
+    out_dir: Path,
+    sweep_csv: Path | None = None,
+    sensitivity_csv: Path | None = None,
+) -> Path:
+    """``report.md``, ``comparison.json`` and ``figures/`` from run folders keyed by strategy,
+    with the generated notes of ``analysis.explanations`` on why our numbers differ."""
+    notes = differences_notes(run_dirs, sensitivity_csv)
+    if sensitivity_csv is not None:
+        notes += "\n" + grid_notes(pd.read_csv(sensitivity_csv)["parameter"].unique())
+    return build_report(
+        run_dirs, out_dir, sweep_csv=sweep_csv, sensitivity_csv=sensitivity_csv, notes=notes
+    )
+
+
+def reproduce(
+    base: Options,
+    out_dir: Path,
+    docs_dir: Path,
+    engine: Engine,
+    command: str = "platoon reproduce",
+    echo: Echo | None = print,
+) -> Path:
+    """Everything the paper's Section IV needs, then ``docs_dir/results.md``.
+
+    Runs the compare, sweep-gap (``DEFAULT_GAPS_M``) and sensitivity cases into
+    ``out_dir/{compare,sweep-gap,sensitivity}/`` on one engine, builds the report in
+    ``out_dir/report/`` and publishes it with ``publish_report``.
+    """
+    try:
+        docs_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError(f"cannot write to docs folder {docs_dir}: {exc.strerror or exc}") from None
+    # Every case is checked before the first runs; the cluster is sized for the largest phase.
+    engine.expected_cases = max(
+        len(compare_cases(base)),
+        len(sweep_gap_cases(base, DEFAULT_GAPS_M)),
+        len(sensitivity_cases(base)[0]),
+    )
+    clock = time.perf_counter()
+
+    def phase_done(name: str) -> None:
+        nonlocal clock
+        now = time.perf_counter()
+        if echo is not None:
+            echo(f"{name} done in {now - clock:.0f} s")
+        clock = now
+
+    runs = compare(base, out_dir / REPRODUCE_DIRS["compare"], engine, echo)
+    phase_done("compare")
+    sweep_dir = out_dir / REPRODUCE_DIRS["sweep"]
+    sweep_gap(base, DEFAULT_GAPS_M, sweep_dir, engine, echo)
+    phase_done("sweep-gap")
+    sens_dir = out_dir / REPRODUCE_DIRS["sensitivity"]
+    sensitivity(base, sens_dir, engine, echo)
+    phase_done("sensitivity")
+    report_dir = out_dir / REPRODUCE_DIRS["report"]
+    write_report(
+        runs,
+        report_dir,
+        sweep_csv=sweep_dir / SWEEP_CSV,
+        sensitivity_csv=sens_dir / SENSITIVITY_CSV,
+    )
+    results = publish_report(report_dir, docs_dir, command)
+    phase_done("report")
+    return results

@@ -1,0 +1,111 @@
+"""Session fixtures shared by the sweep and study tests: an external Dask cluster on 127.0.0.1.
+
+The cluster is what `dask scheduler` and `dask worker` give a user, started by the tests
+themselves and stopped at the end of the session. Every wait has a timeout, and ``watchdog``
+ends a test that hangs (with the stacks of all threads) instead of blocking CI.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import faulthandler
+import socket
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+START_TIMEOUT_S = 120.0
+"""Longest wait for the scheduler and its workers (a loaded 2-core machine is slow)."""
+STOP_TIMEOUT_S = 30.0
+WATCHDOG_S = 300.0
+"""A test that uses a cluster and runs longer than this is stuck: the process ends."""
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def _stop(process: subprocess.Popen) -> None:
+    if process.poll() is None:
+        process.terminate()
+        try:
+            process.wait(timeout=STOP_TIMEOUT_S)
+        except subprocess.TimeoutExpired:
+            process.kill()
+            process.wait(timeout=STOP_TIMEOUT_S)
+
+
+def _wait_for_workers(address: str, n: int, processes: list[subprocess.Popen]) -> None:
+    """Poll the scheduler (in a subprocess: no Dask client lingers in the test process)."""
+    probe = (
+        "import sys; from distributed import Client\n"
+        f"with Client({address!r}, timeout=10) as c:\n"
+        f"    sys.exit(0 if len(c.scheduler_info()['workers']) >= {n} else 1)\n"
+    )
+    deadline = time.monotonic() + START_TIMEOUT_S
+    while time.monotonic() < deadline:
+        if any(p.poll() is not None for p in processes):
+            raise RuntimeError("the Dask scheduler or worker exited at start")
+        with contextlib.suppress(subprocess.TimeoutExpired):
+            done = subprocess.run([sys.executable, "-c", probe], capture_output=True, timeout=60)
+            if done.returncode == 0:
+                return
+        time.sleep(1.0)
+    raise RuntimeError(f"no {n} Dask workers at {address} after {START_TIMEOUT_S:g} s")
+
+
+@contextlib.contextmanager
+def external_cluster(log_dir: Path, workers: int = 2) -> Iterator[str]:
+    """`dask scheduler` and `dask worker` subprocesses on 127.0.0.1; yields the address."""
+    dask = str(Path(sys.executable).with_name("dask"))
+    port = _free_port()
+    address = f"tcp://127.0.0.1:{port}"
+    log_dir.mkdir(parents=True, exist_ok=True)
+    processes: list[subprocess.Popen] = []
+    with open(log_dir / "scheduler.log", "w") as s_log, open(log_dir / "worker.log", "w") as w_log:
+        try:
+            processes.append(
+                subprocess.Popen(
+                    [dask, "scheduler", "--host", "127.0.0.1", "--port", str(port)]
+                    + ["--dashboard-address", "127.0.0.1:0"],
+                    stdout=s_log,
+                    stderr=subprocess.STDOUT,
+                    stdin=subprocess.DEVNULL,
+                )
+            )
+            processes.append(
+                subprocess.Popen(
+                    [dask, "worker", address, "--nworkers", str(workers), "--nthreads", "1"]
+                    + ["--host", "127.0.0.1", "--dashboard-address", "127.0.0.1:0"]
+                    + ["--local-directory", str(log_dir / "dask-worker-space")],
+                    stdout=w_log,
+                    stderr=subprocess.STDOUT,
+                    stdin=subprocess.DEVNULL,
+                )
+            )
+            _wait_for_workers(address, workers, processes)
+            yield address
+        finally:
+            for process in reversed(processes):
+                _stop(process)
+
+
+@pytest.fixture(scope="session")
+def dask_scheduler(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
+    """Address of a 2-worker external Dask cluster, shared by the tests of a session."""
+    with external_cluster(tmp_path_factory.mktemp("dask")) as address:
+        yield address
+
+
+@pytest.fixture()
+def watchdog() -> Iterator[None]:
+    """End the test process, with every thread's stack, if the test hangs."""
+    faulthandler.dump_traceback_later(WATCHDOG_S, exit=True)
+    yield
+    faulthandler.cancel_dump_traceback_later()
