@@ -354,6 +354,12 @@ def stop_servers() -> int:
     return len(servers)
 
 
+def server_pids() -> list[int]:
+    """Process ids of this process's servers (``client.run(server_pids)``: diagnostics)."""
+    with _servers_lock:
+        return [s.process.pid for s in _servers]
+
+
 def _stop_flag(name: str | None) -> Callable[[], bool]:
     if name is None:
         return lambda: False

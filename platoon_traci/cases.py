@@ -8,7 +8,8 @@ present or future, is a sweep parameter, and a bad value is found before anythin
 
 The case id hashes the canonical JSON of those options (keys sorted, values as parsed), so it is
 the same on every machine and run, whatever the order or the spelling (``step-length`` or
-``step_length``, ``5`` or ``5.0``) of the spec, and an option set to its default does not count.
+``step_length``, ``5`` or ``5.0``) of the spec, and an option set to its default (a ``--param``
+that changes nothing) does not count.
 """
 
 from __future__ import annotations
@@ -87,19 +88,30 @@ def _canonical(value: Any) -> Any:
 
 def options_of(args: argparse.Namespace) -> dict[str, Any]:
     """The run options of a namespace that differ from the `run` defaults (engine options
-    excluded); ``--param`` becomes a dict in which the last assignment of a path wins."""
+    excluded). ``--param`` becomes a dict (the last assignment of a path wins) of the
+    assignments that change the parameters the other options give."""
     options: dict[str, Any] = {}
     for dest, action in run_actions().items():
-        if dest in ENGINE_DESTS or not hasattr(args, dest):
+        if dest in ENGINE_DESTS or dest == PARAM_DEST or not hasattr(args, dest):
             continue
         value = getattr(args, dest)
-        if dest == PARAM_DEST:
-            assignments = {path: _canonical(v) for path, v in value or ()}
-            if assignments:
-                options[dest] = dict(sorted(assignments.items()))
-        elif value != action.default:
+        if value != action.default:
             options[dest] = _canonical(value)
+    assignments = dict(getattr(args, PARAM_DEST, None) or ())
+    if assignments:
+        from platoon_traci.cli import controllers_from_args
+
+        without = controllers_from_args(argparse.Namespace(**{**vars(args), PARAM_DEST: None}))
+        changed = {p: _canonical(v) for p, v in assignments.items() if _field(without, p) != v}
+        if changed:
+            options[PARAM_DEST] = dict(sorted(changed.items()))
     return options
+
+
+def _field(obj: Any, path: str) -> Any:
+    for name in path.split("."):
+        obj = getattr(obj, name)
+    return obj
 
 
 def case_id(options: Mapping[str, Any]) -> str:
@@ -209,10 +221,7 @@ def default_value(column: str) -> Any:
     or for a ``--param`` path the ``PlatoonParams`` default."""
     if column in run_actions():
         return run_actions()[column].default
-    value: Any = PlatoonParams()
-    for name in column.split("."):
-        value = getattr(value, name)
-    return value
+    return _field(PlatoonParams(), column)
 
 
 ALWAYS_COLUMNS = ("strategy", "world")

@@ -41,8 +41,10 @@ def _leaf_type(path: str) -> Any:
         known = _field_types(cls)
         if name not in known:
             where = ".".join(parts[:depth]) or "the section"
-            close = difflib.get_close_matches(name, known, n=1)
-            hint = f"; did you mean {close[0]!r}?" if close else f"; one of {', '.join(known)}"
+            close = difflib.get_close_matches(name, known, n=3)
+            hint = (
+                f"; did you mean {' or '.join(close)}?" if close else f"; one of {', '.join(known)}"
+            )
             raise InputError(f"{path}: {where} has no field {name!r}{hint}")
         cls = known[name]
         if depth < len(parts) - 1 and not is_dataclass(cls):
