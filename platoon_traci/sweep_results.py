@@ -79,10 +79,13 @@ def results_frame(rows: Sequence[Mapping[str, Any]]) -> pd.DataFrame:
         return pd.DataFrame(columns=["case_id", "status", "error", *ENGINE_COLUMNS])
     frame = frame[[c for c in frame.columns if c not in ENGINE_COLUMNS] + list(ENGINE_COLUMNS)]
     for column in frame.columns:
-        values = frame[column].dropna()
-        if frame[column].dtype == object and len(values) and values.map(type).eq(bool).all():
+        if frame[column].dtype == object and _inferred(frame[column]) == "boolean":
             frame[column] = frame[column].astype("boolean")
     return frame
+
+
+def _inferred(column: pd.Series) -> str:
+    return pd.api.types.infer_dtype(column, skipna=True)
 
 
 def write_results(frame: pd.DataFrame, out_dir: Path) -> tuple[Path, Path]:

@@ -1,25 +1,20 @@
 """The `platoon` command: `run` and `sweep` (``platoon_traci.cli``), the paper's studies
-(`compare`, `sweep-gap`, `sensitivity`, `reproduce`) and `report`, which need ``analysis``."""
+(`compare`, `sweep-gap`, `sensitivity`, `reproduce`) and `report`, which need ``analysis``.
+
+The studies and ``analysis`` (matplotlib) are imported by the commands that use them, so that
+`platoon run` and `platoon sweep` start fast.
+"""
 
 from __future__ import annotations
 
 import argparse
 import shlex
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-from analysis.figures import (
-    SENSITIVITY_COLUMNS,
-    SWEEP_COLUMNS,
-    plot_fuel_vs_gap,
-    plot_sensitivity,
-)
 from analysis.paper import STRATEGIES as PAPER_ORDER
-from analysis.runs import RunFormatError, load_run
-from analysis.sweep_report import SUMMARY_CSV, build_sweep_report
-from analysis.sweeps import SweepFormatError, is_sweep
 from outputs.names import (
     COMPARISON,
     FIG2_PNG,
@@ -35,7 +30,6 @@ from platoon_traci.cases import options_of
 from platoon_traci.cli import add_engine_arguments, add_scenario_arguments
 from platoon_traci.cycle import InputError
 from platoon_traci.engine import Engine
-from studies import run as study_runs
 from studies.specs import DEFAULT_GAPS_M, parse_gaps
 
 
@@ -52,7 +46,7 @@ def _engine(args: argparse.Namespace) -> Engine:
     return Engine(args.workers, args.scheduler, quiet=args.quiet)
 
 
-def _echo(args: argparse.Namespace) -> study_runs.Echo | None:
+def _echo(args: argparse.Namespace) -> Callable[[str], None] | None:
     return None if args.quiet else (lambda line: print(line, flush=True))
 
 
@@ -61,6 +55,8 @@ def _print_report(report: Path) -> None:
 
 
 def cmd_compare(args: argparse.Namespace) -> int:
+    from studies import run as study_runs
+
     base, out = _base(args), Path(args.out)
     with _engine(args) as engine:
         runs = study_runs.compare(base, out, engine, _echo(args))
@@ -69,6 +65,9 @@ def cmd_compare(args: argparse.Namespace) -> int:
 
 
 def cmd_sweep_gap(args: argparse.Namespace) -> int:
+    from analysis.figures import plot_fuel_vs_gap
+    from studies import run as study_runs
+
     gaps = parse_gaps(args.gaps)
     base, out = _base(args), Path(args.out)
     with _engine(args) as engine:
@@ -86,6 +85,9 @@ def cmd_sweep_gap(args: argparse.Namespace) -> int:
 
 
 def cmd_sensitivity(args: argparse.Namespace) -> int:
+    from analysis.figures import plot_sensitivity
+    from studies import run as study_runs
+
     base, out = _base(args), Path(args.out)
     with _engine(args) as engine:
         table, savings = study_runs.sensitivity(base, out, engine, _echo(args))
@@ -111,6 +113,8 @@ def _candidates(folder: Path) -> list[Path]:
 
 def _is_strategy_comparison(folder: Path) -> bool:
     """True when a folder is one run, or sub-folders of pairwise different strategies."""
+    from analysis.runs import RunFormatError, load_run
+
     strategies = []
     for candidate in _candidates(folder):
         try:
@@ -122,6 +126,8 @@ def _is_strategy_comparison(folder: Path) -> bool:
 
 def _runs_by_strategy(folders: Sequence[str]) -> dict[str, Path]:
     """Run folders keyed by the strategy their ``summary.json`` records (``_candidates``)."""
+    from analysis.runs import RunFormatError, load_run
+
     found: dict[str, Path] = {}
     for name in folders:
         folder = Path(name)
@@ -185,6 +191,11 @@ def _report_out(args: argparse.Namespace) -> Path:
 
 
 def cmd_report(args: argparse.Namespace) -> int:
+    from analysis.figures import SENSITIVITY_COLUMNS, SWEEP_COLUMNS
+    from analysis.sweep_report import SUMMARY_CSV, build_sweep_report
+    from analysis.sweeps import SweepFormatError, is_sweep
+    from studies import run as study_runs
+
     folder = Path(args.run_dirs[0])
     paper_inputs = args.sweep is not None or args.sensitivity is not None
     if (
@@ -219,6 +230,8 @@ def cmd_report(args: argparse.Namespace) -> int:
 
 
 def cmd_reproduce(args: argparse.Namespace) -> int:
+    from studies import run as study_runs
+
     base = _base(args)
     command = "platoon " + " ".join(shlex.quote(a) for a in args.argv)
     with _engine(args) as engine:

@@ -14,8 +14,10 @@ import subprocess
 import sys
 import time
 from collections.abc import Iterator
+from dataclasses import dataclass
 from pathlib import Path
 
+import psutil
 import pytest
 
 START_TIMEOUT_S = 120.0
@@ -60,9 +62,18 @@ def _wait_for_workers(address: str, n: int, processes: list[subprocess.Popen]) -
     raise RuntimeError(f"no {n} Dask workers at {address} after {START_TIMEOUT_S:g} s")
 
 
+@dataclass(frozen=True)
+class Cluster:
+    address: str
+    """``tcp://127.0.0.1:PORT``."""
+    scheduler: subprocess.Popen
+    worker: subprocess.Popen
+    """The `dask worker` process (its nanny; the workers are its children)."""
+
+
 @contextlib.contextmanager
-def external_cluster(log_dir: Path, workers: int = 2) -> Iterator[str]:
-    """`dask scheduler` and `dask worker` subprocesses on 127.0.0.1; yields the address."""
+def external_cluster(log_dir: Path, workers: int = 2) -> Iterator[Cluster]:
+    """`dask scheduler` and `dask worker` subprocesses on 127.0.0.1, stopped on exit."""
     dask = str(Path(sys.executable).with_name("dask"))
     port = _free_port()
     address = f"tcp://127.0.0.1:{port}"
@@ -90,17 +101,45 @@ def external_cluster(log_dir: Path, workers: int = 2) -> Iterator[str]:
                 )
             )
             _wait_for_workers(address, workers, processes)
-            yield address
+            yield Cluster(address, *processes)
         finally:
             for process in reversed(processes):
                 _stop(process)
 
 
+def _case_servers(cluster: Cluster) -> list[psutil.Process]:
+    try:
+        children = psutil.Process(cluster.worker.pid).children(recursive=True)
+    except psutil.NoSuchProcess:
+        return []
+    found = []
+    for child in children:
+        with contextlib.suppress(psutil.Error):
+            if "platoon_traci.case_process" in " ".join(child.cmdline()):
+                found.append(child)
+    return found
+
+
 @pytest.fixture(scope="session")
 def dask_scheduler(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
-    """Address of a 2-worker external Dask cluster, shared by the tests of a session."""
-    with external_cluster(tmp_path_factory.mktemp("dask")) as address:
-        yield address
+    """Address of a 2-worker external Dask cluster, shared by the tests of a session.
+
+    At the end, the cluster is stopped, and the case servers its workers started must have
+    ended with them (no process is left behind).
+    """
+    with external_cluster(tmp_path_factory.mktemp("dask")) as cluster:
+        yield cluster.address
+        servers = _case_servers(cluster)
+    _, alive = psutil.wait_procs(servers, timeout=STOP_TIMEOUT_S)
+    for process in alive:
+        process.kill()
+    assert not alive, f"case servers outlived their Dask workers: {alive}"
+
+
+@pytest.fixture()
+def start_external_cluster():
+    """``external_cluster`` for a test that starts and stops its own cluster."""
+    return external_cluster
 
 
 @pytest.fixture()
