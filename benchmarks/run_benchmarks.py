@@ -1,4 +1,5 @@
-"""Benchmarks: controller timing, fuel against an IPOPT reference, SUMO overhead, long platoons.
+"""Benchmarks: controller timing, fuel against an IPOPT reference, SUMO overhead, long platoons,
+the sweep engine (``sweep_benchmark.py``).
 
     .venv/bin/python benchmarks/run_benchmarks.py [--quick] [--only NAME ...]
 
@@ -22,6 +23,7 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from sweep_benchmark import print_sweep, sweep_engine
 
 from controllers.platoon import PlatoonParams
 from outputs.writing import jsonable
@@ -274,9 +276,10 @@ def _print_table(results: dict) -> None:
     r = results.get("memory")
     if r:
         line("default run peak RSS [MB]", f"{r['default_run_peak_rss_mb']:.0f}")
+    print_sweep(results)
 
 
-SECTIONS = ("loop", "ipopt", "sumo", "long", "memory")
+SECTIONS = ("loop", "ipopt", "sumo", "long", "memory", "sweep")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -305,6 +308,8 @@ def main(argv: list[str] | None = None) -> int:
         long_platoons(results, sizes, 120.0 if args.quick else 600.0)
     if "memory" in args.only:
         memory(results)
+    if "sweep" in args.only:
+        sweep_engine(results)
     _print_table(results)
     args.out.write_text(json.dumps(jsonable(results), indent=2) + "\n")
     print(f"wrote {args.out}")

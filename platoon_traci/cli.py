@@ -1,9 +1,9 @@
 """`platoon run` (one scenario) and `platoon sweep` (many, on Dask): the simulation commands.
 
-The `platoon` entry point (``studies.cli``) adds the studies and the reports, which need
-``analysis``; this module never imports it. ``run_parser`` is the very parser of `platoon run`:
-the sweep engine builds and checks every case with it, so a new `run` option works in sweeps
-without a change there.
+The `platoon` entry point (``studies.cli``) adds the studies and the reports; this module, like
+the whole simulation layer, does not depend on the report layer. ``run_parser`` is the very
+parser of `platoon run`: the sweep engine builds and checks every case with it, so a new `run`
+option works in sweeps without a change there.
 """
 
 from __future__ import annotations
@@ -266,7 +266,7 @@ def add_engine_arguments(parser: argparse.ArgumentParser) -> None:
     )
 
 
-def _subcommand(
+def add_subcommand(
     commands: argparse._SubParsersAction, name: str, help_text: str
 ) -> argparse.ArgumentParser:
     return commands.add_parser(
@@ -300,7 +300,7 @@ def build_parser() -> argparse.ArgumentParser:
     add_scenario_arguments(run)
     run.set_defaults(handler=cmd_run)
 
-    sweep = _subcommand(
+    sweep = add_subcommand(
         commands,
         "sweep",
         "run every case of a TOML spec ([base], [grid], [[case]]: `platoon run` options by "

@@ -35,6 +35,7 @@ from outputs.names import RESULTS_CSV, RESULTS_PARQUET, SPEC_COPY, SUMMARY
 from outputs.writing import write_text_atomic
 from platoon_traci.cases import Case, parameter_columns, parameter_values
 from platoon_traci.cycle import InputError
+from platoon_traci.run import prepare_out_dir
 from platoon_traci.sweep_results import read_results, result_row, results_frame, write_results
 
 DEFAULT_WORKERS = os.cpu_count() or 1
@@ -227,7 +228,7 @@ class Engine:
         folders = [os.path.normpath(c.folder) for c in cases]
         if len(set(folders)) != len(folders):
             raise ValueError("two cases would write into the same folder")
-        _prepare(out_dir)
+        prepare_out_dir(out_dir)  # writable, or an input error before anything runs
         previous = read_results(out_dir) if resume else {}
         columns = parameter_columns(cases)
         rows: dict[str, dict[str, Any]] = {}
@@ -373,18 +374,6 @@ class Engine:
             f"interrupted by {signal.Signals(signum).name}: {unfinished} unfinished cases "
             f"marked interrupted in {out_dir / RESULTS_CSV}; rerun the command to resume",
         )
-
-
-def _prepare(out_dir: Path) -> None:
-    try:
-        out_dir.mkdir(parents=True, exist_ok=True)
-        probe = out_dir / ".write-test"
-        probe.write_text("")
-        probe.unlink()
-    except OSError as exc:
-        raise InputError(
-            f"cannot write to output folder {out_dir}: {exc.strerror or exc}"
-        ) from None
 
 
 @contextlib.contextmanager

@@ -27,7 +27,7 @@ from outputs.names import (
 )
 from platoon_traci import cli as simulation_cli
 from platoon_traci.cases import options_of
-from platoon_traci.cli import add_engine_arguments, add_scenario_arguments
+from platoon_traci.cli import add_engine_arguments, add_scenario_arguments, add_subcommand
 from platoon_traci.cycle import InputError
 from platoon_traci.engine import Engine
 from studies.specs import DEFAULT_GAPS_M, parse_gaps
@@ -248,51 +248,55 @@ def build_parser() -> argparse.ArgumentParser:
     commands = parser.commands
     assert commands is not None
 
-    def sub(name: str, help_text: str) -> argparse.ArgumentParser:
-        return commands.add_parser(
-            name,
-            help=help_text,
-            description=help_text,
-            formatter_class=argparse.ArgumentDefaultsHelpFormatter,
-        )
+    def study(
+        name: str, help_text: str, handler: Callable, out: str, with_gap: bool = True
+    ) -> argparse.ArgumentParser:
+        parser = add_subcommand(commands, name, help_text)
+        parser.add_argument("--out", default=out, help="output folder")
+        add_scenario_arguments(parser, with_gap=with_gap)
+        add_engine_arguments(parser)
+        parser.set_defaults(handler=handler)
+        return parser
 
-    compare = sub(
+    study(
         "compare",
         "run eco, dmpc and idm on one scenario into OUT/<strategy>/, then "
         "OUT/report.md, OUT/comparison.json and OUT/figures/",
+        cmd_compare,
+        "runs/compare",
     )
-    compare.add_argument("--out", default="runs/compare", help="output folder")
-    add_scenario_arguments(compare)
-    add_engine_arguments(compare)
-    compare.set_defaults(handler=cmd_compare)
-
-    sweep = sub(
+    sweep = study(
         "sweep-gap",
         "Fig. 2: Eco-DMPC for each desired gap d_s; OUT/sweep.csv and OUT/fig2_fuel_vs_gap.png",
+        cmd_sweep_gap,
+        "runs/sweep-gap",
+        with_gap=False,
     )
     sweep.add_argument(
         "--gaps",
         default=",".join(f"{g:g}" for g in DEFAULT_GAPS_M),
         help="comma-separated desired gaps d_s [m]",
     )
-    sweep.add_argument("--out", default="runs/sweep-gap", help="output folder")
-    add_scenario_arguments(sweep, with_gap=False)
-    add_engine_arguments(sweep)
-    sweep.set_defaults(handler=cmd_sweep_gap)
-
-    sens = sub(
+    study(
         "sensitivity",
         "Table III totals and Table IV savings as tau, lambda_0, the "
         "leader's initial gap and the SUMO step move one at a time; "
         "OUT/sensitivity.csv, OUT/sensitivity_savings.csv, "
         "OUT/sensitivity.png",
+        cmd_sensitivity,
+        "runs/sensitivity",
     )
-    sens.add_argument("--out", default="runs/sensitivity", help="output folder")
-    add_scenario_arguments(sens)
-    add_engine_arguments(sens)
-    sens.set_defaults(handler=cmd_sensitivity)
+    repro = study(
+        "reproduce",
+        "compare + sweep-gap + sensitivity + report on one scenario, then "
+        "DOCS/results.md and DOCS/figures/ (OUT: the runs and the report)",
+        cmd_reproduce,
+        "runs/paper",
+    )
+    repro.add_argument("--docs", default="docs", help="folder of results.md and figures/")
 
-    report = sub(
+    report = add_subcommand(
+        commands,
         "report",
         "rebuild report.md, comparison.json and figures/ from existing run folders, without "
         "simulating; on a sweep's folder, summary tables by parameter and a figure per "
@@ -330,16 +334,6 @@ def build_parser() -> argparse.ArgumentParser:
     )
     report.set_defaults(handler=cmd_report)
 
-    repro = sub(
-        "reproduce",
-        "compare + sweep-gap + sensitivity + report on one scenario, then "
-        "DOCS/results.md and DOCS/figures/",
-    )
-    repro.add_argument("--out", default="runs/paper", help="folder of the runs and the report")
-    repro.add_argument("--docs", default="docs", help="folder of results.md and figures/")
-    add_scenario_arguments(repro)
-    add_engine_arguments(repro)
-    repro.set_defaults(handler=cmd_reproduce)
     return parser
 
 
