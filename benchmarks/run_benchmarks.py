@@ -26,6 +26,7 @@ import pandas as pd
 from sweep_benchmark import print_sweep, sweep_engine
 
 from controllers.platoon import PlatoonParams
+from outputs.names import TRAJECTORIES
 from outputs.writing import jsonable
 from platoon_traci.run import run_scenario
 from platoon_traci.scenario import ScenarioParams
@@ -46,7 +47,7 @@ def _run(
             world,
             quiet=True,
         )
-        frame = pd.read_csv(Path(tmp) / "trajectories.csv")
+        frame = pd.read_csv(Path(tmp) / TRAJECTORIES)
     return outcome.summary, frame
 
 

@@ -3,11 +3,12 @@
 libsumo allows one simulation per process, so a case never runs in a Dask worker itself. A new
 Python process per case would pay 2-4 s of imports (NumPy, pandas, SciPy, CasADi, OSQP and the
 controllers) before each run; a worker thread instead starts one server
-(``python -m platoon_traci.case_process``) that imports all of that, but not libsumo, and forks
-one child per case (about 25 ms, ``benchmarks/run_benchmarks.py``). The child is a fresh process
-as far as libsumo is concerned: it loads libsumo itself when it builds its world. It changes to
-the client's working folder, sends its console output to ``run.log`` in the run folder and runs
-`platoon run` (``platoon_traci.cli.main``), so a case is exactly a `platoon run`.
+(``python -m platoon_traci.case_process``) that imports all of that, libsumo's library included,
+and forks one child per case (about 25 ms, ``benchmarks/sweep_benchmark.py``). The server never
+starts a simulation, so each child starts the one simulation libsumo allows in a process that
+has had none, as a new process would. The child changes to the client's working folder, sends
+its console output to ``run.log`` in the run folder and runs `platoon run`
+(``platoon_traci.cli.main``), so a case is exactly a `platoon run`.
 
 Protocol, one JSON object per line: the server says ``{"ready": true}``; the client sends
 ``{"argv": [...], "cwd": ..., "log": ...}``; the server answers ``{"pid": N}`` when the child
@@ -186,8 +187,14 @@ def _wait_child(pid: int, result_fd: int, requests: _Lines) -> dict[str, Any] | 
 
 
 def preload() -> None:
-    """Import what every run needs, except libsumo (each case loads its own)."""
-    import platoon_traci.cli  # noqa: F401  (run, controllers, NumPy, pandas, SciPy, CasADi)
+    """Import what every run needs: the run and the controllers (NumPy, pandas, SciPy, CasADi,
+    OSQP), sumolib and the libsumo library. No simulation is started here: each child starts
+    its own, the one libsumo allows per process."""
+    import libsumo  # noqa: F401
+
+    import platoon_traci.cli  # noqa: F401
+    import platoon_traci.engine  # noqa: F401  (`platoon run`'s error handling imports it)
+    import platoon_traci.sumo_world  # noqa: F401
 
 
 def serve() -> None:

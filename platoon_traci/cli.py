@@ -254,8 +254,8 @@ def add_engine_arguments(parser: argparse.ArgumentParser) -> None:
         dest="workers",
         type=_positive_int,
         default=DEFAULT_WORKERS,
-        help="worker processes of the local Dask cluster (default: the number of cores); "
-        "each case runs in a fresh process",
+        help="worker processes of the local Dask cluster (one per core); each case runs in a "
+        "fresh process",
     )
     parser.add_argument(
         "--scheduler",

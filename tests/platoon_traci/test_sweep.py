@@ -164,6 +164,32 @@ def test_sweep_on_the_external_cluster_gives_the_local_numbers(
     )
 
 
+@pytest.mark.sumo
+def test_cases_in_forked_processes_match_the_stored_references(tmp_path, dask_scheduler):
+    """The reference runs of test_references.py (120 s, seed 42), as sweep cases: a process
+    forked from a case server gives the numbers of a run in a process of its own."""
+    reference = pd.read_csv(Path(__file__).with_name("references") / "short_runs.csv")
+    spec = _spec(
+        tmp_path,
+        '[base]\nduration = 120\n[[case]]\nstrategy = "sumo"\n'
+        + "".join(f'[[case]]\nstrategy = "{s}"\n' for s in ("eco", "dmpc", "idm"))
+        + "".join(f'[[case]]\nstrategy = "{s}"\nworld = "ideal"\n' for s in ("eco", "dmpc", "idm")),
+    )
+    out = tmp_path / "out"
+    assert main(["sweep", str(spec), "--out", str(out), "--scheduler", dask_scheduler]) == 0
+    for row in pd.read_parquet(out / RESULTS_PARQUET).to_dict("records"):
+        expected = reference[
+            (reference["world"] == row["world"]) & (reference["strategy"] == row["strategy"])
+        ].set_index("vehicle_id")
+        assert row["fuel_total_l"] == pytest.approx(expected.loc["total", "fuel_l"], rel=1e-5)
+        assert row["avg_gap_m"] == pytest.approx(expected.loc["total", "avg_gap_m"], rel=1e-5)
+        for truck in ("truck1", "truck3"):
+            assert row[f"fuel_{truck}_l"] == pytest.approx(expected.loc[truck, "fuel_l"], rel=1e-5)
+            assert row[f"linf_spacing_error_{truck}_m"] == pytest.approx(
+                expected.loc[truck, "linf_spacing_error_m"], rel=1e-5
+            )
+
+
 def test_an_unreachable_scheduler_is_one_line(tmp_path, capsys, monkeypatch):
     monkeypatch.setattr(engine, "CONNECT_TIMEOUT_S", 2.0)
     spec = _spec(tmp_path, GRID)
