@@ -127,6 +127,7 @@ class Engine:
         self.quiet = quiet
         self.token = uuid.uuid4().hex
         self.expected_cases = 0
+        self._runs = 0
         """Cases the engine will run in all (sizes the local cluster; 0: the first sweep's)."""
         self._client: Any = None
         self._cluster: Any = None
@@ -228,6 +229,8 @@ class Engine:
         folders = [os.path.normpath(c.folder) for c in cases]
         if len(set(folders)) != len(folders):
             raise ValueError("two cases would write into the same folder")
+        if len({c.case_id for c in cases}) != len(cases):
+            raise ValueError("two cases are the same (one case id)")
         prepare_out_dir(out_dir)  # writable, or an input error before anything runs
         previous = read_results(out_dir) if resume else {}
         columns = parameter_columns(cases)
@@ -279,6 +282,7 @@ class Engine:
         from distributed import as_completed
 
         client = self._connect(len(pending))
+        self._runs += 1
         by_key: dict[str, Case] = {}
         requests = []
         cwd = os.getcwd()
@@ -292,7 +296,8 @@ class Engine:
                     "stop_event": self._stop_event.name,
                 }
             )
-            by_key[f"platoon-case-{case.case_id}-{self.token[:8]}"] = case
+            # Unique per run: a later run may have the same case in another folder.
+            by_key[f"platoon-case-{case.case_id}-{self.token[:8]}-{self._runs}"] = case
         bar = tqdm(
             total=len(pending),
             unit="case",
@@ -300,10 +305,14 @@ class Engine:
             disable=True if (self.quiet or on_result is not None) else None,
         )
         last_write = time.monotonic()
-        failed = 0
+        failed = done = 0
+        recorded: set[str] = set()
 
         def record(future: Any) -> None:
-            nonlocal last_write, failed
+            nonlocal last_write, failed, done
+            if future.key in recorded:
+                return
+            recorded.add(future.key)
             case = by_key[future.key]
             try:
                 outcome = future.result()
@@ -321,8 +330,9 @@ class Engine:
                 failed += 1
                 bar.set_postfix_str(f"{failed} failed")
             bar.update()
+            done += 1
             if on_result is not None:
-                on_result(len(rows), len(by_key), case, rows[case.case_id])
+                on_result(done, len(by_key), case, rows[case.case_id])
             if time.monotonic() - last_write > CHECKPOINT_S:
                 write_results(table(), out_dir)
                 last_write = time.monotonic()
@@ -357,6 +367,9 @@ class Engine:
 
         with _signals_ignored():
             self._stop_event.set()
+            for future in futures:  # finished, but not yet taken from as_completed
+                if future.done() and not future.cancelled():
+                    record(future)
             open_futures = [f for f in futures if not f.done()]
             with contextlib.suppress(Exception):
                 running = {k for keys in client.processing().values() for k in keys}
