@@ -17,9 +17,11 @@ pytestmark = pytest.mark.usefixtures("watchdog")
 
 @pytest.fixture(scope="module")
 def server():
+    """One server for the module; closing it must end its process."""
     started = CaseServer(code_fingerprint())
     yield started
     started.close()
+    assert started.process.poll() is not None and not _alive(started.process.pid)
 
 
 def _request(run_dir, *argv):
@@ -65,10 +67,3 @@ def test_a_stop_request_ends_the_running_case(server, tmp_path):
     assert outcome["status"] == "interrupted"
     assert not (tmp_path / SUMMARY).exists()  # the 600 s trip did not finish
     assert server.alive()
-
-
-def test_closing_the_server_ends_it(tmp_path):
-    server = CaseServer(code_fingerprint())
-    pid = server.process.pid
-    server.close()
-    assert not _alive(pid) or server.process.poll() is not None

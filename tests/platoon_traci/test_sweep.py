@@ -191,7 +191,7 @@ def test_cases_in_forked_processes_match_the_stored_references(tmp_path, dask_sc
 
 
 def test_an_unreachable_scheduler_is_one_line(tmp_path, capsys, monkeypatch):
-    monkeypatch.setattr(engine, "CONNECT_TIMEOUT_S", 2.0)
+    monkeypatch.setattr(engine, "CONNECT_TIMEOUT_S", 0.5)
     spec = _spec(tmp_path, GRID)
     code = main(
         ["sweep", str(spec), "--out", str(tmp_path / "out"), "--scheduler", "tcp://127.0.0.1:9"]

@@ -70,16 +70,15 @@ def test_ids_are_pinned_and_independent_of_the_process():
         "print(make_case({'param': {'fuel.rolling_lambda0': 1}, 'duration': 120, "
         "'strategy': 'idm'}).case_id)"
     )
-    for seed in ("0", "1"):
-        out = subprocess.run(
-            [sys.executable, "-c", code],
-            capture_output=True,
-            text=True,
-            timeout=120,
-            env={"PYTHONHASHSEED": seed, "PATH": ""},
-            check=True,
-        ).stdout.strip()
-        assert out == "ef91a4157125"
+    out = subprocess.run(
+        [sys.executable, "-c", code],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env={"PYTHONHASHSEED": "1", "PATH": ""},  # another string hashing than this process's
+        check=True,
+    ).stdout.strip()
+    assert out == "ef91a4157125"
 
 
 def test_argv_round_trips_through_the_run_parser():

@@ -1,8 +1,8 @@
 """`platoon compare`, `sweep-gap`, `sensitivity`, `report`: outputs on good input, one line on bad.
 
 Short runs on the ideal road (no SUMO) unless marked ``sumo``. The studies run on the sweep
-engine like the full reproduction, most of them on the session's external Dask cluster (one
-start-up for all), one on the default local cluster.
+engine like the full reproduction, on the session's external Dask cluster (one start-up for all;
+the default local cluster is tested with `platoon sweep`, tests/platoon_traci/test_sweep.py).
 """
 
 from __future__ import annotations
@@ -73,8 +73,7 @@ def test_compare_writes_three_runs_report_and_comparison(compared):
     assert results.set_index("strategy")["fuel_total_l"].to_dict() == pytest.approx(totals)
 
 
-def test_compare_prints_one_line_per_run(tmp_path, capsys):
-    """On the default local cluster, with one worker."""
+def test_compare_prints_one_line_per_run(tmp_path, capsys, dask_scheduler):
     assert (
         main(
             [
@@ -83,8 +82,8 @@ def test_compare_prints_one_line_per_run(tmp_path, capsys):
                 "ideal",
                 "--duration",
                 "5",
-                "--jobs",
-                "1",
+                "--scheduler",
+                dask_scheduler,
                 "--out",
                 str(tmp_path),
             ]
