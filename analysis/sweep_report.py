@@ -76,11 +76,12 @@ def build_sweep_report(
     )
     fixed = [p for p in parameters if p not in sweeps.varied_parameters(frame)]
     lines.append("## Parameters\n")
-    for p in sweeps.varied_parameters(frame):
-        values = ", ".join(dict.fromkeys(str(v) for v in frame[p]))
-        lines.append(f"- `{p}` varies: {values}")
-    for p in fixed:
-        lines.append(f"- `{p}` = {frame[p].iloc[0]}")
+    bullets = [
+        f"- `{p}` varies: {', '.join(dict.fromkeys(str(v) for v in frame[p]))}"
+        for p in sweeps.varied_parameters(frame)
+    ]
+    bullets += [f"- `{p}` = {frame[p].iloc[0]}" for p in fixed]
+    lines.append("\n".join(bullets))
     bad = frame[frame["status"] != "ok"]
     if len(bad):
         lines.append("\n## Cases that did not finish\n")
