@@ -24,6 +24,7 @@ from typing import Any
 
 from controllers.platoon import PlatoonParams
 from outputs.names import CASES_DIR
+from outputs.writing import jsonable
 from platoon_traci.cycle import DriveCycle, InputError
 from platoon_traci.loop import steps_per_control
 from platoon_traci.scenario import ScenarioParams
@@ -116,7 +117,7 @@ def _field(obj: Any, path: str) -> Any:
 
 def case_id(options: Mapping[str, Any]) -> str:
     """Hash of the canonical JSON of ``options`` (see the module docstring)."""
-    text = json.dumps(options, sort_keys=True, separators=(",", ":"), allow_nan=False)
+    text = json.dumps(jsonable(options), sort_keys=True, separators=(",", ":"), allow_nan=False)
     return hashlib.sha256(text.encode()).hexdigest()[:ID_LENGTH]
 
 

@@ -55,6 +55,11 @@ def test_ids_ignore_key_order_spelling_number_form_and_defaults():
     assert make_case({**IDEAL, "gap": 5.5}).case_id != a.case_id
 
 
+def test_infinite_values_have_an_id():
+    case = make_case({**IDEAL, "param": {"eco.gap_max_m": "inf"}})
+    assert case.options["param"] == {"eco.gap_max_m": float("inf")} and len(case.case_id) == 12
+
+
 def test_duplicates_collapse_to_one_case():
     cases = cases_from_tables({"base": IDEAL, "grid": {"gap": [5, 5.0]}, "case": [{"gap": 5}, {}]})
     assert len(cases) == 1
