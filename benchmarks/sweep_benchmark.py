@@ -21,6 +21,8 @@ Eight cases of 120 s of US06 in SUMO (strategy eco, seeds 1-8: the background tr
 
 from __future__ import annotations
 
+import contextlib
+import os
 import statistics
 import subprocess
 import sys
@@ -71,29 +73,35 @@ def _worker_restart_s() -> float:
 
 
 def sweep_engine(results: dict) -> None:
+    """The figures of the module docstring. The in-process runs and the sweeps on 1 and 2
+    workers alternate, repeat after repeat, so that a change of the machine's load over the
+    benchmark weighs on all three alike."""
     cases = _cases()
-    with tempfile.TemporaryDirectory() as tmp:
+    with tempfile.TemporaryDirectory() as tmp, contextlib.ExitStack() as stack:
         root = Path(tmp)
         _in_process(cases[:1], root / "warm")  # imports and caches, as a warm server has them
-        in_process = statistics.median(_in_process(cases, root / f"seq{i}") for i in range(REPEATS))
-        sweep_s, startup_s = {}, {}
+        engines, startup_s = {}, {}
         for workers in (1, 2):
-            with Engine(workers, quiet=True) as engine:
+            engine = stack.enter_context(Engine(workers, quiet=True))
+            engine.expected_cases = N_CASES
+            warm = [make_case({"world": "ideal", "duration": 1.0, "seed": s}) for s in (1, 2)]
+            started = time.perf_counter()
+            engine.run(warm[:workers], root / f"warm{workers}", resume=False)
+            startup_s[workers] = time.perf_counter() - started
+            engines[workers] = engine
+        times: dict[str, list[float]] = {"in_process": [], "1": [], "2": []}
+        for i in range(REPEATS):
+            times["in_process"].append(_in_process(cases, root / f"seq{i}"))
+            for workers, engine in engines.items():
                 started = time.perf_counter()
-                warm = [make_case({"world": "ideal", "duration": 1.0, "seed": s}) for s in range(9)]
-                engine.expected_cases = N_CASES
-                engine.run(warm[:workers], root / f"warm{workers}", resume=False)
-                startup_s[workers] = time.perf_counter() - started
-                times = []
-                for i in range(REPEATS):
-                    started = time.perf_counter()
-                    outcome = engine.run(cases, root / f"w{workers}-{i}", resume=False)
-                    times.append(time.perf_counter() - started)
-                    assert outcome.count("ok") == N_CASES, outcome.describe()
-                sweep_s[workers] = statistics.median(times)
+                outcome = engine.run(cases, root / f"w{workers}-{i}", resume=False)
+                times[str(workers)].append(time.perf_counter() - started)
+                assert outcome.count("ok") == N_CASES, outcome.describe()
         subprocess_overhead = statistics.median(
             _subprocess_overhead(cases[0], root / f"sub{i}") for i in range(REPEATS)
         )
+    in_process = statistics.median(times["in_process"])
+    sweep_s = {w: statistics.median(times[str(w)]) for w in (1, 2)}
     results["sweep"] = {
         "cases": N_CASES,
         "case_duration_s": DURATION_S,
@@ -106,6 +114,7 @@ def sweep_engine(results: dict) -> None:
             "subprocess_per_case_s": subprocess_overhead,
             "worker_restart_s": _worker_restart_s(),
         },
+        "load_average_1min": os.getloadavg()[0],
     }
 
 
@@ -113,7 +122,10 @@ def print_sweep(results: dict) -> None:
     r = results.get("sweep")
     if not r:
         return
-    print(f"sweep engine: {r['cases']} cases of {r['case_duration_s']:g} s in SUMO (eco):")
+    print(
+        f"sweep engine: {r['cases']} cases of {r['case_duration_s']:g} s in SUMO (eco), "
+        f"load average {r['load_average_1min']:.1f} at the end:"
+    )
     rows = [
         ("in one process, one after the other [s]", f"{r['in_process_s']:.2f}"),
         ("sweep on 1 / 2 workers [s]", f"{r['sweep_s'][1]:.2f} / {r['sweep_s'][2]:.2f}"),

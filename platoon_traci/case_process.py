@@ -100,9 +100,19 @@ def _die_with_parent() -> None:
         ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
 
 
+_protocol_fds: list[int] = []
+"""The server's end of its pipes to the worker: a child closes them (it does not talk to the
+worker, and must not keep the worker from seeing the server end)."""
+
+
 def _child(request: dict[str, Any]) -> tuple[int, str | None, float]:
     """In the forked child: run `platoon run` with the request's arguments."""
     _die_with_parent()
+    for fd in _protocol_fds:
+        os.close(fd)
+    null = os.open(os.devnull, os.O_RDONLY)
+    os.dup2(null, 0)
+    os.close(null)
     signal.signal(signal.SIGINT, signal.default_int_handler)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     os.chdir(request["cwd"])
@@ -201,6 +211,7 @@ def serve() -> None:
     """The server loop (``python -m platoon_traci.case_process``)."""
     replies = os.fdopen(os.dup(1), "w", buffering=1)
     os.dup2(2, 1)  # a stray print must not corrupt the protocol
+    _protocol_fds.append(replies.fileno())
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the client decides when cases stop
     preload()
     requests = _Lines(0)
