@@ -13,7 +13,8 @@ Eight cases of 120 s of US06 in SUMO (strategy eco, seeds 1-8: the background tr
 - ``throughput_ratio_2_over_1`` = sweep_s[1] / sweep_s[2] (target >= 1.7 on 2 cores).
 - ``overhead_per_case_s`` = (sweep_s[1] - in_process_s) / 8: everything the engine adds to a case
   on one worker (scheduling, the fork, the fresh process's first use of CasADi and libsumo, the
-  log and the summary sent back) (target < 1 s).
+  log and the summary sent back) (target < 1 s); ``scheduling_gap_per_case_s``, the part of it
+  during which no case ran (Dask's dispatch and the results table).
 - ``alternatives``: what a case would cost on top of its run with a new Python process per case
   (``subprocess_per_case_s``) or with a Dask worker restart per case (``worker_restart_s``, to
   which the new worker's imports of the run modules would add ``subprocess_per_case_s`` again).
@@ -90,6 +91,7 @@ def sweep_engine(results: dict) -> None:
             startup_s[workers] = time.perf_counter() - started
             engines[workers] = engine
         times: dict[str, list[float]] = {"in_process": [], "1": [], "2": []}
+        gaps = []
         for i in range(REPEATS):
             times["in_process"].append(_in_process(cases, root / f"seq{i}"))
             for workers, engine in engines.items():
@@ -97,6 +99,9 @@ def sweep_engine(results: dict) -> None:
                 outcome = engine.run(cases, root / f"w{workers}-{i}", resume=False)
                 times[str(workers)].append(time.perf_counter() - started)
                 assert outcome.count("ok") == N_CASES, outcome.describe()
+                if workers == 1:  # the time no case was running: Dask's share
+                    busy = outcome.table["case_wall_time_s"].sum()
+                    gaps.append((times["1"][-1] - busy) / N_CASES)
         subprocess_overhead = statistics.median(
             _subprocess_overhead(cases[0], root / f"sub{i}") for i in range(REPEATS)
         )
@@ -110,6 +115,7 @@ def sweep_engine(results: dict) -> None:
         "startup_s": startup_s,
         "throughput_ratio_2_over_1": sweep_s[1] / sweep_s[2],
         "overhead_per_case_s": (sweep_s[1] - in_process) / N_CASES,
+        "scheduling_gap_per_case_s": statistics.median(gaps),
         "alternatives": {
             "subprocess_per_case_s": subprocess_overhead,
             "worker_restart_s": _worker_restart_s(),
@@ -131,6 +137,7 @@ def print_sweep(results: dict) -> None:
         ("sweep on 1 / 2 workers [s]", f"{r['sweep_s'][1]:.2f} / {r['sweep_s'][2]:.2f}"),
         ("throughput 2 workers / 1 worker", f"{r['throughput_ratio_2_over_1']:.2f}"),
         ("engine overhead per case [s]", f"{r['overhead_per_case_s']:.3f}"),
+        ("  of which no case running (1 worker) [s]", f"{r['scheduling_gap_per_case_s']:.3f}"),
         (
             "start-up: cluster + case servers, 1 / 2 workers [s]",
             f"{r['startup_s'][1]:.1f} / {r['startup_s'][2]:.1f}",

@@ -19,6 +19,7 @@ started, then ``{"exit": code, "error": line or null, "run_time_s": t}``. When i
 from __future__ import annotations
 
 import contextlib
+import gc
 import json
 import os
 import select
@@ -214,6 +215,7 @@ def serve() -> None:
     _protocol_fds.append(replies.fileno())
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the client decides when cases stop
     preload()
+    gc.freeze()  # the preloaded objects are never collected: children do not copy their pages
     requests = _Lines(0)
 
     def reply(message: dict[str, Any]) -> None:
