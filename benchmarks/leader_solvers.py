@@ -39,7 +39,7 @@ from controllers.eco_nmpc import EcoNmpcLeader
 from controllers.leader_solvers import SOLVERS
 from controllers.params import EcoNmpcParams
 from controllers.platoon import PlatoonParams
-from platoon_traci.records import jsonable
+from outputs.writing import jsonable
 from platoon_traci.run import run_scenario
 from platoon_traci.scenario import ScenarioParams
 

@@ -1,4 +1,5 @@
-"""Benchmarks: controller timing, fuel against an IPOPT reference, SUMO overhead, long platoons.
+"""Benchmarks: controller timing, fuel against an IPOPT reference, SUMO overhead, long platoons,
+the sweep engine (``sweep_benchmark.py``).
 
     .venv/bin/python benchmarks/run_benchmarks.py [--quick] [--only NAME ...]
 
@@ -25,9 +26,11 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from sweep_benchmark import print_sweep, sweep_engine
 
 from controllers.platoon import PlatoonParams
-from platoon_traci.records import jsonable
+from outputs.names import TRAJECTORIES
+from outputs.writing import jsonable
 from platoon_traci.run import run_scenario
 from platoon_traci.scenario import ScenarioParams
 
@@ -47,7 +50,7 @@ def _run(
             world,
             quiet=True,
         )
-        frame = pd.read_csv(Path(tmp) / "trajectories.csv")
+        frame = pd.read_csv(Path(tmp) / TRAJECTORIES)
     return outcome.summary, frame
 
 
@@ -282,10 +285,11 @@ def _print_table(results: dict) -> None:
     r = results.get("memory")
     if r:
         line("default run peak RSS [MB]", f"{r['default_run_peak_rss_mb']:.0f}")
+    print_sweep(results)
 
 
-SECTIONS = ("loop", "ipopt", "sumo", "long", "memory", "solvers")
-DEFAULT_SECTIONS = ("loop", "ipopt", "sumo", "long", "memory")
+SECTIONS = ("loop", "ipopt", "sumo", "long", "memory", "sweep", "solvers")
+DEFAULT_SECTIONS = ("loop", "ipopt", "sumo", "long", "memory", "sweep")
 """``solvers`` (the leader-solver comparison) runs only when asked for: it takes long."""
 
 
@@ -315,6 +319,8 @@ def main(argv: list[str] | None = None) -> int:
         long_platoons(results, sizes, 120.0 if args.quick else 600.0)
     if "memory" in args.only:
         memory(results)
+    if "sweep" in args.only:
+        sweep_engine(results)
     if "solvers" in args.only:
         import leader_solvers  # benchmarks/ is on sys.path when this script runs
 

@@ -11,7 +11,7 @@ import pandas as pd
 import pytest
 
 from controllers.platoon import PlatoonParams
-from platoon_traci.records import write_csv_atomic, write_json_atomic
+from outputs.writing import write_csv_atomic, write_json_atomic
 from platoon_traci.run import SUMMARY, TRAJECTORIES, run_scenario
 from platoon_traci.scenario import ScenarioParams
 

@@ -1,5 +1,5 @@
-"""The `platoon` command (and `python -m platoon_traci`): the CLI, with SIGINT and SIGTERM
-handled from the start, while the CLI's dependencies load (a few seconds on a busy machine)."""
+"""The `platoon` command (and `python -m studies`): the CLI of ``studies.cli``, with SIGINT and
+SIGTERM handled from the start, while its dependencies load (a few seconds on a busy machine)."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ from platoon_traci import interrupts
 def main() -> int:
     try:
         with interrupts.handling_signals():
-            from platoon_traci import cli
+            from studies import cli
     except interrupts.Interrupted as exc:
         print(f"platoon: {exc} while starting; no outputs written", file=sys.stderr)
         return exc.exit_code

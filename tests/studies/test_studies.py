@@ -1,7 +1,8 @@
 """`platoon compare`, `sweep-gap`, `sensitivity`, `report`: outputs on good input, one line on bad.
 
-Short runs on the ideal road (no SUMO) unless marked ``sumo``; each experiment runs its
-simulations in spawned worker processes, as the full reproduction does.
+Short runs on the ideal road (no SUMO) unless marked ``sumo``. The studies run on the sweep
+engine like the full reproduction, on the session's external Dask cluster (one start-up for all;
+the default local cluster is tested with `platoon sweep`, tests/platoon_traci/test_sweep.py).
 """
 
 from __future__ import annotations
@@ -15,28 +16,33 @@ import pytest
 
 from analysis import paper, tables
 from analysis.report import NOTES_BEGIN
-from controllers.platoon import PlatoonParams
-from platoon_traci import experiments
-from platoon_traci.cli import main
+from outputs.names import RESULTS_PARQUET, SENSITIVITY_CSV, SWEEP_CSV
 from platoon_traci.cycle import InputError
-from platoon_traci.scenario import ScenarioParams
+from platoon_traci.engine import Engine
+from studies import run as study_runs
+from studies.cli import main
+from studies.publish import publish_report
+from studies.specs import OPEN_PARAMETERS, parse_gaps
 
 SHORT = ["--world", "ideal", "--duration", "30", "--quiet"]
 STRATEGIES = paper.STRATEGIES
 
+pytestmark = pytest.mark.usefixtures("watchdog")
+
 
 @pytest.fixture(scope="module")
-def compared(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """`platoon compare` on 30 s of US06, ideal road, two workers."""
+def compared(tmp_path_factory: pytest.TempPathFactory, dask_scheduler: str) -> Path:
+    """`platoon compare` on 30 s of US06, ideal road, on the external cluster."""
     out = tmp_path_factory.mktemp("compare")
-    assert main(["compare", *SHORT, "--out", str(out)]) == 0
+    assert main(["compare", *SHORT, "--scheduler", dask_scheduler, "--out", str(out)]) == 0
     return out
 
 
 @pytest.fixture(scope="module")
-def swept(tmp_path_factory: pytest.TempPathFactory) -> Path:
+def swept(tmp_path_factory: pytest.TempPathFactory, dask_scheduler: str) -> Path:
     out = tmp_path_factory.mktemp("sweep")
-    assert main(["sweep-gap", *SHORT, "--gaps", "3,8", "--out", str(out)]) == 0
+    args = ["sweep-gap", *SHORT, "--gaps", "3,8", "--scheduler", dask_scheduler]
+    assert main([*args, "--out", str(out)]) == 0
     return out
 
 
@@ -62,9 +68,12 @@ def test_compare_writes_three_runs_report_and_comparison(compared):
         assert totals[strategy] == pytest.approx(summary["fuel_l"]["total"])
     for name in ("fig3_leader", "fig4_followers", "fuel_cumulative"):
         assert (compared / "figures" / f"{name}.png").stat().st_size > 0
+    results = pd.read_parquet(compared / RESULTS_PARQUET)  # the engine's table, beside them
+    assert list(results["run_dir"]) == list(STRATEGIES) and set(results["status"]) == {"ok"}
+    assert results.set_index("strategy")["fuel_total_l"].to_dict() == pytest.approx(totals)
 
 
-def test_compare_prints_one_line_per_run(tmp_path, capsys):
+def test_compare_prints_one_line_per_run(tmp_path, capsys, dask_scheduler):
     assert (
         main(
             [
@@ -73,8 +82,8 @@ def test_compare_prints_one_line_per_run(tmp_path, capsys):
                 "ideal",
                 "--duration",
                 "5",
-                "--jobs",
-                "1",
+                "--scheduler",
+                dask_scheduler,
                 "--out",
                 str(tmp_path),
             ]
@@ -89,7 +98,7 @@ def test_compare_prints_one_line_per_run(tmp_path, capsys):
 
 
 def test_sweep_writes_one_row_per_gap_and_the_figure(swept):
-    frame = pd.read_csv(swept / experiments.SWEEP_CSV)
+    frame = pd.read_csv(swept / SWEEP_CSV)
     assert list(frame["desired_gap_m"]) == [3.0, 8.0]
     trucks = [f"fuel_truck{i}_l" for i in range(4)]
     assert list(frame.columns) == ["desired_gap_m", "total_fuel_l", *trucks, "avg_gap_m"]
@@ -110,15 +119,11 @@ def test_report_rebuilds_from_existing_runs_without_simulating(
     def no_simulation(*args, **kwargs):
         raise AssertionError("`platoon report` must not simulate")
 
-    monkeypatch.setattr(experiments, "run_scenario", no_simulation)
-    monkeypatch.setattr(experiments, "run_all", no_simulation)
+    monkeypatch.setattr(Engine, "run", no_simulation)
     out = tmp_path / "report"
     # Run folders in any order, recognised by their summaries.
     dirs = [str(compared / s) for s in ("idm", "eco", "dmpc")]
-    assert (
-        main(["report", *dirs, "--out", str(out), "--sweep", str(swept / experiments.SWEEP_CSV)])
-        == 0
-    )
+    assert main(["report", *dirs, "--out", str(out), "--sweep", str(swept / SWEEP_CSV)]) == 0
     assert "report.md" in capsys.readouterr().out
     rebuilt = json.loads((out / "comparison.json").read_text())
     original = json.loads((compared / "comparison.json").read_text())
@@ -134,24 +139,24 @@ def test_report_rebuilds_from_existing_runs_without_simulating(
 def test_publish_report_links_work_from_the_docs_folder(compared, tmp_path):
     docs = tmp_path / "docs"
     docs.mkdir()
-    results = experiments.publish_report(compared, docs, "platoon reproduce --out runs/x")
+    results = publish_report(compared, docs, "platoon reproduce --out runs/x")
     text = results.read_text()
     assert text.startswith("# ") and "Generated by `platoon reproduce --out runs/x`" in text
     links = [line.split("](")[1].rstrip(")") for line in text.splitlines() if line.startswith("![")]
     assert links and all((docs / link).is_file() for link in links)
 
 
-def test_sensitivity_moves_one_parameter_and_reuses_the_baseline(tmp_path):
-    tau = replace(experiments.OPEN_PARAMETERS[0], values=(0.3,))
-    step = next(p for p in experiments.OPEN_PARAMETERS if p.name == "step_length_s")
-    table, savings = experiments.sensitivity(
-        ScenarioParams(duration_s=20.0),
-        PlatoonParams(),
-        tmp_path,
-        "ideal",
-        quiet=True,
-        open_parameters=(tau, replace(step, values=(0.2,))),
-    )
+def test_sensitivity_moves_one_parameter_and_reuses_the_baseline(tmp_path, dask_scheduler):
+    tau = replace(OPEN_PARAMETERS[0], values=(0.3,))
+    step = next(p for p in OPEN_PARAMETERS if p.name == "step_length_s")
+    with Engine(scheduler=dask_scheduler, quiet=True) as engine:
+        table, savings = study_runs.sensitivity(
+            {"world": "ideal", "duration": 20.0},
+            tmp_path,
+            engine,
+            echo=None,
+            open_parameters=(tau, replace(step, values=(0.2,))),
+        )
     # Baseline once (3 runs) + one other value per parameter (3 runs each).
     assert sorted(p.name for p in tmp_path.iterdir() if p.is_dir()) == [
         "baseline",
@@ -159,7 +164,7 @@ def test_sensitivity_moves_one_parameter_and_reuses_the_baseline(tmp_path):
         "tau_s=0.3",
     ]
     assert len(table) == 2 * 2 * 3 and set(table["strategy"]) == set(STRATEGIES)
-    assert list(pd.read_csv(tmp_path / experiments.SENSITIVITY_CSV).columns) == [
+    assert list(pd.read_csv(tmp_path / SENSITIVITY_CSV).columns) == [
         "parameter",
         "value",
         "baseline",
@@ -184,13 +189,13 @@ def test_sensitivity_moves_one_parameter_and_reuses_the_baseline(tmp_path):
 
 
 def test_parse_gaps():
-    assert experiments.parse_gaps(" 3, 5 ,8.5") == (3.0, 5.0, 8.5)
+    assert parse_gaps(" 3, 5 ,8.5") == (3.0, 5.0, 8.5)
 
 
 @pytest.mark.parametrize("text", ["3,x", "-1,5", "", "3,,5", "5,5", "nan", "inf"])
 def test_parse_gaps_rejects(text):
     with pytest.raises(InputError):
-        experiments.parse_gaps(text)
+        parse_gaps(text)
 
 
 def _bad_inputs(tmp: Path, make: bool = True) -> dict[str, list[str]]:
@@ -291,19 +296,21 @@ def test_report_rejects_two_runs_of_one_strategy(compared, tmp_path, capsys):
 
 
 @pytest.mark.sumo
-def test_compare_in_sumo_runs_each_strategy_in_a_worker(tmp_path):
-    results = experiments.compare(
-        ScenarioParams(duration_s=20.0), PlatoonParams(), tmp_path, "sumo", quiet=True, jobs=2
-    )
-    assert set(results) == set(STRATEGIES)
-    for strategy, result in results.items():
-        assert result.summary["collisions"] == 0
-        assert result.summary["config"]["world"] == "sumo"
+def test_compare_in_sumo_runs_each_strategy_in_a_worker(tmp_path, dask_scheduler):
+    with Engine(scheduler=dask_scheduler, quiet=True) as engine:
+        runs = study_runs.compare({"duration": 20.0}, tmp_path, engine, echo=None)
+    assert list(runs) == list(STRATEGIES)
+    for strategy, folder in runs.items():
+        summary = json.loads((folder / "summary.json").read_text())
+        assert summary["collisions"] == 0
+        assert summary["config"]["world"] == "sumo"
+        assert summary["config"]["scenario"]["strategy"] == strategy
         assert (tmp_path / strategy / "trajectories.csv").is_file()
 
 
 @pytest.mark.sumo
-def test_worker_input_error_reaches_the_user_on_one_line(tmp_path, capsys):
+def test_failed_run_reaches_the_user_on_one_line(tmp_path, capsys, dask_scheduler):
+    """The broken network is found by SUMO in each case's process; the study says so."""
     broken = tmp_path / "broken.net.xml"
     broken.write_text("<net><edge id='x'")
     code = main(
@@ -316,10 +323,13 @@ def test_worker_input_error_reaches_the_user_on_one_line(tmp_path, capsys):
             str(broken),
             "--route-edges",
             "e0",
+            "--scheduler",
+            dask_scheduler,
             "--out",
             str(tmp_path / "out"),
         ]
     )
     err = capsys.readouterr().err.strip().splitlines()
-    assert code != 0 and len(err) == 1 and err[0].startswith("platoon: error:"), err
+    assert code == 1 and len(err) == 1 and err[0].startswith("platoon: error:"), err
+    assert "3 of 3 runs failed" in err[0] and "run.log" in err[0]
     assert not any((tmp_path / "out").rglob("summary.json"))
