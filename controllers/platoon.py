@@ -34,6 +34,8 @@ from controllers.params import (
     VehicleParams,
 )
 from controllers.road import RoadProfile
+from controllers.sensors import SensorNoise, SensorNoiseParams
+from controllers.v2v import V2VChannel, V2VParams
 
 
 @dataclass(frozen=True)
@@ -88,6 +90,8 @@ class PlatoonController:
         trucks: Sequence[TruckControl | Controller],
         desired_gap_m: float,
         unconnected: UnconnectedFollowingParams | None = None,
+        v2v: V2VParams | None = None,
+        noise: SensorNoiseParams | None = None,
     ) -> None:
         if not trucks:
             raise ValueError("a platoon needs at least one truck")
@@ -99,6 +103,8 @@ class PlatoonController:
         self.unconnected = unconnected or UnconnectedFollowingParams()
         self.sample_time_s = periods.pop()
         self._was_connected = [True] * len(self.trucks)
+        self.channel = V2VChannel(v2v or V2VParams(), self.sample_time_s, len(self.trucks))
+        self.noise = SensorNoise(noise or SensorNoiseParams())
 
     @property
     def controllers(self) -> list[Controller]:
@@ -114,6 +120,8 @@ class PlatoonController:
             if truck.unconnected is not truck.connected:
                 truck.unconnected.reset()
         self._was_connected = [True] * len(self.trucks)
+        self.channel.reset()
+        self.noise.reset()
 
     def spacing_error_m(self, index: int, m: TruckMeasurement) -> float:
         """Truck ``index``'s spacing error under the policy that applies to it [m]."""
@@ -134,14 +142,25 @@ class PlatoonController:
         return controller
 
     def step(
-        self, measurements: Sequence[TruckMeasurement], hdv_preview_mps: np.ndarray
+        self,
+        measurements: Sequence[TruckMeasurement],
+        hdv_preview_mps: np.ndarray,
+        time_s: float = 0.0,
     ) -> list[Command]:
-        """One control instant: ``measurements[0]`` is the leader, ``hdv_preview_mps`` the HDV
-        speed at k, k+1, ..., k+N [m/s]."""
+        """One control instant at ``time_s``: ``measurements[0]`` is the leader,
+        ``hdv_preview_mps`` the HDV speed at k, k+1, ..., k+N [m/s].
+
+        The measurements pass through the sensor noise; follower i receives its predecessor's
+        plan through the V2V channel; without a plan young enough it predicts its predecessor at
+        its measured speed."""
         if len(measurements) != len(self.trucks):
             raise ValueError(f"{len(measurements)} measurements for {len(self.trucks)} trucks")
+        measurements = [self.noise.measure(m) for m in measurements]
         commands: list[Command] = []
         for i, m in enumerate(measurements):
+            # None when no plan is young enough: the follower keeps its controller and predicts
+            # its predecessor from measurements (Observation.predecessor_speed_profile).
+            plan = self.channel.receive(i - 1, time_s) if i > 0 and m.connected else None
             controller = self._switch(i, m)
             common = dict(
                 gap_m=m.gap_m,
@@ -159,12 +178,15 @@ class PlatoonController:
                 previous = measurements[i - 1]
                 observation = Observation(
                     **common,
-                    predecessor_plan=commands[i - 1].plan,
+                    predecessor_plan=plan,
                     predecessor_spacing_error_m=(
                         self.spacing_error_m(i - 1, previous) if i > 1 else math.nan
                     ),
                 )
-            commands.append(controller.step(observation))
+            command = controller.step(observation)
+            commands.append(command)
+            if i + 1 < len(self.trucks):
+                self.channel.send(i, time_s, command.plan)
         return commands
 
 
@@ -181,6 +203,10 @@ class PlatoonParams:
     safety: SafetyParams = field(default_factory=SafetyParams)
     solver_faults: SolverFaultParams = field(default_factory=SolverFaultParams)
     """Forced solver failures of the Eco-NMPC and DMPC controllers (none by default)."""
+    v2v: V2VParams = field(default_factory=V2VParams)
+    """The V2V channel between consecutive trucks (perfect by default, as in the paper)."""
+    noise: SensorNoiseParams = field(default_factory=SensorNoiseParams)
+    """Noise on what the controllers measure (none by default)."""
 
     def __post_init__(self) -> None:
         periods = {self.eco.sample_time_s, self.dmpc.sample_time_s, self.idm.sample_time_s}
@@ -246,6 +272,8 @@ def _eco(params: PlatoonParams, n_trucks: int, road: RoadProfile | None) -> Plat
         [TruckControl(leader, leader), *_dmpc_followers(params, n_trucks - 1, road)],
         params.dmpc.desired_gap_m,
         params.unconnected,
+        params.v2v,
+        params.noise,
     )
 
 
@@ -256,6 +284,8 @@ def _dmpc(params: PlatoonParams, n_trucks: int, road: RoadProfile | None) -> Pla
         [leader, *_dmpc_followers(params, n_trucks - 1, road)],
         params.dmpc.desired_gap_m,
         params.unconnected,
+        params.v2v,
+        params.noise,
     )
 
 
@@ -265,6 +295,8 @@ def _idm(params: PlatoonParams, n_trucks: int, road: RoadProfile | None) -> Plat
         [IdmDriver(params.idm) for _ in range(n_trucks)],
         params.dmpc.desired_gap_m,
         params.unconnected,
+        params.v2v,
+        params.noise,
     )
 
 

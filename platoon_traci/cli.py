@@ -18,6 +18,8 @@ from typing import Any
 
 from controllers.params import DmpcParams, SolverFaultParams, VehicleParams
 from controllers.platoon import STRATEGIES, PlatoonParams
+from controllers.sensors import SensorNoiseParams
+from controllers.v2v import V2VParams
 from outputs.names import OUTPUTS
 from platoon_traci import interrupts
 from platoon_traci.cycle import InputError
@@ -184,6 +186,34 @@ def add_scenario_arguments(parser: argparse.ArgumentParser, *, with_gap: bool = 
         "fail (the truck then drives on its fallback law), drawn from --seed",
     )
     parser.add_argument(
+        "--v2v-delay",
+        type=float,
+        default=V2VParams().delay_s,
+        metavar="S",
+        help="latency of the trucks' V2V plans [s], a multiple of the control period",
+    )
+    parser.add_argument(
+        "--v2v-loss",
+        type=float,
+        default=V2VParams().loss,
+        metavar="P",
+        help="fraction of V2V messages lost (independent, drawn from --seed)",
+    )
+    parser.add_argument(
+        "--gap-noise-std",
+        type=float,
+        default=SensorNoiseParams().gap_std_m,
+        metavar="M",
+        help="standard deviation of the noise on the gap the controllers measure [m]",
+    )
+    parser.add_argument(
+        "--speed-noise-std",
+        type=float,
+        default=SensorNoiseParams().speed_std_mps,
+        metavar="MPS",
+        help="standard deviation of the noise on the speeds the controllers measure [m/s]",
+    )
+    parser.add_argument(
         "--world",
         choices=WORLDS,
         default="sumo",
@@ -328,6 +358,12 @@ def controllers_from_args(args: argparse.Namespace) -> PlatoonParams:
     if not args.tau > 0:
         raise InputError(f"--tau must be > 0 s, got {args.tau:g}")
     base = PlatoonParams()
+    period = base.dmpc.sample_time_s
+    if not abs(args.v2v_delay / period - round(args.v2v_delay / period)) < 1e-9:
+        raise InputError(
+            f"--v2v-delay must be a whole multiple of the control period ({period:g} s), "
+            f"got {args.v2v_delay:g}"
+        )
     vehicle = dict(tau_s=args.tau)
     shipped = SCENARIOS.get(getattr(args, "scenario", None) or "")
     if shipped is not None:
@@ -345,6 +381,10 @@ def controllers_from_args(args: argparse.Namespace) -> PlatoonParams:
             base.dmpc, desired_gap_m=gap, use_hdv_preview=not getattr(args, "no_hdv_preview", False)
         ),
         solver_faults=_checked(SolverFaultParams, failure_rate=args.solver_fault_rate),
+        v2v=_checked(V2VParams, delay_s=args.v2v_delay, loss=args.v2v_loss),
+        noise=_checked(
+            SensorNoiseParams, gap_std_m=args.gap_noise_std, speed_std_mps=args.speed_noise_std
+        ),
     )
     return apply_assignments(params, getattr(args, "param", None) or ())
 

@@ -224,7 +224,7 @@ def run_loop(
             preview = cycle.preview_behind(
                 t, hdv.speed_mps, horizon, sample_time, HDV_RECOVERY_ACCEL_MPS2
             )
-            commands = platoon.step(measurements, preview)
+            commands = platoon.step(measurements, preview, t)
             for k, command in enumerate(commands):
                 held_u[k] = command.u_mps2
                 solve_ms[k] = 1e3 * command.solve_time_s

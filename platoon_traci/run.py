@@ -52,8 +52,15 @@ def with_idm_cruise_speed(params: PlatoonParams, cycle: DriveCycle) -> PlatoonPa
 
 
 def with_run_seed(params: PlatoonParams, scenario: ScenarioParams) -> PlatoonParams:
-    """Forced solver failures draw from the run's seed: a rerun fails at the same instants."""
-    return replace(params, solver_faults=replace(params.solver_faults, seed=scenario.seed))
+    """Forced solver failures, V2V losses and sensor noise draw from the run's seed: a rerun
+    fails, loses and measures the same."""
+    seed = scenario.seed
+    return replace(
+        params,
+        solver_faults=replace(params.solver_faults, seed=seed),
+        v2v=replace(params.v2v, seed=seed),
+        noise=replace(params.noise, seed=seed),
+    )
 
 
 def make_world(world_kind: str, scenario: ScenarioParams, params: PlatoonParams) -> World:
@@ -108,6 +115,18 @@ def make_world(world_kind: str, scenario: ScenarioParams, params: PlatoonParams)
         for vid, length, pos in zip(ids, lengths, positions, strict=True)
     ]
     return SumoWorld(setup, plan, vehicles)
+
+
+def v2v_summary(platoon) -> dict[str, Any]:
+    """What the V2V channel did: messages sent and lost, control instants a follower had no
+    plan young enough, the oldest plan used [s] (zeros for strategies SUMO drives)."""
+    counts = platoon.channel.counts if platoon is not None else None
+    return {
+        "messages_sent": counts.sent if counts else 0,
+        "messages_lost": counts.lost if counts else 0,
+        "stale_instants": counts.stale if counts else 0,
+        "max_plan_age_s": counts.max_age_used_s if counts else 0.0,
+    }
 
 
 def road_summary(world: World) -> dict[str, Any]:
@@ -217,6 +236,7 @@ def run_scenario(
         "hdv_tracking_rms_mps": hdv_tracking_rms_mps(result.recorder),
         "hdv_behind_cycle_max_m": result.hdv_behind_cycle_max_m,
         "hdv_behind_cycle_final_m": result.hdv_behind_cycle_final_m,
+        "v2v": v2v_summary(platoon),
         "road": road,
         "wall_time_s": time.perf_counter() - started,
         "loop_wall_time_s": result.wall_time_s,

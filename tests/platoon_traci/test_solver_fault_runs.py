@@ -139,3 +139,33 @@ def test_the_option_reaches_the_controllers(tmp_path, capsys):
     )
     assert code == 0
     assert "solver failures 80" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(
+    "options",
+    [
+        ["--v2v-delay", "2", "--v2v-loss", "0.4"],
+        ["--gap-noise-std", "0.5", "--speed-noise-std", "0.3"],
+    ],
+)
+def test_a_faulty_channel_or_noisy_sensors_cause_no_collision_and_are_counted(tmp_path, options):
+    """US06 on the ideal road with a lossy, delayed channel or noisy sensors: the safety layer
+    and the controllers keep every truck clear; the summary counts the channel's messages."""
+    import json
+
+    from platoon_traci.cli import main
+
+    out = tmp_path / "run"
+    assert main(["run", "--quiet", "--world", "ideal", "--out", str(out), *options]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["collisions"] == 0
+    v2v = summary["v2v"]
+    assert v2v["messages_sent"] == 3 * 600  # three links, one message per control instant
+    if "--v2v-loss" in options:
+        assert 0.3 < v2v["messages_lost"] / v2v["messages_sent"] < 0.5
+        assert v2v["max_plan_age_s"] >= 2.0 and v2v["stale_instants"] > 0
+        noise = summary["config"]["controllers"]["v2v"]
+        assert noise["delay_s"] == 2.0 and noise["seed"] == summary["config"]["scenario"]["seed"]
+    else:
+        assert v2v["messages_lost"] == 0 and v2v["max_plan_age_s"] == 0.0
+        assert summary["config"]["controllers"]["noise"]["gap_std_m"] == 0.5

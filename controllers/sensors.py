@@ -1,0 +1,65 @@
+"""Sensor noise on what the controllers measure (``--gap-noise-std``, ``--speed-noise-std``).
+
+Zero-mean Gaussian noise, independent at every control instant and for every quantity, from a
+seeded stream: the gap to what a truck follows, its own speed and its predecessor's speed (its
+acceleration is the plant's state, not noised). The logged trajectories and the safety layer
+keep the exact state.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+STREAM = 5087
+"""Random stream of the noise (beside the run's seed)."""
+
+
+@dataclass(frozen=True)
+class SensorNoiseParams:
+    """Standard deviations of the measurement noise."""
+
+    gap_std_m: float = 0.0
+    """Of the measured gap [m]."""
+    speed_std_mps: float = 0.0
+    """Of the measured own and predecessor speeds [m/s]."""
+    seed: int = 0
+    """Seed of the noise [-]; a run sets it to its scenario's seed (``--seed``)."""
+
+    def __post_init__(self) -> None:
+        for name in ("gap_std_m", "speed_std_mps"):
+            value = getattr(self, name)
+            if not (value >= 0 and math.isfinite(value)):
+                raise ValueError(f"SensorNoiseParams.{name} must be a finite number >= 0")
+
+    @property
+    def silent(self) -> bool:
+        return self.gap_std_m == 0.0 and self.speed_std_mps == 0.0
+
+
+class SensorNoise:
+    """Adds the noise to measurements (dataclasses with ``gap_m``, ``speed_mps`` and
+    ``predecessor_speed_mps`` fields); speeds stay >= 0."""
+
+    def __init__(self, params: SensorNoiseParams) -> None:
+        self.params = params
+        self.reset()
+
+    def reset(self) -> None:
+        self._rng = np.random.default_rng([self.params.seed, STREAM])
+
+    def measure(self, measurement):
+        p = self.params
+        if p.silent:
+            return measurement
+        gap, own, other = self._rng.standard_normal(3)
+        return replace(
+            measurement,
+            gap_m=measurement.gap_m + p.gap_std_m * gap,
+            speed_mps=max(0.0, measurement.speed_mps + p.speed_std_mps * own),
+            predecessor_speed_mps=max(
+                0.0, measurement.predecessor_speed_mps + p.speed_std_mps * other
+            ),
+        )

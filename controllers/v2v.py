@@ -1,0 +1,135 @@
+"""The V2V channel between consecutive trucks: delayed and lossy delivery of predicted plans.
+
+Each truck broadcasts its plan at every control instant (Algorithm 1). A message is lost with
+probability ``loss`` (independently, from a seeded stream), and the others arrive ``delay_s``
+later. A follower uses the newest plan it has received, shifted to the current instant (the plan
+of ``age`` seconds ago, from its sample ``age / Ts`` on, its last sample held beyond its end).
+When the newest plan is older than the delay plus ``max_silence_s``, or none has arrived yet, the
+follower has no V2V information: it keeps its controller and predicts its predecessor from
+measurements (the stated assumption: the predecessor holds its measured speed over the horizon).
+With no delay and no loss a follower receives the plan its predecessor computed at the same
+instant, as in the paper.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from controllers.interface import Plan
+
+STREAM = 7131
+"""Random stream of the channel's losses (beside the run's seed)."""
+
+
+@dataclass(frozen=True)
+class V2VParams:
+    """The V2V channel (``--v2v-delay``, ``--v2v-loss``)."""
+
+    delay_s: float = 0.0
+    """Latency of every message [s], a whole multiple of the control period."""
+    loss: float = 0.0
+    """Probability that a message is lost [-], 0 <= loss < 1."""
+    max_silence_s: float = 3.0
+    """How long after the newest plan should have been followed by another one a follower still
+    uses it [s]: a plan older than delay + this is not used. OPEN CHOICE: three lost messages in
+    a row; a 10 s plan then still covers several seconds ahead."""
+    seed: int = 0
+    """Seed of the losses [-]; a run sets it to its scenario's seed (``--seed``)."""
+
+    def __post_init__(self) -> None:
+        if not (self.delay_s >= 0 and math.isfinite(self.delay_s)):
+            raise ValueError(f"--v2v-delay must be a finite number >= 0 s, got {self.delay_s!r}")
+        if not 0.0 <= self.loss < 1.0:
+            raise ValueError(f"--v2v-loss must be in [0, 1), got {self.loss!r}")
+        if not (self.max_silence_s >= 0 and math.isfinite(self.max_silence_s)):
+            raise ValueError("V2VParams.max_silence_s must be a finite number >= 0 s")
+
+    @property
+    def perfect(self) -> bool:
+        return self.delay_s == 0.0 and self.loss == 0.0
+
+
+def shift_plan(plan: Plan, steps: int) -> Plan:
+    """The plan as seen ``steps`` samples after it was made: samples from ``steps`` on, the last
+    one held beyond the plan's end. ``steps = 0`` returns the plan itself."""
+    if steps <= 0:
+        return plan
+
+    def shifted(values: np.ndarray | None) -> np.ndarray | None:
+        if values is None:
+            return None
+        n = values.shape[0]
+        index = np.minimum(np.arange(steps, steps + n), n - 1)
+        return values[index]
+
+    return replace(
+        plan,
+        u_mps2=shifted(plan.u_mps2),
+        accel_mps2=shifted(plan.accel_mps2),
+        speed_mps=shifted(plan.speed_mps),
+        gap_m=shifted(plan.gap_m),
+        spacing_error_m=shifted(plan.spacing_error_m),
+    )
+
+
+@dataclass
+class ChannelCounts:
+    """What the channel did over a run."""
+
+    sent: int = 0
+    lost: int = 0
+    stale: int = 0
+    """Control instants at which a follower had no plan young enough."""
+    max_age_used_s: float = 0.0
+    """The oldest plan a follower used [s]."""
+
+
+class V2VChannel:
+    """Links 0..n-1: link i carries truck i's plans to truck i + 1."""
+
+    def __init__(self, params: V2VParams, sample_time_s: float, n_links: int) -> None:
+        steps = params.delay_s / sample_time_s
+        if abs(steps - round(steps)) > 1e-9:
+            raise ValueError(
+                f"--v2v-delay ({params.delay_s:g} s) must be a whole multiple of the control "
+                f"period ({sample_time_s:g} s)"
+            )
+        self.params = params
+        self.sample_time_s = sample_time_s
+        self.counts = ChannelCounts()
+        self._rng = np.random.default_rng([params.seed, STREAM])
+        self._queues: list[deque[tuple[float, Plan]]] = [deque() for _ in range(n_links)]
+        self._newest: list[tuple[float, Plan] | None] = [None] * n_links
+
+    def reset(self) -> None:
+        self.counts = ChannelCounts()
+        self._rng = np.random.default_rng([self.params.seed, STREAM])
+        self._queues = [deque() for _ in self._queues]
+        self._newest = [None] * len(self._newest)
+
+    def send(self, link: int, time_s: float, plan: Plan) -> None:
+        """Truck ``link`` broadcasts ``plan``, computed at ``time_s``."""
+        self.counts.sent += 1
+        if self.params.loss > 0.0 and self._rng.random() < self.params.loss:
+            self.counts.lost += 1
+            return
+        self._queues[link].append((time_s, plan))
+
+    def receive(self, link: int, time_s: float) -> Plan | None:
+        """The newest plan on ``link`` that has arrived by ``time_s``, shifted to ``time_s``;
+        None when there is none young enough."""
+        queue, tolerance = self._queues[link], 1e-9
+        while queue and queue[0][0] + self.params.delay_s <= time_s + tolerance:
+            self._newest[link] = queue.popleft()
+        newest = self._newest[link]
+        too_old = self.params.delay_s + self.params.max_silence_s + tolerance
+        if newest is None or time_s - newest[0] > too_old:
+            self.counts.stale += 1
+            return None
+        age = time_s - newest[0]
+        self.counts.max_age_used_s = max(self.counts.max_age_used_s, age)
+        return shift_plan(newest[1], int(round(age / self.sample_time_s)))
