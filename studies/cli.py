@@ -242,6 +242,18 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_faults(args: argparse.Namespace) -> int:
+    from studies.faults import faults_study
+
+    base, out = _base(args), Path(args.out)
+    command = "platoon " + " ".join(shlex.quote(a) for a in args.argv)
+    docs = Path(args.docs) if args.docs else None
+    with _engine(args) as engine:
+        written = faults_study(base, out, engine, docs, command, _echo(args))
+    print("wrote " + ", ".join(str(p) for p in written) + f" and {out / FIGURES_DIR}/")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     """`platoon run` and `sweep`, then the studies and `report`."""
     parser = simulation_cli.build_parser()
@@ -294,6 +306,16 @@ def build_parser() -> argparse.ArgumentParser:
         "runs/paper",
     )
     repro.add_argument("--docs", default="docs", help="folder of results.md and figures/")
+    faults = study(
+        "faults",
+        "Eco-DMPC over V2V delay 0-3 s x loss 0-50 % and three sensor-noise levels; "
+        "OUT/faults.md, OUT/faults.csv, OUT/figures/faults_heatmap.png",
+        cmd_faults,
+        "runs/faults",
+    )
+    faults.add_argument(
+        "--docs", default=None, help="also publish DOCS/faults.md and DOCS/figures/"
+    )
 
     report = add_subcommand(
         commands,
