@@ -29,8 +29,9 @@ import pandas as pd
 from sweep_benchmark import print_sweep, sweep_engine
 
 from controllers.platoon import PlatoonParams
-from outputs.names import TRAJECTORIES
+from outputs.names import SUMMARY, TRAJECTORIES
 from outputs.writing import jsonable
+from platoon_traci.cli import main as cli_main
 from platoon_traci.run import run_scenario
 from platoon_traci.scenario import ScenarioParams
 
@@ -162,6 +163,49 @@ def sumo_overhead(results: dict) -> None:
     }
 
 
+def _cli_run(args: list[str]) -> tuple[dict, pd.DataFrame]:
+    """One `platoon run` with ARGS (a shipped scenario, say): its summary and trajectories."""
+    with tempfile.TemporaryDirectory() as tmp:
+        code = cli_main(["run", "--quiet", "--out", tmp, *args])
+        if code != 0:
+            raise RuntimeError(f"platoon run {' '.join(args)} exited with {code}")
+        summary = json.loads((Path(tmp) / SUMMARY).read_text())
+        frame = pd.read_csv(Path(tmp) / TRAJECTORIES)
+    return summary, frame
+
+
+def motorway_overhead(results: dict) -> None:
+    """The shipped motorway (300+ vehicles, ramps, lane drop): eco against the sumo strategy."""
+    runs: dict[str, list[float]] = {"sumo": [], "eco": []}
+    for _ in range(REPEATS):
+        for strategy in runs:
+            summary, _ = _cli_run(["--scenario", "motorway", "--strategy", strategy])
+            runs[strategy].append(summary["wall_time_s"])
+    walls = {strategy: float(np.median(times)) for strategy, times in runs.items()}
+    results["motorway_overhead"] = {
+        "wall_s": walls,
+        "ratio_eco_over_sumo": walls["eco"] / walls["sumo"],
+    }
+
+
+def grade_preview(results: dict) -> None:
+    """Leader solve time on the hilly scenario (HWFET, 343 kW), with and without grade preview."""
+    out = {}
+    for label, extra in (("preview", []), ("no_preview", ["--no-grade-preview"])):
+        figures: dict[str, list[float]] = {}
+        for _ in range(REPEATS):
+            summary, frame = _cli_run(["--scenario", "hilly", "--cycle", "hwfet", *extra])
+            leader = _solve_times_ms(frame, lambda i: i == 0)
+            figures.setdefault("leader_solve_ms_median", []).append(float(np.median(leader)))
+            figures.setdefault("leader_solve_ms_p99", []).append(float(np.percentile(leader, 99)))
+        out[label] = {
+            **{name: float(np.median(values)) for name, values in figures.items()},
+            "fuel_l_total": summary["fuel_l"]["total"],
+            "solver_failures": summary["solver_failures"],
+        }
+    results["grade_preview"] = out
+
+
 def long_platoons(results: dict, sizes: tuple[int, ...], duration_s: float) -> None:
     """Time per control step and string stability for long platoons (ideal road)."""
     rows = {}
@@ -263,6 +307,21 @@ def _print_table(results: dict) -> None:
         print("  where the time goes in the eco run (cProfile, cumulative seconds):")
         for part, seconds in r["profile_s"].items():
             line(f"  {part}", f"{seconds:.2f}")
+    r = results.get("motorway_overhead")
+    if r:
+        print(f"shipped motorway in traffic (US06, step 0.1 s), median of {REPEATS}:")
+        line("wall time sumo / eco [s]", f"{r['wall_s']['sumo']:.2f} / {r['wall_s']['eco']:.2f}")
+        line("ratio eco / sumo", f"{r['ratio_eco_over_sumo']:.2f}")
+    r = results.get("grade_preview")
+    if r:
+        print(f"Eco-NMPC leader on the hilly scenario (HWFET, 343 kW), median of {REPEATS}:")
+        for label in ("preview", "no_preview"):
+            row = r[label]
+            line(
+                f"{label}: solve median / p99 [ms], platoon fuel [L]",
+                f"{row['leader_solve_ms_median']:.3f} / {row['leader_solve_ms_p99']:.3f}, "
+                f"{row['fuel_l_total']:.2f}",
+            )
     r = results.get("long_platoons")
     if r:
         print("long platoons (eco, ideal road):")
@@ -288,8 +347,8 @@ def _print_table(results: dict) -> None:
     print_sweep(results)
 
 
-SECTIONS = ("loop", "ipopt", "sumo", "long", "memory", "sweep", "solvers")
-DEFAULT_SECTIONS = ("loop", "ipopt", "sumo", "long", "memory", "sweep")
+SECTIONS = ("loop", "ipopt", "sumo", "motorway", "grade", "long", "memory", "sweep", "solvers")
+DEFAULT_SECTIONS = ("loop", "ipopt", "sumo", "motorway", "grade", "long", "memory", "sweep")
 """``solvers`` (the leader-solver comparison) runs only when asked for: it takes long."""
 
 
@@ -314,6 +373,10 @@ def main(argv: list[str] | None = None) -> int:
         ipopt_reference(results)
     if "sumo" in args.only:
         sumo_overhead(results)
+    if "motorway" in args.only:
+        motorway_overhead(results)
+    if "grade" in args.only:
+        grade_preview(results)
     if "long" in args.only:
         sizes = (4, 10, 25) if args.quick else (4, 10, 25, 50, 100)
         long_platoons(results, sizes, 120.0 if args.quick else 600.0)
@@ -332,7 +395,11 @@ def main(argv: list[str] | None = None) -> int:
         }
         leader_solvers.print_table(comparison)
     _print_table(results)
-    args.out.write_text(json.dumps(jsonable(results), indent=2) + "\n")
+    # Sections not run this time keep their figures; "sections_run" dates each one.
+    previous = json.loads(args.out.read_text()) if args.out.exists() else {}
+    dated = {**previous.get("sections_run", {}), **dict.fromkeys(args.only, results["date"])}
+    merged = {**previous, **results, "sections_run": dated}
+    args.out.write_text(json.dumps(jsonable(merged), indent=2) + "\n")
     print(f"wrote {args.out}")
     return 0
 
