@@ -15,6 +15,7 @@ import os
 import sys
 import time
 from collections.abc import Iterator
+from dataclasses import dataclass
 
 import casadi as ca
 import numpy as np
@@ -25,7 +26,12 @@ from controllers.dynamics import (
     leader_model,
     prediction_matrices,
 )
-from controllers.fuel import accel_at_power_mps2, fuel_polynomial_lps, tractive_power_kw
+from controllers.fuel import (
+    accel_at_power_mps2,
+    fuel_polynomial_lps,
+    resistance_force_n,
+    tractive_power_kw,
+)
 from controllers.interface import (
     SOFT_VIOLATION_TOL_M,
     STATUS_FALLBACK,
@@ -77,6 +83,21 @@ IPOPT_OPTIONS = {
 }
 
 
+STATIONARITY_TOL = 1.0
+"""Largest Lagrangian-gradient entry of an accepted SQP result with a vanishing step
+(``indefinite_qp``) [mL per unit of the decision variable]. Stalled but sound results leave
+< 0.05 on US06; a failed QP leaves multipliers of zero, hence the cost gradient itself (~1e3,
+the slack penalty)."""
+
+
+def indefinite_qp_options(options: dict) -> dict:
+    """SQP options for the exact, indefinite Hessian: no convexification; qpOASES keeps the
+    reduced Hessian positive definite on its working set (inertia correction)."""
+    out = {k: v for k, v in options.items() if k != "convexify_strategy"}
+    out["qpsol_options"] = {**options.get("qpsol_options", {}), "hessian_type": "indef"}
+    return out
+
+
 @contextlib.contextmanager
 def _stdout_silenced() -> Iterator[None]:
     """Silence file descriptor 1: qpOASES prints a licence banner from C++ when it first runs."""
@@ -97,33 +118,40 @@ def leader_nlp(params: EcoNmpcParams, fuel: FuelParams, prediction: PredictionMa
     """The Eco-NMPC problem of eq. 14 as a CasADi NLP ``{"x", "p", "f", "g"}``.
 
     Decision x = [u (N), s (N), eps_d (N), eps_v (N)]: inputs, the epigraph variables of
-    max(P, 0), and the slacks of the gap and speed bounds. Parameters p = [x0 (3), v_pred (N),
-    h, grade (N)]: the initial state, the predecessor's interval-mean speeds, the time gap of the
-    spacing policy (0 behind the HDV) and the grade at steps k+1..k+N. Constraint rows g, N
+    max(P, 0), and the slacks of the gap and speed bounds. Parameters p = [x0 (3), v_pred (T),
+    h, grade (T)]: the initial state, the predecessor's interval-mean speeds, the time gap of the
+    spacing policy (0 behind the HDV) and the grade at steps k+1..k+T. Constraint rows g, N
     each: s - P (>= 0), gap - h v + eps_d (>= the lower gap bound), gap - h v - eps_d (<= the
     upper gap bound), v + eps_v (>= v_min), v - eps_v (<= v_max), a (within the acceleration
     bounds). Behind the HDV (h = 0) the gap bounds are eq. 14's; behind a vehicle without V2V
     the band of the same width starts at the time-gap policy's distance.
+    N is the stage count and T the steps the plan covers (``prediction`` spans T steps); both are
+    eq. 14's horizon unless eco-plus's tail stages are on (``stage_layout``).
     """
-    N = params.horizon_steps
+    N, T = params.stage_count, params.prediction_steps
+    layout = stage_layout(params)
     u = ca.SX.sym("u", N)
     power_slack = ca.SX.sym("s", N)
     gap_slack = ca.SX.sym("eps_d", N)
     speed_slack = ca.SX.sym("eps_v", N)
     x0 = ca.SX.sym("x0", 3)
-    predecessor_speed = ca.SX.sym("v_pred", N)
+    predecessor_speed = ca.SX.sym("v_pred", T)
     time_gap = ca.SX.sym("h")
-    grade = ca.SX.sym("grade", N)
-    states = (
-        ca.DM(prediction.Phi) @ x0
-        + ca.DM(prediction.Gamma) @ u
-        + ca.DM(prediction.Lambda) @ predecessor_speed
-    )
+    grade_ahead = ca.SX.sym("grade", T)
+    states = layout.stage_states(prediction, x0, u, predecessor_speed)
+    grade = layout.at_stages(grade_ahead)
     gap, speed, accel = states[0::3], states[1::3], states[2::3]
-    power = tractive_power_kw(speed, accel, fuel.nominal_drag_coeff, grade, fuel)
-    fuel_ml = MILLILITRES_PER_LITRE * ca.sum1(fuel_polynomial_lps(power_slack, fuel))
+    drag, trucks = platoon_drag(params, fuel)
+    power = tractive_power_kw(speed, accel, drag, grade, fuel)
+    fuel_ml = layout.stage_sum(MILLILITRES_PER_LITRE * fuel_polynomial_lps(power_slack, fuel))
+    if trucks > 1:
+        fuel_ml = trucks * fuel_ml
     penalty = params.state_violation_penalty * (ca.sum1(gap_slack) + ca.sum1(speed_slack))
-    penalty += params.input_tiebreak_weight * ca.sumsqr(u)
+    penalty += params.input_tiebreak_weight * layout.stage_sum(u**2)
+    if params.terminal_kinetic_weight > 0 or params.terminal_gap_weight > 0:
+        penalty += terminal_value_ml(
+            params, fuel, gap[-1], speed[-1], predecessor_speed[-1], grade_ahead[-1]
+        )
     constraints = ca.vertcat(
         power_slack - power,
         gap - time_gap * speed + gap_slack,
@@ -134,10 +162,138 @@ def leader_nlp(params: EcoNmpcParams, fuel: FuelParams, prediction: PredictionMa
     )
     return {
         "x": ca.vertcat(u, power_slack, gap_slack, speed_slack),
-        "p": ca.vertcat(x0, predecessor_speed, time_gap, grade),
+        "p": ca.vertcat(x0, predecessor_speed, time_gap, grade_ahead),
         "f": fuel_ml + penalty,
         "g": constraints,
     }
+
+
+@dataclass(frozen=True)
+class StageLayout:
+    """Where the NLP's stages sit in the plan's uniform grid of T control periods.
+
+    Eq. 14 has one stage per period. Eco-plus adds tail stages of several periods each: the
+    input is held over a stage, its bounds hold at its end, and its fuel counts once per period
+    (the rate at its end). The plan stays uniform, so the followers read it as before.
+    """
+
+    end_steps: np.ndarray
+    """Period k+j (j = 1..T) at which each stage ends, shape (N,) [-]."""
+    periods: np.ndarray
+    """Control periods per stage, shape (N,) [-]."""
+
+    @property
+    def uniform(self) -> bool:
+        return bool(np.all(self.periods == 1))
+
+    @property
+    def prediction_steps(self) -> int:
+        return int(self.end_steps[-1])
+
+    def expand(self, stage_inputs: np.ndarray) -> np.ndarray:
+        """Inputs over the T periods from the N stage inputs."""
+        return np.repeat(stage_inputs, self.periods)
+
+    def state_rows(self) -> np.ndarray:
+        """Rows of the stacked prediction X (3 per period) at the stage ends."""
+        return (3 * (self.end_steps - 1)[:, None] + np.arange(3)).ravel()
+
+    def at_stages(self, per_period):
+        """Values at the stage ends from values at periods k+1..k+T (numpy or CasADi)."""
+        return per_period if self.uniform else per_period[(self.end_steps - 1).tolist()]
+
+    def stage_sum(self, per_stage):
+        """Sum over the stages, each counted once per control period it spans."""
+        return ca.sum1(per_stage) if self.uniform else ca.dot(ca.DM(self.periods), per_stage)
+
+    def stage_states(self, prediction: PredictionMatrices, x0, u, predecessor_speed):
+        """Stacked [d, v, a] at the stage ends, affine in the stage inputs (eq. 6)."""
+        if self.uniform:
+            return (
+                ca.DM(prediction.Phi) @ x0
+                + ca.DM(prediction.Gamma) @ u
+                + ca.DM(prediction.Lambda) @ predecessor_speed
+            )
+        rows = self.state_rows()
+        blocking = np.repeat(np.eye(len(self.periods)), self.periods, axis=0)
+        return (
+            ca.DM(prediction.Phi[rows]) @ x0
+            + ca.DM(prediction.Gamma[rows] @ blocking) @ u
+            + ca.DM(prediction.Lambda[rows]) @ predecessor_speed
+        )
+
+
+def stage_layout(params: EcoNmpcParams) -> StageLayout:
+    """eq. 14's horizon_steps single periods, then the tail stages."""
+    periods = np.concatenate(
+        [
+            np.ones(params.horizon_steps, dtype=int),
+            np.full(params.tail_stages, params.tail_stage_steps, dtype=int),
+        ]
+    )
+    return StageLayout(np.cumsum(periods), periods)
+
+
+def shifted_stage_inputs(layout: StageLayout, stage_inputs: np.ndarray) -> np.ndarray:
+    """Stage inputs of the previous plan moved one control period on (the warm start): each
+    stage takes the previous plan's input at its own first period, the last one repeated."""
+    per_period = layout.expand(stage_inputs)
+    shifted = np.concatenate([per_period[1:], per_period[-1:]])
+    return shifted[layout.end_steps - layout.periods]
+
+
+def previewed_only(speed_profile_mps: np.ndarray, preview_steps: int | None) -> np.ndarray:
+    """The predecessor's speeds at k..k+T with those beyond k+preview_steps held at the last
+    previewed one [m/s]; ``None`` keeps them all."""
+    if preview_steps is None or preview_steps >= speed_profile_mps.size - 1:
+        return speed_profile_mps
+    out = speed_profile_mps.copy()
+    out[preview_steps + 1 :] = out[preview_steps]
+    return out
+
+
+def platoon_drag(params: EcoNmpcParams, fuel: FuelParams) -> tuple[float, int]:
+    """Drag coefficient [-] and number of trucks [-] of the fuel the cost counts.
+
+    Eco-plus counts the followers too, at the leader's plan: n trucks at their mean C_d give
+    n times the fuel of one truck at that C_d wherever all of them draw power (eq. 11 is linear
+    in C_d; only psi_2 P^2 sees the spread, by ~1e-4 of the fuel), with one epigraph variable
+    per stage instead of one per distinct C_d.
+    """
+    drags = (fuel.nominal_drag_coeff, *params.follower_drag_coeffs)
+    if len(drags) == 1:
+        return fuel.nominal_drag_coeff, 1
+    return sum(drags) / len(drags), len(drags)
+
+
+def terminal_value_ml(
+    params: EcoNmpcParams,
+    fuel: FuelParams,
+    gap_m,
+    speed_mps,
+    predecessor_speed_mps,
+    grade,
+):
+    """Eco-plus terminal value of the state at the horizon's end [mL] (numpy or CasADi).
+
+    The fuel the trucks in the cost would need, at the marginal rate psi_1 of eq. 10 (small P),
+    to rebuild the kinetic energy 1/2 m_eff v^2 left (credited: it can be spent coasting
+    later), and to drive the gap d left to the HDV at the HDV's speed there (charged: the
+    leader must cover it later), each scaled by its weight. A kJ at the wheel costs 1/eta kJ
+    of engine energy (eq. 11).
+    """
+    drag, trucks = platoon_drag(params, fuel)
+    per_kj_ml = MILLILITRES_PER_LITRE * fuel.psi1_lpkj / fuel.driveline_efficiency
+    kinetic_kj = 0.5 * fuel.rotating_mass_factor * fuel.mass_kg * speed_mps**2 / 1000.0
+    resistance_kn = resistance_force_n(predecessor_speed_mps, drag, grade, fuel) / 1000.0
+    return (
+        trucks
+        * per_kj_ml
+        * (
+            params.terminal_gap_weight * resistance_kn * gap_m
+            - params.terminal_kinetic_weight * kinetic_kj
+        )
+    )
 
 
 class EcoNmpcLeader:
@@ -173,17 +329,21 @@ class EcoNmpcLeader:
         self.road = road
         self.unconnected = unconnected or UnconnectedFollowingParams()
         self.sample_time_s = self.params.sample_time_s
-        p, N = self.params, self.params.horizon_steps
+        p, N, T = self.params, self.params.stage_count, self.params.prediction_steps
         solver = solver or p.solver
         self.model = discretize_zoh(leader_model(self.vehicle.tau_s), p.sample_time_s)
-        self.prediction = prediction_matrices(self.model, N)
+        self.prediction = prediction_matrices(self.model, T)
+        self._layout = stage_layout(p)
 
         nlp = leader_nlp(self.params, self.fuel, self.prediction)
         options = dict(IPOPT_OPTIONS if solver == "ipopt" else SQP_OPTIONS)
         if solver == "sqpmethod":
             options["max_iter"] = p.max_sqp_iterations
+            if p.indefinite_qp:
+                options = indefinite_qp_options(options)
         options.update(solver_options or {})
         self.solver_name = solver
+        self._nlp, self._options = nlp, options  # to restart qpOASES cold (indefinite_qp)
         with _stdout_silenced():
             self._solver = ca.nlpsol("eco_nmpc", solver, nlp, options)
 
@@ -212,11 +372,11 @@ class EcoNmpcLeader:
         )
         self._bounds_key: tuple | None = None
         self._bounds: dict = {}
-        self._parameters = np.zeros(3 + 2 * N + 1)
+        self._parameters = np.zeros(3 + 2 * T + 1)
         with _stdout_silenced():
             # A solve that needs QP iterations, so that qpOASES is instantiated here.
             warm_up = np.concatenate(
-                [[0.5 * (p.gap_min_m + p.gap_max_m), 10.0, 0.0], np.full(N, 15.0), np.zeros(N + 1)]
+                [[0.5 * (p.gap_min_m + p.gap_max_m), 10.0, 0.0], np.full(T, 15.0), np.zeros(T + 1)]
             )
             self._solver(
                 x0=np.zeros(4 * N),
@@ -241,33 +401,37 @@ class EcoNmpcLeader:
         return np.array([observation.gap_m, observation.speed_mps, observation.accel_mps2])
 
     def _initial_guess(self, x0: np.ndarray, parameters: np.ndarray) -> dict:
-        N = self.params.horizon_steps
+        N = self.params.stage_count
         if self._warm is None:
             u = np.zeros(N)
-        else:
+        elif self._layout.uniform:
             # Shift the previous inputs by one step; repeat the last one.
             previous = self._warm["x"][:N]
             u = np.concatenate([previous[1:], previous[-1:]])
+        else:
+            u = shifted_stage_inputs(self._layout, self._warm["x"][:N])
         return {"x0": self._feasible_slacks(u, parameters)}
 
     def _predicted_states(self, u: np.ndarray, parameters: np.ndarray) -> np.ndarray:
-        N = self.params.horizon_steps
-        x0, predecessor_speed = parameters[:3], parameters[3 : 3 + N]
+        """Stacked states at k+1..k+T from the stage inputs u."""
+        T = self.params.prediction_steps
+        x0, predecessor_speed = parameters[:3], parameters[3 : 3 + T]
         return (
             self.prediction.Phi @ x0
-            + self.prediction.Gamma @ u
+            + self.prediction.Gamma @ self._layout.expand(u)
             + self.prediction.Lambda @ predecessor_speed
         )
 
     def _feasible_slacks(self, u: np.ndarray, parameters: np.ndarray) -> np.ndarray:
         """Complete inputs u with the slacks that make the guess feasible."""
-        N = self.params.horizon_steps
-        time_gap, grade = parameters[3 + N], parameters[4 + N :]
+        N, T = self.params.stage_count, self.params.prediction_steps
+        time_gap = parameters[3 + T]
+        grade = self._layout.at_stages(parameters[4 + T :])
         lbg, ubg = self._lbg, self._ubg
-        states = self._predicted_states(u, parameters)
+        states = self._predicted_states(u, parameters)[self._layout.state_rows()]
         gap, speed = states[0::3], states[1::3]
         power = tractive_power_kw(
-            speed, states[2::3], self.fuel.nominal_drag_coeff, grade, self.fuel
+            speed, states[2::3], platoon_drag(self.params, self.fuel)[0], grade, self.fuel
         )
         policy_gap = gap - time_gap * speed
         gap_slack = np.maximum(
@@ -279,13 +443,13 @@ class EcoNmpcLeader:
         return np.concatenate([u, np.maximum(power, 0.0), gap_slack, speed_slack])
 
     def _road_ahead(self, observation: Observation) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Grade, speed limit and predicted own speed at steps k+1..k+N.
+        """Grade, speed limit and predicted own speed at steps k+1..k+N (N: the plan's steps).
 
         Positions and speeds come from the previous plan shifted by one step (the current speed
         held on the first call): the grade and the limits are read where the leader expects to
         be, and enter the problem as parameters.
         """
-        p, N = self.params, self.params.horizon_steps
+        p, N = self.params, self.params.prediction_steps
         v0 = observation.speed_mps
         if self._previous_speeds is None:
             speeds = np.full(N + 1, v0)
@@ -305,7 +469,7 @@ class EcoNmpcLeader:
         """Constraint bounds of this step, as CasADi DMs (rebuilt only when they change)."""
         key = (connected, speed_max.tobytes(), accel_max.tobytes())
         if key != self._bounds_key:
-            p, N = self.params, self.params.horizon_steps
+            p, N = self.params, self.params.stage_count
             lbg, ubg = self._lbg, self._ubg
             # Without V2V the band keeps eq. 14's width on top of the time-gap distance: the
             # leader keeps up with traffic (an open upper bound would make stopping optimal).
@@ -329,13 +493,15 @@ class EcoNmpcLeader:
             raise ValueError(
                 "EcoNmpcLeader.step needs observation.preview_speed_mps (the HDV speed at k..k+N)"
             )
-        p, N = self.params, self.params.horizon_steps
+        p, N, T = self.params, self.params.stage_count, self.params.prediction_steps
         lim = p.limits
         x0 = self.state(observation)
-        predecessor_speed = interval_mean_speed(observation.predecessor_speed_profile(N))
+        predecessor_speed = interval_mean_speed(
+            previewed_only(observation.predecessor_speed_profile(T), p.hdv_preview_steps)
+        )
         grade, speed_limit, own_speed = self._road_ahead(observation)
         speed_max = np.minimum(p.speed_max_mps, speed_limit)
-        accel_max = np.full(N, lim.a_max_mps2)
+        accel_max = np.full(T, lim.a_max_mps2)
         if math.isfinite(self.vehicle.max_power_kw):
             engine = accel_at_power_mps2(
                 self.vehicle.max_power_kw,
@@ -346,15 +512,16 @@ class EcoNmpcLeader:
             )
             # Never below a_min: braking stays possible however steep the climb.
             accel_max = np.clip(engine, lim.a_min_mps2 + 1e-3, lim.a_max_mps2)
-        bounds = self._bounds_for(observation.connected, speed_max, accel_max)
+        at_stages = self._layout.at_stages
+        bounds = self._bounds_for(observation.connected, at_stages(speed_max), at_stages(accel_max))
         parameters = self._parameters
         parameters[:3] = x0
-        parameters[3 : 3 + N] = predecessor_speed
-        parameters[3 + N] = 0.0 if observation.connected else self.unconnected.time_gap_s
-        parameters[4 + N :] = grade
+        parameters[3 : 3 + T] = predecessor_speed
+        parameters[3 + T] = 0.0 if observation.connected else self.unconnected.time_gap_s
+        parameters[4 + T :] = grade
         guess = self._initial_guess(x0, parameters)
         result = self._solver(p=parameters, **bounds, **guess)
-        stats = self._solver.stats()
+        stats = self._solver_stats()
         solution = np.asarray(result["x"]).ravel()
         if self._converged(stats, result, solution):
             # Primal warm start only: sqpmethod tests convergence with the multipliers it is
@@ -364,6 +531,8 @@ class EcoNmpcLeader:
             violation = float(solution[2 * N :].max(initial=0.0))
             status = STATUS_SOFTENED if violation > SOFT_VIOLATION_TOL_M else STATUS_OK
         else:
+            if p.indefinite_qp:
+                self._restart_qp(parameters, bounds)
             self._warm = None
             u = self._fallback_inputs(x0, predecessor_speed)
             violation = float(self._feasible_slacks(u, parameters)[2 * N :].max(initial=0.0))
@@ -395,16 +564,18 @@ class EcoNmpcLeader:
             return False
         g = np.asarray(result["g"]).ravel()
         tol = 1e-6
-        return bool(
+        feasible = bool(
             np.all(g >= self._lbg - tol)
             and np.all(g <= self._ubg + tol)
             and np.all(solution >= self._lbx - tol)
             and np.all(solution <= self._ubx + tol)
         )
+        # A failed indefinite QP also returns d = 0: check stationarity too.
+        return feasible and (not self.params.indefinite_qp or self._stationary(result))
 
     def _fallback_inputs(self, x0: np.ndarray, hdv_speed: np.ndarray) -> np.ndarray:
         """Shifted previous inputs, else a gap-keeping law toward mid-range, clipped."""
-        lim, N, p = self.params.limits, self.params.horizon_steps, self.params
+        lim, N, p = self.params.limits, self.params.stage_count, self.params
         if self._previous_u is not None:
             return np.concatenate([self._previous_u[1:], self._previous_u[-1:]])
         gap_target = 0.5 * (p.gap_min_m + p.gap_max_m)
@@ -414,4 +585,32 @@ class EcoNmpcLeader:
     def _plan(self, x0: np.ndarray, u: np.ndarray, parameters: np.ndarray) -> Plan:
         future = self._predicted_states(u, parameters)
         states = np.vstack([x0, future.reshape(-1, 3)])
-        return Plan(u_mps2=u, accel_mps2=states[:, 2], speed_mps=states[:, 1], gap_m=states[:, 0])
+        return Plan(
+            u_mps2=self._layout.expand(u),
+            accel_mps2=states[:, 2],
+            speed_mps=states[:, 1],
+            gap_m=states[:, 0],
+        )
+
+    def _solver_stats(self) -> dict:
+        """The solver's statistics; a failure before its first iteration leaves it without a
+        return status, which CasADi cannot report."""
+        try:
+            return self._solver.stats()
+        except RuntimeError:
+            return {"success": False, "return_status": "", "iter_count": 0}
+
+    def _stationary(self, result: dict, tol: float = STATIONARITY_TOL) -> bool:
+        """The gradient of the Lagrangian vanishes at the returned point and multipliers."""
+        gradient = self._solver.get_function("nlp_grad")(
+            result["x"], self._parameters, 1.0, result["lam_g"]
+        )[2]
+        residual = np.asarray(gradient).ravel() + np.asarray(result["lam_x"]).ravel()
+        return bool(np.max(np.abs(residual), initial=0.0) <= tol)
+
+    def _restart_qp(self, parameters: np.ndarray, bounds: dict) -> None:
+        """A fresh solver: qpOASES hot-starts every QP from the previous working set, and one
+        that failed keeps failing (it would return d = 0 at every later step)."""
+        with _stdout_silenced():
+            self._solver = ca.nlpsol("eco_nmpc", self.solver_name, self._nlp, self._options)
+            self._solver(p=parameters, **bounds, x0=np.zeros(self._lbx.size))

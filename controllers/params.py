@@ -246,11 +246,62 @@ class EcoNmpcParams:
     """Weight on u^2 added to the fuel cost [mL per (m/s^2)^2 per step]. OPEN CHOICE: eq. 14 is
     flat wherever P <= 0 (every coasting plan burns psi_0), so its minimiser is not unique; this
     picks the smoothest one and changes the fuel by far less than 0.1 %."""
+    follower_drag_coeffs: tuple[float, ...] = ()
+    """Eco-plus: drag coefficients C_d [-] of the followers whose fuel the leader adds to its
+    own; they track its plan at d_s, so each burns eq. 10-11 at the leader's speeds and
+    accelerations with its own C_d. The cost counts 1 + len(...) trucks at their mean C_d
+    (exact while every truck draws power). () is eq. 14: the leader's own fuel."""
+    terminal_kinetic_weight: float = 0.0
+    """Eco-plus: fraction of the kinetic energy left at the horizon's end that the cost credits,
+    at the marginal fuel rate psi_1 of every truck in the cost [-]. 0 is eq. 14."""
+    terminal_gap_weight: float = 0.0
+    """Eco-plus: fraction of the fuel needed to drive the gap left at the horizon's end (at the
+    HDV's speed there, every truck in the cost) that the cost charges [-]. 0 is eq. 14."""
+    tail_stages: int = 0
+    """Eco-plus: stages after the horizon_steps of eq. 14, each tail_stage_steps control periods
+    long: the input is held over the stage, the bounds hold at its end, and its fuel counts
+    tail_stage_steps times the rate there. They see further into the HDV preview at the cost of
+    a few stages. 0 is eq. 14."""
+    tail_stage_steps: int = 1
+    """Eco-plus: control periods per tail stage [-]."""
+    hdv_preview_steps: int | None = None
+    """Eco-plus: control periods of the HDV preview the leader uses [-]; beyond them it assumes
+    the HDV holds the last previewed speed. None: as far as its plan reaches (eq. 14 previews
+    the whole horizon)."""
+    indefinite_qp: bool = False
+    """Eco-plus: qpOASES solves the SQP subproblems with the exact, indefinite Hessian (it keeps
+    the reduced Hessian positive definite on its working set) instead of an eigenvalue-clipped
+    one; a step whose result is no KKT point falls back and restarts qpOASES cold. False: the
+    clipping (CasADi's eigen-decomposition stalls on longer horizons)."""
+
+    @property
+    def stage_count(self) -> int:
+        """Stages of the NLP: horizon_steps single steps, then the tail stages [-]."""
+        return self.horizon_steps + self.tail_stages
+
+    @property
+    def prediction_steps(self) -> int:
+        """Control periods the plan covers (and the HDV preview it needs) [-]."""
+        return self.horizon_steps + self.tail_stages * self.tail_stage_steps
 
     def __post_init__(self) -> None:
         _require_finite(self)
         _require_positive(
             self, "sample_time_s", "horizon_steps", "state_violation_penalty", "max_sqp_iterations"
+        )
+        _require(
+            all(c > 0 for c in self.follower_drag_coeffs),
+            "EcoNmpcParams.follower_drag_coeffs must all be > 0",
+        )
+        _require(
+            self.terminal_kinetic_weight >= 0 and self.terminal_gap_weight >= 0,
+            "EcoNmpcParams: terminal_kinetic_weight and terminal_gap_weight must be >= 0",
+        )
+        _require(self.tail_stages >= 0, "EcoNmpcParams.tail_stages must be >= 0")
+        _require(self.tail_stage_steps >= 1, "EcoNmpcParams.tail_stage_steps must be >= 1")
+        _require(
+            self.hdv_preview_steps is None or self.hdv_preview_steps >= 1,
+            "EcoNmpcParams.hdv_preview_steps must be None or >= 1",
         )
         _require_ordered(self, "gap_min_m", "gap_max_m")
         _require_ordered(self, "speed_min_mps", "speed_max_mps")
@@ -261,6 +312,41 @@ class EcoNmpcParams:
         _require(
             self.solver in ("sqpmethod", "ipopt"),
             f"EcoNmpcParams.solver must be 'sqpmethod' or 'ipopt', got {self.solver!r}",
+        )
+
+
+@dataclass(frozen=True)
+class EcoPlusParams:
+    """The eco-plus leader: the Eco-NMPC of eq. 14 (same bounds, limits, Ts and solver) with
+    the additions of ``EcoNmpcParams`` switched on. docs/choices.md gives each value's
+    measured effect."""
+
+    tail_stages: int = 5
+    """``EcoNmpcParams.tail_stages`` after eq. 14's 10 steps [-]."""
+    tail_stage_steps: int = 4
+    """``EcoNmpcParams.tail_stage_steps`` [-]: 10 + 5 x 4 = a 30 s horizon in 15 stages."""
+    follower_fuel: bool = True
+    """Add the followers' fuel at the leader's plan, each with its C_d at d_s (eq. 12-13)."""
+    terminal_kinetic_weight: float = 0.0
+    """``EcoNmpcParams.terminal_kinetic_weight`` [-]."""
+    terminal_gap_weight: float = 0.0
+    """``EcoNmpcParams.terminal_gap_weight`` [-]."""
+    hdv_preview_steps: int | None = None
+    """``EcoNmpcParams.hdv_preview_steps``: None previews the HDV over the whole 30 s plan."""
+    indefinite_qp: bool = True
+    """``EcoNmpcParams.indefinite_qp``."""
+
+    def __post_init__(self) -> None:
+        _require_finite(self)
+        _require(self.tail_stages >= 0, "EcoPlusParams.tail_stages must be >= 0")
+        _require(self.tail_stage_steps >= 1, "EcoPlusParams.tail_stage_steps must be >= 1")
+        _require(
+            self.hdv_preview_steps is None or self.hdv_preview_steps >= 1,
+            "EcoPlusParams.hdv_preview_steps must be None or >= 1",
+        )
+        _require(
+            self.terminal_kinetic_weight >= 0 and self.terminal_gap_weight >= 0,
+            "EcoPlusParams: terminal_kinetic_weight and terminal_gap_weight must be >= 0",
         )
 
 
