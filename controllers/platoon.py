@@ -26,6 +26,7 @@ from controllers.interface import Command, Controller, Observation
 from controllers.params import (
     DmpcParams,
     EcoNmpcParams,
+    EcoPlusParams,
     FuelParams,
     IdmParams,
     SafetyParams,
@@ -178,13 +179,43 @@ class PlatoonParams:
     idm: IdmParams = field(default_factory=IdmParams)
     unconnected: UnconnectedFollowingParams = field(default_factory=UnconnectedFollowingParams)
     safety: SafetyParams = field(default_factory=SafetyParams)
+    eco_plus: EcoPlusParams = field(default_factory=EcoPlusParams)
 
     def __post_init__(self) -> None:
         periods = {self.eco.sample_time_s, self.dmpc.sample_time_s, self.idm.sample_time_s}
         if len(periods) != 1:
             raise ValueError("eco, dmpc and idm must share one control period (sample_time_s)")
-        if self.eco.horizon_steps != self.dmpc.horizon_steps:
-            raise ValueError("eco and dmpc must share one horizon (horizon_steps)")
+        # Followers read the first N + 1 samples of their predecessor's plan.
+        if self.eco.prediction_steps < self.dmpc.horizon_steps:
+            raise ValueError("the leader's plan (eco.prediction_steps) must cover the DMPC horizon")
+
+    @property
+    def preview_steps(self) -> int:
+        """Samples of the HDV preview the controllers need beyond the current one [-]."""
+        return max(
+            self.eco.prediction_steps,
+            self.eco_plus_leader(0).prediction_steps,
+            self.dmpc.horizon_steps,
+        )
+
+    def eco_plus_leader(self, n_followers: int) -> EcoNmpcParams:
+        """The eco-plus leader's design: eco's, with the additions of ``eco_plus`` switched on
+        and the drag coefficients of ``n_followers`` followers at d_s (eq. 12-13)."""
+        plus = self.eco_plus
+        drags = tuple(
+            float(drag_coefficient(i, self.dmpc.desired_gap_m, self.fuel))
+            for i in range(1, n_followers + 1)
+        )
+        return replace(
+            self.eco,
+            follower_drag_coeffs=drags if plus.follower_fuel else (),
+            terminal_kinetic_weight=plus.terminal_kinetic_weight,
+            terminal_gap_weight=plus.terminal_gap_weight,
+            tail_stages=plus.tail_stages,
+            tail_stage_steps=plus.tail_stage_steps,
+            hdv_preview_steps=plus.hdv_preview_steps,
+            indefinite_qp=plus.indefinite_qp,
+        )
 
     def unconnected_dmpc(self) -> DmpcParams:
         """The DMPC behind a predecessor without V2V: time-headway spacing."""
@@ -229,6 +260,21 @@ def _eco(params: PlatoonParams, n_trucks: int, road: RoadProfile | None) -> Plat
     )
 
 
+def _eco_plus(params: PlatoonParams, n_trucks: int, road: RoadProfile | None) -> PlatoonController:
+    leader = EcoNmpcLeader(
+        params.eco_plus_leader(n_trucks - 1),
+        params.vehicle,
+        params.fuel,
+        road=road,
+        unconnected=params.unconnected,
+    )
+    return PlatoonController(
+        [TruckControl(leader, leader), *_dmpc_followers(params, n_trucks - 1, road)],
+        params.dmpc.desired_gap_m,
+        params.unconnected,
+    )
+
+
 def _dmpc(params: PlatoonParams, n_trucks: int, road: RoadProfile | None) -> PlatoonController:
     # The baseline leader is a DMPC "follower" of the HDV with the follower-1 bounds.
     leader = _dmpc_truck(params, 0, SpacingBound.FIRST_FOLLOWER, road)
@@ -250,10 +296,12 @@ def _idm(params: PlatoonParams, n_trucks: int, road: RoadProfile | None) -> Plat
 
 STRATEGIES: dict[str, Callable[[PlatoonParams, int, RoadProfile | None], PlatoonController]] = {
     "eco": _eco,
+    "eco-plus": _eco_plus,
     "dmpc": _dmpc,
     "idm": _idm,
 }
-"""Controller strategies by name: Eco-NMPC leader + DMPC followers, DMPC for every truck, IDM."""
+"""Controller strategies by name: Eco-NMPC leader + DMPC followers, the eco-plus leader + DMPC
+followers, DMPC for every truck, IDM."""
 
 
 def build_platoon(

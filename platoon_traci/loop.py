@@ -114,7 +114,7 @@ def run_loop(
     n_trucks = len(ids) - 1
     members = set(ids)
     desired_gap = params.dmpc.desired_gap_m
-    horizon = params.dmpc.horizon_steps
+    horizon = params.preview_steps
     sample_time = platoon.sample_time_s if platoon else params.dmpc.sample_time_s
     period = steps_per_control(sample_time, dt)
     plant = TruckPlant(params.vehicle, dt)
