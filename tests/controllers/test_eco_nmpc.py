@@ -2,14 +2,25 @@
 
 from __future__ import annotations
 
+import casadi as ca
 import numpy as np
 import pytest
 
-from controllers.eco_nmpc import EcoNmpcLeader
+from controllers.dynamics import discretize_zoh, leader_model, prediction_matrices
+from controllers.eco_nmpc import (
+    EcoNmpcLeader,
+    leader_nlp,
+    platoon_drag,
+    previewed_only,
+    shifted_stage_inputs,
+    stage_layout,
+    terminal_value_ml,
+)
 from controllers.fuel import fuel_rate, tractive_power_kw
 from controllers.interface import STATUS_OK, Observation
-from controllers.params import EcoNmpcParams, VehicleParams
+from controllers.params import EcoNmpcParams, EcoPlusParams, FuelParams, VehicleParams
 from controllers.plant import TruckPlant
+from controllers.platoon import PlatoonParams
 
 N, TS, TAU = 10, 1.0, 0.5
 SUBSTEPS = 10  # plant steps of 0.1 s per control period (the input is held)
@@ -38,7 +49,7 @@ def closed_loop(leader: EcoNmpcLeader, hdv_speed, gap0: float, v0: float, a0: fl
     log = []
     leader.reset()
     for k in range(steps):
-        preview = hdv_speed(k * TS + TS * np.arange(N + 1.0))
+        preview = hdv_speed(k * TS + TS * np.arange(leader.params.prediction_steps + 1.0))
         obs = Observation(gap, v, a, float(preview[0]), preview_speed_mps=preview)
         command = leader.step(obs)
         log.append((k, gap, v, a, command, preview))
@@ -286,3 +297,175 @@ def test_without_grade_preview_the_current_grade_holds():
     assert grade[0] == 0.0 and grade[-1] == pytest.approx(0.05)
     grade, _, _ = blind._road_ahead(obs)
     np.testing.assert_array_equal(grade, 0.0)
+
+
+# --- eco-plus: the additions to eq. 14 -------------------------------------------------------
+
+# Eq. 12-13 at d_s = 5 m, written out: follower 1, then followers 2, 3, ...
+CD_FIRST = 0.57 * (0.1522 * 5.0**0.2111 + 0.5260)
+CD_LATER = 0.57 * (0.0726 * 5.0**0.2842 + 0.5794)
+PSI = (1.56e-3, 8.10e-5, 1.00e-8)
+
+
+def resistance_at_72_kmh(drag: float) -> float:
+    """Eq. 11's R at 20 m/s = 72 km/h on a level road [N], typed in from Table I."""
+    aero = 1.2256 / 25.92 * drag * 0.977 * 10.7 * 72.0**2
+    rolling = 9.8066 * 29400.0 * 1.25 / 1000.0 * (0.0328 * 72.0 + 4.575)
+    return aero + rolling
+
+
+def cost_and_constraints(params: EcoNmpcParams):
+    T = params.prediction_steps
+    model = discretize_zoh(leader_model(TAU), TS)
+    nlp = leader_nlp(params, FuelParams(), prediction_matrices(model, T))
+    return ca.Function("nlp", [nlp["x"], nlp["p"]], [nlp["f"], nlp["g"]]), T
+
+
+def cruise_point(params: EcoNmpcParams, T: int, s_kw: float):
+    """u = 0, s = s_kw, no slack; at 20 m/s, 20 m behind an HDV at 20 m/s: the state holds."""
+    S = params.stage_count
+    x = np.concatenate([np.zeros(S), np.full(S, s_kw), np.zeros(2 * S)])
+    p = np.concatenate([[20.0, 20.0, 0.0], np.full(T, 20.0), [0.0], np.zeros(T)])
+    return x, p
+
+
+def test_eco_plus_cost_counts_the_platoon_the_tail_and_the_terminal_value():
+    params = EcoNmpcParams(
+        follower_drag_coeffs=(CD_FIRST, CD_LATER, CD_LATER),
+        tail_stages=2,
+        tail_stage_steps=3,
+        terminal_kinetic_weight=0.5,
+        terminal_gap_weight=2.0,
+    )
+    nlp, T = cost_and_constraints(params)
+    assert T == 16 and params.stage_count == 12
+    x, p = cruise_point(params, T, 100.0)
+    f, g = (np.asarray(v).ravel() for v in nlp(x, p))
+    # Four trucks; 10 one-second stages and two of 3 s, at psi_0 + 100 psi_1 + 1e4 psi_2 [L/s].
+    stage_fuel_ml = 4 * 1000.0 * (10 + 2 * 3) * (PSI[0] + 100.0 * PSI[1] + 1e4 * PSI[2])
+    mean_drag = (0.57 + CD_FIRST + 2 * CD_LATER) / 4
+    resistance_n = resistance_at_72_kmh(mean_drag)
+    per_kj_ml = 1000.0 * PSI[1] / 0.94
+    kinetic_kj = 0.5 * 1.04 * 29400.0 * 20.0**2 / 1000.0
+    terminal_ml = 4 * per_kj_ml * (2.0 * resistance_n / 1000.0 * 20.0 - 0.5 * kinetic_kj)
+    assert f[0] == pytest.approx(stage_fuel_ml + terminal_ml, rel=1e-9)
+    # The epigraph rows s - P use the platoon's mean drag (P in kW, eq. 11).
+    power_kw = resistance_n * 72.0 / (3600.0 * 0.94)
+    np.testing.assert_allclose(g[:12], 100.0 - power_kw, rtol=1e-9)
+
+
+def test_eco_nlp_is_eq_14_at_the_same_point():
+    nlp, T = cost_and_constraints(EcoNmpcParams())
+    x, p = cruise_point(EcoNmpcParams(), T, 100.0)
+    f, g = (np.asarray(v).ravel() for v in nlp(x, p))
+    assert T == N
+    assert f[0] == pytest.approx(1000.0 * N * (PSI[0] + 100.0 * PSI[1] + 1e4 * PSI[2]), rel=1e-9)
+    power_kw = resistance_at_72_kmh(0.57) * 72.0 / (3600.0 * 0.94)
+    np.testing.assert_allclose(g[:N], 100.0 - power_kw, rtol=1e-9)
+
+
+def test_platoon_drag_is_the_mean_over_the_trucks():
+    fuel = FuelParams()
+    assert platoon_drag(EcoNmpcParams(), fuel) == (0.57, 1)
+    drag, trucks = platoon_drag(EcoNmpcParams(follower_drag_coeffs=(0.4, 0.3)), fuel)
+    assert (drag, trucks) == (pytest.approx((0.57 + 0.4 + 0.3) / 3), 3)
+
+
+def test_terminal_value_credits_kinetic_energy_and_charges_the_gap():
+    fuel = FuelParams()
+    per_kj_ml = 1000.0 * PSI[1] / 0.94
+    kinetic = EcoNmpcParams(terminal_kinetic_weight=1.0)
+    # 30 m/s: 1/2 1.04 m v^2 = 13 759.2 kJ.
+    value = terminal_value_ml(kinetic, fuel, 40.0, 30.0, 30.0, 0.0)
+    assert value == pytest.approx(-per_kj_ml * 0.5 * 1.04 * 29400.0 * 900.0 / 1000.0)
+    gap = EcoNmpcParams(terminal_gap_weight=1.0)
+    assert terminal_value_ml(gap, fuel, 10.0, 20.0, 20.0, 0.0) == pytest.approx(
+        per_kj_ml * resistance_at_72_kmh(0.57) / 1000.0 * 10.0
+    )
+
+
+def test_stage_layout_of_a_tail():
+    layout = stage_layout(EcoNmpcParams(horizon_steps=2, tail_stages=2, tail_stage_steps=2))
+    assert list(layout.end_steps) == [1, 2, 4, 6] and layout.prediction_steps == 6
+    assert not layout.uniform
+    np.testing.assert_array_equal(layout.expand(np.array([1.0, 2.0, 3.0, 4.0])), [1, 2, 3, 3, 4, 4])
+    # Moved one period on, each stage takes the input at its first period: [2, 3, 3, 4].
+    np.testing.assert_array_equal(
+        shifted_stage_inputs(layout, np.array([1.0, 2.0, 3.0, 4.0])), [2.0, 3.0, 3.0, 4.0]
+    )
+    np.testing.assert_array_equal(layout.at_stages(np.arange(1.0, 7.0)), [1.0, 2.0, 4.0, 6.0])
+    assert stage_layout(EcoNmpcParams()).uniform
+
+
+def test_preview_beyond_its_length_holds_the_last_speed():
+    np.testing.assert_array_equal(
+        previewed_only(np.array([1.0, 2.0, 3.0, 4.0, 5.0]), 2), [1.0, 2.0, 3.0, 3.0, 3.0]
+    )
+    profile = np.array([1.0, 2.0, 3.0])
+    assert previewed_only(profile, None) is profile
+
+
+def eco_plus_off() -> EcoNmpcParams:
+    off = EcoPlusParams(tail_stages=0, tail_stage_steps=1, follower_fuel=False, indefinite_qp=False)
+    return PlatoonParams(eco_plus=off).eco_plus_leader(3)
+
+
+def stop_and_go(t):
+    """20 m/s, braking to 8 m/s at 2 m/s^2 from t = 10 s, back to 20 m/s at 1 m/s^2 from 25 s."""
+    t = np.asarray(t, float)
+    braking = np.clip(20.0 - 2.0 * (t - 10.0), 8.0, 20.0)
+    return np.where(t < 25.0, braking, np.minimum(20.0, 8.0 + (t - 25.0)))
+
+
+def test_eco_plus_with_its_additions_off_is_eco():
+    assert eco_plus_off() == EcoNmpcParams()
+    eco = closed_loop(EcoNmpcLeader(), stop_and_go, 25.0, 20.0, 0.0, steps=45)
+    plus = closed_loop(EcoNmpcLeader(eco_plus_off()), stop_and_go, 25.0, 20.0, 0.0, steps=45)
+    np.testing.assert_allclose(
+        [row[4].u_mps2 for row in plus], [row[4].u_mps2 for row in eco], atol=1e-6
+    )
+
+
+def test_a_tail_of_one_period_stages_is_a_longer_horizon():
+    tail = EcoNmpcParams(tail_stages=5, tail_stage_steps=1)
+    longer = EcoNmpcParams(horizon_steps=15)
+    a = closed_loop(EcoNmpcLeader(tail), stop_and_go, 25.0, 20.0, 0.0, steps=30)
+    b = closed_loop(EcoNmpcLeader(longer), stop_and_go, 25.0, 20.0, 0.0, steps=30)
+    np.testing.assert_allclose([r[4].u_mps2 for r in a], [r[4].u_mps2 for r in b], atol=1e-9)
+
+
+@pytest.fixture(scope="module")
+def eco_plus_leader() -> EcoNmpcLeader:
+    return EcoNmpcLeader(PlatoonParams().eco_plus_leader(3))
+
+
+def test_eco_plus_leader_in_a_closed_loop(eco_plus_leader):
+    log = closed_loop(eco_plus_leader, stop_and_go, 25.0, 20.0, 0.0, steps=45)
+    for k, gap, _, _, command, _, _ in log:
+        assert command.status == STATUS_OK, (k, command.status, command.info)
+        assert command.plan.u_mps2.shape == (30,) and command.plan.speed_mps.shape == (31,)
+        assert_plan_within_bounds(command)
+        # The fully constrained first 10 s keep the gap bounds.
+        assert command.plan.gap_m[1 : N + 1].min() >= GAP_MIN - 1e-3
+        assert command.plan.gap_m[1 : N + 1].max() <= GAP_MAX + 1e-3
+        assert GAP_MIN - 0.05 <= gap <= GAP_MAX + 0.05, (k, gap)
+    # The tail holds each input over its 4 s.
+    u = log[-1][4].plan.u_mps2
+    np.testing.assert_array_equal(u[10:].reshape(5, 4), np.repeat(u[10::4], 4).reshape(5, 4))
+
+
+def test_a_result_with_zero_multipliers_is_no_kkt_point(eco_plus_leader):
+    # A failed indefinite QP returns d = 0 and multipliers of zero; the guard must see it.
+    eco_plus_leader.reset()
+    preview = 20.0 + 0.5 * np.arange(31.0)
+    command = eco_plus_leader.step(Observation(40.0, 20.0, 0.0, 20.0, preview_speed_mps=preview))
+    assert command.status == STATUS_OK
+    solver = eco_plus_leader._solver
+    result = solver(
+        p=eco_plus_leader._parameters,
+        x0=eco_plus_leader._warm["x"],
+        **eco_plus_leader._bounds,
+    )
+    assert eco_plus_leader._stationary(result)
+    zeroed = {**result, "lam_g": 0 * result["lam_g"], "lam_x": 0 * result["lam_x"]}
+    assert not eco_plus_leader._stationary(zeroed)

@@ -11,7 +11,7 @@ from controllers.dmpc import DmpcFollower, SpacingBound
 from controllers.eco_nmpc import EcoNmpcLeader
 from controllers.idm import IdmDriver
 from controllers.interface import STATUS_OK, Command, Observation, Plan
-from controllers.params import DmpcParams, EcoNmpcParams, IdmParams
+from controllers.params import DmpcParams, EcoNmpcParams, EcoPlusParams, IdmParams
 from controllers.platoon import (
     STRATEGIES,
     PlatoonController,
@@ -66,7 +66,7 @@ def measurements(n: int, leader_gap: float = 25.0, gap: float = 5.0, speed: floa
 
 
 def test_registry_names():
-    assert set(STRATEGIES) == {"eco", "dmpc", "idm"}
+    assert set(STRATEGIES) == {"eco", "eco-plus", "dmpc", "idm"}
 
 
 @pytest.mark.parametrize("n_trucks", [1, 2, 4])
@@ -103,16 +103,45 @@ def test_build_idm(n_trucks):
     assert len({id(c) for c in platoon.controllers}) == n_trucks  # one driver per truck
 
 
-@pytest.mark.parametrize("strategy", ["eco", "dmpc", "idm"])
+@pytest.mark.parametrize("n_trucks", [1, 2, 4])
+def test_build_eco_plus(n_trucks):
+    platoon = build_platoon("eco-plus", n_trucks)
+    leader = platoon.controllers[0]
+    assert isinstance(leader, EcoNmpcLeader)
+    assert all(isinstance(c, DmpcFollower) for c in platoon.controllers[1:])
+    # Its followers' drag at d_s = 5 m (eq. 12-13), written out: follower 1, then 2, 3, ...
+    first = 0.57 * (0.1522 * 5.0**0.2111 + 0.5260)
+    later = 0.57 * (0.0726 * 5.0**0.2842 + 0.5794)
+    expected = (first, later, later)[: n_trucks - 1]
+    np.testing.assert_allclose(leader.params.follower_drag_coeffs, expected, rtol=1e-12)
+    # The rest of its design is eco's: the same bounds, limits, Ts and solver.
+    eco = PlatoonParams().eco
+    assert (leader.params.gap_min_m, leader.params.gap_max_m) == (eco.gap_min_m, eco.gap_max_m)
+    assert leader.params.limits == eco.limits and leader.sample_time_s == eco.sample_time_s
+
+
+def test_eco_plus_plan_is_longer_and_feeds_the_followers():
+    platoon = build_platoon("eco-plus", 3)
+    preview = np.full(PlatoonParams().preview_steps + 1, 20.0)
+    ms = [TruckMeasurement(25.0, 20.0, 0.0, 20.0)] + [
+        TruckMeasurement(5.0, 20.0, 0.0, 20.0) for _ in range(2)
+    ]
+    commands = platoon.step(ms, preview)
+    assert commands[0].plan.speed_mps.shape == (31,)  # 10 + 5 x 4 control periods
+    assert [c.plan.speed_mps.shape for c in commands[1:]] == [(N + 1,)] * 2
+    assert all(c.status == STATUS_OK for c in commands)
+
+
+@pytest.mark.parametrize("strategy", ["eco", "eco-plus", "dmpc", "idm"])
 @pytest.mark.parametrize("n_trucks", [1, 2, 4])
 def test_built_platoons_step_at_equilibrium(strategy, n_trucks):
     platoon = build_platoon(strategy, n_trucks)
     gap = 5.0 if strategy != "idm" else 53.6  # IDM: s0 + vT at 20 m/s
     ms = [
-        TruckMeasurement(25.0 if i == 0 and strategy == "eco" else gap, 20.0, 0.0, 20.0)
+        TruckMeasurement(25.0 if i == 0 and strategy.startswith("eco") else gap, 20.0, 0.0, 20.0)
         for i in range(n_trucks)
     ]
-    commands = platoon.step(ms, np.full(N + 1, 20.0))
+    commands = platoon.step(ms, np.full(PlatoonParams().preview_steps + 1, 20.0))
     assert len(commands) == n_trucks
     assert all(c.status == STATUS_OK for c in commands)
     assert all(np.isfinite(c.u_mps2) and -4.0 <= c.u_mps2 <= 4.0 for c in commands)
@@ -129,7 +158,7 @@ def test_params_reach_the_controllers():
 
 
 def test_unknown_strategy_names_the_choices():
-    with pytest.raises(ValueError, match=r"unknown strategy 'ecoo'.*eco, dmpc, idm"):
+    with pytest.raises(ValueError, match=r"unknown strategy 'ecoo'.*eco, eco-plus, dmpc, idm"):
         build_platoon("ecoo", 2)
 
 
@@ -139,11 +168,16 @@ def test_empty_platoon_is_refused(n_trucks):
         build_platoon("idm", n_trucks)
 
 
-def test_platoon_params_must_share_period_and_horizon():
+def test_platoon_params_must_share_period_and_cover_the_dmpc_horizon():
     with pytest.raises(ValueError, match="one control period"):
         PlatoonParams(idm=IdmParams(sample_time_s=0.5))
-    with pytest.raises(ValueError, match="one horizon"):
+    with pytest.raises(ValueError, match="must cover the DMPC horizon"):
         PlatoonParams(eco=EcoNmpcParams(horizon_steps=8))
+    # A longer leader plan is fine: followers read its first N + 1 samples.
+    assert PlatoonParams().preview_steps == 10 + 5 * 4  # eco-plus's plan, the longest
+    # Eco-plus keeps eco's design and adds its tail to eco's horizon.
+    assert PlatoonParams(eco=EcoNmpcParams(horizon_steps=15)).preview_steps == 15 + 5 * 4
+    assert PlatoonParams(eco_plus=EcoPlusParams(tail_stages=0)).preview_steps == 10
 
 
 # --- the serial step -------------------------------------------------------------------------

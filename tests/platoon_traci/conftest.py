@@ -18,7 +18,7 @@ SHORT_RUN_S = 120.0
 def sumo_runs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, tuple[dict, pd.DataFrame]]:
     """The first 120 s of US06 on the default highway, seed 42, for every strategy."""
     runs = {}
-    for strategy in ("eco", "dmpc", "idm", "sumo"):
+    for strategy in ("eco", "eco-plus", "dmpc", "idm", "sumo"):
         out = tmp_path_factory.mktemp(f"run_{strategy}")
         outcome = run_scenario(
             ScenarioParams(strategy=strategy, duration_s=SHORT_RUN_S),

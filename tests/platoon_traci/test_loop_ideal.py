@@ -4,14 +4,14 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from controllers.params import VehicleParams
+from controllers.params import EcoPlusParams, VehicleParams
 from controllers.platoon import PlatoonParams
 from platoon_traci.records import COLUMNS
 from platoon_traci.run import run_scenario
 from platoon_traci.scenario import ScenarioParams
 
 
-@pytest.fixture(scope="module", params=["eco", "dmpc", "idm"])
+@pytest.fixture(scope="module", params=["eco", "eco-plus", "dmpc", "idm"])
 def ideal_run(request, tmp_path_factory):
     out = tmp_path_factory.mktemp(f"ideal_{request.param}")
     outcome = run_scenario(
@@ -58,3 +58,27 @@ def test_recorded_acceleration_is_the_state_at_the_start_of_the_step(ideal_run):
         stopped = truck["speed_mps"].to_numpy()[1:] == 0.0  # the plant holds a = 0 at rest
         expected = decay * a[:-1] + (1.0 - decay) * u[:-1]
         np.testing.assert_allclose(a[1:][~stopped], expected[~stopped], atol=1e-6)
+
+
+def _ideal_frame(strategy: str, params: PlatoonParams, out, duration_s: float) -> pd.DataFrame:
+    run_scenario(
+        ScenarioParams(strategy=strategy, duration_s=duration_s), params, out, "ideal", quiet=True
+    )
+    return pd.read_csv(out / "trajectories.csv")
+
+
+def test_eco_plus_with_its_additions_off_commands_what_eco_does(tmp_path):
+    """The same commands to 1e-6 for every truck over the first 120 s of US06."""
+    off = EcoPlusParams(tail_stages=0, follower_fuel=False, indefinite_qp=False)
+    eco = _ideal_frame("eco", PlatoonParams(), tmp_path / "eco", 120.0)
+    plus = _ideal_frame("eco-plus", PlatoonParams(eco_plus=off), tmp_path / "plus", 120.0)
+    trucks = eco["index"] >= 0
+    assert np.abs(eco.loc[trucks, "u_mps2"]).max() > 1.0  # the platoon did move
+    np.testing.assert_allclose(plus.loc[trucks, "u_mps2"], eco.loc[trucks, "u_mps2"], atol=1e-6)
+
+
+def test_spacing_errors_do_not_grow_along_the_platoon(ideal_run):
+    summary, _ = ideal_run
+    linf = list(summary["linf_spacing_error_m"].values())
+    assert summary["collisions"] == 0
+    assert np.all(np.diff(linf) <= 1e-9), linf

@@ -13,7 +13,7 @@ from platoon_traci.scenario import ScenarioParams
 from sumo_scenarios import paths
 
 pytestmark = pytest.mark.sumo
-STRATEGIES = ("eco", "dmpc", "idm", "sumo")
+STRATEGIES = ("eco", "eco-plus", "dmpc", "idm", "sumo")
 TRUCK_LENGTH_M = VehicleParams().length_m
 
 
@@ -79,8 +79,9 @@ def test_controlled_trucks_stay_in_the_platoon_lane(sumo_runs):
         assert (frame["lane_index"] == 0).all()
 
 
-def test_eco_keeps_the_leader_gap_within_its_bounds(sumo_runs):
-    summary, frame = sumo_runs["eco"]
+@pytest.mark.parametrize("strategy", ["eco", "eco-plus"])
+def test_eco_keeps_the_leader_gap_within_its_bounds(sumo_runs, strategy):
+    summary, frame = sumo_runs[strategy]
     leader = frame[frame["index"] == 0]
     at_control_instants = leader.loc[leader["solver_status"].notna(), "gap_m"]
     assert at_control_instants.min() > 5.0 - 0.05
