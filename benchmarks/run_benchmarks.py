@@ -31,6 +31,8 @@ from platoon_traci.scenario import ScenarioParams
 RESULTS = Path(__file__).with_name("results.json")
 REPEATS = 3
 """Repetitions of each timed run; the median is reported."""
+LOOP_STRATEGIES = ("eco", "eco-plus", "dmpc")
+"""Strategies of the controller-only closed loop."""
 
 
 def _run(
@@ -54,12 +56,12 @@ def _solve_times_ms(frame: pd.DataFrame, index_filter) -> np.ndarray:
 
 
 def controller_loop(results: dict) -> None:
-    """Controller-only closed loop over US06 (ideal road, no SUMO) for eco and dmpc.
+    """Controller-only closed loop over US06 (ideal road, no SUMO) for eco, eco-plus and dmpc.
 
     Timing figures are the median over REPEATS runs of each run's median (or p99): a shared VM
     moves single runs by tens of percent.
     """
-    for strategy in ("eco", "dmpc"):
+    for strategy in LOOP_STRATEGIES:
         figures: dict[str, list[float]] = {}
         for _ in range(REPEATS):
             summary, frame = _run(strategy, "ideal")
@@ -212,7 +214,7 @@ def _print_table(results: dict) -> None:
         print(f"  {name:<58} {value}")
 
     print(f"machine: {results['machine']}")
-    for strategy in ("eco", "dmpc"):
+    for strategy in LOOP_STRATEGIES:
         r = results.get(f"loop_{strategy}")
         if r:
             print(f"controller-only closed loop, US06, strategy {strategy}:")
