@@ -7,11 +7,12 @@
 ``choices`` runs US06 on the ideal road (controllers only; fuel, L-infinity norms and failures
 are deterministic, timings are not) for eco-plus with its additions switched on one at a time,
 and writes ``benchmarks/eco_plus_choices.json``: the numbers of docs/choices.md. ``scenarios``
-runs dmpc, eco and eco-plus through ``platoon run`` on every scenario in ``SCENARIOS`` (each run
-in its own process) and checks eco-plus's goals there: at most eco's fuel, the followers'
-L-infinity spacing errors non-increasing along the platoon, no collision. ``scenario NAME --
-OPTIONS`` does the same for any scenario ``platoon run`` accepts (add it to ``SCENARIOS`` once
-it ships). Nothing is asserted; the exit code is 1 when a goal is missed.
+runs dmpc, eco and eco-plus through ``platoon run`` on every shipped scenario
+(``sumo_scenarios.catalog``; each run in its own process) and checks eco-plus's goals there:
+at most eco's fuel, the followers' L-infinity spacing errors non-increasing along the platoon,
+no collision. ``scenario NAME -- OPTIONS`` does the same for any ``platoon run`` options
+(another cycle, a network of one's own). Nothing is asserted; the exit code is 1 when a goal
+is missed.
 """
 
 from __future__ import annotations
@@ -34,25 +35,14 @@ from controllers.platoon import PlatoonParams
 from platoon_traci.records import jsonable
 from platoon_traci.run import SUMMARY, TRAJECTORIES, run_scenario
 from platoon_traci.scenario import ScenarioParams
-from sumo_scenarios import paths
+from sumo_scenarios import catalog
 
 CHOICES_JSON = Path(__file__).with_name("eco_plus_choices.json")
 STRATEGIES = ("dmpc", "eco", "eco-plus")
 
-_MERGE = paths.scenario_dir("merge_3km")
-SCENARIOS: dict[str, list[str]] = {
-    "highway_3lane": [],
-    "merge_3km": [
-        "--net",
-        str(_MERGE / "merge.net.xml"),
-        "--route-edges",
-        "m0 m1 m2 m3 m4 m5",
-        "--traffic",
-        str(_MERGE / "demand.rou.xml"),
-    ],
-}
-"""Shipped scenarios as ``platoon run`` options (US06 on each; merge_3km ends with its 3 km
-route). Add the motorway and hilly scenarios here when they ship."""
+SCENARIOS: dict[str, list[str]] = {name: ["--scenario", name] for name in catalog.SCENARIOS}
+"""Every shipped scenario (``platoon run --scenario NAME``), US06 on each: new ones join by
+themselves. Short routes (merge) end before the cycle does."""
 
 _OFF = {"tail_stages": 0, "follower_fuel": False, "indefinite_qp": False}
 
@@ -95,21 +85,29 @@ VARIANTS = (
     ),
     Variant(
         "10 + 5 x 4 s tail (30 s, 15 stages)",
-        EcoPlusParams(follower_fuel=False, indefinite_qp=False),
+        EcoPlusParams(tail_stages=5, tail_stage_steps=4, follower_fuel=False, indefinite_qp=False),
     ),
     Variant(
         "10 + 5 x 4 s tail (30 s, 15 stages) + indefinite QP",
-        EcoPlusParams(follower_fuel=False),
+        EcoPlusParams(tail_stages=5, tail_stage_steps=4, follower_fuel=False),
     ),
     Variant(
         "10 + 10 x 2 s tail (30 s, 20 stages) + indefinite QP",
         EcoPlusParams(tail_stages=10, tail_stage_steps=2, follower_fuel=False),
     ),
     Variant(
-        "10 + 5 x 6 s tail (40 s, 15 stages) + indefinite QP",
-        EcoPlusParams(tail_stage_steps=6, follower_fuel=False),
+        "10 + 4 x 5 s tail (30 s, 14 stages) + indefinite QP",
+        EcoPlusParams(follower_fuel=False),
     ),
-    Variant("eco-plus (10 + 5 x 4 s, followers' fuel, indefinite QP)", EcoPlusParams()),
+    Variant(
+        "10 + 5 x 6 s tail (40 s, 15 stages) + indefinite QP",
+        EcoPlusParams(tail_stages=5, tail_stage_steps=6, follower_fuel=False),
+    ),
+    Variant(
+        "10 + 5 x 4 s tail (30 s, 15 stages), followers' fuel, indefinite QP",
+        EcoPlusParams(tail_stages=5, tail_stage_steps=4),
+    ),
+    Variant("eco-plus (10 + 4 x 5 s, followers' fuel, indefinite QP)", EcoPlusParams()),
     Variant(
         "eco-plus + terminal kinetic-energy credit 0.3", EcoPlusParams(terminal_kinetic_weight=0.3)
     ),
@@ -264,14 +262,14 @@ def main(argv: list[str] | None = None) -> int:
     scenarios.add_argument("--only", nargs="+", choices=SCENARIOS)
     scenarios.add_argument("--out", type=Path, default=Path("runs/eco-plus"))
     one = commands.add_parser("scenario", help="dmpc, eco, eco-plus with platoon run options")
-    one.add_argument("name", help="folder name under --out")
-    one.add_argument("options", nargs=argparse.REMAINDER, help="-- then platoon run options")
+    one.add_argument("name", help="folder name under --out; platoon run options follow --")
     one.add_argument("--out", type=Path, default=Path("runs/eco-plus"))
     for sub in (choices, scenarios, one):
         sub.add_argument("--jobs", type=int, default=2, help="runs at once")
-    args = parser.parse_args(argv)
-    if args.command == "scenario" and args.options[:1] == ["--"]:
-        args.options = args.options[1:]
+    argv = list(sys.argv[1:] if argv is None else argv)
+    split = argv.index("--") if "--" in argv else len(argv)
+    args = parser.parse_args(argv[:split])
+    args.options = argv[split + 1 :]
     handler = {"choices": cmd_choices, "scenarios": cmd_scenarios, "scenario": cmd_scenario}
     return handler[args.command](args)
 

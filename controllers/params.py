@@ -321,10 +321,10 @@ class EcoPlusParams:
     the additions of ``EcoNmpcParams`` switched on. docs/choices.md gives each value's
     measured effect."""
 
-    tail_stages: int = 5
+    tail_stages: int = 4
     """``EcoNmpcParams.tail_stages`` after eq. 14's 10 steps [-]."""
-    tail_stage_steps: int = 4
-    """``EcoNmpcParams.tail_stage_steps`` [-]: 10 + 5 x 4 = a 30 s horizon in 15 stages."""
+    tail_stage_steps: int = 5
+    """``EcoNmpcParams.tail_stage_steps`` [-]: 10 + 4 x 5 = a 30 s horizon in 14 stages."""
     follower_fuel: bool = True
     """Add the followers' fuel at the leader's plan, each with its C_d at d_s (eq. 12-13)."""
     terminal_kinetic_weight: float = 0.0

@@ -489,8 +489,9 @@ def build_parser() -> argparse.ArgumentParser:
         "--strategy",
         choices=RUN_STRATEGIES,
         default="eco",
-        help="eco: Eco-NMPC leader + DMPC followers; dmpc: DMPC for every truck; "
-        "idm: IDM drivers; sumo: SUMO's own car-following",
+        help="eco: Eco-NMPC leader + DMPC followers; eco-plus: the Eco-NMPC leader with a "
+        "30 s preview and its followers' fuel in its cost + DMPC followers; dmpc: DMPC for "
+        "every truck; idm: IDM drivers; sumo: SUMO's own car-following",
     )
     run.add_argument("--out", default="runs/us06-eco", help="output folder")
     add_scenario_arguments(run)

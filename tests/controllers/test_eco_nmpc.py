@@ -449,9 +449,9 @@ def test_eco_plus_leader_in_a_closed_loop(eco_plus_leader):
         assert command.plan.gap_m[1 : N + 1].min() >= GAP_MIN - 1e-3
         assert command.plan.gap_m[1 : N + 1].max() <= GAP_MAX + 1e-3
         assert GAP_MIN - 0.05 <= gap <= GAP_MAX + 0.05, (k, gap)
-    # The tail holds each input over its 4 s.
+    # The tail holds each input over its 5 s.
     u = log[-1][4].plan.u_mps2
-    np.testing.assert_array_equal(u[10:].reshape(5, 4), np.repeat(u[10::4], 4).reshape(5, 4))
+    np.testing.assert_array_equal(u[10:].reshape(4, 5), np.repeat(u[10::5], 5).reshape(4, 5))
 
 
 def test_a_result_with_zero_multipliers_is_no_kkt_point(eco_plus_leader):

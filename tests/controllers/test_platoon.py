@@ -127,7 +127,7 @@ def test_eco_plus_plan_is_longer_and_feeds_the_followers():
         TruckMeasurement(5.0, 20.0, 0.0, 20.0) for _ in range(2)
     ]
     commands = platoon.step(ms, preview)
-    assert commands[0].plan.speed_mps.shape == (31,)  # 10 + 5 x 4 control periods
+    assert commands[0].plan.speed_mps.shape == (31,)  # 10 + 4 x 5 control periods
     assert [c.plan.speed_mps.shape for c in commands[1:]] == [(N + 1,)] * 2
     assert all(c.status == STATUS_OK for c in commands)
 
@@ -174,9 +174,9 @@ def test_platoon_params_must_share_period_and_cover_the_dmpc_horizon():
     with pytest.raises(ValueError, match="must cover the DMPC horizon"):
         PlatoonParams(eco=EcoNmpcParams(horizon_steps=8))
     # A longer leader plan is fine: followers read its first N + 1 samples.
-    assert PlatoonParams().preview_steps == 10 + 5 * 4  # eco-plus's plan, the longest
+    assert PlatoonParams().preview_steps == 10 + 4 * 5  # eco-plus's plan, the longest
     # Eco-plus keeps eco's design and adds its tail to eco's horizon.
-    assert PlatoonParams(eco=EcoNmpcParams(horizon_steps=15)).preview_steps == 15 + 5 * 4
+    assert PlatoonParams(eco=EcoNmpcParams(horizon_steps=15)).preview_steps == 15 + 4 * 5
     assert PlatoonParams(eco_plus=EcoPlusParams(tail_stages=0)).preview_steps == 10
 
 
