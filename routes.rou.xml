@@ -1,9 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-14 07:59:29.228329 by Eclipse SUMO randomTrips.py v1.28.0
+<!-- generated on 2026-12-14 09:25:06.152463 by Eclipse SUMO randomTrips.py v1.28.0
 <configuration>
-    <net-file value="/tmp/pytest-of-root/pytest-46/test_from_an_osm_extract_to_a_0/map.net.xml"/>
-    <output-trip-file value="/tmp/pytest-of-root/pytest-46/test_from_an_osm_extract_to_a_0/trips.rou.xml"/>
+    <net-file value="/tmp/pytest-of-root/pytest-92/test_from_an_osm_extract_to_a_0/map.net.xml"/>
+    <output-trip-file value="/tmp/pytest-of-root/pytest-92/test_from_an_osm_extract_to_a_0/trips.rou.xml"/>
     <trip-attributes value="departLane=&quot;best&quot; departSpeed=&quot;max&quot;"/>
     <vehicle-class value="passenger"/>
     <fringe-factor value="10"/>
@@ -13,12 +13,12 @@
 </configuration>
 -->
 
-<!-- generated on 2026-12-14T07:59:29.206214+00:00 by Eclipse SUMO duarouter 1.28.0
+<!-- generated on 2026-12-14T09:25:06.131999+00:00 by Eclipse SUMO duarouter 1.28.0
 <duarouterConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/duarouterConfiguration.xsd">
 
     <input>
-        <net-file value="/tmp/pytest-of-root/pytest-46/test_from_an_osm_extract_to_a_0/map.net.xml"/>
-        <route-files value="/tmp/pytest-of-root/pytest-46/test_from_an_osm_extract_to_a_0/trips.rou.xml"/>
+        <net-file value="/tmp/pytest-of-root/pytest-92/test_from_an_osm_extract_to_a_0/map.net.xml"/>
+        <route-files value="/tmp/pytest-of-root/pytest-92/test_from_an_osm_extract_to_a_0/trips.rou.xml"/>
     </input>
 
     <output>
