@@ -209,6 +209,9 @@ class DmpcFollower:
     solver_faults : forced solver failures (None: none)
     fault_stream : (truck index in the platoon, controller of the truck): the stream of forced
         failures
+    min_gap_m : smallest gap any spacing-error bound admits [m] (the safety layer's standstill
+        gap): the lower bound is at least ``min_gap_m - d_s``, so that no bound lets the gap
+        reach zero (d_s = 3 m with d_m = 3 m would)
     """
 
     def __init__(
@@ -223,8 +226,14 @@ class DmpcFollower:
         drag_coeff: float | None = None,
         solver_faults: SolverFaultParams | None = None,
         fault_stream: tuple[int, ...] = (0, 0),
+        min_gap_m: float = 0.0,
     ) -> None:
         self.params = params or DmpcParams()
+        if not 0.0 <= min_gap_m <= self.params.desired_gap_m:
+            raise ValueError(
+                f"min_gap_m ({min_gap_m:g} m) must be in [0, d_s = {self.params.desired_gap_m:g} m]"
+            )
+        self.min_gap_m = min_gap_m
         self.vehicle = vehicle or VehicleParams()
         self.spacing_bound = spacing_bound
         self.road = road
@@ -319,8 +328,9 @@ class DmpcFollower:
     def spacing_error_bounds(self, observation: Observation) -> tuple[float, float]:
         """Bounds of eq. 18 for this step [m]; updates the predecessor's running peak."""
         p = self.params
+        lowest = self.min_gap_m - p.desired_gap_m  # the gap never planned below min_gap_m
         if self.spacing_bound is SpacingBound.FIRST_FOLLOWER:
-            return -p.first_follower_error_min_m, p.first_follower_error_max_m
+            return max(-p.first_follower_error_min_m, lowest), p.first_follower_error_max_m
         measured = observation.predecessor_spacing_error_m
         if not math.isnan(measured):
             self._predecessor_error_peak_m = max(self._predecessor_error_peak_m, abs(measured))
@@ -330,7 +340,7 @@ class DmpcFollower:
             # Eq. 18 includes the predecessor's predicted error at k+1.
             peak = max(peak, abs(float(plan.spacing_error_m[1])))
         peak = max(peak, p.string_bound_floor_m)
-        return -peak, peak
+        return max(-peak, lowest), peak
 
     def state(self, observation: Observation) -> np.ndarray:
         """x_i = [gap - d_s - h v_i, v_{i-1} - v_i, a_i] of eq. 7 (h = 0 in the paper)."""

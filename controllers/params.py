@@ -27,11 +27,21 @@ def _require_ordered(obj: object, low: str, high: str) -> None:
     _require(lo < hi, f"{type(obj).__name__}: {low} ({lo!r}) must be < {high} ({hi!r})")
 
 
-def _require_finite(obj: object) -> None:
+def _require_finite(obj: object, may_be_inf: tuple[str, ...] = ()) -> None:
+    """Every float field (and every float in a tuple field) is finite: NaN and infinities are
+    refused, except +inf in the fields of ``may_be_inf`` (where inf means "no limit")."""
     for f in fields(obj):  # type: ignore[arg-type]
         value = getattr(obj, f.name)
-        if isinstance(value, float) and math.isnan(value):
-            raise ValueError(f"{type(obj).__name__}.{f.name} is NaN")
+        values = value if isinstance(value, tuple) else (value,)
+        for item in values:
+            if not isinstance(item, float) or math.isfinite(item):
+                continue
+            if f.name in may_be_inf and item == math.inf:
+                continue
+            where = f"{type(obj).__name__}.{f.name}"
+            if math.isnan(item):
+                raise ValueError(f"{where} is NaN; a finite number is needed")
+            raise ValueError(f"{where} must be a finite number, got {item!r}")
 
 
 @dataclass(frozen=True)
@@ -55,8 +65,13 @@ class VehicleParams:
     deceleration of at least 5.0 m/s^2."""
 
     def __post_init__(self) -> None:
-        _require_finite(self)
-        _require_positive(self, "tau_s", "length_m", "max_power_kw", "max_brake_decel_mps2")
+        _require_finite(self, may_be_inf=("max_power_kw",))
+        _require(self.tau_s > 0, f"VehicleParams.tau_s must be > 0 s, got {self.tau_s!r}")
+        _require(
+            self.max_power_kw > 0,
+            f"VehicleParams.max_power_kw must be > 0 kW, got {self.max_power_kw!r}",
+        )
+        _require_positive(self, "length_m", "max_brake_decel_mps2")
 
 
 @dataclass(frozen=True)
@@ -72,6 +87,7 @@ class DragReductionFit:
 
     def __post_init__(self) -> None:
         _require_finite(self)
+        _require(self.gamma1 >= 0, f"DragReductionFit.gamma1 must be >= 0, got {self.gamma1!r}")
         _require(self.gamma2 > 0, f"DragReductionFit.gamma2 must be > 0, got {self.gamma2!r}")
         _require(
             0 < self.gamma3 <= 1, f"DragReductionFit.gamma3 must be in (0, 1], got {self.gamma3!r}"
@@ -441,21 +457,22 @@ class DmpcParams:
     bounds are softened (the hard eq. 18 is infeasible at the start of a trip)."""
 
     def __post_init__(self) -> None:
-        _require_finite(self)
+        _require_finite(self, may_be_inf=("first_follower_error_max_m",))
         _require_positive(
             self, "sample_time_s", "horizon_steps", "input_weight", "spacing_violation_penalty"
         )
         _require(
             self.desired_gap_m >= 0,
-            f"DmpcParams.desired_gap_m must be >= 0, got {self.desired_gap_m!r}",
+            f"DmpcParams.desired_gap_m must be >= 0 m, got {self.desired_gap_m!r}",
         )
         _require(
             self.first_follower_error_min_m >= 0,
             "DmpcParams.first_follower_error_min_m (d_m) must be >= 0",
         )
         _require(
-            self.first_follower_error_max_m > -self.first_follower_error_min_m,
-            "DmpcParams: first_follower_error_max_m must be > -first_follower_error_min_m",
+            self.first_follower_error_max_m >= 0,
+            "DmpcParams.first_follower_error_max_m must be >= 0 (zero spacing error, the "
+            f"equilibrium, must satisfy the bound), got {self.first_follower_error_max_m!r}",
         )
         _require(self.string_bound_floor_m >= 0, "DmpcParams.string_bound_floor_m must be >= 0")
         _require(self.time_headway_s >= 0, "DmpcParams.time_headway_s must be >= 0")

@@ -216,7 +216,32 @@ class PlatoonParams:
             raise ValueError("eco, dmpc and idm must share one control period (sample_time_s)")
         # Followers read the first N + 1 samples of their predecessor's plan.
         if self.eco.prediction_steps < self.dmpc.horizon_steps:
-            raise ValueError("the leader's plan (eco.prediction_steps) must cover the DMPC horizon")
+            raise ValueError(
+                f"the leader's plan (eco.prediction_steps = {self.eco.prediction_steps}) must "
+                f"cover the DMPC horizon (dmpc.horizon_steps = {self.dmpc.horizon_steps})"
+            )
+        period = self.dmpc.sample_time_s
+        delay_periods = self.v2v.delay_s / period
+        if abs(delay_periods - round(delay_periods)) > 1e-9:
+            raise ValueError(
+                f"v2v.delay_s ({self.v2v.delay_s:g} s) must be a whole multiple of the control "
+                f"period ({period:g} s)"
+            )
+        # Every standstill gap a controller or driver aims at is one the safety layer lets it
+        # keep (below it the safety layer, not the controller, would hold every stop).
+        floor = self.safety.min_gap_m
+        for name, value in (
+            ("dmpc.desired_gap_m", self.dmpc.desired_gap_m),
+            ("eco.gap_min_m", self.eco.gap_min_m),
+            ("unconnected.standstill_gap_m", self.unconnected.standstill_gap_m),
+            ("idm.jam_distance_m", self.idm.jam_distance_m),
+        ):
+            if value < floor:
+                raise ValueError(
+                    f"{name} = {value:g} m is below the safety layer's standstill gap "
+                    f"safety.min_gap_m = {floor:g} m (a truck would aim at a gap the safety "
+                    "layer forbids)"
+                )
 
     @property
     def preview_steps(self) -> int:
@@ -259,7 +284,9 @@ def _dmpc_truck(
     params: PlatoonParams, position: int, bound: SpacingBound, road: RoadProfile | None
 ) -> TruckControl:
     drag = float(drag_coefficient(position, params.dmpc.desired_gap_m, params.fuel))
-    common = dict(vehicle=params.vehicle, road=road, fuel=params.fuel)
+    common = dict(
+        vehicle=params.vehicle, road=road, fuel=params.fuel, min_gap_m=params.safety.min_gap_m
+    )
     # Forced failures: each controller of each truck draws from its own stream.
     faults = params.solver_faults
     return TruckControl(

@@ -11,7 +11,14 @@ from controllers.dmpc import DmpcFollower, SpacingBound
 from controllers.eco_nmpc import EcoNmpcLeader
 from controllers.idm import IdmDriver
 from controllers.interface import STATUS_OK, Command, Observation, Plan
-from controllers.params import DmpcParams, EcoNmpcParams, EcoPlusParams, IdmParams
+from controllers.params import (
+    DmpcParams,
+    EcoNmpcParams,
+    EcoPlusParams,
+    IdmParams,
+    SafetyParams,
+    UnconnectedFollowingParams,
+)
 from controllers.platoon import (
     STRATEGIES,
     PlatoonController,
@@ -19,6 +26,7 @@ from controllers.platoon import (
     TruckMeasurement,
     build_platoon,
 )
+from controllers.v2v import V2VParams
 
 N = 10
 
@@ -178,6 +186,55 @@ def test_platoon_params_must_share_period_and_cover_the_dmpc_horizon():
     # Eco-plus keeps eco's design and adds its tail to eco's horizon.
     assert PlatoonParams(eco=EcoNmpcParams(horizon_steps=15)).preview_steps == 15 + 4 * 5
     assert PlatoonParams(eco_plus=EcoPlusParams(tail_stages=0)).preview_steps == 10
+
+
+@pytest.mark.parametrize(
+    ("changes", "named"),
+    [
+        ({"dmpc": DmpcParams(desired_gap_m=0.0)}, "dmpc.desired_gap_m = 0 m"),
+        ({"dmpc": DmpcParams(desired_gap_m=0.4)}, "dmpc.desired_gap_m = 0.4 m"),
+        ({"eco": EcoNmpcParams(gap_min_m=0.1)}, "eco.gap_min_m = 0.1 m"),
+        ({"idm": IdmParams(jam_distance_m=0.0)}, "idm.jam_distance_m = 0 m"),
+        (
+            {"unconnected": UnconnectedFollowingParams(standstill_gap_m=0.2)},
+            "unconnected.standstill_gap_m = 0.2 m",
+        ),
+    ],
+)
+def test_standstill_gaps_below_the_safety_floor_are_refused(changes, named):
+    """A gap a controller aims at must be one the safety layer lets a truck keep."""
+    with pytest.raises(ValueError, match=rf"{named} is below .* safety.min_gap_m = 0.5 m"):
+        PlatoonParams(**changes)
+    # The same gap is fine once the floor is below it.
+    PlatoonParams(**changes, safety=SafetyParams(min_gap_m=0.0))
+
+
+@pytest.mark.parametrize("delay_s", [0.5, 1.25, 2.999])
+def test_v2v_delay_between_control_instants_is_refused(delay_s):
+    with pytest.raises(ValueError, match="whole multiple of the control period"):
+        PlatoonParams(v2v=V2VParams(delay_s=delay_s))
+    PlatoonParams(v2v=V2VParams(delay_s=3.0))
+
+
+def observation_at_rest() -> Observation:
+    return Observation(gap_m=5.0, speed_mps=0.0, accel_mps2=0.0, predecessor_speed_mps=0.0)
+
+
+def test_dmpc_never_plans_a_gap_below_the_safety_floor():
+    """d_s = 3 m with d_m = 3 m would let the first follower plan a zero gap: the lower
+    spacing-error bound is raised to min_gap - d_s; the string bound likewise."""
+    params = PlatoonParams(dmpc=DmpcParams(desired_gap_m=3.0))
+    controller = build_platoon("eco", 3, params)
+    first, second = (truck.connected for truck in controller.trucks[1:])
+    assert first.spacing_error_bounds(observation_at_rest())[0] == pytest.approx(0.5 - 3.0)
+    wide = DmpcParams(desired_gap_m=3.0, string_bound_floor_m=10.0)
+    string = DmpcFollower(wide, spacing_bound=SpacingBound.STRING, min_gap_m=0.5)
+    assert string.spacing_error_bounds(observation_at_rest()) == pytest.approx((-2.5, 10.0))
+    # The paper's d_s = 5 m, d_m = 3 m: the floor (-4.5 m) is below -d_m, nothing moves.
+    default = build_platoon("eco", 2, PlatoonParams()).trucks[1].connected
+    assert default.spacing_error_bounds(observation_at_rest()) == (-3.0, math.inf)
+    with pytest.raises(ValueError, match="min_gap_m"):
+        DmpcFollower(DmpcParams(desired_gap_m=3.0), min_gap_m=4.0)
 
 
 # --- the serial step -------------------------------------------------------------------------

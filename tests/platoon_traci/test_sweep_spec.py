@@ -56,8 +56,11 @@ def test_ids_ignore_key_order_spelling_number_form_and_defaults():
 
 
 def test_infinite_values_have_an_id():
-    case = make_case({**IDEAL, "param": {"eco.gap_max_m": "inf"}})
-    assert case.options["param"] == {"eco.gap_max_m": float("inf")} and len(case.case_id) == 12
+    """JSON has no inf: the id is still defined (an infinite upper bound is a valid value);
+    the controllers then refuse the fields where inf has no meaning."""
+    assert len(case_id({**IDEAL, "param": {"eco.gap_max_m": float("inf")}})) == 12
+    with pytest.raises(InputError, match="gap_max_m must be a finite number"):
+        make_case({**IDEAL, "param": {"eco.gap_max_m": "inf"}})
 
 
 def test_duplicates_collapse_to_one_case():
