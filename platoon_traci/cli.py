@@ -12,7 +12,6 @@ import argparse
 import signal
 import sys
 from collections.abc import Sequence
-from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -352,41 +351,33 @@ def _gui_view(args: argparse.Namespace) -> GuiParams:
 
 
 def controllers_from_args(args: argparse.Namespace) -> PlatoonParams:
-    gap = getattr(args, "gap", DmpcParams().desired_gap_m)
-    if not gap >= 0:
-        raise InputError(f"--gap must be >= 0 m, got {gap:g}")
-    if not args.tau > 0:
-        raise InputError(f"--tau must be > 0 s, got {args.tau:g}")
-    base = PlatoonParams()
-    period = base.dmpc.sample_time_s
-    if not abs(args.v2v_delay / period - round(args.v2v_delay / period)) < 1e-9:
-        raise InputError(
-            f"--v2v-delay must be a whole multiple of the control period ({period:g} s), "
-            f"got {args.v2v_delay:g}"
-        )
-    vehicle = dict(tau_s=args.tau)
+    """The controllers' parameters of the options: the dedicated options (``--tau``, ``--gap``,
+    ...) first, then ``--param``, applied at once, so that the dataclasses check the final
+    values (``--gap 0.3 --param safety.min_gap_m=0.2`` is a valid pair)."""
+    options: list[tuple[str, str, Any]] = [("--tau", "vehicle.tau_s", args.tau)]
     shipped = SCENARIOS.get(getattr(args, "scenario", None) or "")
     if shipped is not None:
-        vehicle.update(shipped.vehicle_overrides)
+        options += [
+            ("--scenario", f"vehicle.{name}", v) for name, v in shipped.vehicle_overrides.items()
+        ]
     if getattr(args, "max_power", None) is not None:
-        if not args.max_power > 0:
-            raise InputError(f"--max-power must be > 0 kW, got {args.max_power:g}")
-        vehicle["max_power_kw"] = args.max_power
-    params = _checked(
-        replace,
-        base,
-        vehicle=_checked(replace, base.vehicle, **vehicle),
-        eco=replace(base.eco, grade_preview=not getattr(args, "no_grade_preview", False)),
-        dmpc=replace(
-            base.dmpc, desired_gap_m=gap, use_hdv_preview=not getattr(args, "no_hdv_preview", False)
-        ),
-        solver_faults=_checked(SolverFaultParams, failure_rate=args.solver_fault_rate),
-        v2v=_checked(V2VParams, delay_s=args.v2v_delay, loss=args.v2v_loss),
-        noise=_checked(
-            SensorNoiseParams, gap_std_m=args.gap_noise_std, speed_std_mps=args.speed_noise_std
-        ),
-    )
-    return apply_assignments(params, getattr(args, "param", None) or ())
+        options.append(("--max-power", "vehicle.max_power_kw", args.max_power))
+    if hasattr(args, "gap"):
+        options.append(("--gap", "dmpc.desired_gap_m", args.gap))
+    options += [
+        ("--no-grade-preview", "eco.grade_preview", not getattr(args, "no_grade_preview", False)),
+        ("--no-hdv-preview", "dmpc.use_hdv_preview", not getattr(args, "no_hdv_preview", False)),
+        ("--solver-fault-rate", "solver_faults.failure_rate", args.solver_fault_rate),
+        ("--v2v-delay", "v2v.delay_s", args.v2v_delay),
+        ("--v2v-loss", "v2v.loss", args.v2v_loss),
+        ("--gap-noise-std", "noise.gap_std_m", args.gap_noise_std),
+        ("--speed-noise-std", "noise.speed_std_mps", args.speed_noise_std),
+    ]
+    params = getattr(args, "param", None) or ()
+    given = {path for path, _ in params}
+    labels = {path: option for option, path, _ in options if path not in given}
+    assignments = [(path, value) for _, path, value in options]
+    return apply_assignments(PlatoonParams(), [*assignments, *params], labels)
 
 
 def _checked(build, *args, **kwargs):

@@ -11,8 +11,9 @@ from __future__ import annotations
 
 import difflib
 import math
+import re
 import types
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from dataclasses import fields, is_dataclass, replace
 from typing import Any, Union, get_args, get_origin, get_type_hints
 
@@ -21,6 +22,9 @@ from platoon_traci.cycle import InputError
 
 NOT_INPUTS = {
     "idm.desired_speed_mps": "set by every run to the drive cycle's maximum speed (Section IV.A)",
+    "solver_faults.seed": "set by every run to its --seed",
+    "v2v.seed": "set by every run to its --seed",
+    "noise.seed": "set by every run to its --seed",
 }
 """Fields a run derives itself: overriding them would be silently undone."""
 
@@ -115,9 +119,18 @@ def parse_assignment(text: str) -> tuple[str, Any]:
     return path, _parse(value, _leaf_type(path), path)
 
 
-def _apply(obj: Any, tree: dict[str, Any], prefix: str) -> Any:
+def _leaves(tree: dict[str, Any], prefix: str) -> list[str]:
+    """The dotted paths of the values in ``tree`` (nested dicts of assignments)."""
+    paths = []
+    for name, value in tree.items():
+        path = f"{prefix}{name}"
+        paths += _leaves(value, f"{path}.") if isinstance(value, dict) else [path]
+    return paths
+
+
+def _apply(obj: Any, tree: dict[str, Any], prefix: str, labels: Mapping[str, str]) -> Any:
     changes = {
-        name: _apply(getattr(obj, name), value, f"{prefix}{name}.")
+        name: _apply(getattr(obj, name), value, f"{prefix}{name}.", labels)
         if isinstance(value, dict)
         else value
         for name, value in tree.items()
@@ -125,15 +138,29 @@ def _apply(obj: Any, tree: dict[str, Any], prefix: str) -> Any:
     try:
         return replace(obj, **changes)
     except ValueError as exc:
-        given = ", ".join(f"{prefix}{name}" for name in tree)
-        raise InputError(f"--param {given}: {exc}") from None
+        # The message names the fields (``VehicleParams.tau_s``, ``dmpc.desired_gap_m``): say
+        # which of the user's options set them.
+        message = str(exc)
+        named = [
+            labels.get(path, f"--param {path}")
+            for path in _leaves(tree, prefix)
+            if re.search(rf"(?<!\w){re.escape(path[len(prefix) :])}\b", message)
+        ]
+        given = ", ".join(dict.fromkeys(named))
+        raise InputError(f"{given}: {message}" if given else message) from None
 
 
 def apply_assignments(
-    params: PlatoonParams, assignments: Iterable[tuple[str, Any]]
+    params: PlatoonParams,
+    assignments: Iterable[tuple[str, Any]],
+    labels: Mapping[str, str] | None = None,
 ) -> PlatoonParams:
     """``params`` with each ``(path, value)`` of ``parse_assignment`` set; a later assignment of
-    the same path wins. The dataclasses' checks run once, on the final values."""
+    the same path wins. The dataclasses' checks run once, on the final values.
+
+    ``labels`` names the option that set a path (``{"dmpc.desired_gap_m": "--gap"}``) for the
+    error messages; a path without one is named ``--param PATH``.
+    """
     tree: dict[str, Any] = {}
     for path, value in assignments:
         *groups, leaf = path.split(".")
@@ -141,4 +168,4 @@ def apply_assignments(
         for name in groups:
             node = node.setdefault(name, {})
         node[leaf] = value
-    return _apply(params, tree, "") if tree else params
+    return _apply(params, tree, "", labels or {}) if tree else params

@@ -8,6 +8,11 @@ from dataclasses import dataclass, field
 from platoon_traci.lanes import LaneChangeParams
 from sumo_scenarios import paths
 
+MIN_STEP_LENGTH_S = 1e-3
+"""SUMO counts time in milliseconds: the shortest step, and the unit of every step [s]."""
+MAX_SEED = 2**31 - 1
+"""SUMO's --seed is a C int; the controllers' streams take any non-negative integer."""
+
 SUMO_STRATEGY = "sumo"
 """Trucks driven by SUMO's own car-following model (no controllers)."""
 
@@ -157,11 +162,27 @@ class ScenarioParams:
             self.duration_s > 0 and math.isfinite(self.duration_s)
         ):
             raise ValueError(f"--duration must be > 0 s, got {self.duration_s:g}")
-        if not (self.step_length_s > 0 and math.isfinite(self.step_length_s)):
-            raise ValueError(f"--step-length must be > 0 s, got {self.step_length_s:g}")
+        if not (self.step_length_s >= MIN_STEP_LENGTH_S and math.isfinite(self.step_length_s)):
+            raise ValueError(
+                f"--step-length must be >= {MIN_STEP_LENGTH_S:g} s (SUMO's time resolution), "
+                f"got {self.step_length_s:g}"
+            )
+        milliseconds = self.step_length_s / MIN_STEP_LENGTH_S
+        if abs(milliseconds - round(milliseconds)) > 1e-6:
+            raise ValueError(
+                f"--step-length must be a whole number of milliseconds (SUMO's time "
+                f"resolution), got {self.step_length_s:g}"
+            )
+        if self.duration_s is not None and self.duration_s < self.step_length_s:
+            raise ValueError(
+                f"--duration {self.duration_s:g} s is shorter than one step "
+                f"(--step-length {self.step_length_s:g} s)"
+            )
+        if not 0 <= self.seed <= MAX_SEED:
+            raise ValueError(f"--seed must be in [0, {MAX_SEED}] (SUMO's range), got {self.seed}")
         if not (self.leader_initial_gap_m >= 0 and math.isfinite(self.leader_initial_gap_m)):
             raise ValueError(
-                f"leader initial gap must be >= 0 m, got {self.leader_initial_gap_m:g}"
+                f"--leader-gap must be a finite number >= 0 m, got {self.leader_initial_gap_m:g}"
             )
         if not self.route_edges and not (self.route_from and self.route_to):
             raise ValueError("the route needs its edges, or a first and a last edge")

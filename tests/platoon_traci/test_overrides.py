@@ -114,3 +114,28 @@ def test_run_rejects_a_bad_parameter_on_one_line(tmp_path, capsys, param):
     err = capsys.readouterr().err.strip().splitlines()
     assert code == 2 and len(err) == 1 and param.split("=")[0] in err[0], err
     assert not (tmp_path / "summary.json").exists()
+
+
+@pytest.mark.parametrize(
+    ("args", "named"),
+    [
+        (["--gap", "0"], "--gap: dmpc.desired_gap_m = 0 m is below"),
+        (["--tau", "-1"], "--tau: VehicleParams.tau_s must be > 0"),
+        (["--v2v-delay", "0.5"], "--v2v-delay: v2v.delay_s (0.5 s) must be a whole multiple"),
+        (["--gap", "nan"], "--gap: DmpcParams.desired_gap_m is NaN"),
+        (["--tau", "1", "--param", "vehicle.tau_s=0"], "--param vehicle.tau_s: "),
+    ],
+)
+def test_errors_name_the_option_the_user_gave(tmp_path, capsys, args, named):
+    code = main(
+        ["run", "--world", "ideal", "--duration", "3", "--quiet", "--out", str(tmp_path)] + args
+    )
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1 and named in err[0], err
+    assert not (tmp_path / "summary.json").exists()
+
+
+def test_options_and_params_are_checked_together(tmp_path):
+    """A gap below the default safety floor is valid with a lower floor."""
+    args = ["run", "--world", "ideal", "--duration", "3", "--quiet", "--out", str(tmp_path)]
+    assert main([*args, "--gap", "0.3", "--param", "safety.min_gap_m=0.2"]) == 0
