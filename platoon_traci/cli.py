@@ -404,6 +404,16 @@ def _print_summary(summary: dict, out_dir: Path) -> None:
     print(f"wrote {', '.join(str(out_dir / name) for name in OUTPUTS)}")
 
 
+def after_cycle_notice(summary: dict) -> str:
+    """One line: what the HDV did after the drive cycle ended (``--duration`` beyond it)."""
+    speed = summary["cycle_final_speed_mps"]
+    held = "stood still" if speed == 0 else f"drove on at the cycle's last speed, {speed:g} m/s,"
+    return (
+        f"notice: the drive cycle ends at {summary['cycle_duration_s']:g} s; the HDV {held} "
+        f"for the remaining {summary['after_cycle_s']:g} s"
+    )
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     scenario = scenario_from_args(args, args.strategy)
     with interrupts.handling_signals():
@@ -423,6 +433,8 @@ def cmd_run(args: argparse.Namespace) -> int:
             f"{outcome.summary['duration_s']:.1f} s (truncated)",
             file=sys.stderr,
         )
+    if outcome.summary["after_cycle_s"] > 0:
+        print(after_cycle_notice(outcome.summary), file=sys.stderr)
     _print_summary(outcome.summary, outcome.out_dir)
     return 0
 

@@ -11,7 +11,9 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
+import psutil
 
+from platoon_traci.cycle import InputError
 from platoon_traci.world import VehicleSnapshot
 
 NUMERIC_COLUMNS = (
@@ -66,6 +68,45 @@ EVENT_KINDS = (
     "teleport",
 )
 """Kinds of ``events.csv`` rows, documented in docs/outputs.md."""
+
+
+RECORD_BYTES_PER_VEHICLE_STEP = 1024
+"""Peak memory a run's records take per recorded vehicle and step [B]: the recorder's arrays,
+the long trajectories frame and the summary's copies of it. Measured: about 300 B per vehicle
+and step (ideal world, 600 s and 300 s of US06, tracemalloc); rounded up for what pandas and
+the CSV writer add."""
+
+
+def records_bytes(n_vehicles: int, n_steps: int) -> int:
+    """Memory the records of ``n_steps`` steps of ``n_vehicles`` vehicles need [B]."""
+    return RECORD_BYTES_PER_VEHICLE_STEP * n_vehicles * n_steps
+
+
+def check_records_fit(n_vehicles: int, n_steps: int, step_length_s: float) -> None:
+    """Raise ``InputError`` (before anything runs) when the records of the run would not fit
+    in the memory available now.
+
+    Raises
+    ------
+    InputError
+        Naming the steps, the memory needed and the memory available.
+    """
+    needed = records_bytes(n_vehicles, n_steps)
+    available = psutil.virtual_memory().available
+    if needed > available:
+        raise InputError(
+            f"{n_steps} steps of {step_length_s:g} s ({n_steps * step_length_s:g} s simulated) "
+            f"x {n_vehicles} vehicles need about {_size(needed)} of memory for the records, "
+            f"{_size(available)} are available: shorten --duration or lengthen --step-length"
+        )
+
+
+def _size(n_bytes: float) -> str:
+    for unit in ("B", "KiB", "MiB", "GiB", "TiB"):
+        if n_bytes < 1024 or unit == "TiB":
+            return f"{n_bytes:.3g} {unit}" if unit != "B" else f"{n_bytes:.0f} B"
+        n_bytes /= 1024
+    raise AssertionError  # unreachable
 
 
 def role_of(index: int) -> str:

@@ -16,7 +16,7 @@ from platoon_traci import interrupts
 from platoon_traci.cycle import DriveCycle, InputError
 from platoon_traci.ideal_world import IdealRoad
 from platoon_traci.loop import hdv_tracking_rms_mps, run_loop, steps_per_control
-from platoon_traci.records import summarize
+from platoon_traci.records import check_records_fit, summarize
 from platoon_traci.scenario import SUMO_DRIVEN, ScenarioParams
 from platoon_traci.world import World
 
@@ -170,6 +170,7 @@ def run_scenario(
     except ValueError as exc:
         raise InputError(str(exc)) from None
     n_steps = scenario.steps_for(cycle.duration_s)
+    check_records_fit(scenario.n_trucks + 1, n_steps, scenario.step_length_s)
 
     started = time.perf_counter()
     world = make_world(world_kind, scenario, params)
@@ -217,6 +218,9 @@ def run_scenario(
         "duration_s": duration,
         "steps": result.steps,
         "truncated": result.truncated,
+        "cycle_duration_s": cycle.duration_s,
+        "after_cycle_s": max(0.0, duration - cycle.duration_s),
+        "cycle_final_speed_mps": float(cycle.speed_mps[-1]),
         "interrupted": result.interrupted,
         **summarize(frame),
         "collisions": collisions,

@@ -12,6 +12,10 @@ import pytest
 
 from controllers.platoon import PlatoonParams
 from outputs.writing import write_csv_atomic, write_json_atomic
+from platoon_traci import records
+from platoon_traci.cli import main
+from platoon_traci.cycle import InputError
+from platoon_traci.records import RECORD_BYTES_PER_VEHICLE_STEP, check_records_fit, records_bytes
 from platoon_traci.run import SUMMARY, TRAJECTORIES, run_scenario
 from platoon_traci.scenario import ScenarioParams
 
@@ -66,3 +70,41 @@ def test_run_outputs_get_the_users_umask(tmp_path, umask):
         ScenarioParams(strategy="idm", duration_s=5.0), PlatoonParams(), tmp_path, "ideal", True
     )
     assert mode(tmp_path / TRAJECTORIES) == mode(tmp_path / SUMMARY) == 0o640
+
+
+def test_records_that_do_not_fit_are_refused_before_the_run(monkeypatch):
+    """The estimate is linear in vehicles and steps; above the available memory: one line."""
+    assert records_bytes(5, 6000) == 5 * 6000 * RECORD_BYTES_PER_VEHICLE_STEP
+    available = records_bytes(5, 1000)
+    memory = type("Memory", (), {"available": available})
+    monkeypatch.setattr(records.psutil, "virtual_memory", lambda: memory)
+    check_records_fit(5, 1000, 0.1)  # exactly what is available
+    with pytest.raises(
+        InputError, match=r"1001 steps of 0.1 s .* x 5 vehicles need about 4.89 MiB"
+    ):
+        check_records_fit(5, 1001, 0.1)
+
+
+def test_huge_duration_is_refused_on_one_line(tmp_path, capsys):
+    out = tmp_path / "out"
+    code = main(["run", "--world", "ideal", "--quiet", "--duration", "1e12", "--out", str(out)])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1 and "--duration" in err[0] and "TiB" in err[0], err
+    assert not out.exists()
+
+
+def test_a_duration_beyond_the_cycle_says_what_the_hdv_did(tmp_path, capsys):
+    assert (
+        main(["run", "--world", "ideal", "--quiet", "--duration", "605", "--out", str(tmp_path)])
+        == 0
+    )
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [
+        "notice: the drive cycle ends at 600 s; the HDV stood still for the remaining 5 s"
+    ]
+    summary = json.loads((tmp_path / SUMMARY).read_text())
+    assert summary["after_cycle_s"] == pytest.approx(5.0) and summary["cycle_final_speed_mps"] == 0
+    assert summary["collisions"] == 0
+    frame = pd.read_csv(tmp_path / TRAJECTORIES)
+    hdv = frame[(frame["role"] == "hdv") & (frame["time_s"] > 600.0)]
+    assert len(hdv) and (hdv["speed_mps"] == 0).all()
