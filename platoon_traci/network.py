@@ -100,12 +100,17 @@ class RoutePlan:
 def read_network(path: str | Path) -> sumolib.net.Net:
     """The network at ``path`` with its internal lanes; ``InputError`` when it cannot be read."""
     net_path = Path(path)
+    if net_path.is_dir():
+        raise InputError(f"network {net_path} is a directory, not a file")
     if not net_path.is_file():
         raise InputError(f"network file not found: {net_path}")
     try:
         return sumolib.net.readNet(str(net_path), withInternal=True)
     except Exception as exc:  # sumolib raises whatever its XML parser raises
-        detail = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        if isinstance(exc, KeyError):  # an element without an attribute sumolib reads
+            detail = f"an element lacks the attribute {exc} (is it a SUMO network?)"
+        else:
+            detail = " ".join(str(exc).split()) or type(exc).__name__
         raise InputError(f"network {net_path} cannot be read: {detail}") from None
 
 

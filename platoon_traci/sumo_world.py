@@ -14,17 +14,21 @@ Per-step state is read with one variable subscription per platoon vehicle.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
 import shutil
+import sys
 import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from platoon_traci import sumo_messages
 from platoon_traci.cycle import InputError
 from platoon_traci.network import RoutePlan
 from platoon_traci.scenario import GuiParams, SumoCarFollowing
+from platoon_traci.sumo_messages import Captured, capturing_stderr
 from platoon_traci.world import HDV_DECEL_MPS2, Neighbor, SideView, VehicleSnapshot
 
 HDV_TYPE = "platoon_hdv"
@@ -192,11 +196,18 @@ class SumoWorld:
                 "--window-size",
                 f"{width},{height}",
             ]
+        # libsumo writes its load errors to stderr as well: one line from both (sumo-gui, a
+        # process of its own that outlives the start, keeps the terminal's stderr).
+        capture = contextlib.nullcontext(Captured()) if setup.gui else capturing_stderr()
         try:
-            api.start(command)
+            with capture as sumo_stderr:
+                api.start(command)
         except Exception as exc:  # libsumo raises a bare TraCIException / FatalTraCIError
             self._platoon_file.unlink(missing_ok=True)
-            raise InputError(f"SUMO could not load the scenario: {_one_line(exc)}") from None
+            message = sumo_messages.one_line(exc, sumo_stderr.text)
+            raise InputError(f"SUMO could not load the scenario: {message}") from None
+        if sumo_stderr.text:  # what SUMO says on a successful start still reaches the user
+            sys.stderr.write(sumo_stderr.text)
         try:
             self._insert_platoon()
         except BaseException:
@@ -523,8 +534,3 @@ class PlatoonView:
             self.api.gui.screenshot(VIEW_ID, str(name), width_px, height_px)
             self._shots += 1
             self._next_shot += every
-
-
-def _one_line(exc: BaseException) -> str:
-    """SUMO's multi-line messages ("Error: ...\\n In file ...") on one line."""
-    return " ".join(part.strip() for part in str(exc).splitlines() if part.strip())
