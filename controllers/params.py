@@ -257,8 +257,7 @@ class SolverFaultParams:
         _require_finite(self)
         _require(
             0.0 <= self.failure_rate <= 1.0,
-            "SolverFaultParams.failure_rate (--solver-fault-rate) must be in [0, 1], "
-            f"got {self.failure_rate!r}",
+            f"SolverFaultParams.failure_rate must be in [0, 1], got {self.failure_rate!r}",
         )
 
 
@@ -417,6 +416,11 @@ class EcoPlusParams:
         )
 
 
+MAX_DESIRED_GAP_M = 1000.0
+"""Largest desired gap d_s [m]: trucks a kilometre apart are no platoon (the drag fit gives no
+reduction beyond about 200 m), and larger values only overflow the layout of the start."""
+
+
 @dataclass(frozen=True)
 class DmpcParams:
     """Follower DMPC of eq. 15-18 (Table II)."""
@@ -464,6 +468,11 @@ class DmpcParams:
         _require(
             self.desired_gap_m >= 0,
             f"DmpcParams.desired_gap_m must be >= 0 m, got {self.desired_gap_m!r}",
+        )
+        _require(
+            self.desired_gap_m <= MAX_DESIRED_GAP_M,
+            f"DmpcParams.desired_gap_m must be <= {MAX_DESIRED_GAP_M:g} m, got "
+            f"{self.desired_gap_m!r}",
         )
         _require(
             self.first_follower_error_min_m >= 0,

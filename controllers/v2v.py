@@ -42,9 +42,11 @@ class V2VParams:
 
     def __post_init__(self) -> None:
         if not (self.delay_s >= 0 and math.isfinite(self.delay_s)):
-            raise ValueError(f"--v2v-delay must be a finite number >= 0 s, got {self.delay_s!r}")
+            raise ValueError(
+                f"V2VParams.delay_s must be a finite number >= 0 s, got {self.delay_s!r}"
+            )
         if not 0.0 <= self.loss < 1.0:
-            raise ValueError(f"--v2v-loss must be in [0, 1), got {self.loss!r}")
+            raise ValueError(f"V2VParams.loss must be in [0, 1), got {self.loss!r}")
         if not (self.max_silence_s >= 0 and math.isfinite(self.max_silence_s)):
             raise ValueError("V2VParams.max_silence_s must be a finite number >= 0 s")
 

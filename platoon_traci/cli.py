@@ -53,6 +53,26 @@ def _positive_int(text: str) -> int:
     return value
 
 
+MAX_TRUCKS = 100
+"""Most trucks in one platoon: each builds its own solver and the serial DMPC loop grows with
+them (the longest platoon studied is 25 trucks, benchmarks/run_benchmarks.py)."""
+
+
+def _truck_count(text: str) -> int:
+    value = _positive_int(text)
+    if value > MAX_TRUCKS:
+        raise argparse.ArgumentTypeError(f"must be <= {MAX_TRUCKS}, got {value}")
+    return value
+
+
+def output_folder(text: str) -> str:
+    """An --out value: any path but the empty one (which would write into the current folder
+    unasked)."""
+    if not text.strip():
+        raise argparse.ArgumentTypeError("is empty; give an output folder")
+    return text
+
+
 def add_scenario_arguments(parser: argparse.ArgumentParser, *, with_gap: bool = True) -> None:
     """Options shared by `run`, `compare`, `sweep-gap`, `sensitivity` and `reproduce`
     (`sweep-gap` sets d_s itself: ``with_gap=False``)."""
@@ -82,7 +102,7 @@ def add_scenario_arguments(parser: argparse.ArgumentParser, *, with_gap: bool = 
         )
     parser.add_argument(
         "--trucks",
-        type=_positive_int,
+        type=_truck_count,
         default=defaults.n_trucks,
         help="number of trucks (leader + followers)",
     )
@@ -519,7 +539,7 @@ def build_parser() -> argparse.ArgumentParser:
         "every truck; idm: IDM drivers; sumo, acc, cacc: SUMO drives the trucks with its "
         "Krauss, ACC or CACC car-following model",
     )
-    run.add_argument("--out", default="runs/us06-eco", help="output folder")
+    run.add_argument("--out", type=output_folder, default="runs/us06-eco", help="output folder")
     add_scenario_arguments(run)
     run.set_defaults(handler=cmd_run)
 
@@ -531,7 +551,9 @@ def build_parser() -> argparse.ArgumentParser:
         "Rerunning resumes: finished cases are skipped",
     )
     sweep.add_argument("spec", metavar="SPEC.toml", help="the sweep spec (docs/sweeps.md)")
-    sweep.add_argument("--out", required=True, help="output folder of the sweep")
+    sweep.add_argument(
+        "--out", type=output_folder, required=True, help="output folder of the sweep"
+    )
     sweep.add_argument(
         "--retry-failed", action="store_true", help="rerun the cases that failed last time"
     )

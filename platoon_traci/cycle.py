@@ -13,6 +13,11 @@ class InputError(ValueError):
     """Bad user input: the CLI prints the message on one line and exits non-zero."""
 
 
+MAX_CYCLE_SPEED_MPS = 100.0
+"""Fastest speed a drive cycle may ask of the HDV [m/s] (360 km/h: above any road vehicle's;
+a larger value is a unit mistake)."""
+
+
 @dataclass(frozen=True)
 class DriveCycle:
     """A speed trace, linearly interpolated between samples and held after its end."""
@@ -42,15 +47,28 @@ class DriveCycle:
             )
         if t[0] != 0:
             raise InputError(f"{self.name}: time_s must start at 0, starts at {t[0]:g}")
+        if v.max() > MAX_CYCLE_SPEED_MPS:
+            raise InputError(
+                f"{self.name}: speed {v.max():g} m/s at t = {t[np.argmax(v)]:g} s is above "
+                f"{MAX_CYCLE_SPEED_MPS:g} m/s (is the column in km/h?)"
+            )
+        if v.max() == 0:
+            raise InputError(f"{self.name}: the HDV never moves (every speed is 0)")
 
     @classmethod
     def from_csv(cls, path: str | Path) -> DriveCycle:
         """Read a CSV with columns time_s, speed_mps; lines starting with '#' are comments."""
+        if not str(path).strip():
+            raise InputError("--cycle is empty: give a shipped cycle's name or a CSV file")
         path = Path(path)
+        if path.is_dir():
+            raise InputError(f"cycle file {path} is a directory, not a file")
         if not path.is_file():
             raise InputError(f"cycle file not found: {path}")
         try:
             frame = pd.read_csv(path, comment="#")
+        except OSError as exc:
+            raise InputError(f"cycle file {path} cannot be read: {exc.strerror}") from None
         except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
             raise InputError(f"cycle file {path} is not a readable CSV: {exc}") from None
         missing = {"time_s", "speed_mps"} - set(frame.columns)

@@ -167,7 +167,7 @@ class Engine:
             try:
                 self._client = Client(self.scheduler, timeout=CONNECT_TIMEOUT_S)
                 self._client.wait_for_workers(1, timeout=CONNECT_TIMEOUT_S)
-            except (OSError, TimeoutError) as exc:
+            except (OSError, TimeoutError, ValueError) as exc:  # ValueError: a bad address
                 if self._client is not None:
                     self._client.close()
                     self._client = None

@@ -26,8 +26,13 @@ from outputs.names import (
     SWEEP_CSV,
 )
 from platoon_traci import cli as simulation_cli
-from platoon_traci.cases import options_of
-from platoon_traci.cli import add_engine_arguments, add_scenario_arguments, add_subcommand
+from platoon_traci.cases import make_case, options_of
+from platoon_traci.cli import (
+    add_engine_arguments,
+    add_scenario_arguments,
+    add_subcommand,
+    output_folder,
+)
 from platoon_traci.cycle import InputError
 from platoon_traci.engine import Engine
 from studies.specs import DEFAULT_GAPS_M, parse_gaps
@@ -39,7 +44,11 @@ def _base(args: argparse.Namespace) -> dict[str, Any]:
         raise InputError(
             "--gui is only for `platoon run` (experiments run several simulations at once)"
         )
-    return options_of(args)
+    options = options_of(args)
+    # Every option is checked as `platoon run` would, also those a study then varies itself
+    # (`faults --v2v-loss 2` must not start a study).
+    make_case(options)
+    return options
 
 
 def _engine(args: argparse.Namespace) -> Engine:
@@ -264,7 +273,7 @@ def build_parser() -> argparse.ArgumentParser:
         name: str, help_text: str, handler: Callable, out: str, with_gap: bool = True
     ) -> argparse.ArgumentParser:
         parser = add_subcommand(commands, name, help_text)
-        parser.add_argument("--out", default=out, help="output folder")
+        parser.add_argument("--out", type=output_folder, default=out, help="output folder")
         add_scenario_arguments(parser, with_gap=with_gap)
         add_engine_arguments(parser)
         parser.set_defaults(handler=handler)
@@ -308,7 +317,7 @@ def build_parser() -> argparse.ArgumentParser:
     repro.add_argument("--docs", default="docs", help="folder of results.md and figures/")
     faults = study(
         "faults",
-        "Eco-DMPC over V2V delay 0-3 s x loss 0-50 % and three sensor-noise levels; "
+        "Eco-DMPC over V2V delay 0-3 s x loss 0-50 %% and three sensor-noise levels; "
         "OUT/faults.md, OUT/faults.csv, OUT/figures/faults_heatmap.png",
         cmd_faults,
         "runs/faults",
@@ -332,7 +341,10 @@ def build_parser() -> argparse.ArgumentParser:
         "written by `platoon compare`, or a sweep's folder (with results.parquet)",
     )
     report.add_argument(
-        "--out", default=None, help="output folder of the report (default: RUN_DIR/report)"
+        "--out",
+        type=output_folder,
+        default=None,
+        help="output folder of the report (default: RUN_DIR/report)",
     )
     report.add_argument(
         "--sweep",

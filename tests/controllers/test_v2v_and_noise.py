@@ -106,8 +106,8 @@ def test_losses_are_seeded_and_at_the_asked_rate():
 @pytest.mark.parametrize(
     ("kwargs", "message"),
     [
-        ({"loss": 1.0}, "v2v-loss"),
-        ({"delay_s": -1.0}, "v2v-delay"),
+        ({"loss": 1.0}, r"V2VParams\.loss"),
+        ({"delay_s": -1.0}, r"V2VParams\.delay_s"),
         ({"max_silence_s": -1}, "max_silence_s"),
     ],
 )

@@ -76,6 +76,11 @@ def bad_inputs(tmp: Path) -> dict[str, list[str]]:
         "NaN leader gap": ["--leader-gap", "nan"],
         "solver fault rate above 1": ["--solver-fault-rate", "1.5"],
         "unknown strategy": ["--strategy", "cruise"],
+        "too many trucks": ["--trucks", "1000000"],
+        "huge gap": ["--gap", "1e308"],
+        "cycle in km/h": ["--cycle", _write(tmp / "kmh.csv", "time_s,speed_mps\n0,0\n1,130\n")],
+        "empty cycle name": ["--cycle", ""],
+        "cycle is a folder": ["--cycle", str(tmp)],
     }
 
 
@@ -83,10 +88,10 @@ def bad_inputs(tmp: Path) -> dict[str, list[str]]:
 def test_bad_input_one_line_nonzero_exit_no_output(tmp_path, capsys, case):
     out = tmp_path / "out"
     args = bad_inputs(tmp_path)[case]
-    with pytest.raises(SystemExit) if case == "unknown strategy" else _no_exit() as raised:
+    try:
         code = main(["run", "--quiet", "--out", str(out), *args])
-    if raised is not None and hasattr(raised, "value"):
-        code = raised.value.code
+    except SystemExit as exc:  # argparse's own usage errors
+        code = exc.code
     captured = capsys.readouterr()
     assert code != 0
     lines = captured.err.strip().splitlines()
@@ -94,14 +99,6 @@ def test_bad_input_one_line_nonzero_exit_no_output(tmp_path, capsys, case):
     assert "error" in lines[0] and "Traceback" not in captured.err
     assert not (out / "trajectories.csv").exists()
     assert not (out / "summary.json").exists()
-
-
-class _no_exit:
-    def __enter__(self):
-        return None
-
-    def __exit__(self, *exc):
-        return False
 
 
 def test_unwritable_output_folder(tmp_path, capsys):

@@ -25,6 +25,9 @@ def test_preview_interpolates_and_holds_after_the_end():
         ("time_s,speed_mps\n0,1\n1,2\n1,3\n", "must increase"),
         ("time_s,speed\n0,1\n1,2\n", "lacks column"),
         ("time_s,speed_mps\n0,1\n1,abc\n", "non-numeric"),
+        ("time_s,speed_mps\n0,0\n1,130\n", "above 100 m/s"),
+        ("time_s,speed_mps\n0,0\n600,0\n", "never moves"),
+        ("", "not a readable CSV"),
     ],
 )
 def test_bad_cycles_are_rejected_with_a_clear_message(tmp_path, text, message):
@@ -32,6 +35,13 @@ def test_bad_cycles_are_rejected_with_a_clear_message(tmp_path, text, message):
     path.write_text(text)
     with pytest.raises(InputError, match=message):
         DriveCycle.from_csv(path)
+
+
+def test_a_folder_or_nothing_is_no_cycle(tmp_path):
+    with pytest.raises(InputError, match="is a directory"):
+        DriveCycle.from_csv(tmp_path)
+    with pytest.raises(InputError, match="--cycle is empty"):
+        DriveCycle.from_csv("")
 
 
 def test_comment_lines_are_allowed(tmp_path):
