@@ -27,6 +27,18 @@ def _require_ordered(obj: object, low: str, high: str) -> None:
     _require(lo < hi, f"{type(obj).__name__}: {low} ({lo!r}) must be < {high} ({hi!r})")
 
 
+MAX_STAGES = 100
+"""Most stages (and samples per stage) of a controller's horizon [-], ten times the paper's 10:
+the dense QP and NLP matrices grow with the square of the stages (a million stages asked for
+22 TiB)."""
+
+
+def _require_at_most(obj: object, limit: int, *names: str) -> None:
+    for name in names:
+        value = getattr(obj, name)
+        _require(value <= limit, f"{type(obj).__name__}.{name} must be <= {limit}, got {value!r}")
+
+
 def _require_finite(obj: object, may_be_inf: tuple[str, ...] = ()) -> None:
     """Every float field (and every float in a tuple field) is finite: NaN and infinities are
     refused, except +inf in the fields of ``may_be_inf`` (where inf means "no limit")."""
@@ -365,6 +377,7 @@ class EcoNmpcParams:
         )
         _require(self.tail_stages >= 0, "EcoNmpcParams.tail_stages must be >= 0")
         _require(self.tail_stage_steps >= 1, "EcoNmpcParams.tail_stage_steps must be >= 1")
+        _require_at_most(self, MAX_STAGES, "horizon_steps", "tail_stages", "tail_stage_steps")
         _require(
             self.hdv_preview_steps is None or self.hdv_preview_steps >= 1,
             "EcoNmpcParams.hdv_preview_steps must be None or >= 1",
@@ -406,6 +419,7 @@ class EcoPlusParams:
         _require_finite(self)
         _require(self.tail_stages >= 0, "EcoPlusParams.tail_stages must be >= 0")
         _require(self.tail_stage_steps >= 1, "EcoPlusParams.tail_stage_steps must be >= 1")
+        _require_at_most(self, MAX_STAGES, "tail_stages", "tail_stage_steps")
         _require(
             self.hdv_preview_steps is None or self.hdv_preview_steps >= 1,
             "EcoPlusParams.hdv_preview_steps must be None or >= 1",
@@ -465,6 +479,7 @@ class DmpcParams:
         _require_positive(
             self, "sample_time_s", "horizon_steps", "input_weight", "spacing_violation_penalty"
         )
+        _require_at_most(self, MAX_STAGES, "horizon_steps")
         _require(
             self.desired_gap_m >= 0,
             f"DmpcParams.desired_gap_m must be >= 0 m, got {self.desired_gap_m!r}",
