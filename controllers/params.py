@@ -27,6 +27,14 @@ def _require_ordered(obj: object, low: str, high: str) -> None:
     _require(lo < hi, f"{type(obj).__name__}: {low} ({lo!r}) must be < {high} ({hi!r})")
 
 
+TAU_RANGE_S = (0.01, 10.0)
+"""Actuation lags the plant and the DMPC's discretisation handle [s]: below 10 ms
+exp(-Ts / tau) underflows at Ts = 1 s, above 10 s the Riccati equation is ill-conditioned
+(1e26 s failed); trucks have 0.1 to 1 s."""
+MAX_POWER_KW = 1.0e5
+"""Largest finite engine power [kW] (100 MW, a hundred times a truck's): larger values only
+overflow the power limit of eq. 11; inf means no limit."""
+
 MAX_STAGES = 100
 """Most stages (and samples per stage) of a controller's horizon [-], ten times the paper's 10:
 the dense QP and NLP matrices grow with the square of the stages (a million stages asked for
@@ -79,6 +87,16 @@ class VehicleParams:
     def __post_init__(self) -> None:
         _require_finite(self, may_be_inf=("max_power_kw",))
         _require(self.tau_s > 0, f"VehicleParams.tau_s must be > 0 s, got {self.tau_s!r}")
+        low, high = TAU_RANGE_S
+        _require(
+            low <= self.tau_s <= high,
+            f"VehicleParams.tau_s must be in [{low:g}, {high:g}] s, got {self.tau_s!r}",
+        )
+        _require(
+            self.max_power_kw <= MAX_POWER_KW or self.max_power_kw == math.inf,
+            f"VehicleParams.max_power_kw must be <= {MAX_POWER_KW:g} kW or inf (no limit), "
+            f"got {self.max_power_kw!r}",
+        )
         _require(
             self.max_power_kw > 0,
             f"VehicleParams.max_power_kw must be > 0 kW, got {self.max_power_kw!r}",

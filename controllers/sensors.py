@@ -8,13 +8,17 @@ keep the exact state.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, replace
 
 import numpy as np
 
 STREAM = 5087
 """Random stream of the noise (beside the run's seed)."""
+
+
+MAX_NOISE_STD = 100.0
+"""Largest standard deviation of a measurement's noise [m, m/s]: beyond it there is no sensor
+left to study (and 1e308 overflows)."""
 
 
 @dataclass(frozen=True)
@@ -31,8 +35,10 @@ class SensorNoiseParams:
     def __post_init__(self) -> None:
         for name in ("gap_std_m", "speed_std_mps"):
             value = getattr(self, name)
-            if not (value >= 0 and math.isfinite(value)):
-                raise ValueError(f"SensorNoiseParams.{name} must be a finite number >= 0")
+            if not (0 <= value <= MAX_NOISE_STD):
+                raise ValueError(
+                    f"SensorNoiseParams.{name} must be in [0, {MAX_NOISE_STD:g}], got {value!r}"
+                )
 
     @property
     def silent(self) -> bool:

@@ -25,6 +25,10 @@ STREAM = 7131
 """Random stream of the channel's losses (beside the run's seed)."""
 
 
+MAX_DELAY_S = 3600.0
+"""Longest V2V latency [s]: an hour-old plan is no plan."""
+
+
 @dataclass(frozen=True)
 class V2VParams:
     """The V2V channel (``--v2v-delay``, ``--v2v-loss``)."""
@@ -41,9 +45,9 @@ class V2VParams:
     """Seed of the losses [-]; a run sets it to its scenario's seed (``--seed``)."""
 
     def __post_init__(self) -> None:
-        if not (self.delay_s >= 0 and math.isfinite(self.delay_s)):
+        if not 0 <= self.delay_s <= MAX_DELAY_S:
             raise ValueError(
-                f"V2VParams.delay_s must be a finite number >= 0 s, got {self.delay_s!r}"
+                f"V2VParams.delay_s must be in [0, {MAX_DELAY_S:g}] s, got {self.delay_s!r}"
             )
         if not 0.0 <= self.loss < 1.0:
             raise ValueError(f"V2VParams.loss must be in [0, 1), got {self.loss!r}")

@@ -40,6 +40,14 @@ class _Parser(argparse.ArgumentParser):
     commands: argparse._SubParsersAction | None = None
     """The subcommands, on the top-level parser: `studies.cli` adds its own."""
 
+    def parse_known_args(self, args=None, namespace=None):  # type: ignore[override]
+        tokens = sys.argv[1:] if args is None else list(args)
+        for token in tokens:
+            # argparse (3.11) gives ``--gap=--`` the value [] instead of refusing it.
+            if token.startswith("-") and token.endswith("=--"):
+                self.error(f"argument {token[:-3]}: expected a value, got '--'")
+        return super().parse_known_args(tokens, namespace)
+
     def error(self, message: str) -> None:  # type: ignore[override]
         if self.raise_errors:
             raise InputError(message)

@@ -10,6 +10,10 @@ from sumo_scenarios import paths
 
 MIN_STEP_LENGTH_S = 1e-3
 """SUMO counts time in milliseconds: the shortest step, and the unit of every step [s]."""
+MAX_STEP_LENGTH_S = 60.0
+"""Longest SUMO step [s]: the control period (1 s) must be a whole number of steps anyway."""
+MAX_LEADER_GAP_M = 10_000.0
+"""Largest initial gap of the leader to the HDV [m] (the layout must also fit the route)."""
 MAX_SEED = 2**31 - 1
 """SUMO's --seed is a C int; the controllers' streams take any non-negative integer."""
 
@@ -162,9 +166,10 @@ class ScenarioParams:
             self.duration_s > 0 and math.isfinite(self.duration_s)
         ):
             raise ValueError(f"--duration must be > 0 s, got {self.duration_s:g}")
-        if not (self.step_length_s >= MIN_STEP_LENGTH_S and math.isfinite(self.step_length_s)):
+        if not MIN_STEP_LENGTH_S <= self.step_length_s <= MAX_STEP_LENGTH_S:
             raise ValueError(
-                f"--step-length must be >= {MIN_STEP_LENGTH_S:g} s (SUMO's time resolution), "
+                f"--step-length must be in [{MIN_STEP_LENGTH_S:g}, {MAX_STEP_LENGTH_S:g}] s "
+                f"(SUMO's time resolution; the control period is a whole number of steps), "
                 f"got {self.step_length_s:g}"
             )
         milliseconds = self.step_length_s / MIN_STEP_LENGTH_S
@@ -180,9 +185,10 @@ class ScenarioParams:
             )
         if not 0 <= self.seed <= MAX_SEED:
             raise ValueError(f"--seed must be in [0, {MAX_SEED}] (SUMO's range), got {self.seed}")
-        if not (self.leader_initial_gap_m >= 0 and math.isfinite(self.leader_initial_gap_m)):
+        if not 0 <= self.leader_initial_gap_m <= MAX_LEADER_GAP_M:
             raise ValueError(
-                f"--leader-gap must be a finite number >= 0 m, got {self.leader_initial_gap_m:g}"
+                f"--leader-gap must be in [0, {MAX_LEADER_GAP_M:g}] m, "
+                f"got {self.leader_initial_gap_m:g}"
             )
         if not self.route_edges and not (self.route_from and self.route_to):
             raise ValueError("the route needs its edges, or a first and a last edge")
@@ -190,6 +196,12 @@ class ScenarioParams:
             raise ValueError(f"--lane must be >= 0, got {self.platoon_lane}")
         if not (self.begin_s >= 0 and math.isfinite(self.begin_s)):
             raise ValueError(f"the begin time must be >= 0 s, got {self.begin_s:g}")
+        steps = self.begin_s / self.step_length_s
+        if abs(steps - round(steps)) > 1e-6:
+            raise ValueError(
+                f"the begin time ({self.begin_s:g} s) must be a whole number of steps "
+                f"(--step-length {self.step_length_s:g} s)"
+            )
         if not self.gui and (
             self.gui_view.screenshot_every_s is not None or self.gui_view.delay_ms is not None
         ):

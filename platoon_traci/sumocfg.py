@@ -60,10 +60,14 @@ def _seconds(root: ElementTree.Element, key: str, path: Path) -> float | None:
 def read_sumocfg(path: str | Path) -> SumoConfig:
     """The network, demand, additional files and clocks of a SUMO configuration."""
     cfg = Path(path)
+    if cfg.is_dir():
+        raise InputError(f"SUMO configuration {cfg} is a directory, not a file")
     if not cfg.is_file():
         raise InputError(f"SUMO configuration not found: {cfg}")
     try:
         root = ElementTree.parse(cfg).getroot()
+    except OSError as exc:
+        raise InputError(f"SUMO configuration {cfg} cannot be read: {exc.strerror}") from None
     except (ElementTree.ParseError, UnicodeDecodeError) as exc:
         raise InputError(f"{cfg} is not a readable SUMO configuration: {exc}") from None
     folder = cfg.resolve().parent

@@ -82,6 +82,10 @@ def _entry(key: str) -> tuple[str | None, str]:
         return None, name
     if name in ENGINE_DESTS:
         raise InputError(f"{key}: {ENGINE_DESTS[name]}")
+    if name == PARAM_DEST:
+        raise InputError(
+            f'{key}: give each parameter as its own quoted key, e.g. "fuel.rolling_lambda0" = 1.0'
+        )
     if name not in run_actions():
         raise InputError(f"unknown key {key!r}: not an option of `platoon run` (see --help)")
     return name, ""

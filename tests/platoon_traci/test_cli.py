@@ -77,6 +77,22 @@ def bad_inputs(tmp: Path) -> dict[str, list[str]]:
         "solver fault rate above 1": ["--solver-fault-rate", "1.5"],
         "unknown strategy": ["--strategy", "cruise"],
         "too many trucks": ["--trucks", "1000000"],
+        "tau too small for the discretisation": ["--tau", "1e-60"],
+        "tau too large for the Riccati equation": ["--tau", "1e26"],
+        "leader gap that overflows": ["--leader-gap", "1e308"],
+        "noise that overflows": ["--speed-noise-std", "1e308"],
+        "an hour-old plan": ["--v2v-delay", "7200"],
+        "a double dash as the value": ["--gap=--"],
+        "begin between steps": [
+            "--sumocfg",
+            _write(
+                tmp / "begin.sumocfg",
+                f'<configuration><input><net-file value="{HIGHWAY}"/></input>'
+                '<time><begin value="0.25"/></time></configuration>',
+            ),
+            "--route-edges",
+            "e0",
+        ],
         "huge gap": ["--gap", "1e308"],
         "cycle in km/h": ["--cycle", _write(tmp / "kmh.csv", "time_s,speed_mps\n0,0\n1,130\n")],
         "empty cycle name": ["--cycle", ""],
