@@ -35,7 +35,9 @@ class LaneChangeParams:
     """Vehicles in the target lane must be at least this time gap away, at the speed of the one
     behind [s]."""
     min_gap_m: float = 2.0
-    """... and at least this far, bumper to bumper [m]."""
+    """... and at least this far, bumper to bumper [m]. A platoon vehicle ahead (the HDV, a
+    truck that changed earlier) is followed over V2V, as in its own lane: it needs only this gap
+    and no braking from the safety layer, not the time gap."""
 
     def __post_init__(self) -> None:
         for name in ("lookahead_m", "urgent_m", "min_time_gap_s", "min_gap_m"):
@@ -58,11 +60,13 @@ def safe_to_enter(
     step_s: float,
     own_decel_mps2: float,
     min_gap_m: float,
+    connected: frozenset[str] = frozenset(),
 ) -> bool:
     """The target lane is free for a truck: nothing overlaps it, a vehicle ahead needs no braking
     from its safety layer, and a vehicle behind keeps its own secure gap, each also at least the
     minimum time gap away. Platoon members changing in the same step (``changing_together``)
-    keep their gaps and only must not overlap."""
+    keep their gaps and only must not overlap; other platoon vehicles ahead (``connected``: the
+    ids heard over V2V) need no time gap."""
     if not view.exists:
         return False
     ahead, behind = view.leader, view.follower
@@ -71,7 +75,8 @@ def safe_to_enter(
             if ahead.gap_m < 0.0:
                 return False
         else:
-            needed = max(params.min_gap_m, params.min_time_gap_s * speed_mps)
+            time_gap_s = 0.0 if ahead.vehicle_id in connected else params.min_time_gap_s
+            needed = max(params.min_gap_m, time_gap_s * speed_mps)
             bound = safe_speed_mps(
                 ahead.gap_m,
                 speed_mps,

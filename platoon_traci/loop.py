@@ -119,7 +119,7 @@ def run_loop(
     dt = world.step_length_s
     ids = world.vehicle_ids
     n_trucks = len(ids) - 1
-    members = set(ids)
+    members = frozenset(ids)
     desired_gap = params.dmpc.desired_gap_m
     horizon = params.preview_steps
     sample_time = platoon.sample_time_s if platoon else params.dmpc.sample_time_s
@@ -304,7 +304,14 @@ def run_loop(
             ids,
             world.side_view,
             lambda i, view, together, speeds=speeds_now: lanes.safe_to_enter(
-                view, speeds[i], together, lane_change, dt, truck_decel, safety.min_gap_m
+                view,
+                speeds[i],
+                together,
+                lane_change,
+                dt,
+                truck_decel,
+                safety.min_gap_m,
+                members,
             ),
             lane_change,
             controlled,
@@ -339,7 +346,7 @@ def run_loop(
     )
 
 
-def _actual_gap(snaps, index: int, ids, members: set[str]) -> float:
+def _actual_gap(snaps, index: int, ids, members: frozenset[str]) -> float:
     """Gap of platoon vehicle ``index`` to the vehicle actually ahead of it in its lane [m]:
     route-frame exact for a platoon member, as the world measures it for anything else."""
     me = snaps[index]
@@ -355,7 +362,7 @@ def _safe_speed(
     snaps,
     index: int,
     ids,
-    members: set[str],
+    members: frozenset[str],
     decided: list[float],
     hdv_announced_mps: float | None,
     dt: float,

@@ -149,3 +149,14 @@ def test_the_hdv_changes_first():
 def test_safe_to_enter(view, safe):
     params = LaneChangeParams()
     assert lanes.safe_to_enter(view, 20.0, {"truck1"}, params, 0.1, 5.0, 0.5) is safe
+
+
+def test_a_platoon_vehicle_ahead_in_the_target_lane_needs_no_time_gap():
+    """5 m at 20 m/s is closer than the 0.5 s time gap: refused behind a stranger, accepted
+    behind the HDV (followed over V2V), and still refused when even the safety bound fails."""
+    params = LaneChangeParams()
+    close = SideView(True, leader=Neighbor("hdv", 5.0, 20.0, 4.5))
+    assert not lanes.safe_to_enter(close, 20.0, set(), params, 0.1, 5.0, 0.5)
+    assert lanes.safe_to_enter(close, 20.0, set(), params, 0.1, 5.0, 0.5, frozenset({"hdv"}))
+    slower = SideView(True, leader=Neighbor("hdv", 5.0, 5.0, 4.5))
+    assert not lanes.safe_to_enter(slower, 20.0, set(), params, 0.1, 5.0, 0.5, frozenset({"hdv"}))
