@@ -35,6 +35,10 @@ SQP_OPTIONS = {
     "error_on_fail": False,
     # The exact Lagrangian Hessian is indefinite (the a*v term of P): clip its eigenvalues.
     "convexify_strategy": "eigen-clip",
+    # The eigendecomposition's QR sweeps (default 50) run out on badly scaled Hessians (power
+    # limit or a far-behind leader active): sqpmethod then stops without a status (CasADi
+    # issue #2973), which the stats showed as the previous call's "Solve_Succeeded".
+    "max_iter_eig": 10000,
     # Tolerances in the problem's units (kW, m, m/s and mL): the closed-loop fuel over US06 is
     # the same to 1e-5 L as with 1e-7, in fewer iterations (benchmarks/run_benchmarks.py).
     "tol_pr": 1e-4,
@@ -55,6 +59,10 @@ IPOPT_OPTIONS = {
     },
 }
 """Tightly converged IPOPT: the reference the other solvers are compared with."""
+
+ABORTED = "Aborted_Without_Status"
+"""``return_status`` of a CasADi solver that stopped without setting one (sqpmethod when an
+internal step fails): CasADi's own stats would show an earlier call's status."""
 
 _QUIET = {"error_on_fail": False}
 QP_SOLVER_OPTIONS: dict[str, dict] = {
@@ -101,7 +109,14 @@ class CasadiLeaderSolver:
         return self._function(**arguments)
 
     def stats(self) -> dict:
-        return self._function.stats()
+        try:
+            stats = dict(self._function.stats())
+        except RuntimeError:  # CasADi stopped before it set any status
+            return {"success": False, "return_status": ABORTED, "iter_count": 0}
+        if not stats.get("success") and stats.get("return_status") == "Solve_Succeeded":
+            # A status left from an earlier call: this one stopped before it set its own.
+            stats["return_status"] = ABORTED
+        return stats
 
     def reset(self) -> None:
         """Nothing to forget: qpOASES keeps its hot-start data (a reset is reproducible to
@@ -109,12 +124,23 @@ class CasadiLeaderSolver:
 
 
 class DaqpLeaderSolver:
-    """:class:`~controllers.leader_sqp.DaqpSqp` behind the common interface."""
+    """:class:`~controllers.leader_sqp.DaqpSqp` behind the common interface, with two fallbacks
+    inside the call.
+
+    When the SQP does not converge it runs again from a cold start (no multipliers, no active
+    set: those of the previous problem shape its first Hessian and QP), and when that does not
+    converge either, ``backup`` (IPOPT) solves the problem from the same guess. ``stats()``
+    says which one solved it (``"solved_by"``: ``"sqp"``, ``"sqp-cold"``, ``"backup"``);
+    benchmarks/leader_solvers.py counts them.
+    """
 
     plugin = "sqp-daqp"
 
-    def __init__(self, nlp: dict, settings: SqpSettings) -> None:
+    def __init__(
+        self, nlp: dict, settings: SqpSettings, backup: CasadiLeaderSolver | None = None
+    ) -> None:
         self._sqp = DaqpSqp(nlp, settings)
+        self._backup = backup
         self._stats: dict = {}
 
     def bounds(self, lbx, ubx, lbg, ubg) -> dict:
@@ -127,23 +153,36 @@ class DaqpLeaderSolver:
         }
 
     def __call__(self, *, p, lbx, ubx, lbg, ubg, x0) -> dict:
-        x, f, g, converged = self._sqp.solve(
-            np.asarray(x0, dtype=float).ravel(),
-            np.asarray(p, dtype=float).ravel(),
-            lbx,
-            ubx,
-            lbg,
-            ubg,
-        )
         sqp = self._sqp
-        self._stats = {
-            "success": converged,
-            "return_status": sqp.return_status,
-            "iter_count": sqp.iterations,
-            "qp_iterations": sqp.qp_iterations,
-            "t_wall_evaluations": sqp.evaluation_time_s,
-            "t_wall_QP": sqp.qp_time_s,
-        }
+        x0 = np.asarray(x0, dtype=float).ravel()
+        p = np.asarray(p, dtype=float).ravel()
+        stats = {"iter_count": 0, "qp_iterations": 0, "t_wall_evaluations": 0.0, "t_wall_QP": 0.0}
+        for solved_by in ("sqp", "sqp-cold"):
+            if solved_by == "sqp-cold":
+                sqp.reset()
+            x, f, g, converged = sqp.solve(x0, p, lbx, ubx, lbg, ubg)
+            stats["iter_count"] += sqp.iterations
+            stats["qp_iterations"] += sqp.qp_iterations
+            stats["t_wall_evaluations"] += sqp.evaluation_time_s
+            stats["t_wall_QP"] += sqp.qp_time_s
+            stats.update(success=converged, return_status=sqp.return_status, solved_by=solved_by)
+            if converged:
+                break
+        if not converged and self._backup is not None:
+            sqp.reset()  # the next call starts cold: the SQP's multipliers are not a solution's
+            backup = self._backup
+            result = backup(p=p, x0=x0, **backup.bounds(lbx, ubx, lbg, ubg))
+            backup_stats = backup.stats()
+            x = np.asarray(result["x"]).ravel()
+            f = float(result["f"])
+            g = np.asarray(result["g"]).ravel()
+            stats["iter_count"] += int(backup_stats.get("iter_count", 0))
+            stats.update(
+                success=bool(backup_stats["success"]),
+                return_status=str(backup_stats.get("return_status", "")),
+                solved_by="backup",
+            )
+        self._stats = stats
         return {"x": x, "f": f, "g": g}
 
     def stats(self) -> dict:
@@ -180,7 +219,7 @@ class OcpLeaderSolver(CasadiLeaderSolver):
         }
 
     def stats(self) -> dict:
-        stats = dict(self._function.stats())
+        stats = super().stats()
         stats["return_status"] = str(stats.get("return_status", ""))
         return stats
 
@@ -245,7 +284,7 @@ def _ipopt(problem: LeaderProblem) -> LeaderSolver:
 
 def _sqp_daqp(problem: LeaderProblem) -> LeaderSolver:
     settings = SqpSettings(max_iterations=problem.params.max_sqp_iterations)
-    return DaqpLeaderSolver(problem.nlp, settings)
+    return DaqpLeaderSolver(problem.nlp, settings, backup=_ipopt(problem))
 
 
 @dataclass(frozen=True)

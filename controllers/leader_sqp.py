@@ -43,9 +43,16 @@ class SqpSettings:
     """Largest entry of the Lagrangian's gradient at a solution (mL per unit of x) [-]."""
     tol_step: float = 1e-9
     """A QP step this small (infinity norm) at a feasible iterate is a KKT point [-]."""
+    tiny_step: float = 1e-6
+    """A QP step this small (infinity norm) is taken whole, without a line search [-]."""
     hessian_margin: float = 1e-6
-    """Smallest eigenvalue of the convexified Hessian (eigen-clip) [-]; also the curvature
-    given to variables the Lagrangian is linear in (slacks), which DAQP needs positive."""
+    """Smallest eigenvalue of the convexified Hessian's dense blocks (eigen-clip) [-]."""
+    diagonal_curvature: float = 1e-6
+    """Smallest curvature of the variables outside the dense blocks that the Lagrangian is
+    not linear in (the epigraph variables) [-]."""
+    linear_curvature: float = 1e-2
+    """Curvature given to the variables the Lagrangian is linear in (the slacks), which DAQP
+    needs positive [-]."""
     armijo: float = 1e-4
     """Sufficient-decrease factor of the L1 merit line search [-]."""
     max_line_search: int = 10
@@ -54,7 +61,12 @@ class SqpSettings:
     """Non-monotone line search: a step must beat the largest of the last this many merit
     values [-] (as ``sqpmethod``'s ``merit_memory``)."""
     penalty_margin: float = 1.01
-    """The merit's penalty stays at least this times the largest multiplier [-]."""
+    """The merit's penalty of each constraint row stays at least this times its multiplier
+    [-]."""
+    penalty_descent: float = 0.1
+    """The penalties also exceed the QP model's cost of the step by this fraction of
+    themselves, so that every step descends on the merit [-] (rho of Nocedal & Wright's
+    eq. 18.36)."""
     compile_functions: bool = True
     """Compile the CasADi functions to C (cached, see :func:`compiled`); False: the SX virtual
     machine."""
@@ -63,11 +75,22 @@ class SqpSettings:
         for name in ("max_iterations", "max_line_search", "merit_memory"):
             if getattr(self, name) < 1:
                 raise ValueError(f"SqpSettings.{name} must be >= 1")
-        for name in ("tol_primal", "tol_dual", "tol_step", "hessian_margin", "armijo"):
+        for name in (
+            "tol_primal",
+            "tol_dual",
+            "tol_step",
+            "tiny_step",
+            "hessian_margin",
+            "diagonal_curvature",
+            "linear_curvature",
+            "armijo",
+        ):
             if not getattr(self, name) > 0:
                 raise ValueError(f"SqpSettings.{name} must be > 0")
         if not self.penalty_margin >= 1:
             raise ValueError("SqpSettings.penalty_margin must be >= 1")
+        if not 0 < self.penalty_descent < 1:
+            raise ValueError("SqpSettings.penalty_descent must be in (0, 1)")
 
 
 def compile_cache_dir() -> Path:
@@ -178,7 +201,7 @@ class DaqpSqp:
 
     def __init__(self, nlp: dict, settings: SqpSettings | None = None) -> None:
         self.settings = settings or SqpSettings()
-        margin = self.settings.hessian_margin
+        margin = self.settings.diagonal_curvature
         x, p, f, g = nlp["x"], nlp["p"], nlp["f"], nlp["g"]
         n, m = x.numel(), g.numel()
         self.n_x, self.n_g = n, m
@@ -205,6 +228,7 @@ class DaqpSqp:
         jac = ca.jacobian(g_p, xp)
         hess_p = ca.hessian(f_p + ca.dot(lam_g, g_p), xp)[0]
         violation = ca.fmax(lbg - g_p, 0) + ca.fmax(g_p - ubg, 0)
+        weights = ca.SX.sym("weights", m)  # the merit's penalty of each row
         # Blocks' transforms T (d_b = T z_b): a C array holding T, read column-major as T'.
         transforms_t = [
             ca.SX.sym(f"T{k}", sl.stop - sl.start, sl.stop - sl.start)
@@ -219,7 +243,9 @@ class DaqpSqp:
             row[:, sl.start : sl.stop] = t
             bound_rows.append(row)
         qp_matrix = ca.vertcat(ca.horzcat(*columns), *bound_rows)
-        qp_hessian = ca.diag(ca.vertcat(ca.fmax(ca.diag(hess_p)[:nd], margin), ca.DM.ones(nb)))
+        linear = np.array([not hess_p.has_nz(i, i) for i in range(nd)])
+        floor = ca.DM(np.where(linear, self.settings.linear_curvature, margin))
+        qp_hessian = ca.diag(ca.vertcat(ca.fmax(ca.diag(hess_p)[:nd], floor), ca.DM.ones(nb)))
 
         def clipped(bound):
             return ca.fmin(ca.fmax(bound, -DAQP_INFINITY), DAQP_INFINITY)
@@ -248,12 +274,12 @@ class DaqpSqp:
                     qp_upper,
                     qp_lower,
                     f_p,
-                    ca.sum1(violation),
+                    violation,
                     ca.densify(grad),
                 ],
             ),
             "sqp_merit": ca.Function(
-                "sqp_merit", [xp, p, lbg, ubg], [f_p, ca.sum1(violation), g_p]
+                "sqp_merit", [xp, p, lbg, ubg, weights], [f_p, ca.dot(weights, violation), g_p]
             ),
         }
         if self.settings.compile_functions:
@@ -266,6 +292,7 @@ class DaqpSqp:
         self._lbg, self._ubg = np.zeros(m), np.zeros(m)
         self._transforms_t = [np.eye(sl.stop - sl.start) for sl in self._block_slices]
         self._trial = np.zeros(n)
+        self._weights = np.zeros(m)
         self._curvature = _Bound(
             functions["sqp_curvature"],
             [self._x, self._p, self._lam_g, self._lam_x, self._lbg, self._ubg],
@@ -274,7 +301,9 @@ class DaqpSqp:
             functions["sqp_qp_data"],
             [self._x, self._p, *self._transforms_t, self._lbx, self._ubx, self._lbg, self._ubg],
         )
-        self._merit = _Bound(functions["sqp_merit"], [self._trial, self._p, self._lbg, self._ubg])
+        self._merit = _Bound(
+            functions["sqp_merit"], [self._trial, self._p, self._lbg, self._ubg, self._weights]
+        )
         self._qp = daqp.Model()
         self._qp_ready = False
         self.iterations = 0
@@ -331,7 +360,10 @@ class DaqpSqp:
         *blocks, primal, dual = curvature.outputs
         grad = qp_data.outputs[7]
         f_now, violation_now = qp_data.outputs[5], qp_data.outputs[6]
-        sigma = 0.0
+        weights = self._weights
+        weights[:] = 0.0
+        H = qp_data.outputs[0]
+        z_qp = np.empty(self.n_x)
         history: list[float] = []
         self.iterations = self.qp_iterations = 0
         self.evaluation_time_s = self.qp_time_s = 0.0
@@ -359,29 +391,52 @@ class DaqpSqp:
                 self.return_status = f"QP_Failed_{exitflag}"
                 self.reset()
                 break
+            z_qp[:] = z
             step = z
             for sl, transform_t in zip(self._block_slices, self._transforms_t, strict=True):
                 step[sl] = transform_t @ z[sl]
             lam_x_qp = np.concatenate([lam[:nd], lam[nd + m :]])
             lam_g_qp = lam[nd : nd + m]
-            violation = float(violation_now[0])
-            if float(np.abs(step).max(initial=0.0)) <= s.tol_step:
+            step_size = float(np.abs(step).max(initial=0.0))
+            if step_size <= s.tol_step:
                 lam_g[:], lam_x[:] = lam_g_qp, lam_x_qp
-                if violation <= s.tol_primal:
+                if float(violation_now.max(initial=0.0)) <= s.tol_primal:
                     converged = True
                     self.return_status = "Search_Direction_Becomes_Too_Small"
                     break
-            sigma = max(sigma, s.penalty_margin * float(np.abs(lam_g_qp).max(initial=0.0)))
-            history.append(float(f_now[0]) + sigma * violation)
+            # One penalty per row, at least its multiplier: a single one (the largest multiplier,
+            # of an acceleration row in mL per m/s^2) would price the epigraph rows' second-order
+            # error in kW thousands of times above their multipliers (mL per kW) and stall the
+            # line search (the Maratos effect) wherever a bound binds.
+            raised = np.abs(lam_g_qp)
+            raised *= s.penalty_margin
+            if np.any(raised > weights):
+                np.maximum(weights, raised, out=weights)
+                history.clear()  # merits under other penalties do not compare
+            penalty = float(weights @ violation_now)
+            # The step must descend on the merit even where the QP's multipliers are off by
+            # round-off (Nocedal & Wright, eq. 18.36): raise the violated rows' penalties
+            # until the penalty exceeds the model's cost of the step.
+            model_cost = float(grad @ step) + 0.5 * float(H.diagonal() @ (z_qp * z_qp))
+            wanted = model_cost / (1.0 - s.penalty_descent)
+            if wanted > penalty and violation_now.any():
+                weights[violation_now > 0] += (wanted - penalty) / float(violation_now.sum())
+                penalty = float(weights @ violation_now)
+                history.clear()
+            history.append(float(f_now[0]) + penalty)
             reference = max(history[-s.merit_memory :])
-            slope = min(float(grad @ step) - sigma * violation, 0.0)
+            slope = min(float(grad @ step) - penalty, 0.0)
             alpha = 1.0
             started = time.perf_counter()
             for _ in range(s.max_line_search):
                 np.multiply(step, alpha, out=self._trial)
                 self._trial += x
+                if step_size <= s.tiny_step:
+                    # Below the QP's own accuracy (its rows hold to ~1e-9, which the penalties
+                    # price above the step's gain): no line search, the multipliers taken whole.
+                    break
                 merit()
-                trial = float(merit.outputs[0][0]) + sigma * float(merit.outputs[1][0])
+                trial = float(merit.outputs[0][0]) + float(merit.outputs[1][0])
                 if trial <= reference + s.armijo * alpha * slope:
                     break
                 alpha *= 0.5
