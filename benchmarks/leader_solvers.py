@@ -1,18 +1,21 @@
-"""The Eco-NMPC leader's NLP solvers side by side, in closed loop on the same problem.
+"""The Eco-NMPC leader's NLP solvers side by side, in closed loop on the same problems.
 
     .venv/bin/python benchmarks/leader_solvers.py [--repeats 3] [--solvers NAME ...] [--no-sumo]
         [--merge]
 
-Every solver of ``controllers.leader_solvers.SOLVERS`` drives the leader of the default platoon
-over US06 on the ideal road (``platoon_traci.run.run_scenario(ScenarioParams("eco"), ...,
-"ideal")``); the runs of the solvers are interleaved and repeated, and the step times are the
-median over the repeats of each run's median (p99). Fuel, failures and iterations come from the
-first run (the runs are deterministic). The solvers whose fuel is within ``FUEL_TOLERANCE`` of
-IPOPT's and that never fail on the ideal road also drive the default SUMO scenario once. The
-fastest of those that never fail anywhere is the one ``EcoNmpcParams.solver`` should default to;
-the table says which. Then the default solver's step is split into its parts (CasADi
-evaluations, QP, the SQP's own Python, the controller around it) on a replay of the recorded
-leader observations.
+Two stages. First every solver of ``controllers.leader_solvers.SOLVERS`` drives the leader of the
+default platoon over US06 on the ideal road (``run_scenario(ScenarioParams("eco"), ...,
+"ideal")``, the paper's problem); the runs of the solvers are interleaved and repeated, and the
+step times are the median over the repeats of each run's median (p99). Fuel, failures and
+iterations come from the first run (the runs are deterministic). Then the solvers whose fuel is
+within ``FUEL_TOLERANCE`` of IPOPT's and that never fail there, and IPOPT, drive every shipped
+scenario with every shipped cycle (``platoon run --scenario S --cycle C``, SUMO) for every
+strategy that uses the Eco-NMPC, once each, interleaved: failures (steps on the controller's
+fallback), the solves a solver's own backup took over (``solved_by`` in its stats) and fuel
+against IPOPT's on the same run. The fastest of the solvers that never fail anywhere is the one
+``EcoNmpcParams.solver`` should default to; the table says which. Last, the default solver's
+step is split into its parts (CasADi evaluations, QP, the SQP's own Python, the controller
+around it) on a replay of the recorded leader observations.
 
 Writes ``benchmarks/leader_solvers.json`` (``--merge``: adds the solvers run to the rows
 already there, e.g. the slow ``sqpmethod-qrqp`` and ``sqpmethod-osqp`` run once on their own,
@@ -36,12 +39,16 @@ import numpy as np
 
 import controllers.platoon as platoon_module
 from controllers.eco_nmpc import EcoNmpcLeader
+from controllers.interface import STATUS_FALLBACK
 from controllers.leader_solvers import SOLVERS
 from controllers.params import EcoNmpcParams
-from controllers.platoon import PlatoonParams
+from controllers.platoon import STRATEGIES, PlatoonParams
+from platoon_traci.cli import build_parser, controllers_from_args, scenario_from_args
 from platoon_traci.records import jsonable
 from platoon_traci.run import run_scenario
 from platoon_traci.scenario import ScenarioParams
+from sumo_scenarios import paths
+from sumo_scenarios.catalog import SCENARIOS
 
 RESULTS = Path(__file__).with_name("leader_solvers.json")
 FUEL_TOLERANCE = 1e-3
@@ -49,6 +56,8 @@ FUEL_TOLERANCE = 1e-3
 REFERENCE = "ipopt"
 SLOW_STEP_MS = 20.0
 """Solvers whose first run has a median step above this are not repeated (minutes a run)."""
+ECO_STRATEGIES = tuple(name for name in STRATEGIES if name.startswith("eco"))
+"""The strategies whose leader is the Eco-NMPC (``eco``, and ``eco-plus`` where it exists)."""
 
 
 class _Recorded:
@@ -70,6 +79,7 @@ class _Recorded:
                         "iterations": command.iterations,
                         "status": command.status,
                         "return_status": str(stats.get("return_status", "")),
+                        "solved_by": str(stats.get("solved_by", "")),
                     }
                 )
                 return command
@@ -84,15 +94,15 @@ class _Recorded:
         self._patch.stop()
 
 
-def closed_loop(solver: str, world: str = "ideal") -> dict:
-    """One default eco run (US06) with the leader on ``solver``."""
-    base = PlatoonParams()
-    params = replace(base, eco=replace(base.eco, solver=solver))
+def with_solver(params: PlatoonParams, solver: str) -> PlatoonParams:
+    return replace(params, eco=replace(params.eco, solver=solver))
+
+
+def closed_loop(scenario: ScenarioParams, params: PlatoonParams, world: str) -> dict:
+    """One run with the Eco-NMPC leader's steps recorded."""
     with tempfile.TemporaryDirectory() as tmp, _Recorded() as recorded:
         started = time.perf_counter()
-        summary = run_scenario(
-            ScenarioParams(strategy="eco"), params, Path(tmp), world, quiet=True
-        ).summary
+        summary = run_scenario(scenario, params, Path(tmp), world, quiet=True).summary
         wall_s = time.perf_counter() - started
     steps = recorded.steps
     step_ms = np.array([s["step_ms"] for s in steps])
@@ -100,7 +110,9 @@ def closed_loop(solver: str, world: str = "ideal") -> dict:
     return {
         "leader_fuel_l": summary["fuel_l"]["truck0"],
         "total_fuel_l": summary["fuel_l"]["total"],
-        "failures": int(sum(s["status"] == "fallback" for s in steps)),
+        "steps": len(steps),
+        "failures": int(sum(s["status"] == STATUS_FALLBACK for s in steps)),
+        "backup_solves": int(sum(s["solved_by"] not in ("", "sqp") for s in steps)),
         "loop_solver_failures": summary["solver_failures"],
         "step_ms_median": float(np.median(step_ms)),
         "step_ms_p99": float(np.percentile(step_ms, 99)),
@@ -109,6 +121,30 @@ def closed_loop(solver: str, world: str = "ideal") -> dict:
         "run_wall_s": wall_s,
         "observations": recorded.observations,
     }
+
+
+def ideal_road(solver: str) -> dict:
+    """The paper's problem: the default eco run (US06) on the ideal road."""
+    return closed_loop(
+        ScenarioParams(strategy="eco"), with_solver(PlatoonParams(), solver), "ideal"
+    )
+
+
+def shipped_run(solver: str, strategy: str, scenario: str, cycle: str) -> dict:
+    """``platoon run --strategy strategy --scenario scenario --cycle cycle`` (SUMO), as the CLI
+    builds it (any option the CLI adds is picked up with its default)."""
+    args = build_parser().parse_args(["run", "--scenario", scenario, "--cycle", cycle])
+    params = with_solver(controllers_from_args(args), solver)
+    return closed_loop(scenario_from_args(args, strategy), params, "sumo")
+
+
+def matrix_keys() -> list[tuple[str, str, str]]:
+    """(strategy, scenario, cycle) of every shipped combination."""
+    return [(st, sc, cy) for st in ECO_STRATEGIES for sc in SCENARIOS for cy in paths.CYCLES]
+
+
+def _key(strategy: str, scenario: str, cycle: str) -> str:
+    return f"{strategy}/{scenario}/{cycle}"
 
 
 def compare(
@@ -121,7 +157,7 @@ def compare(
         for name in solvers:  # interleaved, so that machine noise hits every solver alike
             if repeat > 0 and runs[name][0]["step_ms_median"] > SLOW_STEP_MS:
                 continue
-            run = closed_loop(name)
+            run = ideal_road(name)
             if name == EcoNmpcParams().solver and observations is None:
                 observations = run["observations"]
             del run["observations"]
@@ -141,6 +177,7 @@ def compare(
             "step_ms_p99": float(np.median([r["step_ms_p99"] for r in results])),
         }
     reference = table.get(REFERENCE)
+    candidates = []
     for name, row in table.items():
         if reference is None:
             break
@@ -150,14 +187,40 @@ def compare(
             abs(row["leader_fuel_ratio"] - 1) <= FUEL_TOLERANCE
             and abs(row["total_fuel_ratio"] - 1) <= FUEL_TOLERANCE
         )
-        qualifies = row["fuel_within_tolerance"] and row["failures"] == 0
-        if sumo and qualifies:
-            run = closed_loop(name, "sumo")
-            row["sumo"] = {k: v for k, v in run.items() if k != "observations"}
-            qualifies = run["failures"] == 0
-            progress(f"  {name:<16} SUMO: {run['failures']} failures")
-        row["qualifies"] = qualifies
+        row["qualifies"] = row["fuel_within_tolerance"] and row["failures"] == 0
+        if row["qualifies"]:
+            candidates.append(name)
+    if sumo and reference is not None:
+        shipped_matrix({**{n: table[n] for n in candidates}, REFERENCE: reference}, progress)
     return {"solvers": table, "fastest_qualified": fastest_qualified(table)}, observations
+
+
+def shipped_matrix(rows: dict[str, dict], progress=print) -> None:
+    """Every shipped strategy x scenario x cycle once for each solver of ``rows`` (which holds
+    IPOPT), interleaved; fills each row's ``matrix`` and updates ``qualifies``."""
+    for name in rows:
+        rows[name]["matrix"] = {}
+    for strategy, scenario, cycle in matrix_keys():
+        key = _key(strategy, scenario, cycle)
+        for name, row in rows.items():
+            run = shipped_run(name, strategy, scenario, cycle)
+            del run["observations"]
+            row["matrix"][key] = run
+            progress(
+                f"  {name:<16} {key:<24} {run['failures']} failures, "
+                f"{run['backup_solves']} backup solves, step median "
+                f"{run['step_ms_median']:.3f} ms"
+            )
+        reference = rows[REFERENCE]["matrix"][key]
+        for row in rows.values():
+            run = row["matrix"][key]
+            run["leader_fuel_ratio"] = run["leader_fuel_l"] / reference["leader_fuel_l"]
+            run["total_fuel_ratio"] = run["total_fuel_l"] / reference["total_fuel_l"]
+    for row in rows.values():
+        matrix = row["matrix"].values()
+        row["matrix_failures"] = int(sum(r["failures"] for r in matrix))
+        row["matrix_backup_solves"] = int(sum(r["backup_solves"] for r in matrix))
+        row["qualifies"] = bool(row["qualifies"] and row["matrix_failures"] == 0)
 
 
 def fastest_qualified(table: dict) -> str | None:
@@ -238,18 +301,31 @@ def print_table(results: dict) -> None:
     )
     header = (
         f"  {'solver':<16} {'step med':>9} {'p99':>8} {'iter':>5} {'fail':>4} "
-        f"{'leader/IPOPT':>12} {'platoon/IPOPT':>13} {'SUMO fail':>9}"
+        f"{'leader/IPOPT':>12} {'platoon/IPOPT':>13} {'shipped fail':>12}"
     )
     print(header)
     for name, row in results["solvers"].items():
-        sumo = row.get("sumo")
+        shipped = row.get("matrix_failures", "-")
         print(
             f"  {name:<16} {row['step_ms_median']:>7.3f}ms {row['step_ms_p99']:>6.2f}ms "
             f"{row['iterations_mean']:>5.2f} {row['failures']:>4} "
             f"{row.get('leader_fuel_ratio', float('nan')):>12.6f} "
             f"{row.get('total_fuel_ratio', float('nan')):>13.6f} "
-            f"{sumo['failures'] if sumo else '-':>9}"
+            f"{shipped:>12}"
         )
+    matrix = {n: r["matrix"] for n, r in results["solvers"].items() if "matrix" in r}
+    if matrix:
+        print(
+            "shipped scenarios x cycles (SUMO), one run each: failures / backup solves, "
+            "leader fuel vs IPOPT, step median / p99 [ms]:"
+        )
+        for name, runs in matrix.items():
+            for key, run in runs.items():
+                print(
+                    f"  {name:<16} {key:<24} {run['failures']:>4} / {run['backup_solves']:<4} "
+                    f"{run.get('leader_fuel_ratio', float('nan')):>10.6f} "
+                    f"{run['step_ms_median']:>7.3f} / {run['step_ms_p99']:.2f}"
+                )
     print(
         f"  fastest within {FUEL_TOLERANCE:.1%} of IPOPT, no failures: "
         f"{results['fastest_qualified']}"
@@ -281,6 +357,7 @@ def run(
         "date": time.strftime("%Y-%m-%d %H:%M"),
         "repeats": repeats,
         "fuel_tolerance": FUEL_TOLERANCE,
+        "shipped": [_key(*k) for k in matrix_keys()] if sumo else [],
     }
     table, observations = compare(names, repeats, sumo, progress)
     results.update(table)
@@ -291,13 +368,47 @@ def run(
     return results
 
 
+def merged(previous: dict, results: dict) -> dict:
+    """``results``' solver rows added to ``previous``'s (the IPOPT reference kept)."""
+    rows = {**previous["solvers"], **jsonable(results["solvers"])}
+    for name, row in rows.items():  # a row run without SUMO keeps the earlier shipped runs
+        earlier = previous["solvers"].get(name, {})
+        if "matrix" not in row and "matrix" in earlier:
+            for key in ("matrix", "matrix_failures", "matrix_backup_solves"):
+                row[key] = earlier[key]
+            row["qualifies"] = bool(
+                row.get("fuel_within_tolerance")
+                and row["failures"] == 0
+                and earlier["matrix_failures"] == 0
+            )
+    if REFERENCE in previous["solvers"]:  # keep one IPOPT reference for every ratio
+        rows[REFERENCE] = previous["solvers"][REFERENCE]
+        ref = rows[REFERENCE]
+        for name in results["solvers"]:
+            row = rows[name]
+            row["leader_fuel_ratio"] = row["leader_fuel_l"] / ref["leader_fuel_l"]
+            row["total_fuel_ratio"] = row["total_fuel_l"] / ref["total_fuel_l"]
+    previous["solvers"] = rows
+    previous["fastest_qualified"] = fastest_qualified(rows)
+    previous.setdefault("merged_runs", []).append(
+        {
+            "date": results["date"],
+            "solvers": list(results["solvers"]),
+            "repeats": results["repeats"],
+        }
+    )
+    return previous
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
     parser.add_argument("--solvers", nargs="+", choices=list(SOLVERS), default=None)
     parser.add_argument("--repeats", type=int, default=3, help="interleaved runs per solver")
-    parser.add_argument("--no-sumo", action="store_true", help="skip the SUMO runs")
+    parser.add_argument(
+        "--no-sumo", action="store_true", help="skip the shipped scenarios (SUMO runs)"
+    )
     parser.add_argument("--out", type=Path, default=RESULTS)
     parser.add_argument(
         "--merge", action="store_true", help="add these solvers' rows to the existing --out file"
@@ -315,34 +426,7 @@ def main(argv: list[str] | None = None) -> int:
     else:
         results = run(args.solvers, args.repeats, not args.no_sumo)
     if args.merge and args.out.exists():
-        previous = json.loads(args.out.read_text())
-        merged = {**previous["solvers"], **jsonable(results["solvers"])}
-        for name, row in merged.items():  # a row run without SUMO keeps the earlier SUMO run
-            earlier = previous["solvers"].get(name, {})
-            if "sumo" not in row and "sumo" in earlier:
-                row["sumo"] = earlier["sumo"]
-                row["qualifies"] = bool(
-                    row.get("fuel_within_tolerance")
-                    and row["failures"] == 0
-                    and earlier["sumo"]["failures"] == 0
-                )
-        if REFERENCE in previous["solvers"]:  # keep one IPOPT reference for every ratio
-            merged[REFERENCE] = previous["solvers"][REFERENCE]
-            ref = merged[REFERENCE]
-            for name in results["solvers"]:
-                row = merged[name]
-                row["leader_fuel_ratio"] = row["leader_fuel_l"] / ref["leader_fuel_l"]
-                row["total_fuel_ratio"] = row["total_fuel_l"] / ref["total_fuel_l"]
-        previous["solvers"] = merged
-        previous["fastest_qualified"] = fastest_qualified(merged)
-        previous.setdefault("merged_runs", []).append(
-            {
-                "date": results["date"],
-                "solvers": list(results["solvers"]),
-                "repeats": results["repeats"],
-            }
-        )
-        results = previous
+        results = merged(json.loads(args.out.read_text()), results)
     print_table(results)
     args.out.write_text(json.dumps(jsonable(results), indent=2) + "\n")
     print(f"wrote {args.out}")

@@ -245,7 +245,23 @@ class DaqpSqp:
         qp_matrix = ca.vertcat(ca.horzcat(*columns), *bound_rows)
         linear = np.array([not hess_p.has_nz(i, i) for i in range(nd)])
         floor = ca.DM(np.where(linear, self.settings.linear_curvature, margin))
-        qp_hessian = ca.diag(ca.vertcat(ca.fmax(ca.diag(hess_p)[:nd], floor), ca.DM.ones(nb)))
+        qp_curvature = ca.vertcat(ca.fmax(ca.diag(hess_p)[:nd], floor), ca.DM.ones(nb))
+        # After each QP: its solution z and multipliers (DAQP's order: simple bounds, rows,
+        # the blocks' bound rows) in x's terms, the merit's penalties (one per row, at least
+        # the penalty margin times the row's multiplier) and the measures of the step.
+        z_qp, lam_qp = ca.SX.sym("z", n), ca.SX.sym("lam", n + m)
+        weights_before = ca.SX.sym("weights_before", m)
+        violation_in, grad_in = ca.SX.sym("violation", m), ca.SX.sym("grad", n)
+        qp_curvature_in = ca.SX.sym("qp_curvature", n)
+        step = ca.vertcat(
+            z_qp[:nd],
+            *[
+                tt.T @ z_qp[sl.start : sl.stop]
+                for sl, tt in zip(self._block_slices, transforms_t, strict=True)
+            ],
+        )
+        step_lam_g = lam_qp[nd : nd + m]
+        step_weights = ca.fmax(weights_before, self.settings.penalty_margin * ca.fabs(step_lam_g))
 
         def clipped(bound):
             return ca.fmin(ca.fmax(bound, -DAQP_INFINITY), DAQP_INFINITY)
@@ -268,7 +284,7 @@ class DaqpSqp:
                 "sqp_qp_data",
                 [xp, p, *transforms_t, lbx, ubx, lbg, ubg],
                 [
-                    ca.densify(qp_hessian),
+                    ca.densify(ca.diag(qp_curvature)),
                     ca.densify(ca.vertcat(*gradient)),
                     ca.densify(qp_matrix.T),
                     qp_upper,
@@ -276,6 +292,29 @@ class DaqpSqp:
                     f_p,
                     violation,
                     ca.densify(grad),
+                    ca.densify(qp_curvature),
+                ],
+            ),
+            "sqp_step": ca.Function(
+                "sqp_step",
+                [
+                    z_qp,
+                    lam_qp,
+                    *transforms_t,
+                    weights_before,
+                    violation_in,
+                    grad_in,
+                    qp_curvature_in,
+                ],
+                [
+                    step,
+                    step_lam_g,
+                    ca.vertcat(lam_qp[:nd], lam_qp[nd + m :]),
+                    step_weights,
+                    ca.dot(step_weights, violation_in),
+                    ca.dot(grad_in, step),
+                    ca.dot(z_qp, qp_curvature_in * z_qp),
+                    ca.mmax(ca.fabs(step)),
                 ],
             ),
             "sqp_merit": ca.Function(
@@ -292,7 +331,8 @@ class DaqpSqp:
         self._lbg, self._ubg = np.zeros(m), np.zeros(m)
         self._transforms_t = [np.eye(sl.stop - sl.start) for sl in self._block_slices]
         self._trial = np.zeros(n)
-        self._weights = np.zeros(m)
+        self._z, self._lam_qp = np.zeros(n), np.zeros(n + m)
+        self._weights_before = np.zeros(m)
         self._curvature = _Bound(
             functions["sqp_curvature"],
             [self._x, self._p, self._lam_g, self._lam_x, self._lbg, self._ubg],
@@ -301,6 +341,20 @@ class DaqpSqp:
             functions["sqp_qp_data"],
             [self._x, self._p, *self._transforms_t, self._lbx, self._ubx, self._lbg, self._ubg],
         )
+        qp_outputs = self._qp_data.outputs
+        self._step = _Bound(
+            functions["sqp_step"],
+            [
+                self._z,
+                self._lam_qp,
+                *self._transforms_t,
+                self._weights_before,
+                qp_outputs[6],
+                qp_outputs[7],
+                qp_outputs[8],
+            ],
+        )
+        self._weights = self._step.outputs[3]  # the penalties the line search uses
         self._merit = _Bound(
             functions["sqp_merit"], [self._trial, self._p, self._lbg, self._ubg, self._weights]
         )
@@ -350,20 +404,24 @@ class DaqpSqp:
         belong to the new problem).
         """
         s = self.settings
-        order, nd, m = self._order, self._n_diagonal, self.n_g
+        order = self._order
         x, lam_g, lam_x = self._x, self._lam_g, self._lam_x
         self._p[:] = p
         self._lbx[:], self._ubx[:] = lbx[order], ubx[order]
         self._lbg[:], self._ubg[:] = lbg, ubg
         np.clip(np.asarray(x0, dtype=float)[order], self._lbx, self._ubx, out=x)
-        curvature, qp_data, merit = self._curvature, self._qp_data, self._merit
+        curvature, qp_data, merit, after_qp = (
+            self._curvature,
+            self._qp_data,
+            self._merit,
+            self._step,
+        )
         *blocks, primal, dual = curvature.outputs
-        grad = qp_data.outputs[7]
         f_now, violation_now = qp_data.outputs[5], qp_data.outputs[6]
-        weights = self._weights
-        weights[:] = 0.0
-        H = qp_data.outputs[0]
-        z_qp = np.empty(self.n_x)
+        step, lam_g_qp, lam_x_qp, weights, penalty_now, gradient_step, curvature_of_step, size = (
+            after_qp.outputs
+        )
+        self._weights_before[:] = 0.0
         history: list[float] = []
         self.iterations = self.qp_iterations = 0
         self.evaluation_time_s = self.qp_time_s = 0.0
@@ -391,46 +449,38 @@ class DaqpSqp:
                 self.return_status = f"QP_Failed_{exitflag}"
                 self.reset()
                 break
-            z_qp[:] = z
-            step = z
-            for sl, transform_t in zip(self._block_slices, self._transforms_t, strict=True):
-                step[sl] = transform_t @ z[sl]
-            lam_x_qp = np.concatenate([lam[:nd], lam[nd + m :]])
-            lam_g_qp = lam[nd : nd + m]
-            step_size = float(np.abs(step).max(initial=0.0))
-            if step_size <= s.tol_step:
-                lam_g[:], lam_x[:] = lam_g_qp, lam_x_qp
-                if float(violation_now.max(initial=0.0)) <= s.tol_primal:
-                    converged = True
-                    self.return_status = "Search_Direction_Becomes_Too_Small"
-                    break
+            started = time.perf_counter()
+            self._z[:], self._lam_qp[:] = z, lam
             # One penalty per row, at least its multiplier: a single one (the largest multiplier,
             # of an acceleration row in mL per m/s^2) would price the epigraph rows' second-order
             # error in kW thousands of times above their multipliers (mL per kW) and stall the
             # line search (the Maratos effect) wherever a bound binds.
-            raised = np.abs(lam_g_qp)
-            raised *= s.penalty_margin
-            if np.any(raised > weights):
-                np.maximum(weights, raised, out=weights)
-                history.clear()  # merits under other penalties do not compare
-            penalty = float(weights @ violation_now)
+            after_qp()
+            self.evaluation_time_s += time.perf_counter() - started
+            step_size = float(size[0])
+            if step_size <= s.tol_step:
+                lam_g[:], lam_x[:] = lam_g_qp, lam_x_qp
+                if primal[0] <= s.tol_primal:
+                    converged = True
+                    self.return_status = "Search_Direction_Becomes_Too_Small"
+                    break
+            penalty = float(penalty_now[0])
             # The step must descend on the merit even where the QP's multipliers are off by
             # round-off (Nocedal & Wright, eq. 18.36): raise the violated rows' penalties
             # until the penalty exceeds the model's cost of the step.
-            model_cost = float(grad @ step) + 0.5 * float(H.diagonal() @ (z_qp * z_qp))
+            model_cost = float(gradient_step[0]) + 0.5 * float(curvature_of_step[0])
             wanted = model_cost / (1.0 - s.penalty_descent)
-            if wanted > penalty and violation_now.any():
+            if wanted > penalty and primal[0] > 0.0:
                 weights[violation_now > 0] += (wanted - penalty) / float(violation_now.sum())
                 penalty = float(weights @ violation_now)
-                history.clear()
+                history.clear()  # merits under other penalties do not compare
             history.append(float(f_now[0]) + penalty)
             reference = max(history[-s.merit_memory :])
-            slope = min(float(grad @ step) - penalty, 0.0)
+            slope = min(float(gradient_step[0]) - penalty, 0.0)
             alpha = 1.0
             started = time.perf_counter()
+            np.add(x, step, out=self._trial)
             for _ in range(s.max_line_search):
-                np.multiply(step, alpha, out=self._trial)
-                self._trial += x
                 if step_size <= s.tiny_step:
                     # Below the QP's own accuracy (its rows hold to ~1e-9, which the penalties
                     # price above the step's gain): no line search, the multipliers taken whole.
@@ -440,10 +490,16 @@ class DaqpSqp:
                 if trial <= reference + s.armijo * alpha * slope:
                     break
                 alpha *= 0.5
+                np.multiply(step, alpha, out=self._trial)
+                self._trial += x
             self.evaluation_time_s += time.perf_counter() - started
             x[:] = self._trial
-            lam_g += alpha * (lam_g_qp - lam_g)
-            lam_x += alpha * (lam_x_qp - lam_x)
+            if alpha == 1.0:
+                lam_g[:], lam_x[:] = lam_g_qp, lam_x_qp
+            else:
+                lam_g += alpha * (lam_g_qp - lam_g)
+                lam_x += alpha * (lam_x_qp - lam_x)
+            self._weights_before[:] = weights
         merit.inputs[0][:] = x
         merit()
         solution = np.empty(self.n_x)

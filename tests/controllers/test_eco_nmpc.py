@@ -182,7 +182,7 @@ def test_short_preview_is_refused(leader):
 
 def test_solver_choice_from_params():
     assert EcoNmpcLeader(EcoNmpcParams(solver="ipopt")).solver_name == "ipopt"
-    assert EcoNmpcLeader().solver_name == "sqpmethod"
+    assert EcoNmpcLeader().solver_name == EcoNmpcParams().solver
 
 
 def test_reset_makes_a_step_reproducible(leader):
