@@ -298,7 +298,8 @@ class SolverEntry:
 SOLVERS: dict[str, SolverEntry] = {
     "sqp-daqp": SolverEntry(
         _sqp_daqp,
-        "SQP of controllers/leader_sqp.py: exact Hessian, eigen-clip, DAQP, L1 line search",
+        "SQP of controllers/leader_sqp.py: exact Hessian, eigen-clip, DAQP, L1 merit with one "
+        "penalty per row; cold retry, then IPOPT, when it does not converge",
     ),
     "sqpmethod": SolverEntry(_sqpmethod(None), "CasADi sqpmethod, qpOASES, eigen-clip"),
     "sqpmethod-qrqp": SolverEntry(_sqpmethod("qrqp"), "CasADi sqpmethod, qrqp, eigen-clip"),

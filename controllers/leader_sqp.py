@@ -1,13 +1,23 @@
 """A lean SQP for the leader's small, dense NLP: CasADi derivatives, DAQP subproblems.
 
 ``sqpmethod`` spends most of a leader step in qpOASES and in the generic machinery around it
-(benchmarks/leader_solvers.py). This solver keeps the same algorithm (exact Lagrangian Hessian
-with clipped eigenvalues, L1 merit line search, primal warm start) and cuts the cost of each
-iteration: one CasADi evaluation of every derivative through a preallocated buffer (no DM
+(benchmarks/leader_solvers.py). This solver keeps its algorithm (exact Lagrangian Hessian with
+clipped eigenvalues, non-monotone L1 merit line search, primal warm start) and cuts the cost of
+each iteration: one CasADi evaluation of every derivative through a preallocated buffer (no DM
 conversions), the QP solved by DAQP's dual active-set method in a workspace allocated once and
 warm-started from the previous active set, and the eigen-clip applied only to the Hessian's
 dense blocks. It is generic in the NLP: any cost or constraint added to ``leader_nlp`` is
 picked up without changes here.
+
+The merit differs from ``sqpmethod``'s where the leader's problem needs it. Its rows live on
+scales thousands apart (the epigraph rows in kW with multipliers of 0.08 mL/kW, acceleration
+rows with multipliers up to 1e4 mL per m/s^2 where the engine's power limit binds and a gap
+bound is softened), so each row has its own penalty, at least its multiplier (one penalty, the
+largest multiplier, priced the epigraph rows' second-order error so high that the line search
+stalled); the penalties of violated rows rise further when the step would not descend
+(Nocedal & Wright, eq. 18.36); steps below the QP's own accuracy are taken whole; and the
+slacks, which the Lagrangian is linear in, get a curvature of 1e-2 instead of 1e-6 (DAQP
+recovers the primal from the dual: 1e3 / 1e-6 amplified round-off to 1e-7 m of slack).
 """
 
 from __future__ import annotations
