@@ -15,7 +15,8 @@ fallback), the solves a solver's own backup took over (``solved_by`` in its stat
 against IPOPT's on the same run. The fastest of the solvers that never fail anywhere is the one
 ``EcoNmpcParams.solver`` should default to; the table says which. Last, the default solver's
 step is split into its parts (CasADi evaluations, QP, the SQP's own Python, the controller
-around it) on a replay of the recorded leader observations.
+around it) on a replay of the recorded leader observations, which the other qualified solvers
+replay too (interleaved).
 
 Writes ``benchmarks/leader_solvers.json`` (``--merge``: adds the solvers run to the rows
 already there, e.g. the slow ``sqpmethod-qrqp`` and ``sqpmethod-osqp`` run once on their own,
@@ -330,6 +331,8 @@ def print_table(results: dict) -> None:
         f"  fastest within {FUEL_TOLERANCE:.1%} of IPOPT, no failures: "
         f"{results['fastest_qualified']}"
     )
+    for name, replay in results.get("replays", {}).items():
+        print(f"replay of the recorded observations, {name}: step {replay['step_us']:.0f} us")
     b = results.get("breakdown")
     if b:
         print(f"where the step of {b['solver']} goes (replay, medians over steps) [us]:")
@@ -364,7 +367,21 @@ def run(
     default = EcoNmpcParams().solver
     results["default_solver"] = default
     if observations is not None:
-        results["breakdown"] = step_breakdown(observations, default, repeats)
+        # The default and every other qualified solver on the same replay, interleaved.
+        qualified = [n for n, r in results["solvers"].items() if r.get("qualifies")]
+        names = [default] + [n for n in qualified if n not in (default, REFERENCE)]
+        replays: dict[str, list[dict]] = {name: [] for name in names}
+        for _ in range(repeats):
+            for name in names:
+                replays[name].append(step_breakdown(observations, name, 1))
+        results["replays"] = {
+            name: {
+                "solver": name,
+                **{k: float(np.median([r[k] for r in rows])) for k in rows[0] if k != "solver"},
+            }
+            for name, rows in replays.items()
+        }
+        results["breakdown"] = results["replays"][default]
     return results
 
 
