@@ -247,12 +247,12 @@ class EcoNmpcParams:
     state_violation_penalty: float = 1.0e3
     """Exact L1 penalty on violating the gap and speed bounds [mL per m or per m/s]. OPEN CHOICE:
     the bounds are softened so that the problem is always feasible; large enough to be exact."""
-    solver: str = "sqpmethod"
-    """NLP solver, one of ``LEADER_SOLVERS``: "sqpmethod" (CasADi's SQP with qpOASES, the
-    default: it does not fail on the shipped scenarios), "sqp-daqp" (an SQP with DAQP
-    subproblems, twice as fast on the paper's scenario but failing where the engine's power
-    limit keeps softened bounds active, benchmarks/leader_solvers.py), "sqpmethod-<qp solver>"
-    (CasADi's SQP with another QP solver), "ipopt" (interior point, the reference)."""
+    solver: str = "sqp-daqp"
+    """NLP solver, one of ``LEADER_SOLVERS``: "sqp-daqp" (the default: an SQP with DAQP
+    subproblems, the fastest whose closed-loop fuel is within 0.1 % of IPOPT's and that never
+    fails on the shipped scenarios and cycles, benchmarks/leader_solvers.py), "sqpmethod"
+    (CasADi's SQP with qpOASES), "sqpmethod-<qp solver>" (CasADi's SQP with another QP
+    solver), "fatrop", "ipopt" (interior point, the reference)."""
     max_sqp_iterations: int = 50
     """Iteration cap of the SQP solver [-]."""
     grade_preview: bool = True

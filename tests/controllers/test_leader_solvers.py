@@ -35,7 +35,7 @@ def ipopt_leader() -> EcoNmpcLeader:
 
 def test_every_solver_is_registered_by_name():
     assert set(SOLVERS) == set(LEADER_SOLVERS)
-    assert EcoNmpcParams().solver == "sqpmethod"
+    assert EcoNmpcParams().solver == "sqp-daqp"
 
 
 @pytest.mark.parametrize("solver", AGREEING)
@@ -167,3 +167,17 @@ def test_closed_loop_with_the_sqp_respects_the_bounds():
                 gap += 0.05 * float(hdv(t) + hdv(t + 0.1)) - state.distance_m
                 v, a = state.speed_mps, state.accel_mps2
             assert 5.0 - 0.5 <= gap <= 45.0 + 0.5, (seed, k, gap)
+
+
+@pytest.mark.parametrize(
+    "field, value",
+    [
+        ("penalty_descent", 1.0),
+        ("penalty_descent", 0.0),
+        ("linear_curvature", 0.0),
+        ("tiny_step", -1.0),
+    ],
+)
+def test_sqp_settings_reject_values_outside_their_range(field, value):
+    with pytest.raises(ValueError, match=field):
+        SqpSettings(**{field: value})
