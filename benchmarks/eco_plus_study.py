@@ -32,8 +32,9 @@ import pandas as pd
 
 from controllers.params import EcoPlusParams
 from controllers.platoon import PlatoonParams
-from platoon_traci.records import jsonable
-from platoon_traci.run import SUMMARY, TRAJECTORIES, run_scenario
+from outputs.names import SUMMARY, TRAJECTORIES
+from outputs.writing import jsonable
+from platoon_traci.run import run_scenario
 from platoon_traci.scenario import ScenarioParams
 from sumo_scenarios import catalog
 
