@@ -312,12 +312,12 @@ class EcoNmpcParams:
     state_violation_penalty: float = 1.0e3
     """Exact L1 penalty on violating the gap and speed bounds [mL per m or per m/s]. OPEN CHOICE:
     the bounds are softened so that the problem is always feasible; large enough to be exact."""
-    solver: str = "sqpmethod"
-    """NLP solver, one of ``LEADER_SOLVERS``: "sqpmethod" (CasADi's SQP with qpOASES, the
-    default: it does not fail on the shipped scenarios), "sqp-daqp" (an SQP with DAQP
-    subproblems, twice as fast on the paper's scenario but failing where the engine's power
-    limit keeps softened bounds active, benchmarks/leader_solvers.py), "sqpmethod-<qp solver>"
-    (CasADi's SQP with another QP solver), "ipopt" (interior point, the reference)."""
+    solver: str = "sqp-daqp"
+    """NLP solver, one of ``LEADER_SOLVERS``: "sqp-daqp" (the default: an SQP with DAQP
+    subproblems, the fastest whose closed-loop fuel is within 0.1 % of IPOPT's and that never
+    fails on the shipped scenarios and cycles, benchmarks/leader_solvers.py), "sqpmethod"
+    (CasADi's SQP with qpOASES), "sqpmethod-<qp solver>" (CasADi's SQP with another QP
+    solver), "fatrop", "ipopt" (interior point, the reference)."""
     max_sqp_iterations: int = 50
     """Iteration cap of the SQP solver [-]."""
     grade_preview: bool = True
@@ -410,6 +410,11 @@ class EcoNmpcParams:
             self.solver in LEADER_SOLVERS,
             f"EcoNmpcParams.solver must be one of {', '.join(LEADER_SOLVERS)}, got {self.solver!r}",
         )
+        _require(
+            not self.indefinite_qp or self.solver == "sqpmethod",
+            "EcoNmpcParams.indefinite_qp needs solver 'sqpmethod' (qpOASES takes the indefinite "
+            f"Hessian), got {self.solver!r}",
+        )
 
 
 @dataclass(frozen=True)
@@ -432,6 +437,9 @@ class EcoPlusParams:
     """``EcoNmpcParams.hdv_preview_steps``: None previews the HDV over the whole 30 s plan."""
     indefinite_qp: bool = True
     """``EcoNmpcParams.indefinite_qp``."""
+    solver: str = "sqpmethod"
+    """``EcoNmpcParams.solver``: CasADi's SQP with qpOASES, the one QP solver that takes the
+    indefinite Hessian (eco's default ``sqp-daqp`` clips its eigenvalues)."""
 
     def __post_init__(self) -> None:
         _require_finite(self)

@@ -272,7 +272,8 @@ def test_a_solver_failure_carries_the_solvers_status():
     assert (first.status, first.fallback_reason) == (STATUS_FALLBACK, "maximum iterations reached")
     assert (first.consecutive_failures, second.consecutive_failures) == (1, 2)
 
-    leader = EcoNmpcLeader(EcoNmpcParams(max_sqp_iterations=1))
+    # sqpmethod: sqp-daqp would hand the failed step to its IPOPT backup
+    leader = EcoNmpcLeader(EcoNmpcParams(max_sqp_iterations=1, solver="sqpmethod"))
     command = leader.step(leader_observation(30.0, 10.0, 0.0, np.linspace(10.0, 25.0, N + 1)))
     assert command.status == STATUS_FALLBACK
     assert command.fallback_reason == command.info["return_status"] != ""

@@ -56,6 +56,16 @@ def test_stopping_distance():
     assert stopping_distance_m(20.0, 4.0) == pytest.approx(50.0)
 
 
+def _braking_travel_m(v: float, decel: float) -> float:
+    """Distance to a stop braking at ``decel`` on the test's trapezoid steps [m]."""
+    travel = 0.0
+    while v > 0.0:
+        v_next = max(0.0, v - decel * DT)
+        travel += 0.5 * DT * (v + v_next)
+        v = v_next
+    return travel
+
+
 @settings(max_examples=300, deadline=None)
 @given(
     gap=st.floats(0.0, 80.0),
@@ -74,6 +84,8 @@ def test_closed_loop_against_a_leader_braking_to_a_stop(gap, v, v_lead, b_own, b
     kw = dict(step_s=DT, own_decel_mps2=b_own, leader_decel_mps2=b_lead, min_gap_m=margin)
     if gap < margin or safe_speed_mps(gap, v, v_lead, **kw) < v - b_own * DT:
         return  # already beyond what the brakes can save
+    if _braking_travel_m(v, b_own) > gap - margin + v_lead**2 / (2 * b_lead):
+        return  # even full braking ends closer than the margin (e.g. at the margin, moving)
     for _ in range(2000):
         wanted = v + 3.0 * DT
         v_next = min(wanted, safe_speed_mps(gap, v, v_lead, **kw))

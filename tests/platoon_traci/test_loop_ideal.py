@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from controllers.params import EcoPlusParams, VehicleParams
+from controllers.params import EcoNmpcParams, EcoPlusParams, VehicleParams
 from controllers.platoon import PlatoonParams
 from platoon_traci.records import COLUMNS
 from platoon_traci.run import run_scenario
@@ -69,7 +69,9 @@ def _ideal_frame(strategy: str, params: PlatoonParams, out, duration_s: float) -
 
 def test_eco_plus_with_its_additions_off_commands_what_eco_does(tmp_path):
     """The same commands to 1e-6 for every truck over the first 120 s of US06."""
-    off = EcoPlusParams(tail_stages=0, follower_fuel=False, indefinite_qp=False)
+    off = EcoPlusParams(
+        tail_stages=0, follower_fuel=False, indefinite_qp=False, solver=EcoNmpcParams().solver
+    )
     eco = _ideal_frame("eco", PlatoonParams(), tmp_path / "eco", 120.0)
     plus = _ideal_frame("eco-plus", PlatoonParams(eco_plus=off), tmp_path / "plus", 120.0)
     trucks = eco["index"] >= 0
