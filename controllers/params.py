@@ -27,11 +27,41 @@ def _require_ordered(obj: object, low: str, high: str) -> None:
     _require(lo < hi, f"{type(obj).__name__}: {low} ({lo!r}) must be < {high} ({hi!r})")
 
 
-def _require_finite(obj: object) -> None:
+TAU_RANGE_S = (0.01, 10.0)
+"""Actuation lags the plant and the DMPC's discretisation handle [s]: below 10 ms
+exp(-Ts / tau) underflows at Ts = 1 s, above 10 s the Riccati equation is ill-conditioned
+(1e26 s failed); trucks have 0.1 to 1 s."""
+MAX_POWER_KW = 1.0e5
+"""Largest finite engine power [kW] (100 MW, a hundred times a truck's): larger values only
+overflow the power limit of eq. 11; inf means no limit."""
+
+MAX_STAGES = 100
+"""Most stages (and samples per stage) of a controller's horizon [-], ten times the paper's 10:
+the dense QP and NLP matrices grow with the square of the stages (a million stages asked for
+22 TiB)."""
+
+
+def _require_at_most(obj: object, limit: int, *names: str) -> None:
+    for name in names:
+        value = getattr(obj, name)
+        _require(value <= limit, f"{type(obj).__name__}.{name} must be <= {limit}, got {value!r}")
+
+
+def _require_finite(obj: object, may_be_inf: tuple[str, ...] = ()) -> None:
+    """Every float field (and every float in a tuple field) is finite: NaN and infinities are
+    refused, except +inf in the fields of ``may_be_inf`` (where inf means "no limit")."""
     for f in fields(obj):  # type: ignore[arg-type]
         value = getattr(obj, f.name)
-        if isinstance(value, float) and math.isnan(value):
-            raise ValueError(f"{type(obj).__name__}.{f.name} is NaN")
+        values = value if isinstance(value, tuple) else (value,)
+        for item in values:
+            if not isinstance(item, float) or math.isfinite(item):
+                continue
+            if f.name in may_be_inf and item == math.inf:
+                continue
+            where = f"{type(obj).__name__}.{f.name}"
+            if math.isnan(item):
+                raise ValueError(f"{where} is NaN; a finite number is needed")
+            raise ValueError(f"{where} must be a finite number, got {item!r}")
 
 
 @dataclass(frozen=True)
@@ -55,8 +85,23 @@ class VehicleParams:
     deceleration of at least 5.0 m/s^2."""
 
     def __post_init__(self) -> None:
-        _require_finite(self)
-        _require_positive(self, "tau_s", "length_m", "max_power_kw", "max_brake_decel_mps2")
+        _require_finite(self, may_be_inf=("max_power_kw",))
+        _require(self.tau_s > 0, f"VehicleParams.tau_s must be > 0 s, got {self.tau_s!r}")
+        low, high = TAU_RANGE_S
+        _require(
+            low <= self.tau_s <= high,
+            f"VehicleParams.tau_s must be in [{low:g}, {high:g}] s, got {self.tau_s!r}",
+        )
+        _require(
+            self.max_power_kw <= MAX_POWER_KW or self.max_power_kw == math.inf,
+            f"VehicleParams.max_power_kw must be <= {MAX_POWER_KW:g} kW or inf (no limit), "
+            f"got {self.max_power_kw!r}",
+        )
+        _require(
+            self.max_power_kw > 0,
+            f"VehicleParams.max_power_kw must be > 0 kW, got {self.max_power_kw!r}",
+        )
+        _require_positive(self, "length_m", "max_brake_decel_mps2")
 
 
 @dataclass(frozen=True)
@@ -72,6 +117,7 @@ class DragReductionFit:
 
     def __post_init__(self) -> None:
         _require_finite(self)
+        _require(self.gamma1 >= 0, f"DragReductionFit.gamma1 must be >= 0, got {self.gamma1!r}")
         _require(self.gamma2 > 0, f"DragReductionFit.gamma2 must be > 0, got {self.gamma2!r}")
         _require(
             0 < self.gamma3 <= 1, f"DragReductionFit.gamma3 must be in (0, 1], got {self.gamma3!r}"
@@ -241,8 +287,7 @@ class SolverFaultParams:
         _require_finite(self)
         _require(
             0.0 <= self.failure_rate <= 1.0,
-            "SolverFaultParams.failure_rate (--solver-fault-rate) must be in [0, 1], "
-            f"got {self.failure_rate!r}",
+            f"SolverFaultParams.failure_rate must be in [0, 1], got {self.failure_rate!r}",
         )
 
 
@@ -350,6 +395,7 @@ class EcoNmpcParams:
         )
         _require(self.tail_stages >= 0, "EcoNmpcParams.tail_stages must be >= 0")
         _require(self.tail_stage_steps >= 1, "EcoNmpcParams.tail_stage_steps must be >= 1")
+        _require_at_most(self, MAX_STAGES, "horizon_steps", "tail_stages", "tail_stage_steps")
         _require(
             self.hdv_preview_steps is None or self.hdv_preview_steps >= 1,
             "EcoNmpcParams.hdv_preview_steps must be None or >= 1",
@@ -399,6 +445,7 @@ class EcoPlusParams:
         _require_finite(self)
         _require(self.tail_stages >= 0, "EcoPlusParams.tail_stages must be >= 0")
         _require(self.tail_stage_steps >= 1, "EcoPlusParams.tail_stage_steps must be >= 1")
+        _require_at_most(self, MAX_STAGES, "tail_stages", "tail_stage_steps")
         _require(
             self.hdv_preview_steps is None or self.hdv_preview_steps >= 1,
             "EcoPlusParams.hdv_preview_steps must be None or >= 1",
@@ -407,6 +454,11 @@ class EcoPlusParams:
             self.terminal_kinetic_weight >= 0 and self.terminal_gap_weight >= 0,
             "EcoPlusParams: terminal_kinetic_weight and terminal_gap_weight must be >= 0",
         )
+
+
+MAX_DESIRED_GAP_M = 1000.0
+"""Largest desired gap d_s [m]: trucks a kilometre apart are no platoon (the drag fit gives no
+reduction beyond about 200 m), and larger values only overflow the layout of the start."""
 
 
 @dataclass(frozen=True)
@@ -449,21 +501,28 @@ class DmpcParams:
     bounds are softened (the hard eq. 18 is infeasible at the start of a trip)."""
 
     def __post_init__(self) -> None:
-        _require_finite(self)
+        _require_finite(self, may_be_inf=("first_follower_error_max_m",))
         _require_positive(
             self, "sample_time_s", "horizon_steps", "input_weight", "spacing_violation_penalty"
         )
+        _require_at_most(self, MAX_STAGES, "horizon_steps")
         _require(
             self.desired_gap_m >= 0,
-            f"DmpcParams.desired_gap_m must be >= 0, got {self.desired_gap_m!r}",
+            f"DmpcParams.desired_gap_m must be >= 0 m, got {self.desired_gap_m!r}",
+        )
+        _require(
+            self.desired_gap_m <= MAX_DESIRED_GAP_M,
+            f"DmpcParams.desired_gap_m must be <= {MAX_DESIRED_GAP_M:g} m, got "
+            f"{self.desired_gap_m!r}",
         )
         _require(
             self.first_follower_error_min_m >= 0,
             "DmpcParams.first_follower_error_min_m (d_m) must be >= 0",
         )
         _require(
-            self.first_follower_error_max_m > -self.first_follower_error_min_m,
-            "DmpcParams: first_follower_error_max_m must be > -first_follower_error_min_m",
+            self.first_follower_error_max_m >= 0,
+            "DmpcParams.first_follower_error_max_m must be >= 0 (zero spacing error, the "
+            f"equilibrium, must satisfy the bound), got {self.first_follower_error_max_m!r}",
         )
         _require(self.string_bound_floor_m >= 0, "DmpcParams.string_bound_floor_m must be >= 0")
         _require(self.time_headway_s >= 0, "DmpcParams.time_headway_s must be >= 0")

@@ -12,7 +12,6 @@ import argparse
 import signal
 import sys
 from collections.abc import Sequence
-from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -41,6 +40,14 @@ class _Parser(argparse.ArgumentParser):
     commands: argparse._SubParsersAction | None = None
     """The subcommands, on the top-level parser: `studies.cli` adds its own."""
 
+    def parse_known_args(self, args=None, namespace=None):  # type: ignore[override]
+        tokens = sys.argv[1:] if args is None else list(args)
+        for token in tokens:
+            # argparse (3.11) gives ``--gap=--`` the value [] instead of refusing it.
+            if token.startswith("-") and token.endswith("=--"):
+                self.error(f"argument {token[:-3]}: expected a value, got '--'")
+        return super().parse_known_args(tokens, namespace)
+
     def error(self, message: str) -> None:  # type: ignore[override]
         if self.raise_errors:
             raise InputError(message)
@@ -52,6 +59,26 @@ def _positive_int(text: str) -> int:
     if value < 1:
         raise argparse.ArgumentTypeError(f"must be >= 1, got {value}")
     return value
+
+
+MAX_TRUCKS = 100
+"""Most trucks in one platoon: each builds its own solver and the serial DMPC loop grows with
+them (the longest platoon studied is 25 trucks, benchmarks/run_benchmarks.py)."""
+
+
+def _truck_count(text: str) -> int:
+    value = _positive_int(text)
+    if value > MAX_TRUCKS:
+        raise argparse.ArgumentTypeError(f"must be <= {MAX_TRUCKS}, got {value}")
+    return value
+
+
+def output_folder(text: str) -> str:
+    """An --out value: any path but the empty one (which would write into the current folder
+    unasked)."""
+    if not text.strip():
+        raise argparse.ArgumentTypeError("is empty; give an output folder")
+    return text
 
 
 def add_scenario_arguments(parser: argparse.ArgumentParser, *, with_gap: bool = True) -> None:
@@ -83,7 +110,7 @@ def add_scenario_arguments(parser: argparse.ArgumentParser, *, with_gap: bool = 
         )
     parser.add_argument(
         "--trucks",
-        type=_positive_int,
+        type=_truck_count,
         default=defaults.n_trucks,
         help="number of trucks (leader + followers)",
     )
@@ -352,41 +379,33 @@ def _gui_view(args: argparse.Namespace) -> GuiParams:
 
 
 def controllers_from_args(args: argparse.Namespace) -> PlatoonParams:
-    gap = getattr(args, "gap", DmpcParams().desired_gap_m)
-    if not gap >= 0:
-        raise InputError(f"--gap must be >= 0 m, got {gap:g}")
-    if not args.tau > 0:
-        raise InputError(f"--tau must be > 0 s, got {args.tau:g}")
-    base = PlatoonParams()
-    period = base.dmpc.sample_time_s
-    if not abs(args.v2v_delay / period - round(args.v2v_delay / period)) < 1e-9:
-        raise InputError(
-            f"--v2v-delay must be a whole multiple of the control period ({period:g} s), "
-            f"got {args.v2v_delay:g}"
-        )
-    vehicle = dict(tau_s=args.tau)
+    """The controllers' parameters of the options: the dedicated options (``--tau``, ``--gap``,
+    ...) first, then ``--param``, applied at once, so that the dataclasses check the final
+    values (``--gap 0.3 --param safety.min_gap_m=0.2`` is a valid pair)."""
+    options: list[tuple[str, str, Any]] = [("--tau", "vehicle.tau_s", args.tau)]
     shipped = SCENARIOS.get(getattr(args, "scenario", None) or "")
     if shipped is not None:
-        vehicle.update(shipped.vehicle_overrides)
+        options += [
+            ("--scenario", f"vehicle.{name}", v) for name, v in shipped.vehicle_overrides.items()
+        ]
     if getattr(args, "max_power", None) is not None:
-        if not args.max_power > 0:
-            raise InputError(f"--max-power must be > 0 kW, got {args.max_power:g}")
-        vehicle["max_power_kw"] = args.max_power
-    params = _checked(
-        replace,
-        base,
-        vehicle=_checked(replace, base.vehicle, **vehicle),
-        eco=replace(base.eco, grade_preview=not getattr(args, "no_grade_preview", False)),
-        dmpc=replace(
-            base.dmpc, desired_gap_m=gap, use_hdv_preview=not getattr(args, "no_hdv_preview", False)
-        ),
-        solver_faults=_checked(SolverFaultParams, failure_rate=args.solver_fault_rate),
-        v2v=_checked(V2VParams, delay_s=args.v2v_delay, loss=args.v2v_loss),
-        noise=_checked(
-            SensorNoiseParams, gap_std_m=args.gap_noise_std, speed_std_mps=args.speed_noise_std
-        ),
-    )
-    return apply_assignments(params, getattr(args, "param", None) or ())
+        options.append(("--max-power", "vehicle.max_power_kw", args.max_power))
+    if hasattr(args, "gap"):
+        options.append(("--gap", "dmpc.desired_gap_m", args.gap))
+    options += [
+        ("--no-grade-preview", "eco.grade_preview", not getattr(args, "no_grade_preview", False)),
+        ("--no-hdv-preview", "dmpc.use_hdv_preview", not getattr(args, "no_hdv_preview", False)),
+        ("--solver-fault-rate", "solver_faults.failure_rate", args.solver_fault_rate),
+        ("--v2v-delay", "v2v.delay_s", args.v2v_delay),
+        ("--v2v-loss", "v2v.loss", args.v2v_loss),
+        ("--gap-noise-std", "noise.gap_std_m", args.gap_noise_std),
+        ("--speed-noise-std", "noise.speed_std_mps", args.speed_noise_std),
+    ]
+    params = getattr(args, "param", None) or ()
+    given = {path for path, _ in params}
+    labels = {path: option for option, path, _ in options if path not in given}
+    assignments = [(path, value) for _, path, value in options]
+    return apply_assignments(PlatoonParams(), [*assignments, *params], labels)
 
 
 def _checked(build, *args, **kwargs):
@@ -413,6 +432,16 @@ def _print_summary(summary: dict, out_dir: Path) -> None:
     print(f"wrote {', '.join(str(out_dir / name) for name in OUTPUTS)}")
 
 
+def after_cycle_notice(summary: dict) -> str:
+    """One line: what the HDV did after the drive cycle ended (``--duration`` beyond it)."""
+    speed = summary["cycle_final_speed_mps"]
+    held = "stood still" if speed == 0 else f"drove on at the cycle's last speed, {speed:g} m/s,"
+    return (
+        f"notice: the drive cycle ends at {summary['cycle_duration_s']:g} s; the HDV {held} "
+        f"for the remaining {summary['after_cycle_s']:g} s"
+    )
+
+
 def cmd_run(args: argparse.Namespace) -> int:
     scenario = scenario_from_args(args, args.strategy)
     with interrupts.handling_signals():
@@ -432,6 +461,8 @@ def cmd_run(args: argparse.Namespace) -> int:
             f"{outcome.summary['duration_s']:.1f} s (truncated)",
             file=sys.stderr,
         )
+    if outcome.summary["after_cycle_s"] > 0:
+        print(after_cycle_notice(outcome.summary), file=sys.stderr)
     _print_summary(outcome.summary, outcome.out_dir)
     return 0
 
@@ -516,7 +547,7 @@ def build_parser() -> argparse.ArgumentParser:
         "every truck; idm: IDM drivers; sumo, acc, cacc: SUMO drives the trucks with its "
         "Krauss, ACC or CACC car-following model",
     )
-    run.add_argument("--out", default="runs/us06-eco", help="output folder")
+    run.add_argument("--out", type=output_folder, default="runs/us06-eco", help="output folder")
     add_scenario_arguments(run)
     run.set_defaults(handler=cmd_run)
 
@@ -528,7 +559,9 @@ def build_parser() -> argparse.ArgumentParser:
         "Rerunning resumes: finished cases are skipped",
     )
     sweep.add_argument("spec", metavar="SPEC.toml", help="the sweep spec (docs/sweeps.md)")
-    sweep.add_argument("--out", required=True, help="output folder of the sweep")
+    sweep.add_argument(
+        "--out", type=output_folder, required=True, help="output folder of the sweep"
+    )
     sweep.add_argument(
         "--retry-failed", action="store_true", help="rerun the cases that failed last time"
     )

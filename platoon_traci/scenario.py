@@ -8,6 +8,15 @@ from dataclasses import dataclass, field
 from platoon_traci.lanes import LaneChangeParams
 from sumo_scenarios import paths
 
+MIN_STEP_LENGTH_S = 1e-3
+"""SUMO counts time in milliseconds: the shortest step, and the unit of every step [s]."""
+MAX_STEP_LENGTH_S = 60.0
+"""Longest SUMO step [s]: the control period (1 s) must be a whole number of steps anyway."""
+MAX_LEADER_GAP_M = 10_000.0
+"""Largest initial gap of the leader to the HDV [m] (the layout must also fit the route)."""
+MAX_SEED = 2**31 - 1
+"""SUMO's --seed is a C int; the controllers' streams take any non-negative integer."""
+
 SUMO_STRATEGY = "sumo"
 """Trucks driven by SUMO's own car-following model (no controllers)."""
 
@@ -157,11 +166,29 @@ class ScenarioParams:
             self.duration_s > 0 and math.isfinite(self.duration_s)
         ):
             raise ValueError(f"--duration must be > 0 s, got {self.duration_s:g}")
-        if not (self.step_length_s > 0 and math.isfinite(self.step_length_s)):
-            raise ValueError(f"--step-length must be > 0 s, got {self.step_length_s:g}")
-        if not (self.leader_initial_gap_m >= 0 and math.isfinite(self.leader_initial_gap_m)):
+        if not MIN_STEP_LENGTH_S <= self.step_length_s <= MAX_STEP_LENGTH_S:
             raise ValueError(
-                f"leader initial gap must be >= 0 m, got {self.leader_initial_gap_m:g}"
+                f"--step-length must be in [{MIN_STEP_LENGTH_S:g}, {MAX_STEP_LENGTH_S:g}] s "
+                f"(SUMO's time resolution; the control period is a whole number of steps), "
+                f"got {self.step_length_s:g}"
+            )
+        milliseconds = self.step_length_s / MIN_STEP_LENGTH_S
+        if abs(milliseconds - round(milliseconds)) > 1e-6:
+            raise ValueError(
+                f"--step-length must be a whole number of milliseconds (SUMO's time "
+                f"resolution), got {self.step_length_s:g}"
+            )
+        if self.duration_s is not None and self.duration_s < self.step_length_s:
+            raise ValueError(
+                f"--duration {self.duration_s:g} s is shorter than one step "
+                f"(--step-length {self.step_length_s:g} s)"
+            )
+        if not 0 <= self.seed <= MAX_SEED:
+            raise ValueError(f"--seed must be in [0, {MAX_SEED}] (SUMO's range), got {self.seed}")
+        if not 0 <= self.leader_initial_gap_m <= MAX_LEADER_GAP_M:
+            raise ValueError(
+                f"--leader-gap must be in [0, {MAX_LEADER_GAP_M:g}] m, "
+                f"got {self.leader_initial_gap_m:g}"
             )
         if not self.route_edges and not (self.route_from and self.route_to):
             raise ValueError("the route needs its edges, or a first and a last edge")
@@ -169,6 +196,12 @@ class ScenarioParams:
             raise ValueError(f"--lane must be >= 0, got {self.platoon_lane}")
         if not (self.begin_s >= 0 and math.isfinite(self.begin_s)):
             raise ValueError(f"the begin time must be >= 0 s, got {self.begin_s:g}")
+        steps = self.begin_s / self.step_length_s
+        if abs(steps - round(steps)) > 1e-6:
+            raise ValueError(
+                f"the begin time ({self.begin_s:g} s) must be a whole number of steps "
+                f"(--step-length {self.step_length_s:g} s)"
+            )
         if not self.gui and (
             self.gui_view.screenshot_every_s is not None or self.gui_view.delay_ms is not None
         ):

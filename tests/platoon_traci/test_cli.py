@@ -61,9 +61,42 @@ def bad_inputs(tmp: Path) -> dict[str, list[str]]:
         "v2v loss of one": ["--v2v-loss", "1"],
         "negative noise": ["--gap-noise-std", "-0.1"],
         "negative gap": ["--gap", "-1"],
+        "zero gap": ["--gap", "0"],
+        "gap below the safety floor": ["--gap", "0.3"],
+        "NaN gap": ["--gap", "nan"],
+        "infinite tau": ["--tau", "inf"],
+        "input limits in the wrong order": ["--param", "dmpc.limits.u_min_mps2=5"],
+        "acceleration bounds outside the input bounds": ["--param", "eco.limits.a_max_mps2=9"],
         "zero duration": ["--duration", "0"],
+        "duration shorter than a step": ["--duration", "0.01"],
+        "step below SUMO's resolution": ["--step-length", "0.0001"],
+        "step between milliseconds": ["--step-length", "0.1005"],
+        "negative seed": ["--seed", "-1"],
+        "seed beyond SUMO's int": ["--seed", str(2**31)],
+        "NaN leader gap": ["--leader-gap", "nan"],
         "solver fault rate above 1": ["--solver-fault-rate", "1.5"],
         "unknown strategy": ["--strategy", "cruise"],
+        "too many trucks": ["--trucks", "1000000"],
+        "tau too small for the discretisation": ["--tau", "1e-60"],
+        "tau too large for the Riccati equation": ["--tau", "1e26"],
+        "leader gap that overflows": ["--leader-gap", "1e308"],
+        "noise that overflows": ["--speed-noise-std", "1e308"],
+        "an hour-old plan": ["--v2v-delay", "7200"],
+        "a double dash as the value": ["--gap=--"],
+        "begin between steps": [
+            "--sumocfg",
+            _write(
+                tmp / "begin.sumocfg",
+                f'<configuration><input><net-file value="{HIGHWAY}"/></input>'
+                '<time><begin value="0.25"/></time></configuration>',
+            ),
+            "--route-edges",
+            "e0",
+        ],
+        "huge gap": ["--gap", "1e308"],
+        "cycle in km/h": ["--cycle", _write(tmp / "kmh.csv", "time_s,speed_mps\n0,0\n1,130\n")],
+        "empty cycle name": ["--cycle", ""],
+        "cycle is a folder": ["--cycle", str(tmp)],
     }
 
 
@@ -71,10 +104,10 @@ def bad_inputs(tmp: Path) -> dict[str, list[str]]:
 def test_bad_input_one_line_nonzero_exit_no_output(tmp_path, capsys, case):
     out = tmp_path / "out"
     args = bad_inputs(tmp_path)[case]
-    with pytest.raises(SystemExit) if case == "unknown strategy" else _no_exit() as raised:
+    try:
         code = main(["run", "--quiet", "--out", str(out), *args])
-    if raised is not None and hasattr(raised, "value"):
-        code = raised.value.code
+    except SystemExit as exc:  # argparse's own usage errors
+        code = exc.code
     captured = capsys.readouterr()
     assert code != 0
     lines = captured.err.strip().splitlines()
@@ -82,14 +115,6 @@ def test_bad_input_one_line_nonzero_exit_no_output(tmp_path, capsys, case):
     assert "error" in lines[0] and "Traceback" not in captured.err
     assert not (out / "trajectories.csv").exists()
     assert not (out / "summary.json").exists()
-
-
-class _no_exit:
-    def __enter__(self):
-        return None
-
-    def __exit__(self, *exc):
-        return False
 
 
 def test_unwritable_output_folder(tmp_path, capsys):
