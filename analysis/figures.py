@@ -7,19 +7,19 @@ here needs a display, touches the global backend, or leaks open figures.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from os import PathLike
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from analysis import paper, signals
+from analysis import paper, signals, strategies
 from analysis.runs import Run, load_runs
 
-STRATEGY_COLORS = {"eco": "tab:green", "dmpc": "tab:blue", "idm": "tab:red"}
 FOLLOWER_COLORS = ("tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown")
 DPI = 120
 SWEEP_COLUMNS = ("desired_gap_m", "total_fuel_l")
@@ -45,7 +45,7 @@ def _save(fig: Figure, path: str | PathLike[str]) -> Path:
 
 
 def _color(key: str, i: int) -> str:
-    return STRATEGY_COLORS.get(key, FOLLOWER_COLORS[i % len(FOLLOWER_COLORS)])
+    return strategies.color(key, i)
 
 
 def plot_leader_comparison(
@@ -66,7 +66,7 @@ def plot_leader_comparison(
                     hdv["time_s"], hdv["speed_mps"], color="0.55", lw=0.8, ls="--", label="HDV"
                 )
         leader = frame[frame["index"] == 0].sort_values("time_s")
-        style = {"color": _color(key, i), "lw": 1.0, "label": paper.strategy_label(key)}
+        style = {"color": _color(key, i), "lw": 1.0, "label": strategies.label(key)}
         ax_v.plot(leader["time_s"], leader["speed_mps"], **style)
         ax_a.plot(leader["time_s"], leader["accel_mps2"], **style)
         ax_d.plot(leader["time_s"], leader["gap_m"], **style)
@@ -136,7 +136,7 @@ def plot_cumulative_fuel(
             fuel.to_numpy(),
             color=_color(key, i),
             lw=1.2,
-            label=paper.strategy_label(key),
+            label=strategies.label(key),
         )
     ax.set_xlabel("time [s]")
     ax.set_ylabel("platoon fuel [L]")
@@ -195,7 +195,7 @@ def plot_sensitivity(frame: pd.DataFrame, path: str | PathLike[str]) -> Path:
                 group["total_fuel_l"],
                 marker="o",
                 color=_color(str(key), i),
-                label=paper.strategy_label(str(key)) or None,
+                label=strategies.label(str(key)) or None,
             )
         ax.set_xlabel(str(name))
         ax.set_ylabel("platoon fuel [L]")
@@ -224,7 +224,7 @@ def plot_sweep_axis(
         stats = group.groupby(parameter)[metric].agg(["mean", "min", "max"]).sort_index()
         x = pd.to_numeric(stats.index.to_series())
         color = _color(str(key), i)
-        label = paper.strategy_label(str(key)) if split == "strategy" else str(key)
+        label = strategies.label(str(key)) if split == "strategy" else str(key)
         ax.plot(x, stats["mean"], marker="o", color=color, label=label or None)
         if (stats["max"] > stats["min"]).any():
             ax.fill_between(x, stats["min"], stats["max"], color=color, alpha=0.15, lw=0)
@@ -233,4 +233,106 @@ def plot_sweep_axis(
     ax.set_title(f"{metric} against {parameter} (mean, min-max over the other parameters)")
     if split is not None:
         ax.legend(fontsize="small", title=split)
+    return _save(fig, path)
+
+
+def elevation_m(vehicle: pd.DataFrame) -> pd.Series:
+    """Elevation along a vehicle's trajectory relative to its first position [m]: the grade
+    (rise over run) integrated over ``pos_m`` by the trapezoidal rule, indexed by ``pos_m``."""
+    path = vehicle.sort_values("time_s")[["pos_m", "grade"]].drop_duplicates("pos_m")
+    pos = path["pos_m"].to_numpy(dtype=float)
+    grade = path["grade"].to_numpy(dtype=float)
+    rise = np.concatenate([[0.0], np.cumsum(0.5 * (grade[1:] + grade[:-1]) * np.diff(pos))])
+    return pd.Series(rise, index=pd.Index(pos, name="pos_m"), name="elevation_m")
+
+
+def plot_route_profile(
+    runs: Mapping[str, Run | str | PathLike[str]],
+    path: str | PathLike[str],
+    title: str = "Along the route",
+    label: Callable[[str], str] = strategies.label,
+) -> Path:
+    """Against the leader's position along the route [km]: the elevation (when the road has a
+    grade), the HDV's and each run's leader speed, the leader's gap and the followers' mean gap,
+    one line per run (keyed by strategy or study variant)."""
+    loaded = load_runs(runs)
+    if not loaded:
+        raise ValueError("the route figure needs at least one run")
+    first_run = next(iter(loaded.values()))
+    first = first_run.trajectories
+    leader0 = first[first["index"] == 0]
+    road = first_run.summary.get("road") or {}
+    climbs = road.get("elevation_gain_m") or 0.0
+    hilly = "grade" in first and (climbs > 0 or bool((leader0["grade"].abs() > 0).any()))
+    fig, axes = _figure(4 if hilly else 3)
+    if hilly:
+        ax_z, ax_v, ax_g, ax_f = axes
+        z = elevation_m(leader0)
+        ax_z.plot(z.index / 1000.0, z.to_numpy(), color="0.3", lw=1.2)
+        ax_z.set_ylabel("elevation [m]")
+    else:
+        ax_v, ax_g, ax_f = axes
+    hdv = first[first["index"] == -1].sort_values("time_s")
+    ax_v.plot(hdv["pos_m"] / 1000.0, hdv["speed_mps"], color="0.55", lw=0.8, ls="--", label="HDV")
+    for i, (key, run) in enumerate(loaded.items()):
+        frame = run.trajectories
+        leader = frame[frame["index"] == 0].sort_values("time_s")
+        style = {
+            "color": _color(key, i),
+            "ls": strategies.linestyle(key),
+            "lw": 1.0,
+            "label": label(key),
+        }
+        km = leader["pos_m"].to_numpy(dtype=float) / 1000.0
+        ax_v.plot(km, leader["speed_mps"], **style)
+        ax_g.plot(km, leader["gap_m"], **style)
+        followers = frame[frame["index"] >= 1]
+        if len(followers):
+            mean_gap = followers.groupby("time_s")["gap_m"].mean()
+            at = leader.set_index("time_s")["pos_m"].reindex(mean_gap.index) / 1000.0
+            ax_f.plot(at.to_numpy(), mean_gap.to_numpy(), **style)
+    ax_v.set_ylabel("speed [m/s]")
+    ax_g.set_ylabel("leader's gap [m]")
+    ax_f.set_ylabel("followers' mean gap [m]")
+    ax_f.set_xlabel("leader's position along the route [km]")
+    fig.suptitle(title)
+    fig.legend(
+        *ax_v.get_legend_handles_labels(), loc="outside lower center", ncol=4, fontsize="small"
+    )
+    return _save(fig, path)
+
+
+def plot_fuel_per_distance(
+    summary: pd.DataFrame,
+    path: str | PathLike[str],
+    title: str = "Fuel per 100 km",
+    label: Callable[[str], str] = strategies.label,
+) -> Path:
+    """Bars of the platoon's litres and the trucks' mean fuel per 100 km by study variant, with
+    whiskers from the minimum to the maximum over the seeds (columns of
+    ``analysis.study_report.summary_table``)."""
+    if summary.empty:
+        raise ValueError("the fuel figure needs at least one strategy")
+    fig = Figure(figsize=(8.0, 4.2), layout="constrained")
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(1, 2, squeeze=False)[0]
+    names = list(summary["variant"])
+    x = np.arange(len(names))
+    colors = [_color(str(v), i) for i, v in enumerate(names)]
+    for ax, metric, unit in (
+        (axes[0], "fuel_total_l", "platoon fuel [L]"),
+        (axes[1], "fuel_l_per_100km", "mean truck fuel [L/100 km]"),
+    ):
+        mean = summary[metric].to_numpy(dtype=float)
+        low = mean - summary[f"{metric}_min"].to_numpy(dtype=float)
+        high = summary[f"{metric}_max"].to_numpy(dtype=float) - mean
+        ax.bar(x, mean, color=colors, yerr=np.vstack([low, high]), capsize=3)
+        ax.set_xticks(x, [label(str(v)) for v in names], rotation=30, ha="right", fontsize="small")
+        ax.set_ylabel(unit)
+        finite = mean[np.isfinite(mean)]
+        if finite.size:  # a zoom on the differences: the bars start near the smallest value
+            top = float(np.nanmax(mean + high))
+            ax.set_ylim(0.9 * float(finite.min()), top + 0.02 * top)
+        ax.grid(True, axis="y", alpha=0.3)
+    fig.suptitle(title)
     return _save(fig, path)

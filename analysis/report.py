@@ -30,7 +30,8 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from analysis import figures, paper, tables
+from analysis import figures, paper, strategies, tables
+from analysis.findings import Finding, as_records, render
 from analysis.runs import Run, load_runs
 from outputs.names import COMPARISON, FIGURES_DIR, REPORT
 from outputs.writing import jsonable, write_json_atomic, write_text_atomic
@@ -64,6 +65,7 @@ _HEADERS = {
     "wall_time_s": "Wall time [s]",
     "desired_gap_m": "d_s [m]",
     "total_fuel_l": "Platoon fuel [L]",
+    **{f"vs_{b}_pct": f"vs {paper.strategy_label(b)} [%]" for b in tables.SAVINGS_BASELINES},
 }
 _FORMATS = {
     "diff_l": "{:+.2f}",
@@ -77,6 +79,7 @@ _FORMATS = {
     "constraint_violation_max_m": "{:.3g}",
     "hdv_tracking_rms_mps": "{:.3g}",
     "wall_time_s": "{:.1f}",
+    **{f"vs_{b}_pct": "{:+.2f}" for b in tables.SAVINGS_BASELINES},
 }
 
 
@@ -84,7 +87,7 @@ def _display(frame: pd.DataFrame) -> pd.DataFrame:
     """Paper names for the key columns."""
     shown = frame.copy()
     if "strategy" in shown:
-        shown["strategy"] = shown["strategy"].map(paper.strategy_label)
+        shown["strategy"] = shown["strategy"].map(strategies.label)
     if "truck" in shown:
         shown["truck"] = shown["truck"].map(paper.truck_label)
     if "comparison" in shown:
@@ -104,7 +107,7 @@ def _records(frame: pd.DataFrame) -> list[dict[str, Any]]:
 
 
 def _where(row: Mapping[str, Any]) -> str:
-    parts = [paper.strategy_label(row["strategy"])] if "strategy" in row else []
+    parts = [strategies.label(row["strategy"])] if "strategy" in row else []
     if "truck" in row:
         parts.append(paper.truck_label(row["truck"]))
     return " ".join(parts)
@@ -155,7 +158,7 @@ def _flags(
 def _run_problems(runs: Mapping[str, Run]) -> list[str]:
     problems = []
     for key, run in runs.items():
-        name = paper.strategy_label(key)
+        name = strategies.label(key)
         if run.summary.get("truncated") is True:
             problems.append(f"{name}: the route ended before the cycle did (truncated run)")
         duration = run.metric("duration_s")
@@ -182,7 +185,7 @@ def _run_problems(runs: Mapping[str, Run]) -> list[str]:
             )
     missing = [s for s in paper.STRATEGIES if s not in runs]
     if missing:
-        problems.append("no run for " + ", ".join(paper.strategy_label(s) for s in missing))
+        problems.append("no run for " + ", ".join(strategies.label(s) for s in missing))
     return problems
 
 
@@ -242,6 +245,49 @@ def _claims(runs: Mapping[str, Run], sweep: pd.DataFrame | None) -> list[dict[st
     return claims
 
 
+def _sumo_driven(run: Run) -> bool:
+    """True when SUMO drove the run's trucks: they record no control input (``u_mps2``)."""
+    frame = run.trajectories
+    trucks = frame.loc[frame["index"] >= 0]
+    return "u_mps2" in trucks and bool(len(trucks)) and bool(trucks["u_mps2"].isna().all())
+
+
+def beyond_paper_findings(runs: Mapping[str, Run]) -> list[Finding]:
+    """What the strategies beyond the paper's three show, as data (``analysis.findings``):
+    each one's total fuel and savings against DMPC, IDM and Eco-DMPC, its gap, whether SUMO
+    drove it and whether its followers' L-inf norms decrease along the platoon."""
+    fuel = {k: r.fuel_l[paper.TOTAL] for k, r in runs.items()}
+
+    def saving(key: str, baseline: str) -> float:
+        return tables.improvement_pct(fuel[key], fuel[baseline], fuel[baseline])
+
+    found = []
+    for key in strategies.beyond_paper(runs):
+        run = runs[key]
+        subject = strategies.label(key)
+        values = {"strategy": key, "total_l": fuel[key], "avg_gap_m": run.avg_gap_m}
+        found.append(Finding("beyond.fuel", values, "beyond", subject))
+        baselines = ("dmpc", "idm", "eco")
+        if all(b in fuel for b in baselines):
+            values = {f"vs_{b}_pct": saving(key, b) for b in baselines}
+            found.append(Finding("beyond.savings", values, "beyond", subject))
+        if _sumo_driven(run):
+            found.append(Finding("beyond.sumo_driven", {}, "beyond", subject))
+        linf = list(run.linf_spacing_error_m.values())
+        if len(linf) > 1:
+            decreasing = all(a > b for a, b in zip(linf, linf[1:], strict=False))
+            text = " / ".join(f"{v:.2f}" for v in linf) + " m"
+            found.append(
+                Finding(
+                    "beyond.linf_decreasing" if decreasing else "beyond.linf_not_decreasing",
+                    {"linf": text},
+                    "beyond",
+                    subject,
+                )
+            )
+    return found
+
+
 def build_report(
     run_dirs_by_strategy: Mapping[str, str | PathLike[str] | Run],
     out_dir: str | PathLike[str],
@@ -298,6 +344,7 @@ def build_report(
 
     fuel = tables.fuel_table(runs)
     improvement = tables.improvement_table(runs)
+    savings = tables.savings_table(runs)
     gap = tables.gap_table(runs)
     linf = tables.linf_table(runs)
     health = tables.run_table(runs)
@@ -324,12 +371,14 @@ def build_report(
     flags = _flags(fuel, improvement, gap, linf, rel_threshold_pct, improvement_threshold_pp)
     problems = _run_problems(runs)
     claims = _claims(runs, sweep)
+    beyond = beyond_paper_findings(runs)
 
     text = _markdown(
         title,
         health,
         fuel,
         improvement,
+        savings,
         gap,
         linf,
         sweep,
@@ -338,6 +387,7 @@ def build_report(
         flags,
         problems,
         claims,
+        beyond,
         notes,
         rel_threshold_pct,
         improvement_threshold_pp,
@@ -352,9 +402,14 @@ def build_report(
         "tables": {
             "fuel_l": _records(fuel),
             "improvement_pct": _records(improvement),
+            "savings_pct": _records(savings),
             "avg_gap_m": _records(gap),
             "linf_spacing_error_m": _records(linf),
             "fuel_vs_desired_gap": _records(sweep) if sweep is not None else None,
+        },
+        "savings_convention": {
+            "formula": "(fuel_baseline - fuel_strategy) / fuel_baseline * 100",
+            "baselines": list(tables.SAVINGS_BASELINES),
         },
         "improvement_convention": {
             "formula": "(fuel_b - fuel_a) / fuel_relative_to * 100",
@@ -370,6 +425,7 @@ def build_report(
         "flags": flags,
         "run_problems": problems,
         "claims": claims,
+        "beyond_paper": as_records(beyond),
         "figures": figs,
         "notes": notes,
     }
@@ -382,6 +438,7 @@ def _markdown(
     health: pd.DataFrame,
     fuel: pd.DataFrame,
     improvement: pd.DataFrame,
+    savings: pd.DataFrame,
     gap: pd.DataFrame,
     linf: pd.DataFrame,
     sweep: pd.DataFrame | None,
@@ -390,6 +447,7 @@ def _markdown(
     flags: list[str],
     problems: list[str],
     claims: list[dict[str, Any]],
+    beyond: list[Finding],
     notes: str,
     rel_threshold_pct: float,
     improvement_threshold_pp: float,
@@ -412,6 +470,16 @@ def _markdown(
         "Table III (within 0.05 pp).\n",
         _md(improvement),
     ]
+    extra = strategies.beyond_paper(savings["strategy"]) if len(savings) else []
+    if extra:
+        out += [
+            "## Savings of every strategy against DMPC and IDM\n",
+            "Table IV-style: the saving of a strategy against a baseline is (fuel_baseline - "
+            "fuel_strategy) / fuel_baseline x 100, positive when the strategy burns less; the "
+            "paper has numbers for Eco-DMPC only (Table IV above). Strategies beyond the "
+            "paper: " + ", ".join(f"{strategies.label(s)} (`{s}`)" for s in extra) + ".\n",
+            _md(savings),
+        ]
     out += [
         "## Table V: platoon average gap\n",
         "Mean over time and over all trucks, the leader's gap to the HDV included.\n",
@@ -446,6 +514,8 @@ def _markdown(
     out.append("\n### Run problems\n")
     out.append("".join(f"- {p}\n" for p in problems) if problems else "- none\n")
 
+    if beyond:
+        out += ["\n## Strategies beyond the paper\n", render(beyond)]
     out += [
         "\n## Notes\n",
         NOTES_BEGIN + "\n",

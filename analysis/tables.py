@@ -22,7 +22,7 @@ from os import PathLike
 import numpy as np
 import pandas as pd
 
-from analysis import paper
+from analysis import paper, strategies
 from analysis.runs import Run, RunFormatError, load_run, load_runs
 
 __all__ = [
@@ -34,6 +34,7 @@ __all__ = [
     "improvement_from_fuel",
     "fuel_table",
     "improvement_table",
+    "savings_table",
     "gap_table",
     "linf_table",
     "run_table",
@@ -54,12 +55,6 @@ def improvement_pct(fuel_a: float, fuel_b: float, fuel_ref: float) -> float:
     if not fuel_ref:
         return math.nan
     return (fuel_b - fuel_a) / fuel_ref * 100.0
-
-
-def _strategy_order(keys: Iterable[str]) -> list[str]:
-    keys = list(keys)
-    known = [s for s in paper.STRATEGIES if s in keys]
-    return known + [k for k in keys if k not in known]
 
 
 def _truck_keys(keys: Iterable[str]) -> list[str]:
@@ -93,7 +88,7 @@ def fuel_table(runs: RunsLike) -> pd.DataFrame:
     """
     rows = []
     loaded = load_runs(runs)
-    for key in _strategy_order(loaded):
+    for key in strategies.ordered(loaded):
         fuel = loaded[key].fuel_l
         reference = paper.TABLE_III_FUEL_L.get(key, {})
         comparable = _same_platoon(fuel)
@@ -162,6 +157,40 @@ def improvement_table(runs: RunsLike) -> pd.DataFrame:
     return ours
 
 
+SAVINGS_BASELINES = ("dmpc", "idm")
+"""The strategies every other strategy's savings are measured against (Table IV-style)."""
+
+
+def savings_table(runs: RunsLike, baselines: Sequence[str] = SAVINGS_BASELINES) -> pd.DataFrame:
+    """Table IV-style savings of every strategy but the baselines against each baseline [%].
+
+    The saving of S against baseline B is ``(fuel_B - fuel_S) / fuel_B * 100`` (B's fuel the
+    denominator, as in Table IV's Eco-DMPC columns), positive when S burns less.
+
+    Returns
+    -------
+    DataFrame
+        Columns ``strategy, truck``, then ``vs_<baseline>_pct`` per baseline that ran (NaN for a
+        truck the baseline does not have); no rows when no baseline ran.
+    """
+    loaded = load_runs(runs)
+    present = [b for b in baselines if b in loaded]
+    columns = ["strategy", "truck", *(f"vs_{b}_pct" for b in present)]
+    rows = []
+    if present:
+        for key in strategies.ordered(loaded):
+            if key in baselines:
+                continue
+            fuel = loaded[key].fuel_l
+            for truck in _truck_keys(fuel):
+                row: dict[str, object] = {"strategy": key, "truck": truck}
+                for b in present:
+                    reference = loaded[b].fuel_l.get(truck, math.nan)
+                    row[f"vs_{b}_pct"] = improvement_pct(fuel[truck], reference, reference)
+                rows.append(row)
+    return pd.DataFrame(rows, columns=columns).astype({c: float for c in columns[2:]})
+
+
 def gap_table(runs: RunsLike) -> pd.DataFrame:
     """Table V: platoon average gap [m] (over time and over all trucks, leader included).
 
@@ -179,7 +208,7 @@ def gap_table(runs: RunsLike) -> pd.DataFrame:
             if _same_platoon(loaded[key].fuel_l)
             else math.nan,
         }
-        for key in _strategy_order(loaded)
+        for key in strategies.ordered(loaded)
     ]
     frame = pd.DataFrame(rows, columns=["strategy", "ours_m", "paper_m"])
     return _with_diffs(frame.astype({"ours_m": float, "paper_m": float}), "m")
@@ -196,7 +225,7 @@ def linf_table(runs: RunsLike) -> pd.DataFrame:
     """
     loaded = load_runs(runs)
     rows = []
-    for key in _strategy_order(loaded):
+    for key in strategies.ordered(loaded):
         for truck, value in loaded[key].linf_spacing_error_m.items():
             ref = (
                 paper.LINF_SPACING_ERROR_M.get(truck, math.nan)
@@ -231,7 +260,7 @@ def run_table(runs: RunsLike) -> pd.DataFrame:
     """
     loaded = load_runs(runs)
     rows = []
-    for key in _strategy_order(loaded):
+    for key in strategies.ordered(loaded):
         run = loaded[key]
         row: dict[str, object] = {"strategy": key, "world": run.world or "", "path": str(run.path)}
         row.update({m: run.metric(m) for m in RUN_METRICS})

@@ -33,10 +33,27 @@ SENSITIVITY_CSV = "sensitivity.csv"
 SAVINGS_CSV = "sensitivity_savings.csv"
 """Table IV savings per sensitivity setting."""
 SENSITIVITY_PNG = "sensitivity.png"
+STUDY_CSV = "study.csv"
+"""A scenario study's runs (`platoon motorway`, `platoon hills`): index and numbers, one row
+per run."""
+STUDY_SUMMARY_CSV = "study_summary.csv"
+"""A scenario study's means and ranges over the seeds, per cycle and strategy."""
+STUDY_SAVINGS_CSV = "study_savings.csv"
+"""A scenario study's savings against DMPC and IDM, per cycle, seed and strategy."""
+STUDY_JSON = "study.json"
+"""A scenario study's tables, findings and checks, machine-readable."""
 
 # Reports.
 REPORT = "report.md"
 COMPARISON = "comparison.json"
 FIGURES_DIR = "figures"
 RESULTS_MD = "results.md"
-"""The published report, ``docs/results.md``."""
+"""The published reproduction report, ``docs/results.md``."""
+PUBLISHED_FIGURES = {RESULTS_MD: FIGURES_DIR}
+"""Folder of a published report's figures, relative to the docs folder; any other report
+``<name>.md`` keeps its figures in ``figures/<name>/`` (``published_figures_dir``)."""
+
+
+def published_figures_dir(report_name: str) -> str:
+    """``results.md`` -> ``figures``, ``hills.md`` -> ``figures/hills``."""
+    return PUBLISHED_FIGURES.get(report_name, f"{FIGURES_DIR}/{report_name.removesuffix('.md')}")

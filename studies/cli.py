@@ -14,7 +14,6 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-from analysis.paper import STRATEGIES as PAPER_ORDER
 from outputs.names import (
     COMPARISON,
     FIG2_PNG,
@@ -22,6 +21,7 @@ from outputs.names import (
     SAVINGS_CSV,
     SENSITIVITY_CSV,
     SENSITIVITY_PNG,
+    STUDY_JSON,
     SUMMARY,
     SWEEP_CSV,
 )
@@ -30,7 +30,15 @@ from platoon_traci.cases import options_of
 from platoon_traci.cli import add_engine_arguments, add_scenario_arguments, add_subcommand
 from platoon_traci.cycle import InputError
 from platoon_traci.engine import Engine
-from studies.specs import DEFAULT_GAPS_M, parse_gaps
+from studies.specs import (
+    DEFAULT_GAPS_M,
+    SCENARIO_STUDIES,
+    default_strategies,
+    parse_cycles,
+    parse_gaps,
+    parse_seeds,
+    parse_strategies,
+)
 
 
 def _base(args: argparse.Namespace) -> dict[str, Any]:
@@ -58,8 +66,9 @@ def cmd_compare(args: argparse.Namespace) -> int:
     from studies import run as study_runs
 
     base, out = _base(args), Path(args.out)
+    strategies = parse_strategies(args.strategies, args.world)
     with _engine(args) as engine:
-        runs = study_runs.compare(base, out, engine, _echo(args))
+        runs = study_runs.compare(base, out, engine, _echo(args), strategies)
     _print_report(study_runs.write_report(runs, out))
     return 0
 
@@ -152,15 +161,9 @@ def _runs_by_strategy(folders: Sequence[str]) -> dict[str, Path]:
                     f"two runs of strategy {run.strategy!r}: {found[run.strategy]} and {candidate}"
                 )
             found[run.strategy] = candidate
-    return dict(
-        sorted(
-            found.items(),
-            key=lambda kv: (
-                PAPER_ORDER.index(kv[0]) if kv[0] in PAPER_ORDER else len(PAPER_ORDER),
-                kv[0],
-            ),
-        )
-    )
+    from analysis.strategies import ordered
+
+    return {key: found[key] for key in ordered(sorted(found))}
 
 
 def _table_file(name: str | None, option: str, columns: Sequence[str]) -> Path | None:
@@ -192,12 +195,23 @@ def _report_out(args: argparse.Namespace) -> Path:
 
 def cmd_report(args: argparse.Namespace) -> int:
     from analysis.figures import SENSITIVITY_COLUMNS, SWEEP_COLUMNS
+    from analysis.study_report import is_study, rebuild_study_report
     from analysis.sweep_report import SUMMARY_CSV, build_sweep_report
     from analysis.sweeps import SweepFormatError, is_sweep
     from studies import run as study_runs
 
     folder = Path(args.run_dirs[0])
     paper_inputs = args.sweep is not None or args.sensitivity is not None
+    if len(args.run_dirs) == 1 and is_study(folder) and not paper_inputs and not args.by:
+        out = _report_out(args)
+        try:
+            report = rebuild_study_report(folder, out)
+        except OSError as exc:
+            raise InputError(f"cannot write the report to {out}: {exc.strerror or exc}") from None
+        except ValueError as exc:
+            raise InputError(str(exc).splitlines()[0]) from None
+        print(f"wrote {report}, {out / STUDY_JSON} and {out / FIGURES_DIR}/")
+        return 0
     if (
         len(args.run_dirs) == 1
         and is_sweep(folder)
@@ -229,16 +243,66 @@ def cmd_report(args: argparse.Namespace) -> int:
     return 0
 
 
+def _command(args: argparse.Namespace) -> str:
+    """The command line as typed, for the stamp of a published report."""
+    return "platoon " + " ".join(shlex.quote(a) for a in args.argv)
+
+
 def cmd_reproduce(args: argparse.Namespace) -> int:
     from studies import run as study_runs
 
     base = _base(args)
-    command = "platoon " + " ".join(shlex.quote(a) for a in args.argv)
+    strategies = parse_strategies(args.strategies, args.world)
     with _engine(args) as engine:
         results = study_runs.reproduce(
-            base, Path(args.out), Path(args.docs), engine, command=command, echo=_echo(args)
+            base,
+            Path(args.out),
+            Path(args.docs),
+            engine,
+            command=_command(args),
+            echo=_echo(args),
+            strategies=strategies,
         )
     print(f"wrote {results} and {results.parent / FIGURES_DIR}/ (runs and report under {args.out})")
+    return 0
+
+
+def add_strategies_argument(parser: argparse.ArgumentParser, extra: str = "") -> None:
+    """``--strategies``: which strategies a study compares (default: every registered one)."""
+    parser.add_argument(
+        "--strategies",
+        default=None,
+        metavar="S1,S2,...",
+        help="comma-separated strategies to compare (default: "
+        + ",".join(default_strategies())
+        + "; on --world ideal without the SUMO-driven acc and cacc)"
+        + extra,
+    )
+
+
+def cmd_scenario_study(args: argparse.Namespace) -> int:
+    from studies import run as study_runs
+
+    study = SCENARIO_STUDIES[args.command]
+    base = _base(args)
+    strategies = parse_strategies(args.strategies, args.world)
+    cycles = parse_cycles(args.cycles) if args.cycles is not None else None
+    seeds = parse_seeds(args.seeds) if args.seeds is not None else None
+    docs = Path(args.docs) if args.docs else None
+    with _engine(args) as engine:
+        report = study_runs.scenario_study(
+            base,
+            study,
+            Path(args.out),
+            engine,
+            strategies=strategies,
+            cycles=cycles,
+            seeds=seeds,
+            docs_dir=docs,
+            command=_command(args),
+            echo=_echo(args),
+        )
+    print(f"wrote {report} (runs, tables and figures under {args.out})")
     return 0
 
 
@@ -248,7 +312,7 @@ def build_parser() -> argparse.ArgumentParser:
     commands = parser.commands
     assert commands is not None
 
-    def study(
+    def study_command(
         name: str, help_text: str, handler: Callable, out: str, with_gap: bool = True
     ) -> argparse.ArgumentParser:
         parser = add_subcommand(commands, name, help_text)
@@ -258,14 +322,16 @@ def build_parser() -> argparse.ArgumentParser:
         parser.set_defaults(handler=handler)
         return parser
 
-    study(
+    compare = study_command(
         "compare",
-        "run eco, dmpc and idm on one scenario into OUT/<strategy>/, then "
-        "OUT/report.md, OUT/comparison.json and OUT/figures/",
+        "run the strategies (default: all, the paper's eco, dmpc and idm and those beyond it) "
+        "on one scenario into OUT/<strategy>/, then OUT/report.md, OUT/comparison.json and "
+        "OUT/figures/",
         cmd_compare,
         "runs/compare",
     )
-    sweep = study(
+    add_strategies_argument(compare)
+    sweep = study_command(
         "sweep-gap",
         "Fig. 2: Eco-DMPC for each desired gap d_s; OUT/sweep.csv and OUT/fig2_fuel_vs_gap.png",
         cmd_sweep_gap,
@@ -277,7 +343,7 @@ def build_parser() -> argparse.ArgumentParser:
         default=",".join(f"{g:g}" for g in DEFAULT_GAPS_M),
         help="comma-separated desired gaps d_s [m]",
     )
-    study(
+    study_command(
         "sensitivity",
         "Table III totals and Table IV savings as tau, lambda_0, the "
         "leader's initial gap and the SUMO step move one at a time; "
@@ -286,7 +352,7 @@ def build_parser() -> argparse.ArgumentParser:
         cmd_sensitivity,
         "runs/sensitivity",
     )
-    repro = study(
+    repro = study_command(
         "reproduce",
         "compare + sweep-gap + sensitivity + report on one scenario, then "
         "DOCS/results.md and DOCS/figures/ (OUT: the runs and the report)",
@@ -294,6 +360,40 @@ def build_parser() -> argparse.ArgumentParser:
         "runs/paper",
     )
     repro.add_argument("--docs", default="docs", help="folder of results.md and figures/")
+    add_strategies_argument(repro)
+
+    for study in SCENARIO_STUDIES.values():
+        command = study_command(
+            study.name,
+            f"{study.title}: the strategies (and variants) on --scenario {study.scenario} for each "
+            "cycle and seed into OUT/<cycle>/seed<seed>/<strategy>/, then OUT/report.md, "
+            f"OUT/study*.csv, OUT/study.json, OUT/figures/, and DOCS/{study.name}.md",
+            cmd_scenario_study,
+            f"runs/{study.name}",
+        )
+        add_strategies_argument(command)
+        command.add_argument(
+            "--cycles",
+            default=None,
+            metavar="C1,C2,...",
+            help="drive cycles, shipped names or CSV files (default: "
+            + ",".join(study.cycles)
+            + "); replaces --cycle",
+        )
+        command.add_argument(
+            "--seeds",
+            default=None,
+            metavar="S1,S2,...",
+            help="SUMO seeds of the background traffic (default: "
+            + ",".join(str(s) for s in study.seeds)
+            + "); replaces --seed",
+        )
+        command.add_argument(
+            "--docs",
+            default="docs",
+            help=f"folder of the published {study.name}.md and figures/{study.name}/ ('' "
+            "publishes nothing)",
+        )
 
     report = add_subcommand(
         commands,
@@ -307,7 +407,8 @@ def build_parser() -> argparse.ArgumentParser:
         nargs="+",
         metavar="RUN_DIR",
         help="run folders (recognised by the strategy in their summary.json), a folder "
-        "written by `platoon compare`, or a sweep's folder (with results.parquet)",
+        "written by `platoon compare`, a sweep's folder (with results.parquet), or a scenario "
+        "study's folder (`platoon motorway`, `platoon hills`: with study.csv)",
     )
     report.add_argument(
         "--out", default=None, help="output folder of the report (default: RUN_DIR/report)"

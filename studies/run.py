@@ -18,6 +18,7 @@ import pandas as pd
 
 from analysis.explanations import differences_notes
 from analysis.report import build_report
+from analysis.study_report import StudyReportSpec, build_study_report
 from outputs.names import RESULTS_CSV, RUN_LOG, SAVINGS_CSV, SENSITIVITY_CSV, SWEEP_CSV
 from outputs.writing import write_csv_atomic
 from platoon_traci.cases import Case
@@ -25,12 +26,15 @@ from platoon_traci.cycle import InputError
 from platoon_traci.engine import CasesFailed, Engine, OnResult
 from studies.publish import publish_report
 from studies.specs import (
-    COMPARE_STRATEGIES,
     DEFAULT_GAPS_M,
     OPEN_PARAMETERS,
     OpenParameter,
+    ScenarioStudy,
+    check_strategies,
     compare_cases,
+    default_strategies,
     grid_notes,
+    scenario_study_cases,
     sensitivity_cases,
     sweep_gap_cases,
 )
@@ -94,13 +98,25 @@ def run_cases(
 
 
 def compare(
-    base: Options, out_dir: Path, engine: Engine, echo: Echo | None = print
+    base: Options,
+    out_dir: Path,
+    engine: Engine,
+    echo: Echo | None = print,
+    strategies: Sequence[str] | None = None,
 ) -> dict[str, Path]:
-    """eco, dmpc and idm on the same scenario into ``out_dir/<strategy>/``; run folders by
-    strategy."""
-    cases = compare_cases(base)
+    """``strategies`` (default: ``default_strategies`` of the base's world) on the same
+    scenario into ``out_dir/<strategy>/``; run folders by strategy."""
+    chosen = _strategies(base, strategies)
+    cases = compare_cases(base, strategies=chosen)
     run_cases(engine, cases, out_dir, echo)
-    return {s: out_dir / c.folder for s, c in zip(COMPARE_STRATEGIES, cases, strict=True)}
+    return {s: out_dir / c.folder for s, c in zip(chosen, cases, strict=True)}
+
+
+def _strategies(base: Options, strategies: Sequence[str] | None) -> tuple[str, ...]:
+    world = base.get("world", "sumo")
+    if strategies is None:
+        return default_strategies(world)
+    return check_strategies(strategies, world)
 
 
 def sweep_gap(
@@ -164,20 +180,20 @@ def reproduce(
     engine: Engine,
     command: str = "platoon reproduce",
     echo: Echo | None = print,
+    strategies: Sequence[str] | None = None,
 ) -> Path:
     """Everything the paper's Section IV needs, then ``docs_dir/results.md``.
 
-    Runs the compare, sweep-gap (``DEFAULT_GAPS_M``) and sensitivity cases into
-    ``out_dir/{compare,sweep-gap,sensitivity}/`` on one engine, builds the report in
-    ``out_dir/report/`` and publishes it with ``publish_report``.
+    Runs the compare cases of ``strategies`` (default: every registered strategy, the paper's
+    three and those beyond it), the sweep-gap (``DEFAULT_GAPS_M``) and the sensitivity cases
+    (the paper's three strategies) into ``out_dir/{compare,sweep-gap,sensitivity}/`` on one
+    engine, builds the report in ``out_dir/report/`` and publishes it with ``publish_report``.
     """
-    try:
-        docs_dir.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise InputError(f"cannot write to docs folder {docs_dir}: {exc.strerror or exc}") from None
+    chosen = _strategies(base, strategies)
+    _docs_folder(docs_dir)
     # Every case is checked before the first runs; the cluster is sized for the largest phase.
     engine.expected_cases = max(
-        len(compare_cases(base)),
+        len(compare_cases(base, strategies=chosen)),
         len(sweep_gap_cases(base, DEFAULT_GAPS_M)),
         len(sensitivity_cases(base)[0]),
     )
@@ -190,7 +206,7 @@ def reproduce(
             echo(f"{name} done in {now - clock:.0f} s")
         clock = now
 
-    runs = compare(base, out_dir / REPRODUCE_DIRS["compare"], engine, echo)
+    runs = compare(base, out_dir / REPRODUCE_DIRS["compare"], engine, echo, chosen)
     phase_done("compare")
     sweep_dir = out_dir / REPRODUCE_DIRS["sweep"]
     sweep_gap(base, DEFAULT_GAPS_M, sweep_dir, engine, echo)
@@ -208,3 +224,54 @@ def reproduce(
     results = publish_report(report_dir, docs_dir, command)
     phase_done("report")
     return results
+
+
+def _docs_folder(docs_dir: Path) -> None:
+    try:
+        docs_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InputError(f"cannot write to docs folder {docs_dir}: {exc.strerror or exc}") from None
+
+
+def scenario_study(
+    base: Options,
+    study: ScenarioStudy,
+    out_dir: Path,
+    engine: Engine,
+    *,
+    strategies: Sequence[str] | None = None,
+    cycles: Sequence[str] | None = None,
+    seeds: Sequence[int] | None = None,
+    docs_dir: Path | None = None,
+    command: str = "",
+    echo: Echo | None = print,
+) -> Path:
+    """A scenario study (`platoon motorway`, `platoon hills`): every cycle x seed x variant into
+    ``out_dir/<cycle>/seed<seed>/<variant>/``, then its report in ``out_dir``
+    (``analysis.study_report``), published as ``docs_dir/<study.name>.md`` when ``docs_dir``
+    is given.
+
+    Returns
+    -------
+    Path
+        The published report, or ``out_dir/report.md`` without ``docs_dir``.
+    """
+    chosen = _strategies(base, strategies)
+    cases = scenario_study_cases(base, study, chosen, cycles or study.cycles, seeds or study.seeds)
+    if docs_dir is not None:
+        _docs_folder(docs_dir)
+    run_cases(engine, [c.case for c in cases], out_dir, echo)
+    index = pd.DataFrame(
+        {
+            "cycle": [c.cycle for c in cases],
+            "seed": [c.seed for c in cases],
+            "variant": [c.variant.name for c in cases],
+            "strategy": [c.variant.strategy for c in cases],
+            "run_dir": [c.case.folder for c in cases],
+        }
+    )
+    spec = StudyReportSpec(study.title, study.about, study.sections)
+    report = build_study_report(index, out_dir, out_dir, spec)
+    if docs_dir is None:
+        return report
+    return publish_report(out_dir, docs_dir, command or f"platoon {study.name}", f"{study.name}.md")

@@ -1,7 +1,7 @@
 """The paper's studies as sweep cases (Section IV), run by the sweep engine.
 
-- ``compare_cases``: eco, dmpc and idm on one scenario (Tables III-V, Fig. 3-4), into
-  ``<strategy>/``.
+- ``compare_cases``: the strategies to compare on one scenario (Tables III-V, Fig. 3-4), into
+  ``<strategy>/``; by default every registered strategy (``default_strategies``).
 - ``sweep_gap_cases``: eco for each desired gap d_s (Fig. 2), into ``gap_<d_s>m/``.
 - ``sensitivity_cases``: the three strategies as each parameter the paper leaves open moves, one
   at a time, into ``baseline/<strategy>/`` and ``<parameter>=<value>/<strategy>/``.
@@ -16,16 +16,65 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 from analysis import paper
-from controllers.platoon import PlatoonParams
+from controllers.platoon import STRATEGIES, PlatoonParams
 from platoon_traci.cases import PARAM_DEST, Case, make_case, run_inputs
 from platoon_traci.cycle import InputError
-from platoon_traci.scenario import ScenarioParams
+from platoon_traci.scenario import SUMO_DRIVEN, SUMO_STRATEGY, ScenarioParams
 
 COMPARE_STRATEGIES = paper.STRATEGIES
-"""Strategies of ``compare`` and ``sensitivity``, in the paper's order: eco, dmpc, idm."""
+"""The paper's strategies, in its order (eco, dmpc, idm): those ``sensitivity`` runs."""
+IDEAL_WORLD = "ideal"
+"""The `run` world without SUMO, where the SUMO-driven strategies cannot run."""
+
+
+def registered_strategies() -> tuple[str, ...]:
+    """Every strategy `platoon run` knows but ``sumo`` (SUMO's Krauss, the timing floor): the
+    paper's three first, then the other controller strategies (``controllers.platoon.
+    STRATEGIES``, e.g. eco-plus), then the SUMO-driven ones (``SUMO_DRIVEN``: acc, cacc)."""
+    others = [s for s in STRATEGIES if s not in COMPARE_STRATEGIES]
+    driven = [s for s in SUMO_DRIVEN if s != SUMO_STRATEGY]
+    return (*[s for s in COMPARE_STRATEGIES if s in STRATEGIES], *others, *driven)
+
+
+def default_strategies(world: str = "sumo") -> tuple[str, ...]:
+    """The strategies a comparison runs by default: ``registered_strategies``, without the
+    SUMO-driven ones on the ideal road."""
+    return tuple(s for s in registered_strategies() if world != IDEAL_WORLD or s not in SUMO_DRIVEN)
+
+
+def check_strategies(strategies: Iterable[str], world: str = "sumo") -> tuple[str, ...]:
+    """``strategies`` if each is a `run` strategy, distinct and able to run in ``world``;
+    ``InputError`` otherwise."""
+    chosen = tuple(strategies)
+    known = (*STRATEGIES, *SUMO_DRIVEN)
+    if not chosen:
+        raise InputError("--strategies needs at least one strategy")
+    for strategy in chosen:
+        if strategy not in known:
+            raise InputError(
+                f"--strategies: unknown strategy {strategy!r}; choose from {', '.join(known)}"
+            )
+        if world == IDEAL_WORLD and strategy in SUMO_DRIVEN:
+            raise InputError(
+                f"--strategies: {strategy!r} is driven by SUMO and needs the SUMO world "
+                "(--world sumo)"
+            )
+    if len(set(chosen)) != len(chosen):
+        raise InputError(f"--strategies: a strategy is repeated in {', '.join(chosen)}")
+    return chosen
+
+
+def parse_strategies(text: str | None, world: str = "sumo") -> tuple[str, ...]:
+    """``"eco,acc"`` -> ("eco", "acc"), checked (``check_strategies``); None: the defaults."""
+    if text is None:
+        return default_strategies(world)
+    return check_strategies((item.strip() for item in text.split(",")), world)
+
+
 SWEEP_STRATEGY = "eco"
 """Fig. 2 sweeps the desired gap under Eco-DMPC."""
 DEFAULT_GAPS_M = (3.0, 5.0, 8.0, 10.0, 15.0, 20.0)
@@ -46,15 +95,20 @@ def with_option(options: Options, dest: str, value: Any) -> dict[str, Any]:
     return changed
 
 
-def compare_cases(base: Options, folder: str = "", label: str = "") -> list[Case]:
-    """eco, dmpc and idm with the same options, into ``<folder>/<strategy>``."""
+def compare_cases(
+    base: Options,
+    folder: str = "",
+    label: str = "",
+    strategies: Sequence[str] = COMPARE_STRATEGIES,
+) -> list[Case]:
+    """``strategies`` with the same options, into ``<folder>/<strategy>``."""
     return [
         make_case(
             with_option(base, "strategy", strategy),
             f"{folder}/{strategy}" if folder else strategy,
             f"{label}/{strategy}" if label else strategy,
         )
-        for strategy in COMPARE_STRATEGIES
+        for strategy in strategies
     ]
 
 
@@ -207,3 +261,167 @@ def grid_notes(names: Iterable[str]) -> str:
             values = ", ".join(f"{v:g}" for v in parameter.values)
             lines.append(f"- `{parameter.name}` in {{{values}}}: {parameter.why}.")
     return ("Sensitivity grid:\n\n" + "\n".join(lines) + "\n") if lines else ""
+
+
+@dataclass(frozen=True)
+class Variant:
+    """A run of a scenario study: a strategy, possibly with other `run` options."""
+
+    name: str
+    """Its key in the report and its folder: the strategy, or e.g. ``eco-no-preview``."""
+    strategy: str
+    """The `run` strategy."""
+    options: tuple[tuple[str, Any], ...] = ()
+    """Further `run` options (dest, value) that make the variant."""
+
+
+NO_GRADE_PREVIEW = Variant("eco-no-preview", "eco", (("no_grade_preview", True),))
+"""Eco-DMPC whose leader assumes the grade under it holds (``--no-grade-preview``)."""
+
+
+@dataclass(frozen=True)
+class ScenarioStudy:
+    """Strategies compared on one shipped scenario, for drive cycles and seeds (a grid)."""
+
+    name: str
+    """The command (`platoon <name>`) and the published report ``<docs>/<name>.md``."""
+    scenario: str
+    """The shipped scenario it runs unless the user gives ``--scenario``, ``--net`` or
+    ``--sumocfg``."""
+    cycles: tuple[str, ...]
+    """Default drive cycles (shipped names or CSV files)."""
+    seeds: tuple[int, ...]
+    """Default SUMO seeds (the background traffic)."""
+    grade_preview_variant: bool
+    """Add Eco-DMPC without the grade preview beside Eco-DMPC."""
+    sections: tuple[str, ...]
+    """Optional report sections (``analysis.study_report.SECTIONS``)."""
+    title: str
+    """The report's heading."""
+    about: str
+    """Why the study exists and what to read in it (the report's first paragraph)."""
+
+
+SCENARIO_STUDIES: dict[str, ScenarioStudy] = {
+    "motorway": ScenarioStudy(
+        "motorway",
+        "motorway",
+        ("us06",),
+        (42, 43, 44),
+        grade_preview_variant=False,
+        sections=("traffic",),
+        title="The strategies on the motorway, in traffic",
+        about="Issue 8's shipped motorway (`sumo_scenarios/motorway/README.md`): 17 km with "
+        "on-ramps merging into the platoon's lane, a lane drop, a lane gain and an exit, "
+        "300-480 cars and trucks in every lane. Traffic holds the HDV back where it must and "
+        "cuts in between the trucks, differently with every seed, so the trucks of two runs do "
+        "not drive the same distance: compare the fuel per 100 km beside the litres, and the "
+        "spread over the seeds.",
+    ),
+    "hills": ScenarioStudy(
+        "hills",
+        "hilly",
+        ("us06", "hwfet"),
+        (42,),
+        grade_preview_variant=True,
+        sections=("route",),
+        title="The strategies on hills, with and without grade preview",
+        about="Issue 9's hilly road: 18 km over three hills, grades from -3 % to +4 %, no "
+        "traffic, the trucks limited to 343 kW. Two drive cycles: US06, the paper's, whose "
+        "accelerations the loaded trucks cannot follow uphill, and HWFET, a highway cycle they "
+        "can nearly follow. Eco-DMPC runs with the grade preview (its leader reads the road "
+        "ahead over its horizon) and without it (`--no-grade-preview`: it assumes the grade "
+        "under it holds).",
+    ),
+}
+"""The scenario studies by command name."""
+
+
+def study_variants(study: ScenarioStudy, strategies: Sequence[str]) -> list[Variant]:
+    """The study's runs per cycle and seed: each strategy, and Eco-DMPC without the grade
+    preview right after Eco-DMPC when the study has that variant."""
+    variants = []
+    for strategy in strategies:
+        variants.append(Variant(strategy, strategy))
+        if strategy == NO_GRADE_PREVIEW.strategy and study.grade_preview_variant:
+            variants.append(NO_GRADE_PREVIEW)
+    return variants
+
+
+def cycle_name(cycle: str) -> str:
+    """A cycle's name in folders and reports: the shipped name, or the CSV file's stem."""
+    from sumo_scenarios.paths import CYCLES
+
+    return cycle if cycle in CYCLES else Path(cycle).stem
+
+
+def parse_seeds(text: str) -> tuple[int, ...]:
+    """``"42,43"`` -> (42, 43): distinct integers, else ``InputError``."""
+    items = [item.strip() for item in text.split(",")]
+    if not text.strip() or any(not item for item in items):
+        raise InputError(f"--seeds must be a comma-separated list of integers; got {text!r}")
+    try:
+        seeds = tuple(int(item) for item in items)
+    except ValueError:
+        raise InputError(f"--seeds: not an integer in {text!r}") from None
+    if len(set(seeds)) != len(seeds):
+        raise InputError(f"--seeds: a seed is repeated in {text!r}")
+    return seeds
+
+
+def parse_cycles(text: str) -> tuple[str, ...]:
+    """``"us06,hwfet"`` -> ("us06", "hwfet"): shipped names or CSV files, distinct by name."""
+    items = tuple(item.strip() for item in text.split(","))
+    if not text.strip() or any(not item for item in items):
+        raise InputError(f"--cycles must be a comma-separated list of cycles; got {text!r}")
+    names = [cycle_name(c) for c in items]
+    if len(set(names)) != len(names):
+        raise InputError(f"--cycles: two cycles share the name in {text!r}")
+    return items
+
+
+@dataclass(frozen=True)
+class StudyCase:
+    """One run of a scenario study and where it sits in the study's grid."""
+
+    cycle: str
+    """The cycle's name (``cycle_name``)."""
+    seed: int
+    variant: Variant
+    case: Case
+
+
+def scenario_study_cases(
+    base: Options,
+    study: ScenarioStudy,
+    strategies: Sequence[str],
+    cycles: Sequence[str],
+    seeds: Sequence[int],
+) -> list[StudyCase]:
+    """Every cycle x seed x variant, into ``<cycle>/seed<seed>/<variant>``, checked.
+
+    ``base`` may not set what the study varies itself: the cycle, the seed, and with the
+    grade-preview variant the preview."""
+    for dest, option in (("cycle", "--cycles"), ("seed", "--seeds")):
+        if dest in base:
+            raise InputError(f"`platoon {study.name}` takes {option}, not --{dest}")
+    if study.grade_preview_variant and base.get(NO_GRADE_PREVIEW.options[0][0]):
+        raise InputError(
+            f"`platoon {study.name}` runs Eco-DMPC with and without the grade preview itself; "
+            "drop --no-grade-preview"
+        )
+    chosen = dict(base)
+    if not any(k in chosen for k in ("scenario", "net", "sumocfg")):
+        chosen["scenario"] = study.scenario
+    out = []
+    for cycle in cycles:
+        name = cycle_name(cycle)
+        for seed in seeds:
+            for variant in study_variants(study, strategies):
+                options = with_option(with_option(chosen, "cycle", cycle), "seed", seed)
+                options = with_option(options, "strategy", variant.strategy)
+                for dest, value in variant.options:
+                    options = with_option(options, dest, value)
+                folder = f"{name}/seed{seed}/{variant.name}"
+                out.append(StudyCase(name, seed, variant, make_case(options, folder, folder)))
+    return out

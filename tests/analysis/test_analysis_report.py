@@ -62,6 +62,7 @@ def test_report_has_the_tables_the_figures_and_the_json(tmp_path, paper_runs, sw
     assert set(data["tables"]) == {
         "fuel_l",
         "improvement_pct",
+        "savings_pct",
         "avg_gap_m",
         "linf_spacing_error_m",
         "fuel_vs_desired_gap",

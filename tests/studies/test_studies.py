@@ -16,13 +16,26 @@ import pytest
 
 from analysis import paper, tables
 from analysis.report import NOTES_BEGIN
-from outputs.names import RESULTS_PARQUET, SENSITIVITY_CSV, SWEEP_CSV
+from outputs.names import (
+    RESULTS_PARQUET,
+    SENSITIVITY_CSV,
+    STUDY_CSV,
+    STUDY_JSON,
+    STUDY_SUMMARY_CSV,
+    SWEEP_CSV,
+)
 from platoon_traci.cycle import InputError
 from platoon_traci.engine import Engine
 from studies import run as study_runs
 from studies.cli import main
 from studies.publish import publish_report
-from studies.specs import OPEN_PARAMETERS, parse_gaps
+from studies.specs import (
+    OPEN_PARAMETERS,
+    SCENARIO_STUDIES,
+    default_strategies,
+    parse_gaps,
+    parse_strategies,
+)
 
 SHORT = ["--world", "ideal", "--duration", "30", "--quiet"]
 STRATEGIES = paper.STRATEGIES
@@ -34,7 +47,8 @@ pytestmark = pytest.mark.usefixtures("watchdog")
 def compared(tmp_path_factory: pytest.TempPathFactory, dask_scheduler: str) -> Path:
     """`platoon compare` on 30 s of US06, ideal road, on the external cluster."""
     out = tmp_path_factory.mktemp("compare")
-    assert main(["compare", *SHORT, "--scheduler", dask_scheduler, "--out", str(out)]) == 0
+    args = ["compare", *SHORT, "--strategies", ",".join(STRATEGIES), "--scheduler", dask_scheduler]
+    assert main([*args, "--out", str(out)]) == 0
     return out
 
 
@@ -92,8 +106,9 @@ def test_compare_prints_one_line_per_run(tmp_path, capsys, dask_scheduler):
     )
     lines = capsys.readouterr().out.strip().splitlines()
     progress = [line for line in lines if line.startswith("[")]
-    assert len(progress) == 3
-    assert {line.split(":")[0].split()[1] for line in progress} == set(STRATEGIES)
+    defaults = default_strategies("ideal")  # the registered ones that run without SUMO
+    assert len(progress) == len(defaults) and set(STRATEGIES) <= set(defaults)
+    assert {line.split(":")[0].split()[1] for line in progress} == set(defaults)
     assert lines[-1].startswith("wrote ") and "report.md" in lines[-1]
 
 
@@ -268,7 +283,27 @@ def _bad_inputs(tmp: Path, make: bool = True) -> dict[str, list[str]]:
             "--out",
             str(tmp / "out"),
         ],
+        **{
+            f"{command}: {what}": [command, *SHORT, *args, "--out", str(tmp / "out")]
+            for command, what, args in STUDY_BAD_INPUTS
+        },
     }
+
+
+STUDY_BAD_INPUTS = (
+    ("compare", "unknown strategy", ["--strategies", "eco,warp"]),
+    ("compare", "SUMO-driven strategy on the ideal road", ["--strategies", "eco,acc"]),
+    ("compare", "repeated strategy", ["--strategies", "eco,eco"]),
+    ("reproduce", "empty strategy list", ["--strategies", ""]),
+    ("hills", "seeds not integers", ["--seeds", "1,x"]),
+    ("hills", "repeated seed", ["--seeds", "1,1"]),
+    ("hills", "empty cycle list", ["--cycles", ""]),
+    ("hills", "--cycle instead of --cycles", ["--cycle", "hwfet"]),
+    ("hills", "its own preview variant switched off", ["--no-grade-preview"]),
+    ("motorway", "--seed instead of --seeds", ["--seed", "7"]),
+    ("motorway", "missing cycle", ["--cycles", "us06,/nonexistent/cycle.csv"]),
+)
+"""Bad input of the strategy and scenario-study options: (command, what, arguments)."""
 
 
 @pytest.mark.parametrize("case", list(_bad_inputs(Path("unused"), make=False)))
@@ -287,6 +322,147 @@ def test_bad_input_one_line_nonzero_exit_nothing_run(tmp_path, capsys, case):
         assert "--sensitivity" in err[0]
     out = tmp_path / "out"
     assert not out.exists() or not any(out.rglob("summary.json"))
+    if case.split(":")[0] in {c for c, _, _ in STUDY_BAD_INPUTS}:
+        assert code == 2 and not out.exists()
+        assert not (tmp_path / "docs").exists()
+
+
+def test_parse_strategies_defaults_come_from_the_registries():
+    assert parse_strategies(None) == default_strategies()
+    assert default_strategies()[:3] == STRATEGIES
+    assert {"acc", "cacc"} <= set(default_strategies()) and "sumo" not in default_strategies()
+    assert not {"acc", "cacc"} & set(default_strategies("ideal"))
+    assert parse_strategies(" idm, cacc ") == ("idm", "cacc")
+
+
+def test_compare_runs_the_strategies_asked_for(tmp_path, dask_scheduler):
+    args = ["compare", "--world", "ideal", "--duration", "5", "--quiet", "--strategies", "idm,eco"]
+    assert main([*args, "--scheduler", dask_scheduler, "--out", str(tmp_path)]) == 0
+    assert sorted(p.name for p in tmp_path.iterdir() if p.is_dir()) == ["eco", "figures", "idm"]
+    comparison = json.loads((tmp_path / "comparison.json").read_text())
+    assert [r["strategy"] for r in comparison["tables"]["avg_gap_m"]] == ["eco", "idm"]
+    assert comparison["tables"]["savings_pct"] == [
+        r for r in comparison["tables"]["savings_pct"] if r["strategy"] == "eco"
+    ]
+
+
+def _links_resolve(markdown: Path) -> bool:
+    links = [
+        line.split("](")[1].rstrip(")")
+        for line in markdown.read_text().splitlines()
+        if line.startswith("![")
+    ]
+    return bool(links) and all((markdown.parent / link).is_file() for link in links)
+
+
+def test_hills_study_on_the_ideal_road_grid_report_and_docs(tmp_path, dask_scheduler, capsys):
+    """Every cycle x seed x variant into its folder; the report published with its figures."""
+    out, docs = tmp_path / "hills", tmp_path / "docs"
+    args = [
+        "hills",
+        "--world",
+        "ideal",
+        "--duration",
+        "8",
+        "--quiet",
+        "--strategies",
+        "eco,dmpc,idm",
+        "--cycles",
+        "us06,hwfet",
+        "--scheduler",
+        dask_scheduler,
+        "--out",
+        str(out),
+        "--docs",
+        str(docs),
+    ]
+    assert main(args) == 0
+    assert "hills.md" in capsys.readouterr().out
+    variants = ["eco", "eco-no-preview", "dmpc", "idm"]
+    table = pd.read_csv(out / STUDY_CSV)
+    assert list(table["variant"]) == variants * 2
+    assert list(table["cycle"]) == ["us06"] * 4 + ["hwfet"] * 4
+    assert set(table["seed"]) == {42}
+    for cycle in ("us06", "hwfet"):
+        for variant in variants:
+            summary = json.loads((out / cycle / "seed42" / variant / "summary.json").read_text())
+            assert summary["config"]["scenario"]["name"] == "hilly"
+            assert summary["config"]["scenario"]["cycle_path"].endswith(f"{cycle}.csv")
+            preview = summary["config"]["controllers"]["eco"]["grade_preview"]
+            assert preview is (variant != "eco-no-preview")
+    published = docs / "hills.md"
+    text = published.read_text()
+    assert "Generated by `platoon hills --world ideal" in text and "from git " in text
+    assert "## Cycle us06" in text and "## Cycle hwfet" in text and "### Engine power" in text
+    assert _links_resolve(published) and (docs / "figures" / "hills" / "route_hwfet.png").is_file()
+    assert not (docs / "results.md").exists()
+    results = pd.read_parquet(out / RESULTS_PARQUET)  # the engine's table, beside them
+    assert len(results) == 8 and set(results["status"]) == {"ok"}
+    # `platoon report` rebuilds the study's report from its folder.
+    assert main(["report", str(out), "--out", str(tmp_path / "again")]) == 0
+    again = (tmp_path / "again" / "report.md").read_text()
+    assert again == (out / "report.md").read_text()
+
+
+@pytest.mark.sumo
+def test_motorway_study_with_seeds_in_sumo(tmp_path, dask_scheduler):
+    """A grid of seeds on the motorway: the traffic section, the spread over the seeds."""
+    with Engine(scheduler=dask_scheduler, quiet=True) as engine:
+        report = study_runs.scenario_study(
+            {"duration": 25.0},
+            SCENARIO_STUDIES["motorway"],
+            tmp_path / "mw",
+            engine,
+            strategies=("eco", "cacc"),
+            seeds=(1, 2),
+            docs_dir=tmp_path / "docs",
+            echo=None,
+        )
+    assert report == tmp_path / "docs" / "motorway.md"
+    table = pd.read_csv(tmp_path / "mw" / STUDY_CSV)
+    assert list(zip(table["seed"], table["variant"], strict=True)) == [
+        (1, "eco"),
+        (1, "cacc"),
+        (2, "eco"),
+        (2, "cacc"),
+    ]
+    assert (table["collisions"] == 0).all() and (table["teleports"] == 0).all()
+    assert table["sumo_driven"].tolist() == [False, True, False, True]
+    for seed in (1, 2):
+        summary = json.loads(
+            (tmp_path / "mw" / "us06" / f"seed{seed}" / "eco" / "summary.json").read_text()
+        )
+        assert summary["config"]["scenario"]["seed"] == seed
+        assert summary["config"]["scenario"]["name"] == "motorway"
+    text = report.read_text()
+    assert "### Traffic" in text and "with 2 seeds" in text and _links_resolve(report)
+    summary = pd.read_csv(tmp_path / "mw" / STUDY_SUMMARY_CSV).set_index("variant")
+    eco = table[table["variant"] == "eco"]["fuel_total_l"]
+    assert summary.loc["eco", "fuel_total_l_min"] == pytest.approx(eco.min())
+    assert summary.loc["eco", "fuel_total_l_max"] == pytest.approx(eco.max())
+
+
+@pytest.mark.sumo
+def test_hills_study_in_sumo_reads_the_grade_and_flags_sumo_driven_power(tmp_path, dask_scheduler):
+    with Engine(scheduler=dask_scheduler, quiet=True) as engine:
+        study_runs.scenario_study(
+            {"duration": 25.0},
+            SCENARIO_STUDIES["hills"],
+            tmp_path,
+            engine,
+            strategies=("eco", "acc"),
+            cycles=("us06",),
+            echo=None,
+        )
+    table = pd.read_csv(tmp_path / STUDY_CSV).set_index("variant")
+    assert list(table.index) == ["eco", "eco-no-preview", "acc"]
+    assert (table["elevation_gain_m"] > 0).all()
+    assert (table["power_limit_kw"] == 343.0).all()
+    assert table.loc["acc", "sumo_driven"] and not table.loc["eco", "sumo_driven"]
+    data = json.loads((tmp_path / STUDY_JSON).read_text())
+    keys = {f["key"] for f in data["findings"]}
+    assert keys & {"power.sumo_driven_exceed", "power.sumo_driven_within"}
+    assert keys & {"preview.saves", "preview.costs", "preview.no_effect"}
 
 
 def test_report_rejects_two_runs_of_one_strategy(compared, tmp_path, capsys):
@@ -297,9 +473,11 @@ def test_report_rejects_two_runs_of_one_strategy(compared, tmp_path, capsys):
 
 @pytest.mark.sumo
 def test_compare_in_sumo_runs_each_strategy_in_a_worker(tmp_path, dask_scheduler):
+    """By default every registered strategy: the paper's three, then those beyond it."""
     with Engine(scheduler=dask_scheduler, quiet=True) as engine:
         runs = study_runs.compare({"duration": 20.0}, tmp_path, engine, echo=None)
-    assert list(runs) == list(STRATEGIES)
+    assert list(runs) == list(default_strategies())
+    assert list(runs)[:3] == list(STRATEGIES) and {"acc", "cacc"} <= set(runs)
     for strategy, folder in runs.items():
         summary = json.loads((folder / "summary.json").read_text())
         assert summary["collisions"] == 0
@@ -331,5 +509,6 @@ def test_failed_run_reaches_the_user_on_one_line(tmp_path, capsys, dask_schedule
     )
     err = capsys.readouterr().err.strip().splitlines()
     assert code == 1 and len(err) == 1 and err[0].startswith("platoon: error:"), err
-    assert "3 of 3 runs failed" in err[0] and "run.log" in err[0]
+    n = len(default_strategies())
+    assert f"{n} of {n} runs failed" in err[0] and "run.log" in err[0]
     assert not any((tmp_path / "out").rglob("summary.json"))

@@ -1,0 +1,156 @@
+"""Findings as data, rendered to text in one place.
+
+A study's analysis returns ``Finding`` objects: which statement (``key``) and the numbers and
+names it states (``values``), chosen by the numbers (a sign, an ordering picks the key). The
+sentences live in ``TEMPLATES`` only, so the wording can change without touching the analysis,
+tests check the data instead of sentences, and reports store the findings machine-readable
+beside the text.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+
+@dataclass(frozen=True)
+class Finding:
+    """One statement about a study's numbers."""
+
+    key: str
+    """Which statement: a key of ``TEMPLATES``."""
+    values: Mapping[str, Any] = field(default_factory=dict)
+    """What it states: the fields its template names (numbers in their units, labels)."""
+    topic: str = ""
+    """Paragraph it belongs to (a key of ``TOPICS``); findings of a topic render together."""
+    subject: str = ""
+    """What the paragraph is about when a topic has several (a strategy's name): findings of
+    one topic and subject render together, headed by the subject."""
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            "key": self.key,
+            "topic": self.topic,
+            "subject": self.subject,
+            "values": dict(self.values),
+        }
+
+
+TOPICS = {
+    "beyond": "Strategies beyond the paper",
+    "traffic": "Traffic",
+    "fuel": "Fuel",
+    "seeds": "Seeds",
+    "preview": "Grade preview",
+    "power": "Engine power",
+    "runaway": "The HDV and the trucks",
+}
+"""Paragraph headings by topic."""
+
+TEMPLATES = {
+    # Strategies beyond the paper (docs/results.md).
+    "beyond.fuel": "`{strategy}` burns {total_l:.2f} L in total, average gap {avg_gap_m:.2f} m.",
+    "beyond.savings": "Its savings (positive: less fuel): {vs_dmpc_pct:+.2f} % against DMPC, "
+    "{vs_idm_pct:+.2f} % against IDM, {vs_eco_pct:+.2f} % against Eco-DMPC.",
+    "beyond.sumo_driven": "SUMO's car-following model drives its trucks (`u_mps2` is empty): "
+    "their fuel is the paper's eq. 10-11 at the speeds SUMO gave them.",
+    "beyond.linf_decreasing": "Its followers' L-inf spacing errors ({linf}) decrease along the "
+    "platoon.",
+    "beyond.linf_not_decreasing": "Its followers' L-inf spacing errors ({linf}) do not decrease "
+    "along the platoon.",
+    # Scenario studies (docs/motorway.md, docs/hills.md).
+    "fuel.ranking": "On {cycle}, the trucks' mean fuel per 100 km, from the least: {ranking} "
+    "L/100 km.",
+    "fuel.beyond_eco": "On {cycle}, the saving of {label} against Eco-DMPC: "
+    "{saving_l_pct:+.2f} % in litres, {saving_per_100km_pct:+.2f} % per 100 km.",
+    "fuel.saving": "On {cycle}, the saving of {label} against {baseline}: {saving_l_pct:+.2f} % "
+    "in litres, {saving_per_100km_pct:+.2f} % per 100 km (positive: less fuel).",
+    "fuel.saving_over_seeds": "On {cycle}, the saving of {label} against {baseline}: "
+    "{saving_l_pct:+.2f} % in litres, {saving_per_100km_pct:+.2f} % per 100 km (positive: less "
+    "fuel; means over {seeds} seeds, per 100 km from {per_100km_min_pct:+.2f} % to "
+    "{per_100km_max_pct:+.2f} %).",
+    "fuel.litres_and_distance_disagree": "On {cycle}, {label} burns {fewer} litres than "
+    "{baseline} ({saving_l_pct:+.2f} %) but {more_per_km} fuel per 100 km "
+    "({saving_per_100km_pct:+.2f} %): its trucks drove {distance_km:.2f} km against "
+    "{baseline_distance_km:.2f} km in the same time, so the litres alone mislead.",
+    "seeds.ordering": "On {cycle}, {label} burns less than {baseline} per 100 km in {wins} of "
+    "{seeds} seeds (in litres: {wins_l} of {seeds}).",
+    "seeds.distance_spread": "On {cycle}, traffic holds the HDV back differently in each run: "
+    "the trucks' distance ranges from {min_km:.2f} to {max_km:.2f} km over the runs and the HDV "
+    "fell up to {behind_max_m:.0f} m behind its cycle, so fuel per 100 km is the fairer "
+    "comparison.",
+    "traffic.events": "On {cycle}, over {runs} runs: {lane_changes_min:.0f}-"
+    "{lane_changes_max:.0f} lane changes, {cut_ins_min:.0f}-{cut_ins_max:.0f} cut-ins, "
+    "{safety_min:.0f}-{safety_max:.0f} safety overrides per run, {collisions:.0f} collisions "
+    "and {teleports:.0f} teleports in all.",
+    "traffic.leader_passed_hdv": "On {cycle}, the leader truck of {labels} passed the HDV in "
+    "{runs} run(s), up to {ahead_m:.0f} m ahead of it: those platoons did not stay behind the "
+    "HDV, so their fuel is not that of the HDV's cycle.",
+    "preview.saves": "On {cycle}, the grade preview saves {saving_l_pct:.2f} % of Eco-DMPC's "
+    "fuel ({without_l:.2f} L without, {with_l:.2f} L with; per 100 km "
+    "{saving_per_100km_pct:+.2f} %).",
+    "preview.no_effect": "On {cycle}, the grade preview does not change Eco-DMPC's fuel "
+    "({with_l:.2f} L with it, {without_l:.2f} L without).",
+    "preview.costs": "On {cycle}, Eco-DMPC with the grade preview burns "
+    "{increase_l_pct:.2f} % more than without it ({with_l:.2f} L against {without_l:.2f} L; "
+    "per 100 km {saving_per_100km_pct:+.2f} %).",
+    "runaway.hdv_pulls_away": "On {cycle}, the power-limited trucks cannot follow the HDV's "
+    "accelerations: the leader's gap to it reaches {gap_max_m:.0f} m under {label}, beyond the "
+    "Eco-NMPC's {band_max_m:.0f} m gap band (largest softened-constraint violation "
+    "{violation_m:.0f} m), so every strategy drives its own speed profile more than the HDV's, "
+    "and the savings compare those profiles.",
+    "runaway.hdv_followed": "On {cycle}, the trucks follow the HDV: the leader's gap to it stays "
+    "within {gap_max_m:.0f} m under {label} (the Eco-NMPC's gap band ends at "
+    "{band_max_m:.0f} m).",
+    "power.sumo_driven_exceed": "On {cycle}, SUMO drives the trucks of {labels}: its models know "
+    "neither the grade nor the {limit_kw:.0f} kW engine limit, and their trucks reach "
+    "{peak_kw:.0f} kW by eq. 11, so their fuel is not comparable with the power-limited "
+    "strategies'.",
+    "power.sumo_driven_within": "On {cycle}, SUMO drives the trucks of {labels}: its models know "
+    "neither the grade nor the engine limit; their trucks stay within {peak_kw:.0f} kW by eq. 11 "
+    "(limit {limit_kw:.0f} kW).",
+}
+"""The sentence of each finding, a ``str.format`` pattern over its values."""
+
+
+FIELD_FORMATS: dict[str, Callable[[Any], str]] = {
+    "ranking": lambda pairs: ", ".join(f"{name} {value:.1f}" for name, value in pairs),
+}
+"""How a value that is not a plain number or name becomes text, by field name: ``ranking`` is
+a sequence of (label, L/100 km) pairs."""
+
+
+def sentence(finding: Finding) -> str:
+    """The finding's sentence: its template over its values (``FIELD_FORMATS`` applied; a
+    ``None``, a NaN read back from JSON, shows as ``nan``)."""
+    values = {
+        k: FIELD_FORMATS[k](v) if k in FIELD_FORMATS else (math.nan if v is None else v)
+        for k, v in finding.values.items()
+    }
+    return TEMPLATES[finding.key].format(**values)
+
+
+def render(findings: Iterable[Finding]) -> str:
+    """Markdown: one paragraph per topic and subject (in order of first appearance), headed by
+    the subject or else the topic, its findings' sentences in order; empty for no findings."""
+    by_paragraph: dict[tuple[str, str], list[str]] = {}
+    for finding in findings:
+        by_paragraph.setdefault((finding.topic, finding.subject), []).append(sentence(finding))
+    paragraphs = []
+    for (topic, subject), sentences in by_paragraph.items():
+        title = subject or TOPICS.get(topic, "")
+        heading = f"**{title}.** " if title else ""
+        paragraphs.append(heading + " ".join(sentences))
+    return "\n\n".join(paragraphs) + ("\n" if paragraphs else "")
+
+
+def as_records(findings: Iterable[Finding]) -> list[dict[str, Any]]:
+    """The findings as JSON-ready dicts (``key``, ``topic``, ``values``)."""
+    return [f.as_dict() for f in findings]
+
+
+def values_of(findings: Iterable[Finding], key: str) -> list[Mapping[str, Any]]:
+    """The values of every finding with ``key`` (for tests and callers that look one up)."""
+    return [f.values for f in findings if f.key == key]

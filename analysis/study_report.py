@@ -1,0 +1,915 @@
+"""The report of a scenario study: strategies (and variants of them) on one scenario, for one or
+more drive cycles and seeds (`platoon motorway`, `platoon hills`).
+
+``build_study_report`` reads the run folders an index names (columns ``INDEX_COLUMNS``) and
+writes into ``out_dir``:
+
+- ``study.csv``: the index with each run's numbers (``METRIC_COLUMNS`` and the per-truck ones);
+- ``study_summary.csv``: per cycle and variant, the mean, minimum and maximum over the seeds;
+- ``study_savings.csv``: per cycle, seed and variant, the savings against DMPC and IDM, in
+  litres and per 100 km;
+- ``report.md``: the tables by cycle, the findings (``analysis.findings``), the checks and the
+  figures; ``study.json``: the same, machine-readable; ``figures/*.png``.
+
+Traffic holds the HDV back differently in each run, so the trucks of two runs do not drive the
+same distance in the same time: the fuel per 100 km (``summary.json``'s
+``fuel_l_per_100km``) is compared beside the litres.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, replace
+from os import PathLike
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from analysis import figures, paper, strategies, tables
+from analysis.findings import Finding, as_records, render
+from analysis.runs import Run, load_run
+from controllers.fuel import tractive_power_kw
+from controllers.params import FuelParams
+from outputs.names import (
+    FIGURES_DIR,
+    REPORT,
+    STUDY_CSV,
+    STUDY_JSON,
+    STUDY_SAVINGS_CSV,
+    STUDY_SUMMARY_CSV,
+)
+from outputs.writing import jsonable, number, write_csv_atomic, write_json_atomic, write_text_atomic
+
+INDEX_COLUMNS = ("cycle", "seed", "variant", "strategy", "run_dir")
+"""Columns of a study's index: the drive cycle's name, the SUMO seed, the variant (a strategy,
+or a strategy with other options, e.g. ``eco-no-preview``), its strategy, and the run folder
+relative to the study's folder."""
+BASELINES = tables.SAVINGS_BASELINES
+"""Savings are measured against these strategies' runs of the same cycle and seed."""
+SECTIONS = ("traffic", "route")
+"""Optional parts of the report: ``traffic`` (lane changes, cut-ins, overrides, the HDV held
+back), ``route`` (engine power; the elevation panel of the route figure shows whenever the road
+has a grade)."""
+METRIC_COLUMNS = (
+    "duration_s",
+    "truncated",
+    "fuel_total_l",
+    "distance_km",
+    "fuel_l_per_100km",
+    "avg_gap_m",
+    "leader_gap_max_m",
+    "leader_ahead_of_hdv_max_m",
+    "collisions",
+    "teleports",
+    "solver_failures",
+    "constraint_violation_max_m",
+    "lane_changes",
+    "cut_ins",
+    "safety_overrides",
+    "sumo_overrides",
+    "time_behind_foreign_s",
+    "hdv_behind_cycle_max_m",
+    "hdv_tracking_rms_mps",
+    "peak_power_kw",
+    "power_limit_kw",
+    "sumo_driven",
+    "elevation_gain_m",
+    "wall_time_s",
+)
+"""Numbers of each run in ``study.csv`` (with ``fuel_<truck>_l`` and ``linf_<truck>_m``), units
+in ``docs/outputs.md``."""
+SPREAD_METRICS = ("fuel_total_l", "distance_km", "fuel_l_per_100km")
+"""Metrics whose minimum and maximum over the seeds the report shows beside the mean."""
+
+_HEADERS = {
+    "variant": "Strategy",
+    "cycle": "Cycle",
+    "seed": "Seed",
+    "run_dir": "Run folder",
+    "duration_s": "Duration [s]",
+    "truncated": "Truncated",
+    "collisions": "Collisions",
+    "teleports": "Teleports",
+    "solver_failures": "Solver failures",
+    "wall_time_s": "Wall time [s]",
+    "fuel_total_l": "Total [L]",
+    "distance_km": "Distance [km]",
+    "fuel_l_per_100km": "Fuel [L/100 km]",
+    "avg_gap_m": "Average gap [m]",
+    "leader_gap_max_m": "Leader's largest gap [m]",
+    "leader_ahead_of_hdv_max_m": "Leader ahead of the HDV, max [m]",
+    "lane_changes": "Lane changes",
+    "cut_ins": "Cut-ins",
+    "safety_overrides": "Safety overrides",
+    "sumo_overrides": "SUMO overrides",
+    "time_behind_foreign_s": "Behind foreign vehicles [s]",
+    "hdv_behind_cycle_max_m": "HDV behind its cycle, max [m]",
+    "peak_power_kw": "Peak power [kW]",
+    "power_limit_kw": "Power limit [kW]",
+    "sumo_driven": "Driven by",
+    "constraint_violation_max_m": "Max soft violation [m]",
+    **{f"vs_{b}_l_pct": f"vs {paper.strategy_label(b)} [%]" for b in BASELINES},
+    **{f"vs_{b}_per_100km_pct": f"vs {paper.strategy_label(b)} per 100 km [%]" for b in BASELINES},
+}
+_COUNT_FORMAT = "{:.0f}"
+_FORMATS = {
+    "duration_s": "{:.1f}",
+    "collisions": _COUNT_FORMAT,
+    "teleports": _COUNT_FORMAT,
+    "solver_failures": _COUNT_FORMAT,
+    "wall_time_s": "{:.1f}",
+    "seed": "{:.0f}",
+    "peak_power_kw": "{:.0f}",
+    "power_limit_kw": "{:.0f}",
+    "constraint_violation_max_m": "{:.3g}",
+    "time_behind_foreign_s": "{:.1f}",
+    "hdv_behind_cycle_max_m": "{:.1f}",
+    "leader_gap_max_m": "{:.1f}",
+    "leader_ahead_of_hdv_max_m": "{:.1f}",
+}
+
+
+@dataclass(frozen=True)
+class StudyReportSpec:
+    """What a study's report shows."""
+
+    title: str
+    """The report's heading."""
+    intro: str = ""
+    """Markdown after the heading: what was run and why."""
+    sections: tuple[str, ...] = ()
+    """Optional parts (``SECTIONS``)."""
+
+    def __post_init__(self) -> None:
+        unknown = [s for s in self.sections if s not in SECTIONS]
+        if unknown:
+            raise ValueError(f"unknown report section(s) {', '.join(unknown)}")
+
+
+def _truck_number(key: str) -> int:
+    digits = "".join(ch for ch in key if ch.isdigit())
+    return int(digits) if digits else 10**9
+
+
+def _fuel_params(run: Run) -> FuelParams:
+    """The run's fuel parameters (the scalars of its recorded ``FuelParams``)."""
+    recorded = (run.config.get("controllers") or {}).get("fuel") or {}
+    known = {k: v for k, v in recorded.items() if isinstance(v, (int, float))}
+    try:
+        return replace(FuelParams(), **{k: v for k, v in known.items() if hasattr(FuelParams, k)})
+    except (TypeError, ValueError):
+        return FuelParams()
+
+
+def _finite_or_nan(value: Any) -> float:
+    """A recorded number (``null``, ``"inf"`` allowed) as a float, NaN unless finite."""
+    try:
+        x = number(value)
+    except (TypeError, ValueError):
+        return math.nan
+    return x if math.isfinite(x) else math.nan
+
+
+def _leader_ahead_of_hdv_max_m(frame: pd.DataFrame) -> float:
+    """Largest distance by which the leader truck's front was ahead of the HDV's along the
+    route [m]; negative when it always stayed behind (then it is minus the smallest lag)."""
+    pos = frame[frame["index"].isin((-1, 0))].pivot(index="time_s", columns="index", values="pos_m")
+    if -1 not in pos or 0 not in pos:
+        return math.nan
+    return float((pos[0] - pos[-1]).max())
+
+
+def run_metrics(run: Run) -> dict[str, Any]:
+    """One run's numbers for ``study.csv``, from its summary and trajectories (units in
+    ``docs/outputs.md``)."""
+    s = run.summary
+    frame = run.trajectories
+    trucks = frame[frame["index"] >= 0]
+    leader = frame[frame["index"] == 0]
+    distance = s.get("distance_m") or {}
+    per_km = s.get("fuel_l_per_100km") or {}
+    behind = s.get("time_behind_foreign_s") or {}
+    vehicle = (run.config.get("controllers") or {}).get("vehicle") or {}
+    limit = vehicle.get("max_power_kw")
+    power = tractive_power_kw(
+        trucks["speed_mps"].to_numpy(float),
+        trucks["accel_mps2"].to_numpy(float),
+        trucks["drag_coeff"].to_numpy(float),
+        trucks["grade"].to_numpy(float) if "grade" in trucks else 0.0,
+        _fuel_params(run),
+    )
+    row: dict[str, Any] = {
+        "duration_s": run.metric("duration_s"),
+        "truncated": bool(s.get("truncated") or s.get("interrupted")),
+        "fuel_total_l": run.fuel_l[paper.TOTAL],
+        "distance_km": float(np.mean([_finite_or_nan(v) for v in distance.values()])) / 1000.0
+        if distance
+        else math.nan,
+        "fuel_l_per_100km": _finite_or_nan(per_km.get("mean")),
+        "avg_gap_m": run.avg_gap_m,
+        "leader_gap_max_m": float(leader["gap_m"].max()) if len(leader) else math.nan,
+        "leader_ahead_of_hdv_max_m": _leader_ahead_of_hdv_max_m(frame),
+        "time_behind_foreign_s": float(np.nansum([_finite_or_nan(v) for v in behind.values()])),
+        "peak_power_kw": float(np.nanmax(power)) if np.isfinite(power).any() else math.nan,
+        "power_limit_kw": _finite_or_nan(limit),
+        "sumo_driven": bool(len(trucks)) and bool(trucks["u_mps2"].isna().all()),
+        "elevation_gain_m": _finite_or_nan((s.get("road") or {}).get("elevation_gain_m")),
+    }
+    for key in (
+        "collisions",
+        "teleports",
+        "solver_failures",
+        "constraint_violation_max_m",
+        "lane_changes",
+        "cut_ins",
+        "safety_overrides",
+        "sumo_overrides",
+        "hdv_behind_cycle_max_m",
+        "hdv_tracking_rms_mps",
+        "wall_time_s",
+    ):
+        row[key] = run.metric(key)
+    for truck in run.trucks:
+        row[f"fuel_{truck}_l"] = run.fuel_l[truck]
+    for truck, value in run.linf_spacing_error_m.items():
+        row[f"linf_{truck}_m"] = value
+    return row
+
+
+def study_table(index: pd.DataFrame, root: str | PathLike[str]) -> pd.DataFrame:
+    """The index with each run's ``run_metrics``, one row per run, in the index's order."""
+    missing = [c for c in INDEX_COLUMNS if c not in index.columns]
+    if missing:
+        raise ValueError(f"study index lacks column(s) {', '.join(missing)}")
+    rows = []
+    for entry in index.to_dict("records"):
+        run = load_run(Path(root) / entry["run_dir"])
+        rows.append({**{c: entry[c] for c in INDEX_COLUMNS}, **run_metrics(run)})
+    frame = pd.DataFrame(rows)
+    per_truck = sorted(
+        (c for c in frame.columns if c.startswith(("fuel_truck", "linf_truck"))),
+        key=lambda c: (c.startswith("linf"), _truck_number(c)),
+    )
+    return frame[[*INDEX_COLUMNS, *METRIC_COLUMNS, *per_truck]]
+
+
+def _numeric(frame: pd.DataFrame) -> list[str]:
+    skip = set(INDEX_COLUMNS)
+    return [
+        c
+        for c in frame.columns
+        if c not in skip
+        and pd.api.types.is_numeric_dtype(frame[c])
+        and not pd.api.types.is_bool_dtype(frame[c])
+    ]
+
+
+def summary_table(table: pd.DataFrame) -> pd.DataFrame:
+    """Per cycle and variant (in the table's order): ``runs``, the mean of every numeric metric
+    (``<metric>``), ``<metric>_min`` and ``<metric>_max`` of ``SPREAD_METRICS``, and
+    ``sumo_driven`` / ``truncated`` (any run)."""
+    rows = []
+    for (cycle, variant), group in table.groupby(["cycle", "variant"], sort=False):
+        row: dict[str, Any] = {
+            "cycle": cycle,
+            "variant": variant,
+            "strategy": group["strategy"].iloc[0],
+            "runs": len(group),
+        }
+        for column in _numeric(table):
+            if column == "seed":
+                continue
+            values = group[column].astype(float)
+            row[column] = float(values.mean()) if values.notna().any() else math.nan
+            if column in SPREAD_METRICS:
+                row[f"{column}_min"] = float(values.min())
+                row[f"{column}_max"] = float(values.max())
+        row["sumo_driven"] = bool(group["sumo_driven"].any())
+        row["truncated"] = bool(group["truncated"].any())
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def savings_frame(table: pd.DataFrame, baselines: Sequence[str] = BASELINES) -> pd.DataFrame:
+    """Per cycle, seed and variant, each variant's saving against each baseline run of the same
+    cycle and seed: ``vs_<b>_l_pct`` (platoon litres) and ``vs_<b>_per_100km_pct`` (fuel per
+    100 km), (fuel_b - fuel) / fuel_b x 100, positive when the variant burns less."""
+    rows = []
+    for (cycle, seed), group in table.groupby(["cycle", "seed"], sort=False):
+        by_strategy = {
+            r["variant"]: r for r in group.to_dict("records") if r["variant"] == r["strategy"]
+        }
+        for record in group.to_dict("records"):
+            row: dict[str, Any] = {"cycle": cycle, "seed": seed, "variant": record["variant"]}
+            for b in baselines:
+                base = by_strategy.get(b)
+                for metric, suffix in (("fuel_total_l", "l"), ("fuel_l_per_100km", "per_100km")):
+                    ref = base[metric] if base is not None else math.nan
+                    row[f"vs_{b}_{suffix}_pct"] = (
+                        tables.improvement_pct(record[metric], ref, ref)
+                        if base is not None and record["variant"] != b
+                        else math.nan
+                    )
+            rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def _variant_label(variant: str) -> str:
+    return strategies.label(variant)
+
+
+def _spread(mean: float, low: float, high: float, pattern: str = "{:.2f}") -> str:
+    if not math.isfinite(mean):
+        return "–"
+    if math.isfinite(low) and math.isfinite(high) and high > low:
+        return f"{pattern.format(mean)} ({pattern.format(low)} to {pattern.format(high)})"
+    return pattern.format(mean)
+
+
+def _md(frame: pd.DataFrame, formats: Mapping[str, str] | None = None) -> str:
+    shown = frame.copy()
+    if "variant" in shown:
+        shown["variant"] = shown["variant"].map(_variant_label)
+    if "sumo_driven" in shown:
+        shown["sumo_driven"] = shown["sumo_driven"].map(lambda d: "SUMO" if d else "controllers")
+    return tables.markdown_table(shown, formats={**_FORMATS, **(formats or {})}, headers=_HEADERS)
+
+
+def _fuel_md(summary: pd.DataFrame) -> str:
+    trucks = sorted(
+        (c for c in summary.columns if c.startswith("fuel_truck") and c.endswith("_l")),
+        key=_truck_number,
+    )
+    shown = summary[["variant", *trucks]].copy()
+    for metric in SPREAD_METRICS:
+        if (summary["runs"] > 1).any():
+            shown[metric] = [
+                _spread(m, lo, hi)
+                for m, lo, hi in zip(
+                    summary[metric], summary[f"{metric}_min"], summary[f"{metric}_max"], strict=True
+                )
+            ]
+        else:
+            shown[metric] = summary[metric]
+    headers = {t: paper.truck_label(t[5:-2]) + " [L]" for t in trucks}
+    shown = shown.rename(columns=headers)
+    return _md(shown)
+
+
+def _savings_md(savings: pd.DataFrame) -> str:
+    columns = [c for c in savings.columns if c.startswith("vs_")]
+    rows = []
+    for variant, group in savings.groupby("variant", sort=False):
+        row: dict[str, Any] = {"variant": variant}
+        for column in columns:
+            values = group[column].astype(float)
+            if not values.notna().any():
+                row[column] = math.nan
+            elif len(group) > 1:
+                row[column] = _spread(values.mean(), values.min(), values.max(), "{:+.2f}")
+            else:
+                row[column] = float(values.iloc[0])
+        rows.append(row)
+    frame = pd.DataFrame(rows, columns=["variant", *columns])
+    numeric = all(pd.api.types.is_numeric_dtype(frame[c]) for c in columns)
+    return _md(frame, {c: "{:+.2f}" for c in columns} if numeric else {})
+
+
+def _gaps_md(summary: pd.DataFrame) -> str:
+    linf = sorted((c for c in summary.columns if c.startswith("linf_truck")), key=_truck_number)
+    shown = summary[["variant", "avg_gap_m", "leader_gap_max_m", *linf]]
+    headers = {c: f"L-inf {paper.truck_label(c[5:-2])} [m]" for c in linf}
+    return _md(shown.rename(columns=headers))
+
+
+TRAFFIC_COLUMNS = (
+    "leader_ahead_of_hdv_max_m",
+    "lane_changes",
+    "cut_ins",
+    "safety_overrides",
+    "sumo_overrides",
+    "time_behind_foreign_s",
+    "hdv_behind_cycle_max_m",
+    "collisions",
+    "teleports",
+)
+"""The traffic table's columns (means over the seeds)."""
+POWER_COLUMNS = (
+    "sumo_driven",
+    "peak_power_kw",
+    "power_limit_kw",
+    "solver_failures",
+    "constraint_violation_max_m",
+)
+"""The power table's columns."""
+
+
+def _counts_formats(seeds: int) -> dict[str, str]:
+    """Means of counts over several seeds keep one decimal."""
+    pattern = "{:.1f}" if seeds > 1 else "{:.0f}"
+    return {c: pattern for c in ("lane_changes", "cut_ins", "safety_overrides", "sumo_overrides")}
+
+
+def _label_list(variants: Sequence[str]) -> str:
+    return ", ".join(_variant_label(v) for v in variants)
+
+
+def study_findings(
+    table: pd.DataFrame,
+    savings: pd.DataFrame,
+    sections: Sequence[str] = (),
+    band_max_m: float | None = None,
+) -> list[Finding]:
+    """What the numbers show, as data (``analysis.findings``), cycle by cycle."""
+    found: list[Finding] = []
+    for cycle, runs in table.groupby("cycle", sort=False):
+        saved = savings[savings["cycle"] == cycle]
+        seeds = runs["seed"].nunique()
+        if "traffic" in sections:
+            found.append(_traffic_finding(cycle, runs))
+            ahead = runs[runs["leader_ahead_of_hdv_max_m"] > 0]
+            if len(ahead):
+                found.append(
+                    Finding(
+                        "traffic.leader_passed_hdv",
+                        {
+                            "cycle": cycle,
+                            "labels": _label_list(list(dict.fromkeys(ahead["variant"]))),
+                            "runs": len(ahead),
+                            "ahead_m": float(ahead["leader_ahead_of_hdv_max_m"].max()),
+                        },
+                        "traffic",
+                    )
+                )
+            if seeds > 1 or runs["hdv_behind_cycle_max_m"].max() > 1.0:
+                found.append(
+                    Finding(
+                        "seeds.distance_spread",
+                        {
+                            "cycle": cycle,
+                            "min_km": runs["distance_km"].min(),
+                            "max_km": runs["distance_km"].max(),
+                            "behind_max_m": runs["hdv_behind_cycle_max_m"].max(),
+                        },
+                        "seeds",
+                    )
+                )
+        found += _fuel_findings(cycle, runs, saved, seeds)
+        found += _preview_findings(cycle, runs)
+        if "route" in sections:
+            found += _runaway_findings(cycle, runs, band_max_m)
+            found += _power_findings(cycle, runs)
+    return found
+
+
+def _traffic_finding(cycle: str, runs: pd.DataFrame) -> Finding:
+    return Finding(
+        "traffic.events",
+        {
+            "cycle": cycle,
+            "runs": len(runs),
+            "lane_changes_min": runs["lane_changes"].min(),
+            "lane_changes_max": runs["lane_changes"].max(),
+            "cut_ins_min": runs["cut_ins"].min(),
+            "cut_ins_max": runs["cut_ins"].max(),
+            "safety_min": runs["safety_overrides"].min(),
+            "safety_max": runs["safety_overrides"].max(),
+            "collisions": runs["collisions"].sum(),
+            "teleports": runs["teleports"].sum(),
+        },
+        "traffic",
+    )
+
+
+HEADLINE_VARIANTS = ("eco", "eco-plus")
+"""Variants whose savings against the baselines the findings state (the rest are in the
+tables)."""
+
+
+def _fuel_findings(
+    cycle: str, runs: pd.DataFrame, saved: pd.DataFrame, seeds: int
+) -> list[Finding]:
+    """The ranking per 100 km, the headline variants' savings against the baselines (with their
+    seed counts), eco-plus against eco, and every pair where litres and fuel per 100 km rank
+    the other way round."""
+    means = runs.groupby("variant", sort=False)[["fuel_l_per_100km", "distance_km"]].mean()
+    ranking = means["fuel_l_per_100km"].sort_values()
+    found = [
+        Finding(
+            "fuel.ranking",
+            {
+                "cycle": cycle,
+                "ranking": tuple((_variant_label(v), float(x)) for v, x in ranking.items()),
+            },
+            "fuel",
+        )
+    ]
+    variants = list(dict.fromkeys(runs["variant"]))
+    for variant in variants:
+        mine = saved[saved["variant"] == variant]
+        for b in BASELINES:
+            if variant == b or (
+                variant in BASELINES and BASELINES.index(variant) > BASELINES.index(b)
+            ):
+                continue  # each pair of baselines once
+            litres = mine[f"vs_{b}_l_pct"].astype(float)
+            per_km = mine[f"vs_{b}_per_100km_pct"].astype(float)
+            if not litres.notna().any():
+                continue
+            values = {
+                "cycle": cycle,
+                "label": _variant_label(variant),
+                "baseline": strategies.label(b),
+                "saving_l_pct": float(litres.mean()),
+                "saving_per_100km_pct": float(per_km.mean()),
+            }
+            if variant in HEADLINE_VARIANTS:
+                if seeds > 1:
+                    spread = {
+                        "seeds": seeds,
+                        "per_100km_min_pct": float(per_km.min()),
+                        "per_100km_max_pct": float(per_km.max()),
+                    }
+                    found.append(Finding("fuel.saving_over_seeds", {**values, **spread}, "fuel"))
+                    found.append(
+                        Finding(
+                            "seeds.ordering",
+                            {
+                                "cycle": cycle,
+                                "label": values["label"],
+                                "baseline": values["baseline"],
+                                "wins": int((per_km > 0).sum()),
+                                "wins_l": int((litres > 0).sum()),
+                                "seeds": seeds,
+                            },
+                            "seeds",
+                        )
+                    )
+                else:
+                    found.append(Finding("fuel.saving", values, "fuel"))
+            if np.sign(values["saving_l_pct"]) != np.sign(values["saving_per_100km_pct"]):
+                fewer = values["saving_l_pct"] > 0
+                found.append(
+                    Finding(
+                        "fuel.litres_and_distance_disagree",
+                        {
+                            **values,
+                            "fewer": "fewer" if fewer else "more",
+                            "more_per_km": "more" if fewer else "less",
+                            "distance_km": float(means.loc[variant, "distance_km"]),
+                            "baseline_distance_km": float(means.loc[b, "distance_km"]),
+                        },
+                        "fuel",
+                    )
+                )
+    if {"eco", "eco-plus"} <= set(variants):
+        eco = means.loc["eco", "fuel_l_per_100km"]
+        litres = runs.groupby("variant")["fuel_total_l"].mean()
+        found.append(
+            Finding(
+                "fuel.beyond_eco",
+                {
+                    "cycle": cycle,
+                    "label": _variant_label("eco-plus"),
+                    "saving_l_pct": tables.improvement_pct(
+                        litres["eco-plus"], litres["eco"], litres["eco"]
+                    ),
+                    "saving_per_100km_pct": tables.improvement_pct(
+                        means.loc["eco-plus", "fuel_l_per_100km"], eco, eco
+                    ),
+                },
+                "fuel",
+            )
+        )
+    return found
+
+
+NO_PREVIEW_VARIANT = "eco-no-preview"
+"""The variant of Eco-DMPC without the grade preview (``--no-grade-preview``)."""
+PREVIEW_EFFECT_PCT = 0.005
+"""A grade preview that changes the fuel by less than this [%] has no effect (the rounding of
+the report's two decimals)."""
+
+
+def _preview_findings(cycle: str, runs: pd.DataFrame) -> list[Finding]:
+    variants = set(runs["variant"])
+    if not {"eco", NO_PREVIEW_VARIANT} <= variants:
+        return []
+    with_l = runs.loc[runs["variant"] == "eco", "fuel_total_l"].mean()
+    without_l = runs.loc[runs["variant"] == NO_PREVIEW_VARIANT, "fuel_total_l"].mean()
+    with_km = runs.loc[runs["variant"] == "eco", "fuel_l_per_100km"].mean()
+    without_km = runs.loc[runs["variant"] == NO_PREVIEW_VARIANT, "fuel_l_per_100km"].mean()
+    saving = tables.improvement_pct(with_l, without_l, without_l)
+    values = {
+        "cycle": cycle,
+        "with_l": with_l,
+        "without_l": without_l,
+        "saving_l_pct": saving,
+        "increase_l_pct": -saving,
+        "saving_per_100km_pct": tables.improvement_pct(with_km, without_km, without_km),
+    }
+    if abs(saving) < PREVIEW_EFFECT_PCT:
+        key = "preview.no_effect"
+    else:
+        key = "preview.saves" if saving > 0 else "preview.costs"
+    return [Finding(key, values, "preview")]
+
+
+def _runaway_findings(cycle: str, runs: pd.DataFrame, band_max_m: float | None) -> list[Finding]:
+    eco = runs[runs["variant"] == "eco"]
+    if eco.empty or band_max_m is None:
+        return []
+    gap_max = float(eco["leader_gap_max_m"].max())
+    values = {
+        "cycle": cycle,
+        "label": strategies.label("eco"),
+        "gap_max_m": gap_max,
+        "band_max_m": band_max_m,
+        "violation_m": float(eco["constraint_violation_max_m"].max()),
+    }
+    key = "runaway.hdv_pulls_away" if gap_max > band_max_m else "runaway.hdv_followed"
+    return [Finding(key, values, "runaway")]
+
+
+def _power_findings(cycle: str, runs: pd.DataFrame) -> list[Finding]:
+    driven = runs[runs["sumo_driven"]]
+    limit = runs["power_limit_kw"].max()
+    if driven.empty or not math.isfinite(limit):
+        return []
+    peak = float(driven["peak_power_kw"].max())
+    values = {
+        "cycle": cycle,
+        "labels": _label_list(list(dict.fromkeys(driven["variant"]))),
+        "peak_kw": peak,
+        "limit_kw": float(limit),
+    }
+    key = "power.sumo_driven_exceed" if peak > limit else "power.sumo_driven_within"
+    return [Finding(key, values, "power")]
+
+
+def study_checks(
+    table: pd.DataFrame, savings: pd.DataFrame, sections: Sequence[str] = ()
+) -> list[dict[str, Any]]:
+    """Pass/fail statements on every run (``check``, ``holds``: True, False or None when not
+    evaluable, ``detail``: the counts behind it)."""
+    checks: list[dict[str, Any]] = []
+
+    def add(check: str, ok: pd.Series, what: str) -> None:
+        checks.append(
+            {
+                "check": check,
+                "holds": bool(ok.all()) if len(ok) else None,
+                "detail": f"{int(ok.sum())} of {len(ok)} {what}",
+            }
+        )
+
+    add("every run finishes its cycle (not truncated)", ~table["truncated"], "runs")
+    add("no collisions", table["collisions"] == 0, "runs")
+    add("no teleports", table["teleports"] == 0, "runs")
+    if "traffic" in sections:
+        add("at least one lane change in every run", table["lane_changes"] >= 1, "runs")
+        add("at least one cut-in in every run", table["cut_ins"] >= 1, "runs")
+    eco = savings[savings["variant"] == "eco"]
+    if "vs_dmpc_l_pct" in eco and eco["vs_dmpc_l_pct"].notna().any():
+        add(
+            "Eco-DMPC burns less than DMPC (litres)",
+            eco["vs_dmpc_l_pct"].dropna() > 0,
+            "cycles and seeds",
+        )
+        add(
+            "Eco-DMPC burns less than DMPC (per 100 km)",
+            eco["vs_dmpc_per_100km_pct"].dropna() > 0,
+            "cycles and seeds",
+        )
+    if NO_PREVIEW_VARIANT in set(table["variant"]):
+        pairs = table[table["variant"].isin(["eco", NO_PREVIEW_VARIANT])].pivot_table(
+            index=["cycle", "seed"], columns="variant", values="fuel_total_l"
+        )
+        pairs = pairs.dropna()
+        add(
+            "Eco-DMPC with the grade preview burns less than without it",
+            pairs["eco"] < pairs[NO_PREVIEW_VARIANT],
+            "cycles and seeds",
+        )
+    return checks
+
+
+def _band_max_m(root: Path, index: pd.DataFrame) -> float | None:
+    """The Eco-NMPC's largest gap to the HDV, from an eco run's configuration [m]."""
+    eco = index[index["strategy"] == "eco"]
+    if eco.empty:
+        return None
+    run = load_run(root / eco["run_dir"].iloc[0])
+    value = ((run.config.get("controllers") or {}).get("eco") or {}).get("gap_max_m")
+    return float(value) if isinstance(value, (int, float)) else None
+
+
+def build_study_report(
+    index: pd.DataFrame,
+    root: str | PathLike[str],
+    out_dir: str | PathLike[str],
+    spec: StudyReportSpec,
+) -> Path:
+    """Write the study's tables, ``report.md``, ``study.json`` and ``figures/`` into
+    ``out_dir`` from the run folders of ``index`` (``INDEX_COLUMNS``, run folders relative to
+    ``root``).
+
+    Returns
+    -------
+    Path
+        The written ``report.md``.
+    """
+    root, out = Path(root), Path(out_dir)
+    table = study_table(index, root)
+    summary = summary_table(table)
+    savings = savings_frame(table)
+    findings = study_findings(table, savings, spec.sections, _band_max_m(root, index))
+    checks = study_checks(table, savings, spec.sections)
+
+    fig_dir = out / FIGURES_DIR
+    fig_dir.mkdir(parents=True, exist_ok=True)
+    figs: dict[str, dict[str, str]] = {}
+    for cycle, runs in table.groupby("cycle", sort=False):
+        first_seed = runs["seed"].iloc[0]
+        shown = runs[runs["seed"] == first_seed]
+        loaded = {
+            v: load_run(root / d) for v, d in zip(shown["variant"], shown["run_dir"], strict=True)
+        }
+        route = figures.plot_route_profile(
+            loaded,
+            fig_dir / f"route_{cycle}.png",
+            title=f"Along the route, {cycle} (seed {first_seed})",
+            label=_variant_label,
+        )
+        fuel = figures.plot_fuel_per_distance(
+            summary[summary["cycle"] == cycle],
+            fig_dir / f"fuel_{cycle}.png",
+            title=f"Fuel per 100 km, {cycle}",
+            label=_variant_label,
+        )
+        figs[str(cycle)] = {
+            "route": route.relative_to(out).as_posix(),
+            "fuel": fuel.relative_to(out).as_posix(),
+            "seed": str(first_seed),
+        }
+
+    write_csv_atomic(table, out / STUDY_CSV)
+    write_csv_atomic(summary, out / STUDY_SUMMARY_CSV)
+    write_csv_atomic(savings, out / STUDY_SAVINGS_CSV)
+    text = _markdown(spec, table, summary, savings, findings, checks, figs)
+    report = out / REPORT
+    write_text_atomic(text, report)
+    write_json_atomic(
+        {
+            "runs": jsonable(table.to_dict("records")),
+            "summary": jsonable(summary.to_dict("records")),
+            "savings": jsonable(savings.to_dict("records")),
+            "savings_convention": {
+                "formula": "(fuel_baseline - fuel) / fuel_baseline * 100, same cycle and seed",
+                "baselines": list(BASELINES),
+            },
+            "findings": as_records(findings),
+            "checks": checks,
+            "figures": figs,
+            "spec": {"title": spec.title, "intro": spec.intro, "sections": list(spec.sections)},
+            "root": os.path.relpath(root, out),
+        },
+        out / STUDY_JSON,
+    )
+    return report
+
+
+def is_study(folder: str | PathLike[str]) -> bool:
+    """True when a folder holds a scenario study's ``study.csv`` and ``study.json``."""
+    return (Path(folder) / STUDY_CSV).is_file() and (Path(folder) / STUDY_JSON).is_file()
+
+
+def rebuild_study_report(folder: str | PathLike[str], out_dir: str | PathLike[str]) -> Path:
+    """``build_study_report`` again from a study's folder (its ``study.csv`` names the runs,
+    its ``study.json`` the report's title, intro and sections), without simulating.
+
+    Raises
+    ------
+    ValueError
+        When the folder's study files are missing or malformed.
+    """
+    folder = Path(folder)
+    try:
+        meta = json.loads((folder / STUDY_JSON).read_text())
+        spec = StudyReportSpec(
+            meta["spec"]["title"], meta["spec"]["intro"], tuple(meta["spec"]["sections"])
+        )
+        index = pd.read_csv(folder / STUDY_CSV, usecols=list(INDEX_COLUMNS), dtype={"cycle": str})
+    except (OSError, KeyError, TypeError, ValueError) as exc:
+        raise ValueError(f"{folder} is not a study folder: {exc}") from None
+    return build_study_report(index, folder / meta.get("root", "."), out_dir, spec)
+
+
+def _markdown(
+    spec: StudyReportSpec,
+    table: pd.DataFrame,
+    summary: pd.DataFrame,
+    savings: pd.DataFrame,
+    findings: list[Finding],
+    checks: list[dict[str, Any]],
+    figs: Mapping[str, Mapping[str, str]],
+) -> str:
+    marks = {True: "yes", False: "**no**", None: "not evaluated"}
+    seeds = table["seed"].nunique()
+    out: list[str] = [f"# {spec.title}\n"]
+    if spec.intro.strip():
+        out.append(spec.intro.strip() + "\n")
+    out.append(
+        "Generated by `analysis.study_report.build_study_report` from the run folders below; "
+        "every number is read from their `summary.json` and `trajectories.csv`. Savings are "
+        "(fuel_baseline - fuel) / fuel_baseline x 100 against the baseline's run of the same "
+        "cycle and seed, positive when the strategy burns less"
+        + (
+            f"; with {seeds} seeds, a cell shows the mean over the seeds and, in brackets, "
+            "their range"
+            if seeds > 1
+            else ""
+        )
+        + ".\n"
+    )
+    out += ["## Findings\n", render(findings) or "- none\n"]
+    out += [
+        "## Checks\n",
+        tables.markdown_table(
+            pd.DataFrame(
+                {
+                    "Check": [c["check"] for c in checks],
+                    "Holds": [marks[c["holds"]] for c in checks],
+                    "Detail": [c["detail"] for c in checks],
+                }
+            )
+        ),
+    ]
+    for cycle, part in summary.groupby("cycle", sort=False):
+        saved = savings[savings["cycle"] == cycle]
+        out.append(f"## Cycle {cycle}\n")
+        out += ["### Fuel\n", _fuel_md(part)]
+        out += ["### Savings against DMPC and IDM\n", _savings_md(saved)]
+        out += [
+            "### Gaps and L-infinity norms of the spacing errors\n",
+            "Average gap: over time and all trucks, the leader's included; the leader's "
+            "largest gap is to whatever is ahead of it; L-inf: the largest |spacing error| of "
+            "each follower over the steps it follows its platoon predecessor.\n",
+            _gaps_md(part),
+        ]
+        if "traffic" in spec.sections:
+            out += [
+                "### Traffic\n",
+                "Events per run (means over the seeds), the time the trucks spent behind "
+                "foreign vehicles (summed over the trucks) and how far traffic held the HDV "
+                "behind its cycle.\n",
+                _md(part[["variant", *TRAFFIC_COLUMNS]], _counts_formats(seeds)),
+            ]
+        if "route" in spec.sections:
+            out += [
+                "### Engine power\n",
+                "Peak tractive power of any truck by eq. 11 at its recorded speed, "
+                "acceleration, drag and grade; the limit is the trucks' `max_power_kw`, "
+                "which our plant enforces and SUMO's car-following models do not know.\n",
+                _md(part[["variant", *POWER_COLUMNS]]),
+            ]
+        fig = figs.get(str(cycle))
+        if fig:
+            caption = (
+                f"Along the route ({cycle}, seed {fig['seed']}): elevation (integrated from the "
+                "grade under the leader) where the road has a grade, the HDV's and each "
+                "leader's speed, the leader's gap and the followers' mean gap."
+            )
+            out.append(f"![{caption}]({fig['route']})\n")
+            out.append(
+                f"![Fuel per 100 km by strategy ({cycle}; whiskers: range over the "
+                f"seeds)]({fig['fuel']})\n"
+            )
+    out += [
+        "## Runs\n",
+        _md(
+            table[
+                [
+                    "cycle",
+                    "seed",
+                    "variant",
+                    "run_dir",
+                    "duration_s",
+                    "truncated",
+                    "collisions",
+                    "teleports",
+                    "solver_failures",
+                    "wall_time_s",
+                ]
+            ]
+        ),
+    ]
+    text = "\n".join(part.strip("\n") + "\n" for part in out)
+    while "\n\n\n" in text:
+        text = text.replace("\n\n\n", "\n\n")
+    return text
