@@ -41,13 +41,14 @@ class Finding:
 TOPICS = {
     "beyond": "Strategies beyond the paper",
     "traffic": "Traffic",
-    "fuel": "Fuel",
     "seeds": "Seeds",
+    "runaway": "The HDV and the trucks",
+    "fuel": "Fuel",
+    "energy": "Where the fuel goes",
     "preview": "Grade preview",
     "power": "Engine power",
-    "runaway": "The HDV and the trucks",
 }
-"""Paragraph headings by topic."""
+"""Paragraph headings by topic, in the order the paragraphs are rendered."""
 
 TEMPLATES = {
     # Strategies beyond the paper (docs/results.md).
@@ -91,26 +92,43 @@ TEMPLATES = {
     "preview.saves": "On {cycle}, the grade preview saves {saving_l_pct:.2f} % of Eco-DMPC's "
     "fuel ({without_l:.2f} L without, {with_l:.2f} L with; per 100 km "
     "{saving_per_100km_pct:+.2f} %).",
+    "preview.masked_by_runaway": "Hypothesis, not tested here: on {cycle} the leader is "
+    "beyond its {band_max_m:.0f} m gap band for {share_pct:.0f} % of the trip, where the "
+    "penalty of the softened gap bound, not the fuel, shapes its plan, so the grade ahead has "
+    "little left to change.",
+    "fuel.energy": "On {cycle}, Eco-DMPC's trucks need {traction_kwh:.1f} kWh of traction and "
+    "brake away {braking_kwh:.1f} kWh; under {other}, {other_traction_kwh:.1f} kWh and "
+    "{other_braking_kwh:.1f} kWh.",
+    "fuel.baseline_beats_eco": "{other} burns less per 100 km than Eco-DMPC on {cycle}, its "
+    "trucks keeping {avg_gap_m:.0f} m on average (the leader up to {gap_max_m:.0f} m; Eco-DMPC "
+    "{eco_avg_gap_m:.0f} m) and braking away less ({other_braking_kwh:.1f} against "
+    "{braking_kwh:.1f} kWh). Hypothesis, not tested here: a gap free to grow and shrink absorbs "
+    "the speed changes ahead, which Eco-DMPC's leader, held in its gap band, follows more "
+    "closely: less braking, so less traction to win the speed back.",
     "preview.no_effect": "On {cycle}, the grade preview does not change Eco-DMPC's fuel "
     "({with_l:.2f} L with it, {without_l:.2f} L without).",
     "preview.costs": "On {cycle}, Eco-DMPC with the grade preview burns "
     "{increase_l_pct:.2f} % more than without it ({with_l:.2f} L against {without_l:.2f} L; "
     "per 100 km {saving_per_100km_pct:+.2f} %).",
     "runaway.hdv_pulls_away": "On {cycle}, the power-limited trucks cannot follow the HDV's "
-    "accelerations: the leader's gap to it reaches {gap_max_m:.0f} m under {label}, beyond the "
-    "Eco-NMPC's {band_max_m:.0f} m gap band (largest softened-constraint violation "
-    "{violation_m:.0f} m), so every strategy drives its own speed profile more than the HDV's, "
-    "and the savings compare those profiles.",
-    "runaway.hdv_followed": "On {cycle}, the trucks follow the HDV: the leader's gap to it stays "
-    "within {gap_max_m:.0f} m under {label} (the Eco-NMPC's gap band ends at "
-    "{band_max_m:.0f} m).",
+    "accelerations: under {label} the leader's gap to it is beyond the Eco-NMPC's "
+    "{band_max_m:.0f} m gap band for {share_pct:.0f} % of the trip, up to {gap_max_m:.0f} m "
+    "(largest softened-constraint violation {violation_m:.0f} m). The HDV's cycle then stops "
+    "being what the trucks follow: each strategy drives the speed profile its power allows, and "
+    "the savings compare those profiles.",
+    "runaway.hdv_ahead_at_times": "On {cycle}, the trucks nearly follow the HDV: under {label} "
+    "the leader's gap to it is beyond the Eco-NMPC's {band_max_m:.0f} m gap band for "
+    "{share_pct:.0f} % of the trip, up to {gap_max_m:.0f} m.",
+    "runaway.hdv_followed": "On {cycle}, the trucks follow the HDV: under {label} the leader's "
+    "gap to it never leaves the Eco-NMPC's {band_max_m:.0f} m gap band (largest "
+    "{gap_max_m:.0f} m).",
     "power.sumo_driven_exceed": "On {cycle}, SUMO drives the trucks of {labels}: its models know "
-    "neither the grade nor the {limit_kw:.0f} kW engine limit, and their trucks reach "
-    "{peak_kw:.0f} kW by eq. 11, so their fuel is not comparable with the power-limited "
-    "strategies'.",
+    "neither the grade nor the {limit_kw:.0f} kW engine limit, and by eq. 11 their trucks ask "
+    "for up to {peak_kw:.0f} kW, beyond the limit for up to {over_s:.0f} truck-seconds of a "
+    "run: their fuel is not comparable with that of the power-limited strategies.",
     "power.sumo_driven_within": "On {cycle}, SUMO drives the trucks of {labels}: its models know "
-    "neither the grade nor the engine limit; their trucks stay within {peak_kw:.0f} kW by eq. 11 "
-    "(limit {limit_kw:.0f} kW).",
+    "neither the grade nor the engine limit, yet their trucks stay within {limit_kw:.0f} kW by "
+    "eq. 11 (largest {peak_kw:.0f} kW).",
 }
 """The sentence of each finding, a ``str.format`` pattern over its values."""
 
@@ -133,13 +151,19 @@ def sentence(finding: Finding) -> str:
 
 
 def render(findings: Iterable[Finding]) -> str:
-    """Markdown: one paragraph per topic and subject (in order of first appearance), headed by
-    the subject or else the topic, its findings' sentences in order; empty for no findings."""
+    """Markdown: one paragraph per topic and subject, topics in the order of ``TOPICS``
+    (subjects of a topic, and unknown topics last, in order of first appearance), headed by the
+    subject or else the topic, its findings' sentences in order; empty for no findings."""
     by_paragraph: dict[tuple[str, str], list[str]] = {}
     for finding in findings:
         by_paragraph.setdefault((finding.topic, finding.subject), []).append(sentence(finding))
+    order = list(TOPICS)
     paragraphs = []
-    for (topic, subject), sentences in by_paragraph.items():
+    ranked = sorted(
+        by_paragraph.items(),
+        key=lambda item: order.index(item[0][0]) if item[0][0] in order else len(order),
+    )
+    for (topic, subject), sentences in ranked:
         title = subject or TOPICS.get(topic, "")
         heading = f"**{title}.** " if title else ""
         paragraphs.append(heading + " ".join(sentences))

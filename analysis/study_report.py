@@ -30,7 +30,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from analysis import figures, paper, strategies, tables
+from analysis import figures, paper, signals, strategies, tables
 from analysis.findings import Finding, as_records, render
 from analysis.runs import Run, load_run
 from controllers.fuel import tractive_power_kw
@@ -64,6 +64,8 @@ METRIC_COLUMNS = (
     "avg_gap_m",
     "leader_gap_max_m",
     "leader_ahead_of_hdv_max_m",
+    "leader_beyond_band_pct",
+    "leader_passed_hdv",
     "collisions",
     "teleports",
     "solver_failures",
@@ -77,6 +79,10 @@ METRIC_COLUMNS = (
     "hdv_tracking_rms_mps",
     "peak_power_kw",
     "power_limit_kw",
+    "power_over_limit_s",
+    "traction_energy_kwh",
+    "braking_energy_kwh",
+    "accel_rms_mps2",
     "sumo_driven",
     "elevation_gain_m",
     "wall_time_s",
@@ -103,6 +109,7 @@ _HEADERS = {
     "avg_gap_m": "Average gap [m]",
     "leader_gap_max_m": "Leader's largest gap [m]",
     "leader_ahead_of_hdv_max_m": "Leader ahead of the HDV, max [m]",
+    "leader_beyond_band_pct": "Leader beyond the gap band [% of time]",
     "lane_changes": "Lane changes",
     "cut_ins": "Cut-ins",
     "safety_overrides": "Safety overrides",
@@ -111,6 +118,10 @@ _HEADERS = {
     "hdv_behind_cycle_max_m": "HDV behind its cycle, max [m]",
     "peak_power_kw": "Peak power [kW]",
     "power_limit_kw": "Power limit [kW]",
+    "power_over_limit_s": "Beyond the limit [truck-s]",
+    "traction_energy_kwh": "Traction energy [kWh]",
+    "braking_energy_kwh": "Braking energy [kWh]",
+    "accel_rms_mps2": "RMS acceleration [m/s²]",
     "sumo_driven": "Driven by",
     "constraint_violation_max_m": "Max soft violation [m]",
     **{f"vs_{b}_l_pct": f"vs {paper.strategy_label(b)} [%]" for b in BASELINES},
@@ -126,11 +137,16 @@ _FORMATS = {
     "seed": "{:.0f}",
     "peak_power_kw": "{:.0f}",
     "power_limit_kw": "{:.0f}",
+    "power_over_limit_s": "{:.1f}",
+    "traction_energy_kwh": "{:.1f}",
+    "braking_energy_kwh": "{:.1f}",
+    "accel_rms_mps2": "{:.3f}",
     "constraint_violation_max_m": "{:.3g}",
     "time_behind_foreign_s": "{:.1f}",
     "hdv_behind_cycle_max_m": "{:.1f}",
     "leader_gap_max_m": "{:.1f}",
     "leader_ahead_of_hdv_max_m": "{:.1f}",
+    "leader_beyond_band_pct": "{:.1f}",
 }
 
 
@@ -175,6 +191,41 @@ def _finite_or_nan(value: Any) -> float:
     return x if math.isfinite(x) else math.nan
 
 
+POWER_TOLERANCE_KW = 0.5
+"""A step's power counts as beyond the engine's limit when it exceeds it by more than this
+[kW] (float rounding of the plant's exact limit)."""
+
+
+def _step_power_kw(trucks: pd.DataFrame, fuel: FuelParams) -> np.ndarray:
+    """Tractive power of eq. 11 over each truck-step [kW]: at the step's start speed, drag and
+    grade, with the step's mean acceleration (the speed change to the next row over the step),
+    as the plant limits it; NaN on each truck's last step."""
+    ordered = trucks.sort_values(["index", "time_s"])
+    speed = ordered["speed_mps"].to_numpy(float)
+    following = ordered.groupby("index")["speed_mps"].shift(-1).to_numpy(float)
+    dt = np.diff(ordered["time_s"].to_numpy(float), append=np.nan)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        accel = (following - speed) / dt
+    grade = ordered["grade"].to_numpy(float) if "grade" in ordered else 0.0
+    return np.asarray(
+        tractive_power_kw(speed, accel, ordered["drag_coeff"].to_numpy(float), grade, fuel)
+    )
+
+
+def gap_band_max_m(run: Run) -> float:
+    """The Eco-NMPC's largest gap to the HDV in the run's configuration [m] (NaN if absent)."""
+    return _finite_or_nan(((run.config.get("controllers") or {}).get("eco") or {}).get("gap_max_m"))
+
+
+def _beyond_band_pct(run: Run, leader: pd.DataFrame) -> float:
+    """Share of the steps in which the leader's gap exceeds the Eco-NMPC's gap band [%]."""
+    band = gap_band_max_m(run)
+    gaps = leader["gap_m"].to_numpy(float)
+    if not math.isfinite(band) or not gaps.size:
+        return math.nan
+    return float(np.mean(gaps > band) * 100.0)
+
+
 def _leader_ahead_of_hdv_max_m(frame: pd.DataFrame) -> float:
     """Largest distance by which the leader truck's front was ahead of the HDV's along the
     route [m]; negative when it always stayed behind (then it is minus the smallest lag)."""
@@ -196,13 +247,13 @@ def run_metrics(run: Run) -> dict[str, Any]:
     behind = s.get("time_behind_foreign_s") or {}
     vehicle = (run.config.get("controllers") or {}).get("vehicle") or {}
     limit = vehicle.get("max_power_kw")
-    power = tractive_power_kw(
-        trucks["speed_mps"].to_numpy(float),
-        trucks["accel_mps2"].to_numpy(float),
-        trucks["drag_coeff"].to_numpy(float),
-        trucks["grade"].to_numpy(float) if "grade" in trucks else 0.0,
-        _fuel_params(run),
-    )
+    fuel = _fuel_params(run)
+    power = _step_power_kw(trucks, fuel)
+    over = power > _finite_or_nan(limit) + POWER_TOLERANCE_KW
+    dt = signals.step_length_s(frame)
+    step_h = dt / 3600.0 if np.isfinite(dt) else math.nan
+    accel = trucks["accel_mps2"].to_numpy(float)
+    ahead_m = _leader_ahead_of_hdv_max_m(frame)
     row: dict[str, Any] = {
         "duration_s": run.metric("duration_s"),
         "truncated": bool(s.get("truncated") or s.get("interrupted")),
@@ -213,10 +264,19 @@ def run_metrics(run: Run) -> dict[str, Any]:
         "fuel_l_per_100km": _finite_or_nan(per_km.get("mean")),
         "avg_gap_m": run.avg_gap_m,
         "leader_gap_max_m": float(leader["gap_m"].max()) if len(leader) else math.nan,
-        "leader_ahead_of_hdv_max_m": _leader_ahead_of_hdv_max_m(frame),
+        "leader_ahead_of_hdv_max_m": ahead_m,
+        "leader_beyond_band_pct": _beyond_band_pct(run, leader),
+        # Passed: the leader's rear ahead of the HDV's front (not side by side in a lane change).
+        "leader_passed_hdv": bool(ahead_m > _finite_or_nan(vehicle.get("length_m"))),
         "time_behind_foreign_s": float(np.nansum([_finite_or_nan(v) for v in behind.values()])),
         "peak_power_kw": float(np.nanmax(power)) if np.isfinite(power).any() else math.nan,
         "power_limit_kw": _finite_or_nan(limit),
+        "power_over_limit_s": float(over.sum() * dt) if np.isfinite(dt) else math.nan,
+        "traction_energy_kwh": float(np.nansum(np.clip(power, 0.0, None)) * step_h),
+        "braking_energy_kwh": float(
+            np.nansum(np.clip(-power, 0.0, None)) * fuel.driveline_efficiency * step_h
+        ),
+        "accel_rms_mps2": float(np.sqrt(np.nanmean(accel**2))) if accel.size else math.nan,
         "sumo_driven": bool(len(trucks)) and bool(trucks["u_mps2"].isna().all()),
         "elevation_gain_m": _finite_or_nan((s.get("road") or {}).get("elevation_gain_m")),
     }
@@ -290,6 +350,7 @@ def summary_table(table: pd.DataFrame) -> pd.DataFrame:
                 row[f"{column}_min"] = float(values.min())
                 row[f"{column}_max"] = float(values.max())
         row["sumo_driven"] = bool(group["sumo_driven"].any())
+        row["leader_passed_hdv"] = int(group["leader_passed_hdv"].sum())
         row["truncated"] = bool(group["truncated"].any())
         rows.append(row)
     return pd.DataFrame(rows)
@@ -382,7 +443,7 @@ def _savings_md(savings: pd.DataFrame) -> str:
 
 def _gaps_md(summary: pd.DataFrame) -> str:
     linf = sorted((c for c in summary.columns if c.startswith("linf_truck")), key=_truck_number)
-    shown = summary[["variant", "avg_gap_m", "leader_gap_max_m", *linf]]
+    shown = summary[["variant", "avg_gap_m", "leader_gap_max_m", "leader_beyond_band_pct", *linf]]
     headers = {c: f"L-inf {paper.truck_label(c[5:-2])} [m]" for c in linf}
     return _md(shown.rename(columns=headers))
 
@@ -399,10 +460,13 @@ TRAFFIC_COLUMNS = (
     "teleports",
 )
 """The traffic table's columns (means over the seeds)."""
+ENERGY_COLUMNS = ("traction_energy_kwh", "braking_energy_kwh", "accel_rms_mps2")
+"""The energy table's columns (means over the seeds)."""
 POWER_COLUMNS = (
     "sumo_driven",
     "peak_power_kw",
     "power_limit_kw",
+    "power_over_limit_s",
     "solver_failures",
     "constraint_violation_max_m",
 )
@@ -432,7 +496,7 @@ def study_findings(
         seeds = runs["seed"].nunique()
         if "traffic" in sections:
             found.append(_traffic_finding(cycle, runs))
-            ahead = runs[runs["leader_ahead_of_hdv_max_m"] > 0]
+            ahead = runs[runs["leader_passed_hdv"]]
             if len(ahead):
                 found.append(
                     Finding(
@@ -460,7 +524,7 @@ def study_findings(
                     )
                 )
         found += _fuel_findings(cycle, runs, saved, seeds)
-        found += _preview_findings(cycle, runs)
+        found += _preview_findings(cycle, runs, band_max_m if "route" in sections else None)
         if "route" in sections:
             found += _runaway_findings(cycle, runs, band_max_m)
             found += _power_findings(cycle, runs)
@@ -567,6 +631,7 @@ def _fuel_findings(
                         "fuel",
                     )
                 )
+    found += _energy_findings(cycle, runs, variants)
     if {"eco", "eco-plus"} <= set(variants):
         eco = means.loc["eco", "fuel_l_per_100km"]
         litres = runs.groupby("variant")["fuel_total_l"].mean()
@@ -589,6 +654,46 @@ def _fuel_findings(
     return found
 
 
+def _energy_findings(cycle: str, runs: pd.DataFrame, variants: Sequence[str]) -> list[Finding]:
+    """Eco-DMPC's traction and braking energy against each baseline's and its variant without
+    the preview; and, where a baseline burns less per 100 km than Eco-DMPC, how its gap moved."""
+    if "eco" not in variants:
+        return []
+    means = runs.groupby("variant", sort=False)[
+        ["traction_energy_kwh", "braking_energy_kwh", "fuel_l_per_100km", "avg_gap_m"]
+    ].mean()
+    largest_gap = runs.groupby("variant", sort=False)["leader_gap_max_m"].max()
+    eco = means.loc["eco"]
+    found = []
+    for other in (*BASELINES, NO_PREVIEW_VARIANT):
+        if other not in variants:
+            continue
+        theirs = means.loc[other]
+        values = {
+            "cycle": cycle,
+            "other": _variant_label(other),
+            "traction_kwh": float(eco["traction_energy_kwh"]),
+            "other_traction_kwh": float(theirs["traction_energy_kwh"]),
+            "braking_kwh": float(eco["braking_energy_kwh"]),
+            "other_braking_kwh": float(theirs["braking_energy_kwh"]),
+        }
+        found.append(Finding("fuel.energy", values, "energy"))
+        if other in BASELINES and theirs["fuel_l_per_100km"] < eco["fuel_l_per_100km"]:
+            found.append(
+                Finding(
+                    "fuel.baseline_beats_eco",
+                    {
+                        **values,
+                        "avg_gap_m": float(theirs["avg_gap_m"]),
+                        "gap_max_m": float(largest_gap[other]),
+                        "eco_avg_gap_m": float(eco["avg_gap_m"]),
+                    },
+                    "energy",
+                )
+            )
+    return found
+
+
 NO_PREVIEW_VARIANT = "eco-no-preview"
 """The variant of Eco-DMPC without the grade preview (``--no-grade-preview``)."""
 PREVIEW_EFFECT_PCT = 0.005
@@ -596,7 +701,14 @@ PREVIEW_EFFECT_PCT = 0.005
 the report's two decimals)."""
 
 
-def _preview_findings(cycle: str, runs: pd.DataFrame) -> list[Finding]:
+PREVIEW_MASKED_PCT = 1.0
+"""A grade preview changing the fuel by less than this [%] while the HDV runs away is
+explained (as a hypothesis) by the runaway."""
+
+
+def _preview_findings(
+    cycle: str, runs: pd.DataFrame, band_max_m: float | None = None
+) -> list[Finding]:
     variants = set(runs["variant"])
     if not {"eco", NO_PREVIEW_VARIANT} <= variants:
         return []
@@ -617,22 +729,43 @@ def _preview_findings(cycle: str, runs: pd.DataFrame) -> list[Finding]:
         key = "preview.no_effect"
     else:
         key = "preview.saves" if saving > 0 else "preview.costs"
-    return [Finding(key, values, "preview")]
+    found = [Finding(key, values, "preview")]
+    share = float(runs.loc[runs["variant"] == "eco", "leader_beyond_band_pct"].mean())
+    if band_max_m is not None and share >= RUNAWAY_SHARE_PCT and abs(saving) < PREVIEW_MASKED_PCT:
+        found.append(
+            Finding(
+                "preview.masked_by_runaway",
+                {"cycle": cycle, "share_pct": share, "band_max_m": band_max_m},
+                "preview",
+            )
+        )
+    return found
+
+
+RUNAWAY_SHARE_PCT = 50.0
+"""The HDV has run away when the leader is beyond the Eco-NMPC's gap band for at least this
+share of the trip [%]."""
 
 
 def _runaway_findings(cycle: str, runs: pd.DataFrame, band_max_m: float | None) -> list[Finding]:
     eco = runs[runs["variant"] == "eco"]
     if eco.empty or band_max_m is None:
         return []
-    gap_max = float(eco["leader_gap_max_m"].max())
+    share = float(eco["leader_beyond_band_pct"].mean())
     values = {
         "cycle": cycle,
         "label": strategies.label("eco"),
-        "gap_max_m": gap_max,
+        "gap_max_m": float(eco["leader_gap_max_m"].max()),
         "band_max_m": band_max_m,
+        "share_pct": share,
         "violation_m": float(eco["constraint_violation_max_m"].max()),
     }
-    key = "runaway.hdv_pulls_away" if gap_max > band_max_m else "runaway.hdv_followed"
+    if share >= RUNAWAY_SHARE_PCT:
+        key = "runaway.hdv_pulls_away"
+    elif share > 0:
+        key = "runaway.hdv_ahead_at_times"
+    else:
+        key = "runaway.hdv_followed"
     return [Finding(key, values, "runaway")]
 
 
@@ -641,14 +774,14 @@ def _power_findings(cycle: str, runs: pd.DataFrame) -> list[Finding]:
     limit = runs["power_limit_kw"].max()
     if driven.empty or not math.isfinite(limit):
         return []
-    peak = float(driven["peak_power_kw"].max())
     values = {
         "cycle": cycle,
         "labels": _label_list(list(dict.fromkeys(driven["variant"]))),
-        "peak_kw": peak,
+        "peak_kw": float(driven["peak_power_kw"].max()),
         "limit_kw": float(limit),
+        "over_s": float(driven["power_over_limit_s"].max()),
     }
-    key = "power.sumo_driven_exceed" if peak > limit else "power.sumo_driven_within"
+    key = "power.sumo_driven_exceed" if values["over_s"] > 0 else "power.sumo_driven_within"
     return [Finding(key, values, "power")]
 
 
@@ -686,6 +819,13 @@ def study_checks(
             eco["vs_dmpc_per_100km_pct"].dropna() > 0,
             "cycles and seeds",
         )
+    if "route" in sections:
+        limited = table[~table["sumo_driven"] & table["power_limit_kw"].notna()]
+        add(
+            "the trucks our controllers drive stay within the engine's power limit",
+            limited["power_over_limit_s"] == 0,
+            "runs",
+        )
     if NO_PREVIEW_VARIANT in set(table["variant"]):
         pairs = table[table["variant"].isin(["eco", NO_PREVIEW_VARIANT])].pivot_table(
             index=["cycle", "seed"], columns="variant", values="fuel_total_l"
@@ -704,9 +844,8 @@ def _band_max_m(root: Path, index: pd.DataFrame) -> float | None:
     eco = index[index["strategy"] == "eco"]
     if eco.empty:
         return None
-    run = load_run(root / eco["run_dir"].iloc[0])
-    value = ((run.config.get("controllers") or {}).get("eco") or {}).get("gap_max_m")
-    return float(value) if isinstance(value, (int, float)) else None
+    band = gap_band_max_m(load_run(root / eco["run_dir"].iloc[0]))
+    return band if math.isfinite(band) else None
 
 
 def build_study_report(
@@ -862,6 +1001,14 @@ def _markdown(
             "each follower over the steps it follows its platoon predecessor.\n",
             _gaps_md(part),
         ]
+        out += [
+            "### Energy\n",
+            "Summed over the trucks and the steps: the traction energy (eq. 11's P where it is "
+            "positive, at the step's mean acceleration), what the trucks brake away (-P x the "
+            "driveline efficiency where P is negative: brakes and engine braking), and the "
+            "trucks' RMS acceleration. The fuel of eq. 10 grows with the traction energy.\n",
+            _md(part[["variant", *ENERGY_COLUMNS]]),
+        ]
         if "traffic" in spec.sections:
             out += [
                 "### Traffic\n",
@@ -873,9 +1020,10 @@ def _markdown(
         if "route" in spec.sections:
             out += [
                 "### Engine power\n",
-                "Peak tractive power of any truck by eq. 11 at its recorded speed, "
-                "acceleration, drag and grade; the limit is the trucks' `max_power_kw`, "
-                "which our plant enforces and SUMO's car-following models do not know.\n",
+                "Peak tractive power of any truck by eq. 11 over a step, at its speed, drag "
+                "and grade with the step's mean acceleration, and the truck-seconds beyond the "
+                "limit, the trucks' `max_power_kw`, which our plant enforces and SUMO's "
+                "car-following models do not know.\n",
                 _md(part[["variant", *POWER_COLUMNS]]),
             ]
         fig = figs.get(str(cycle))

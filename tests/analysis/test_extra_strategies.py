@@ -113,9 +113,9 @@ def test_render_groups_findings_by_topic_and_subject():
         ),
     ]
     paragraphs = findings.render(found).strip().split("\n\n")
-    assert len(paragraphs) == 2
-    assert paragraphs[0].startswith("**Grade preview.** On a,") and "On b," in paragraphs[0]
-    assert paragraphs[1].startswith("**X.** `x` burns 2.00 L")
+    assert len(paragraphs) == 2  # topics in the order of TOPICS: beyond before preview
+    assert paragraphs[0].startswith("**X.** `x` burns 2.00 L")
+    assert paragraphs[1].startswith("**Grade preview.** On a,") and "On b," in paragraphs[1]
     assert findings.render([]) == ""
 
 

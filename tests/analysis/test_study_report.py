@@ -146,3 +146,64 @@ def test_elevation_integrates_the_grade_over_the_position():
 def test_unknown_section_is_refused():
     with pytest.raises(ValueError, match="unknown report section"):
         StudyReportSpec("t", sections=("weather",))
+
+
+def _one_truck_run(tmp_path, speeds, grade, limit_kw=343.0):
+    """A run of the HDV and one truck, 0.1 s steps, the truck at ``speeds`` on ``grade``."""
+    from analysis.runs import Run
+
+    rows = []
+    for k, v in enumerate(speeds):
+        t = round(0.1 * k, 10)
+        rows.append({"time_s": t, "index": -1, "pos_m": 100.0 + k, "gap_m": np.nan})
+        rows.append(
+            {
+                "time_s": t,
+                "index": 0,
+                "pos_m": float(k),
+                "speed_mps": v,
+                "accel_mps2": 0.0,
+                "u_mps2": 0.0,
+                "gap_m": 10.0,
+                "drag_coeff": 0.57,
+                "grade": grade,
+            }
+        )
+    summary = {
+        "config": {"controllers": {"vehicle": {"max_power_kw": limit_kw}}},
+        "fuel_l": {"truck0": 1.0, "total": 1.0},
+        "avg_gap_m": 10.0,
+        "linf_spacing_error_m": {},
+    }
+    run = Run(tmp_path, summary)
+    run._trajectories = pd.DataFrame(rows).astype({"index": int})
+    return run
+
+
+def test_energy_and_power_beyond_the_limit_closed_form(tmp_path):
+    from analysis.study_report import run_metrics
+    from controllers.fuel import resistance_force_n
+    from controllers.params import FuelParams
+
+    fuel = FuelParams()
+    # 20 m/s held on a 2 % climb for 1 s (10 steps; the last row has no next step).
+    metrics = run_metrics(_one_truck_run(tmp_path, [20.0] * 11, 0.02))
+    power_kw = resistance_force_n(20.0, 0.57, 0.02, fuel) * 20.0 / fuel.driveline_efficiency / 1e3
+    assert metrics["traction_energy_kwh"] == pytest.approx(power_kw * 1.0 / 3600)
+    assert metrics["peak_power_kw"] == pytest.approx(power_kw)
+    assert metrics["braking_energy_kwh"] == 0.0
+    assert metrics["power_over_limit_s"] == 0.0
+    assert metrics["power_limit_kw"] == 343.0
+    # Braking at 2 m/s² on the flat: the brakes take what the resistance does not.
+    speeds = [20.0 - 0.2 * k for k in range(11)]
+    braking = run_metrics(_one_truck_run(tmp_path, speeds, 0.0))
+    force = [
+        resistance_force_n(v, 0.57, 0.0, fuel) - fuel.rotating_mass_factor * fuel.mass_kg * 2.0
+        for v in speeds[:-1]
+    ]
+    expected = -sum(f * v for f, v in zip(force, speeds[:-1], strict=False)) * 0.1 / 3.6e6
+    assert braking["braking_energy_kwh"] == pytest.approx(expected)
+    assert braking["traction_energy_kwh"] == 0.0
+    # A limit below the climb's power: every step beyond it counts, 0.1 s each.
+    over = run_metrics(_one_truck_run(tmp_path, [20.0] * 11, 0.02, limit_kw=power_kw - 10))
+    assert over["power_over_limit_s"] == pytest.approx(1.0)

@@ -459,6 +459,10 @@ def test_hills_study_in_sumo_reads_the_grade_and_flags_sumo_driven_power(tmp_pat
     assert (table["elevation_gain_m"] > 0).all()
     assert (table["power_limit_kw"] == 343.0).all()
     assert table.loc["acc", "sumo_driven"] and not table.loc["eco", "sumo_driven"]
+    # The plant holds our trucks at the engine's limit; SUMO's ACC launches beyond it.
+    assert table.loc["eco", "power_over_limit_s"] == 0
+    assert table.loc["eco", "peak_power_kw"] <= 343.5
+    assert table.loc["acc", "power_over_limit_s"] > 0
     data = json.loads((tmp_path / STUDY_JSON).read_text())
     keys = {f["key"] for f in data["findings"]}
     assert keys & {"power.sumo_driven_exceed", "power.sumo_driven_within"}
