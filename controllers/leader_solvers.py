@@ -69,6 +69,15 @@ QP_SOLVER_OPTIONS: dict[str, dict] = {
 """``qpsol_options`` of the ``sqpmethod-<qp solver>`` variants."""
 
 
+def indefinite_qp_options(options: dict) -> dict:
+    """SQP options for the exact, indefinite Hessian (``EcoNmpcParams.indefinite_qp``): no
+    convexification; qpOASES keeps the reduced Hessian positive definite on its working set
+    (inertia correction)."""
+    out = {k: v for k, v in options.items() if k != "convexify_strategy"}
+    out["qpsol_options"] = {**options.get("qpsol_options", {}), "hessian_type": "indef"}
+    return out
+
+
 @contextlib.contextmanager
 def stdout_silenced() -> Iterator[None]:
     """Silence file descriptor 1: qpOASES prints a licence banner from C++ when it first runs."""
@@ -88,24 +97,46 @@ def stdout_silenced() -> Iterator[None]:
 class CasadiLeaderSolver:
     """A CasADi ``nlpsol`` (sqpmethod, IPOPT, FATROP, ...) behind the common interface."""
 
-    def __init__(self, plugin: str, nlp: dict, options: dict) -> None:
+    def __init__(
+        self, plugin: str, nlp: dict, options: dict, rebuild_on_reset: bool = False
+    ) -> None:
         self.plugin = plugin
+        self._nlp, self._options = nlp, options
+        self._rebuild_on_reset = rebuild_on_reset
+        self._build()
+
+    def _build(self) -> None:
         with stdout_silenced():
-            self._function = ca.nlpsol("eco_nmpc", plugin, nlp, options)
+            self._function = ca.nlpsol("eco_nmpc", self.plugin, self._nlp, self._options)
+        self._fresh = True  # its first call instantiates qpOASES, which prints a banner
 
     def bounds(self, lbx, ubx, lbg, ubg) -> dict:
         """The bounds as DMs: built once, not converted at every call."""
         return {"lbx": ca.DM(lbx), "ubx": ca.DM(ubx), "lbg": ca.DM(lbg), "ubg": ca.DM(ubg)}
 
     def __call__(self, **arguments) -> dict:
+        if self._fresh:
+            self._fresh = False
+            with stdout_silenced():
+                return self._function(**arguments)
         return self._function(**arguments)
 
     def stats(self) -> dict:
         return self._function.stats()
 
+    def lagrangian_gradient(self, result: dict, parameters: np.ndarray) -> np.ndarray:
+        """Gradient of the Lagrangian in x at a result's point and multipliers."""
+        gradient = self._function.get_function("nlp_grad")(
+            result["x"], parameters, 1.0, result["lam_g"]
+        )[2]
+        return np.asarray(gradient).ravel() + np.asarray(result["lam_x"]).ravel()
+
     def reset(self) -> None:
-        """Nothing to forget: qpOASES keeps its hot-start data (a reset is reproducible to
-        round-off)."""
+        """Forget the hot-start data when asked to (``rebuild_on_reset``, ~0.1 s): with the
+        indefinite Hessian a failed qpOASES keeps failing from its working set. Otherwise
+        nothing: a reset is reproducible to round-off."""
+        if self._rebuild_on_reset and not self._fresh:
+            self._build()
 
 
 class DaqpLeaderSolver:
@@ -158,6 +189,8 @@ class OcpLeaderSolver(CasadiLeaderSolver):
     through the condensed form: bounds, guesses and solutions are mapped both ways."""
 
     def __init__(self, plugin: str, problem: LeaderProblem, options: dict) -> None:
+        if problem.params.tail_stages:
+            raise ValueError(f"{plugin} on multiple shooting has no tail stages (eco-plus)")
         nlp, self.equality = leader_ocp(problem.nlp, problem.params, problem.fuel, problem.model)
         self.layout = OcpLayout(problem.params.horizon_steps, problem.model)
         if options.pop("equality", None) is not None:
@@ -207,10 +240,15 @@ class LeaderProblem:
 def _sqpmethod(qp_solver: str | None) -> Callable[[LeaderProblem], LeaderSolver]:
     def build(problem: LeaderProblem) -> LeaderSolver:
         options = {**SQP_OPTIONS, "max_iter": problem.params.max_sqp_iterations}
+        indefinite = problem.params.indefinite_qp
         if qp_solver is not None:
+            if indefinite:
+                raise ValueError(f"indefinite_qp needs qpOASES, not {qp_solver}")
             options["qpsol"] = qp_solver
             options["qpsol_options"] = QP_SOLVER_OPTIONS[qp_solver]
-        return CasadiLeaderSolver("sqpmethod", problem.nlp, options)
+        if indefinite:
+            options = indefinite_qp_options(options)
+        return CasadiLeaderSolver("sqpmethod", problem.nlp, options, rebuild_on_reset=indefinite)
 
     return build
 

@@ -26,6 +26,7 @@ from controllers.interface import Command, Controller, Observation
 from controllers.params import (
     DmpcParams,
     EcoNmpcParams,
+    EcoPlusParams,
     FuelParams,
     IdmParams,
     SafetyParams,
@@ -34,6 +35,8 @@ from controllers.params import (
     VehicleParams,
 )
 from controllers.road import RoadProfile
+from controllers.sensors import SensorNoise, SensorNoiseParams
+from controllers.v2v import V2VChannel, V2VParams
 
 
 @dataclass(frozen=True)
@@ -88,6 +91,8 @@ class PlatoonController:
         trucks: Sequence[TruckControl | Controller],
         desired_gap_m: float,
         unconnected: UnconnectedFollowingParams | None = None,
+        v2v: V2VParams | None = None,
+        noise: SensorNoiseParams | None = None,
     ) -> None:
         if not trucks:
             raise ValueError("a platoon needs at least one truck")
@@ -99,6 +104,8 @@ class PlatoonController:
         self.unconnected = unconnected or UnconnectedFollowingParams()
         self.sample_time_s = periods.pop()
         self._was_connected = [True] * len(self.trucks)
+        self.channel = V2VChannel(v2v or V2VParams(), self.sample_time_s, len(self.trucks))
+        self.noise = SensorNoise(noise or SensorNoiseParams())
 
     @property
     def controllers(self) -> list[Controller]:
@@ -114,6 +121,8 @@ class PlatoonController:
             if truck.unconnected is not truck.connected:
                 truck.unconnected.reset()
         self._was_connected = [True] * len(self.trucks)
+        self.channel.reset()
+        self.noise.reset()
 
     def spacing_error_m(self, index: int, m: TruckMeasurement) -> float:
         """Truck ``index``'s spacing error under the policy that applies to it [m]."""
@@ -134,14 +143,25 @@ class PlatoonController:
         return controller
 
     def step(
-        self, measurements: Sequence[TruckMeasurement], hdv_preview_mps: np.ndarray
+        self,
+        measurements: Sequence[TruckMeasurement],
+        hdv_preview_mps: np.ndarray,
+        time_s: float = 0.0,
     ) -> list[Command]:
-        """One control instant: ``measurements[0]`` is the leader, ``hdv_preview_mps`` the HDV
-        speed at k, k+1, ..., k+N [m/s]."""
+        """One control instant at ``time_s``: ``measurements[0]`` is the leader,
+        ``hdv_preview_mps`` the HDV speed at k, k+1, ..., k+N [m/s].
+
+        The measurements pass through the sensor noise; follower i receives its predecessor's
+        plan through the V2V channel; without a plan young enough it predicts its predecessor at
+        its measured speed."""
         if len(measurements) != len(self.trucks):
             raise ValueError(f"{len(measurements)} measurements for {len(self.trucks)} trucks")
+        measurements = [self.noise.measure(m) for m in measurements]
         commands: list[Command] = []
         for i, m in enumerate(measurements):
+            # None when no plan is young enough: the follower keeps its controller and predicts
+            # its predecessor from measurements (Observation.predecessor_speed_profile).
+            plan = self.channel.receive(i - 1, time_s) if i > 0 and m.connected else None
             controller = self._switch(i, m)
             common = dict(
                 gap_m=m.gap_m,
@@ -159,12 +179,15 @@ class PlatoonController:
                 previous = measurements[i - 1]
                 observation = Observation(
                     **common,
-                    predecessor_plan=commands[i - 1].plan,
+                    predecessor_plan=plan,
                     predecessor_spacing_error_m=(
                         self.spacing_error_m(i - 1, previous) if i > 1 else math.nan
                     ),
                 )
-            commands.append(controller.step(observation))
+            command = controller.step(observation)
+            commands.append(command)
+            if i + 1 < len(self.trucks):
+                self.channel.send(i, time_s, command.plan)
         return commands
 
 
@@ -181,13 +204,47 @@ class PlatoonParams:
     safety: SafetyParams = field(default_factory=SafetyParams)
     solver_faults: SolverFaultParams = field(default_factory=SolverFaultParams)
     """Forced solver failures of the Eco-NMPC and DMPC controllers (none by default)."""
+    v2v: V2VParams = field(default_factory=V2VParams)
+    """The V2V channel between consecutive trucks (perfect by default, as in the paper)."""
+    noise: SensorNoiseParams = field(default_factory=SensorNoiseParams)
+    """Noise on what the controllers measure (none by default)."""
+    eco_plus: EcoPlusParams = field(default_factory=EcoPlusParams)
 
     def __post_init__(self) -> None:
         periods = {self.eco.sample_time_s, self.dmpc.sample_time_s, self.idm.sample_time_s}
         if len(periods) != 1:
             raise ValueError("eco, dmpc and idm must share one control period (sample_time_s)")
-        if self.eco.horizon_steps != self.dmpc.horizon_steps:
-            raise ValueError("eco and dmpc must share one horizon (horizon_steps)")
+        # Followers read the first N + 1 samples of their predecessor's plan.
+        if self.eco.prediction_steps < self.dmpc.horizon_steps:
+            raise ValueError("the leader's plan (eco.prediction_steps) must cover the DMPC horizon")
+
+    @property
+    def preview_steps(self) -> int:
+        """Samples of the HDV preview the controllers need beyond the current one [-]."""
+        return max(
+            self.eco.prediction_steps,
+            self.eco_plus_leader(0).prediction_steps,
+            self.dmpc.horizon_steps,
+        )
+
+    def eco_plus_leader(self, n_followers: int) -> EcoNmpcParams:
+        """The eco-plus leader's design: eco's, with the additions of ``eco_plus`` switched on
+        and the drag coefficients of ``n_followers`` followers at d_s (eq. 12-13)."""
+        plus = self.eco_plus
+        drags = tuple(
+            float(drag_coefficient(i, self.dmpc.desired_gap_m, self.fuel))
+            for i in range(1, n_followers + 1)
+        )
+        return replace(
+            self.eco,
+            follower_drag_coeffs=drags if plus.follower_fuel else (),
+            terminal_kinetic_weight=plus.terminal_kinetic_weight,
+            terminal_gap_weight=plus.terminal_gap_weight,
+            tail_stages=plus.tail_stages,
+            tail_stage_steps=plus.tail_stage_steps,
+            hdv_preview_steps=plus.hdv_preview_steps,
+            indefinite_qp=plus.indefinite_qp,
+        )
 
     def unconnected_dmpc(self) -> DmpcParams:
         """The DMPC behind a predecessor without V2V: time-headway spacing."""
@@ -246,6 +303,23 @@ def _eco(params: PlatoonParams, n_trucks: int, road: RoadProfile | None) -> Plat
         [TruckControl(leader, leader), *_dmpc_followers(params, n_trucks - 1, road)],
         params.dmpc.desired_gap_m,
         params.unconnected,
+        params.v2v,
+        params.noise,
+    )
+
+
+def _eco_plus(params: PlatoonParams, n_trucks: int, road: RoadProfile | None) -> PlatoonController:
+    leader = EcoNmpcLeader(
+        params.eco_plus_leader(n_trucks - 1),
+        params.vehicle,
+        params.fuel,
+        road=road,
+        unconnected=params.unconnected,
+    )
+    return PlatoonController(
+        [TruckControl(leader, leader), *_dmpc_followers(params, n_trucks - 1, road)],
+        params.dmpc.desired_gap_m,
+        params.unconnected,
     )
 
 
@@ -256,6 +330,8 @@ def _dmpc(params: PlatoonParams, n_trucks: int, road: RoadProfile | None) -> Pla
         [leader, *_dmpc_followers(params, n_trucks - 1, road)],
         params.dmpc.desired_gap_m,
         params.unconnected,
+        params.v2v,
+        params.noise,
     )
 
 
@@ -265,15 +341,19 @@ def _idm(params: PlatoonParams, n_trucks: int, road: RoadProfile | None) -> Plat
         [IdmDriver(params.idm) for _ in range(n_trucks)],
         params.dmpc.desired_gap_m,
         params.unconnected,
+        params.v2v,
+        params.noise,
     )
 
 
 STRATEGIES: dict[str, Callable[[PlatoonParams, int, RoadProfile | None], PlatoonController]] = {
     "eco": _eco,
+    "eco-plus": _eco_plus,
     "dmpc": _dmpc,
     "idm": _idm,
 }
-"""Controller strategies by name: Eco-NMPC leader + DMPC followers, DMPC for every truck, IDM."""
+"""Controller strategies by name: Eco-NMPC leader + DMPC followers, the eco-plus leader + DMPC
+followers, DMPC for every truck, IDM."""
 
 
 def build_platoon(

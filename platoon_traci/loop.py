@@ -121,7 +121,7 @@ def run_loop(
     n_trucks = len(ids) - 1
     members = set(ids)
     desired_gap = params.dmpc.desired_gap_m
-    horizon = params.dmpc.horizon_steps
+    horizon = params.preview_steps
     sample_time = platoon.sample_time_s if platoon else params.dmpc.sample_time_s
     period = steps_per_control(sample_time, dt)
     plant = TruckPlant(params.vehicle, dt)
@@ -224,7 +224,7 @@ def run_loop(
             preview = cycle.preview_behind(
                 t, hdv.speed_mps, horizon, sample_time, HDV_RECOVERY_ACCEL_MPS2
             )
-            commands = platoon.step(measurements, preview)
+            commands = platoon.step(measurements, preview, t)
             for k, command in enumerate(commands):
                 held_u[k] = command.u_mps2
                 solve_ms[k] = 1e3 * command.solve_time_s

@@ -66,6 +66,8 @@ def _parse(text: str, kind: Any, path: str) -> Any:
         items = [item.strip() for item in text.split(",")]
         args = get_args(kind)
         if len(args) == 2 and args[1] is Ellipsis:
+            if not text.strip():
+                return ()  # an empty list, as format_value writes it
             return tuple(_parse(item, args[0], path) for item in items)
         if len(items) != len(args):
             raise InputError(f"{path}: needs {len(args)} comma-separated values, got {text!r}")

@@ -87,7 +87,7 @@ def test_bad_assignments_say_what_is_wrong(text, expected):
     ("texts", "expected"),
     [
         (["vehicle.tau_s=-1"], "--param vehicle.tau_s: VehicleParams.tau_s must be > 0"),
-        (["eco.horizon_steps=12"], "share one horizon"),
+        (["eco.horizon_steps=8"], "must cover the DMPC horizon"),
     ],
 )
 def test_invariants_of_the_dataclasses_are_checked(texts, expected):
