@@ -63,6 +63,7 @@ METRIC_COLUMNS = (
     "fuel_l_per_100km",
     "avg_gap_m",
     "leader_gap_max_m",
+    "leader_gap_median_m",
     "leader_ahead_of_hdv_max_m",
     "leader_beyond_band_pct",
     "leader_passed_hdv",
@@ -108,6 +109,7 @@ _HEADERS = {
     "fuel_l_per_100km": "Fuel [L/100 km]",
     "avg_gap_m": "Average gap [m]",
     "leader_gap_max_m": "Leader's largest gap [m]",
+    "leader_gap_median_m": "Leader's median gap [m]",
     "leader_ahead_of_hdv_max_m": "Leader ahead of the HDV, max [m]",
     "leader_beyond_band_pct": "Leader beyond the gap band [% of time]",
     "lane_changes": "Lane changes",
@@ -145,6 +147,7 @@ _FORMATS = {
     "time_behind_foreign_s": "{:.1f}",
     "hdv_behind_cycle_max_m": "{:.1f}",
     "leader_gap_max_m": "{:.1f}",
+    "leader_gap_median_m": "{:.1f}",
     "leader_ahead_of_hdv_max_m": "{:.1f}",
     "leader_beyond_band_pct": "{:.1f}",
 }
@@ -264,6 +267,7 @@ def run_metrics(run: Run) -> dict[str, Any]:
         "fuel_l_per_100km": _finite_or_nan(per_km.get("mean")),
         "avg_gap_m": run.avg_gap_m,
         "leader_gap_max_m": float(leader["gap_m"].max()) if len(leader) else math.nan,
+        "leader_gap_median_m": float(leader["gap_m"].median()) if len(leader) else math.nan,
         "leader_ahead_of_hdv_max_m": ahead_m,
         "leader_beyond_band_pct": _beyond_band_pct(run, leader),
         # Passed: the leader's rear ahead of the HDV's front (not side by side in a lane change).
@@ -443,7 +447,16 @@ def _savings_md(savings: pd.DataFrame) -> str:
 
 def _gaps_md(summary: pd.DataFrame) -> str:
     linf = sorted((c for c in summary.columns if c.startswith("linf_truck")), key=_truck_number)
-    shown = summary[["variant", "avg_gap_m", "leader_gap_max_m", "leader_beyond_band_pct", *linf]]
+    shown = summary[
+        [
+            "variant",
+            "avg_gap_m",
+            "leader_gap_median_m",
+            "leader_gap_max_m",
+            "leader_beyond_band_pct",
+            *linf,
+        ]
+    ]
     headers = {c: f"L-inf {paper.truck_label(c[5:-2])} [m]" for c in linf}
     return _md(shown.rename(columns=headers))
 
@@ -651,6 +664,45 @@ def _fuel_findings(
                 "fuel",
             )
         )
+        found += _beyond_eco_losses(cycle, runs)
+    return found
+
+
+def _beyond_eco_losses(cycle: str, runs: pd.DataFrame) -> list[Finding]:
+    """The seeds in which eco-plus burns more per 100 km than Eco-DMPC, by how much, and, where
+    its leader rode closer to the vehicle ahead and more vehicles cut in, that mechanism."""
+    pair = runs[runs["variant"].isin(["eco", "eco-plus"])]
+    per_seed = pair.pivot_table(
+        index="seed",
+        columns="variant",
+        values=["fuel_l_per_100km", "cut_ins", "leader_gap_median_m"],
+    ).dropna()
+    if per_seed.empty:
+        return []
+    fuel = per_seed["fuel_l_per_100km"]
+    excess = (fuel["eco-plus"] - fuel["eco"]) / fuel["eco"] * 100.0
+    lost = per_seed[excess > 0]
+    if lost.empty:
+        return []
+    values = {
+        "cycle": cycle,
+        "label": _variant_label("eco-plus"),
+        "lost": len(lost),
+        "seeds": len(per_seed),
+        "seed_list": ", ".join(str(int(seed)) for seed in lost.index),
+        "excess_min_pct": float(excess[lost.index].min()),
+        "excess_max_pct": float(excess[lost.index].max()),
+        "cut_ins": float(lost[("cut_ins", "eco-plus")].sum()),
+        "eco_cut_ins": float(lost[("cut_ins", "eco")].sum()),
+        "gap_median_m": float(lost[("leader_gap_median_m", "eco-plus")].median()),
+        "eco_gap_median_m": float(lost[("leader_gap_median_m", "eco")].median()),
+    }
+    found = [Finding("fuel.beyond_eco_loses", values, "fuel")]
+    if (
+        values["cut_ins"] > values["eco_cut_ins"]
+        and values["gap_median_m"] < values["eco_gap_median_m"]
+    ):
+        found.append(Finding("fuel.beyond_eco_loses_cut_ins", values, "fuel"))
     return found
 
 
@@ -817,6 +869,23 @@ def study_checks(
         add(
             "Eco-DMPC burns less than DMPC (per 100 km)",
             eco["vs_dmpc_per_100km_pct"].dropna() > 0,
+            "cycles and seeds",
+        )
+    by_seed = table.pivot_table(
+        index=["cycle", "seed"], columns="variant", values="fuel_l_per_100km"
+    )
+    if {"eco", "idm"} <= set(by_seed.columns):
+        pairs = by_seed[["eco", "idm"]].dropna()
+        add(
+            "Eco-DMPC burns less than IDM (per 100 km)",
+            pairs["eco"] < pairs["idm"],
+            "cycles and seeds",
+        )
+    if {"eco", "eco-plus"} <= set(by_seed.columns):
+        pairs = by_seed[["eco", "eco-plus"]].dropna()
+        add(
+            f"{_variant_label('eco-plus')} burns no more than Eco-DMPC (per 100 km)",
+            pairs["eco-plus"] <= pairs["eco"],
             "cycles and seeds",
         )
     if "route" in sections:

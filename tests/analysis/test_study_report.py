@@ -207,3 +207,48 @@ def test_energy_and_power_beyond_the_limit_closed_form(tmp_path):
     # A limit below the climb's power: every step beyond it counts, 0.1 s each.
     over = run_metrics(_one_truck_run(tmp_path, [20.0] * 11, 0.02, limit_kw=power_kw - 10))
     assert over["power_over_limit_s"] == pytest.approx(1.0)
+
+
+def _pairs_table(per_seed):
+    """A study table of eco and eco-plus runs: seed -> ((eco L/100 km, cut-ins, median gap m),
+    (eco-plus ...))."""
+    rows = []
+    for seed, runs in per_seed.items():
+        for variant, (per_km, cuts, gap) in zip(("eco", "eco-plus"), runs, strict=True):
+            rows.append(
+                {
+                    "cycle": "us06",
+                    "seed": seed,
+                    "variant": variant,
+                    "fuel_l_per_100km": per_km,
+                    "cut_ins": cuts,
+                    "leader_gap_median_m": gap,
+                    "truncated": False,
+                    "collisions": 0,
+                    "teleports": 0,
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def test_eco_plus_losing_seeds_are_named_with_the_cut_ins_behind_them():
+    from analysis.study_report import _beyond_eco_losses
+
+    table = _pairs_table(
+        {42: ((30.0, 6, 20.0), (33.0, 15, 8.0)), 1: ((40.0, 10, 30.0), (30.0, 10, 9.0))}
+    )
+    found = _beyond_eco_losses("us06", table)
+    assert [f.key for f in found] == ["fuel.beyond_eco_loses", "fuel.beyond_eco_loses_cut_ins"]
+    values = found[0].values
+    assert (values["lost"], values["seeds"], values["seed_list"]) == (1, 2, "42")
+    assert values["excess_min_pct"] == pytest.approx(10.0)
+    assert (values["cut_ins"], values["eco_cut_ins"]) == (15, 6)
+    assert "in 1 of 2 seed(s) (seed 42), by 10.00 % to 10.00 %" in findings.sentence(found[0])
+    # Fewer cut-ins: the loss is stated, the cut-in mechanism is not.
+    fewer = _pairs_table({42: ((30.0, 6, 20.0), (33.0, 2, 8.0))})
+    assert [f.key for f in _beyond_eco_losses("us06", fewer)] == ["fuel.beyond_eco_loses"]
+    assert _beyond_eco_losses("us06", _pairs_table({42: ((30.0, 6, 20.0), (29.0, 6, 8.0))})) == []
+    checks = {c["check"]: c for c in study_checks(table, pd.DataFrame({"variant": []}))}
+    assert checks["Eco-DMPC+ burns no more than Eco-DMPC (per 100 km)"]["detail"] == (
+        "1 of 2 cycles and seeds"
+    )
