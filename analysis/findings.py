@@ -105,15 +105,19 @@ TEMPLATES = {
     "beyond its {band_max_m:.0f} m gap band for {share_pct:.0f} % of the trip, where the "
     "penalty of the softened gap bound, not the fuel, shapes its plan, so the grade ahead has "
     "little left to change.",
-    "fuel.energy": "On {cycle}, Eco-DMPC's trucks need {traction_kwh:.1f} kWh of traction and "
-    "brake away {braking_kwh:.1f} kWh; under {other}, {other_traction_kwh:.1f} kWh and "
-    "{other_braking_kwh:.1f} kWh.",
-    "fuel.baseline_beats_eco": "{other} burns less per 100 km than Eco-DMPC on {cycle}, its "
-    "trucks keeping {avg_gap_m:.0f} m on average (the leader up to {gap_max_m:.0f} m; Eco-DMPC "
-    "{eco_avg_gap_m:.0f} m) and braking away less ({other_braking_kwh:.1f} against "
-    "{braking_kwh:.1f} kWh). Hypothesis, not tested here: a gap free to grow and shrink absorbs "
-    "the speed changes ahead, which Eco-DMPC's leader, held in its gap band, follows more "
-    "closely: less braking, so less traction to win the speed back.",
+    "fuel.energy": "On {cycle}, the trucks' traction energy and what they brake away: "
+    "{energies} kWh.",
+    "fuel.beats_eco": "{other} burns less per 100 km than Eco-DMPC on {cycle} "
+    "({per_100km:.1f} against {eco_per_100km:.1f} L/100 km), its trucks keeping "
+    "{avg_gap_m:.0f} m on average (its leader up to {gap_max_m:.0f} m from the vehicle ahead; "
+    "Eco-DMPC {eco_avg_gap_m:.0f} m).",
+    "fuel.beats_eco_beyond_power": "Its trucks ask for more than the engine's power limit "
+    "for up to {over_s:.0f} truck-seconds of a run (SUMO drives them and knows no limit): the "
+    "win is not one of the same trucks.",
+    "fuel.beats_eco_braking_less": "Its trucks brake away less ({other_braking_kwh:.1f} "
+    "against {braking_kwh:.1f} kWh). Hypothesis, not tested here: a gap free to grow and "
+    "shrink absorbs the speed changes ahead, which Eco-DMPC's leader, held in its gap band, "
+    "follows more closely: less braking, so less traction to win the speed back.",
     "preview.no_effect": "On {cycle}, the grade preview does not change Eco-DMPC's fuel "
     "({with_l:.2f} L with it, {without_l:.2f} L without).",
     "preview.costs": "On {cycle}, Eco-DMPC with the grade preview burns "
@@ -144,9 +148,12 @@ TEMPLATES = {
 
 FIELD_FORMATS: dict[str, Callable[[Any], str]] = {
     "ranking": lambda pairs: ", ".join(f"{name} {value:.1f}" for name, value in pairs),
+    "energies": lambda rows: ", ".join(
+        f"{name} {traction:.1f} and {braking:.1f}" for name, traction, braking in rows
+    ),
 }
 """How a value that is not a plain number or name becomes text, by field name: ``ranking`` is
-a sequence of (label, L/100 km) pairs."""
+a sequence of (label, L/100 km) pairs, ``energies`` of (label, traction kWh, braking kWh)."""
 
 
 def sentence(finding: Finding) -> str:

@@ -707,8 +707,9 @@ def _beyond_eco_losses(cycle: str, runs: pd.DataFrame) -> list[Finding]:
 
 
 def _energy_findings(cycle: str, runs: pd.DataFrame, variants: Sequence[str]) -> list[Finding]:
-    """Eco-DMPC's traction and braking energy against each baseline's and its variant without
-    the preview; and, where a baseline burns less per 100 km than Eco-DMPC, how its gap moved."""
+    """The traction and braking energy of Eco-DMPC, the baselines and Eco-DMPC without the
+    preview; and every strategy but eco-plus (its own findings) that burns less per 100 km than
+    Eco-DMPC, with how its gaps moved and, where it brakes away less, why that may be."""
     if "eco" not in variants:
         return []
     means = runs.groupby("variant", sort=False)[
@@ -716,33 +717,49 @@ def _energy_findings(cycle: str, runs: pd.DataFrame, variants: Sequence[str]) ->
     ].mean()
     largest_gap = runs.groupby("variant", sort=False)["leader_gap_max_m"].max()
     eco = means.loc["eco"]
-    found = []
-    for other in (*BASELINES, NO_PREVIEW_VARIANT):
-        if other not in variants:
+    shown = [v for v in ("eco", *BASELINES, NO_PREVIEW_VARIANT) if v in variants]
+    found = [
+        Finding(
+            "fuel.energy",
+            {
+                "cycle": cycle,
+                "energies": tuple(
+                    (
+                        _variant_label(v),
+                        float(means.loc[v, "traction_energy_kwh"]),
+                        float(means.loc[v, "braking_energy_kwh"]),
+                    )
+                    for v in shown
+                ),
+            },
+            "energy",
+        )
+    ]
+    for other in variants:
+        if other in ("eco", "eco-plus", NO_PREVIEW_VARIANT):
             continue
         theirs = means.loc[other]
+        if not theirs["fuel_l_per_100km"] < eco["fuel_l_per_100km"]:
+            continue
         values = {
             "cycle": cycle,
             "other": _variant_label(other),
-            "traction_kwh": float(eco["traction_energy_kwh"]),
-            "other_traction_kwh": float(theirs["traction_energy_kwh"]),
+            "per_100km": float(theirs["fuel_l_per_100km"]),
+            "eco_per_100km": float(eco["fuel_l_per_100km"]),
+            "avg_gap_m": float(theirs["avg_gap_m"]),
+            "gap_max_m": float(largest_gap[other]),
+            "eco_avg_gap_m": float(eco["avg_gap_m"]),
             "braking_kwh": float(eco["braking_energy_kwh"]),
             "other_braking_kwh": float(theirs["braking_energy_kwh"]),
         }
-        found.append(Finding("fuel.energy", values, "energy"))
-        if other in BASELINES and theirs["fuel_l_per_100km"] < eco["fuel_l_per_100km"]:
+        found.append(Finding("fuel.beats_eco", values, "energy"))
+        over_s = float(runs.loc[runs["variant"] == other, "power_over_limit_s"].max())
+        if over_s > 0:  # SUMO's models know no power limit: not a like-for-like win
             found.append(
-                Finding(
-                    "fuel.baseline_beats_eco",
-                    {
-                        **values,
-                        "avg_gap_m": float(theirs["avg_gap_m"]),
-                        "gap_max_m": float(largest_gap[other]),
-                        "eco_avg_gap_m": float(eco["avg_gap_m"]),
-                    },
-                    "energy",
-                )
+                Finding("fuel.beats_eco_beyond_power", {**values, "over_s": over_s}, "energy")
             )
+        elif values["other_braking_kwh"] < values["braking_kwh"]:
+            found.append(Finding("fuel.beats_eco_braking_less", values, "energy"))
     return found
 
 

@@ -252,3 +252,42 @@ def test_eco_plus_losing_seeds_are_named_with_the_cut_ins_behind_them():
     assert checks["Eco-DMPC+ burns no more than Eco-DMPC (per 100 km)"]["detail"] == (
         "1 of 2 cycles and seeds"
     )
+
+
+def test_strategies_beating_eco_are_said_so_with_the_braking_or_power_behind_it():
+    from analysis.study_report import _energy_findings
+
+    # variant: (L/100 km, traction kWh, braking kWh, truck-s beyond the power limit)
+    runs = {
+        "eco": (60.0, 110.0, 36.0, 0.0),
+        "dmpc": (63.0, 120.0, 42.0, 0.0),
+        "idm": (59.0, 112.0, 29.0, 0.0),
+        "acc": (58.0, 111.0, 40.0, 300.0),
+        "cacc": (64.0, 120.0, 45.0, 350.0),
+    }
+    table = pd.DataFrame(
+        [
+            {
+                "variant": v,
+                "fuel_l_per_100km": f,
+                "traction_energy_kwh": t,
+                "braking_energy_kwh": b,
+                "power_over_limit_s": p,
+                "avg_gap_m": 10.0,
+                "leader_gap_max_m": 50.0,
+            }
+            for v, (f, t, b, p) in runs.items()
+        ]
+    )
+    found = _energy_findings("hwfet", table, list(runs))
+    assert [(f.key, f.values.get("other")) for f in found] == [
+        ("fuel.energy", None),
+        ("fuel.beats_eco", "IDM"),
+        ("fuel.beats_eco_braking_less", "IDM"),
+        ("fuel.beats_eco", "ACC (SUMO)"),
+        ("fuel.beats_eco_beyond_power", "ACC (SUMO)"),
+    ]
+    text = findings.render(found)
+    assert "Eco-DMPC 110.0 and 36.0, DMPC 120.0 and 42.0, IDM 112.0 and 29.0 kWh" in text
+    assert "IDM burns less per 100 km than Eco-DMPC on hwfet (59.0 against 60.0" in text
+    assert "for up to 300 truck-seconds" in text
