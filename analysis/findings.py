@@ -98,10 +98,10 @@ TEMPLATES = {
     "traffic.leader_passed_hdv": "On {cycle}, the leader truck of {labels} passed the HDV in "
     "{runs} run(s), up to {ahead_m:.0f} m ahead of it: those platoons did not stay behind the "
     "HDV, so their fuel is not that of the HDV's cycle.",
-    "preview.saves": "On {cycle}, the grade preview saves {saving_l_pct:.2f} % of Eco-DMPC's "
+    "preview.saves": "On {cycle}, the grade preview saves {saving_l_pct:.2f} % of {label}'s "
     "fuel ({without_l:.2f} L without, {with_l:.2f} L with; per 100 km "
     "{saving_per_100km_pct:+.2f} %).",
-    "preview.masked_by_runaway": "Hypothesis, not tested here: on {cycle} the leader is "
+    "preview.masked_by_runaway": "Hypothesis, not tested here: on {cycle} {label}'s leader is "
     "beyond its {band_max_m:.0f} m gap band for {share_pct:.0f} % of the trip, where the "
     "penalty of the softened gap bound, not the fuel, shapes its plan, so the grade ahead has "
     "little left to change.",
@@ -118,9 +118,9 @@ TEMPLATES = {
     "against {braking_kwh:.1f} kWh). Hypothesis, not tested here: a gap free to grow and "
     "shrink absorbs the speed changes ahead, which Eco-DMPC's leader, held in its gap band, "
     "follows more closely: less braking, so less traction to win the speed back.",
-    "preview.no_effect": "On {cycle}, the grade preview does not change Eco-DMPC's fuel "
+    "preview.no_effect": "On {cycle}, the grade preview does not change {label}'s fuel "
     "({with_l:.2f} L with it, {without_l:.2f} L without).",
-    "preview.costs": "On {cycle}, Eco-DMPC with the grade preview burns "
+    "preview.costs": "On {cycle}, {label} with the grade preview burns "
     "{increase_l_pct:.2f} % more than without it ({with_l:.2f} L against {without_l:.2f} L; "
     "per 100 km {saving_per_100km_pct:+.2f} %).",
     "runaway.hdv_pulls_away": "On {cycle}, the power-limited trucks cannot follow the HDV's "

@@ -16,9 +16,11 @@ LABELS_BEYOND_PAPER = {
     "cacc": "CACC (SUMO)",
     "sumo": "Krauss (SUMO)",
     "eco-no-preview": "Eco-DMPC, no grade preview",
+    "eco-plus-no-preview": "Eco-DMPC+, no grade preview",
 }
 """Display names of the strategies the paper does not have, and of the study variants (a
-strategy with other options: ``eco-no-preview`` is eco with ``--no-grade-preview``)."""
+strategy with other options: ``eco-no-preview`` is eco with ``--no-grade-preview``, and
+``eco-plus-no-preview`` eco-plus)."""
 
 COLORS = {
     "eco": "tab:green",
@@ -29,9 +31,10 @@ COLORS = {
     "cacc": "tab:orange",
     "sumo": "tab:gray",
     "eco-no-preview": "tab:cyan",
+    "eco-plus-no-preview": "goldenrod",
 }
 """Line colour of each strategy in every figure."""
-LINESTYLES = {"eco-no-preview": "--"}
+LINESTYLES = {"eco-no-preview": "--", "eco-plus-no-preview": "--"}
 """Line style of a variant drawn over its strategy's line (solid otherwise)."""
 SPARE_COLORS = ("tab:brown", "tab:pink", "tab:cyan", "black")
 """Colours of strategies without an entry in ``COLORS``, in order of appearance."""

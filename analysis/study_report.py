@@ -676,7 +676,11 @@ def _beyond_eco_losses(cycle: str, runs: pd.DataFrame) -> list[Finding]:
         index="seed",
         columns="variant",
         values=["fuel_l_per_100km", "cut_ins", "leader_gap_median_m"],
-    ).dropna()
+        dropna=False,  # keep the columns of counts that are NaN (no traffic, no SUMO)
+    )
+    if {"eco", "eco-plus"} - set(per_seed["fuel_l_per_100km"].columns):
+        return []
+    per_seed = per_seed[per_seed["fuel_l_per_100km"].notna().all(axis=1)]
     if per_seed.empty:
         return []
     fuel = per_seed["fuel_l_per_100km"]
@@ -717,7 +721,7 @@ def _energy_findings(cycle: str, runs: pd.DataFrame, variants: Sequence[str]) ->
     ].mean()
     largest_gap = runs.groupby("variant", sort=False)["leader_gap_max_m"].max()
     eco = means.loc["eco"]
-    shown = [v for v in ("eco", *BASELINES, NO_PREVIEW_VARIANT) if v in variants]
+    shown = [v for v in ("eco", *BASELINES, NO_PREVIEW_VARIANTS["eco"]) if v in variants]
     found = [
         Finding(
             "fuel.energy",
@@ -736,7 +740,7 @@ def _energy_findings(cycle: str, runs: pd.DataFrame, variants: Sequence[str]) ->
         )
     ]
     for other in variants:
-        if other in ("eco", "eco-plus", NO_PREVIEW_VARIANT):
+        if other in ("eco", "eco-plus", *NO_PREVIEW_VARIANTS.values()):
             continue
         theirs = means.loc[other]
         if not theirs["fuel_l_per_100km"] < eco["fuel_l_per_100km"]:
@@ -763,8 +767,9 @@ def _energy_findings(cycle: str, runs: pd.DataFrame, variants: Sequence[str]) ->
     return found
 
 
-NO_PREVIEW_VARIANT = "eco-no-preview"
-"""The variant of Eco-DMPC without the grade preview (``--no-grade-preview``)."""
+NO_PREVIEW_VARIANTS = {"eco": "eco-no-preview", "eco-plus": "eco-plus-no-preview"}
+"""The variant without the grade preview (``--no-grade-preview``) of each strategy whose
+leader previews the grade (``studies.specs.NO_GRADE_PREVIEW``)."""
 PREVIEW_EFFECT_PCT = 0.005
 """A grade preview that changes the fuel by less than this [%] has no effect (the rounding of
 the report's two decimals)."""
@@ -778,36 +783,42 @@ explained (as a hypothesis) by the runaway."""
 def _preview_findings(
     cycle: str, runs: pd.DataFrame, band_max_m: float | None = None
 ) -> list[Finding]:
+    """For each strategy run with and without the grade preview: what the preview changes,
+    and, where it changes little while the HDV runs away, why that may be."""
     variants = set(runs["variant"])
-    if not {"eco", NO_PREVIEW_VARIANT} <= variants:
-        return []
-    with_l = runs.loc[runs["variant"] == "eco", "fuel_total_l"].mean()
-    without_l = runs.loc[runs["variant"] == NO_PREVIEW_VARIANT, "fuel_total_l"].mean()
-    with_km = runs.loc[runs["variant"] == "eco", "fuel_l_per_100km"].mean()
-    without_km = runs.loc[runs["variant"] == NO_PREVIEW_VARIANT, "fuel_l_per_100km"].mean()
-    saving = tables.improvement_pct(with_l, without_l, without_l)
-    values = {
-        "cycle": cycle,
-        "with_l": with_l,
-        "without_l": without_l,
-        "saving_l_pct": saving,
-        "increase_l_pct": -saving,
-        "saving_per_100km_pct": tables.improvement_pct(with_km, without_km, without_km),
-    }
-    if abs(saving) < PREVIEW_EFFECT_PCT:
-        key = "preview.no_effect"
-    else:
-        key = "preview.saves" if saving > 0 else "preview.costs"
-    found = [Finding(key, values, "preview")]
-    share = float(runs.loc[runs["variant"] == "eco", "leader_beyond_band_pct"].mean())
-    if band_max_m is not None and share >= RUNAWAY_SHARE_PCT and abs(saving) < PREVIEW_MASKED_PCT:
-        found.append(
-            Finding(
-                "preview.masked_by_runaway",
-                {"cycle": cycle, "share_pct": share, "band_max_m": band_max_m},
-                "preview",
+    found = []
+    for strategy, without in NO_PREVIEW_VARIANTS.items():
+        if not {strategy, without} <= variants:
+            continue
+        mine = runs[runs["variant"] == strategy]
+        theirs = runs[runs["variant"] == without]
+        with_l, without_l = mine["fuel_total_l"].mean(), theirs["fuel_total_l"].mean()
+        with_km, without_km = mine["fuel_l_per_100km"].mean(), theirs["fuel_l_per_100km"].mean()
+        saving = tables.improvement_pct(with_l, without_l, without_l)
+        values = {
+            "cycle": cycle,
+            "label": _variant_label(strategy),
+            "with_l": with_l,
+            "without_l": without_l,
+            "saving_l_pct": saving,
+            "increase_l_pct": -saving,
+            "saving_per_100km_pct": tables.improvement_pct(with_km, without_km, without_km),
+        }
+        if abs(saving) < PREVIEW_EFFECT_PCT:
+            key = "preview.no_effect"
+        else:
+            key = "preview.saves" if saving > 0 else "preview.costs"
+        found.append(Finding(key, values, "preview"))
+        share = float(mine["leader_beyond_band_pct"].mean())
+        masked = share >= RUNAWAY_SHARE_PCT and abs(saving) < PREVIEW_MASKED_PCT
+        if band_max_m is not None and masked:
+            found.append(
+                Finding(
+                    "preview.masked_by_runaway",
+                    {"cycle": cycle, "share_pct": share, "band_max_m": band_max_m, **values},
+                    "preview",
+                )
             )
-        )
     return found
 
 
@@ -912,14 +923,16 @@ def study_checks(
             limited["power_over_limit_s"] == 0,
             "runs",
         )
-    if NO_PREVIEW_VARIANT in set(table["variant"]):
-        pairs = table[table["variant"].isin(["eco", NO_PREVIEW_VARIANT])].pivot_table(
+    for strategy, without in NO_PREVIEW_VARIANTS.items():
+        if not {strategy, without} <= set(table["variant"]):
+            continue
+        pairs = table[table["variant"].isin([strategy, without])].pivot_table(
             index=["cycle", "seed"], columns="variant", values="fuel_total_l"
         )
         pairs = pairs.dropna()
         add(
-            "Eco-DMPC with the grade preview burns less than without it",
-            pairs["eco"] < pairs[NO_PREVIEW_VARIANT],
+            f"{_variant_label(strategy)} with the grade preview burns less than without it",
+            pairs[strategy] < pairs[without],
             "cycles and seeds",
         )
     return checks

@@ -275,8 +275,12 @@ class Variant:
     """Further `run` options (dest, value) that make the variant."""
 
 
-NO_GRADE_PREVIEW = Variant("eco-no-preview", "eco", (("no_grade_preview", True),))
-"""Eco-DMPC whose leader assumes the grade under it holds (``--no-grade-preview``)."""
+NO_GRADE_PREVIEW = {
+    strategy: Variant(f"{strategy}-no-preview", strategy, (("no_grade_preview", True),))
+    for strategy in ("eco", "eco-plus")
+}
+"""The variant of each strategy with an Eco-NMPC leader whose leader assumes the grade under it
+holds (``--no-grade-preview``), by strategy."""
 
 
 @dataclass(frozen=True)
@@ -329,22 +333,23 @@ SCENARIO_STUDIES: dict[str, ScenarioStudy] = {
         about="Issue 9's hilly road: 18 km over three hills, grades from -3 % to +4 %, no "
         "traffic, the trucks limited to 343 kW. Two drive cycles: US06, the paper's, whose "
         "accelerations the loaded trucks cannot follow uphill, and HWFET, a highway cycle they "
-        "can nearly follow. Eco-DMPC runs with the grade preview (its leader reads the road "
-        "ahead over its horizon) and without it (`--no-grade-preview`: it assumes the grade "
-        "under it holds).",
+        "can nearly follow. Eco-DMPC and Eco-DMPC+ run with the grade preview (their leader "
+        "reads the road ahead over its horizon) and without it (`--no-grade-preview`: it "
+        "assumes the grade under it holds).",
     ),
 }
 """The scenario studies by command name."""
 
 
 def study_variants(study: ScenarioStudy, strategies: Sequence[str]) -> list[Variant]:
-    """The study's runs per cycle and seed: each strategy, and Eco-DMPC without the grade
-    preview right after Eco-DMPC when the study has that variant."""
+    """The study's runs per cycle and seed: each strategy, and, when the study has the
+    grade-preview variants, each Eco-NMPC leader's strategy without the grade preview right
+    after it."""
     variants = []
     for strategy in strategies:
         variants.append(Variant(strategy, strategy))
-        if strategy == NO_GRADE_PREVIEW.strategy and study.grade_preview_variant:
-            variants.append(NO_GRADE_PREVIEW)
+        if strategy in NO_GRADE_PREVIEW and study.grade_preview_variant:
+            variants.append(NO_GRADE_PREVIEW[strategy])
     return variants
 
 
@@ -405,7 +410,7 @@ def scenario_study_cases(
     for dest, option in (("cycle", "--cycles"), ("seed", "--seeds")):
         if dest in base:
             raise InputError(f"`platoon {study.name}` takes {option}, not --{dest}")
-    if study.grade_preview_variant and base.get(NO_GRADE_PREVIEW.options[0][0]):
+    if study.grade_preview_variant and base.get("no_grade_preview"):
         raise InputError(
             f"`platoon {study.name}` runs Eco-DMPC with and without the grade preview itself; "
             "drop --no-grade-preview"

@@ -103,13 +103,17 @@ def test_beyond_paper_findings_are_data(runs_with_extras):
 def test_render_groups_findings_by_topic_and_subject():
     found = [
         findings.Finding(
-            "preview.no_effect", {"cycle": "a", "with_l": 1.0, "without_l": 1.0}, "preview"
+            "preview.no_effect",
+            {"cycle": "a", "label": "E", "with_l": 1.0, "without_l": 1.0},
+            "preview",
         ),
         findings.Finding(
             "beyond.fuel", {"strategy": "x", "total_l": 2.0, "avg_gap_m": 3.0}, "beyond", "X"
         ),
         findings.Finding(
-            "preview.no_effect", {"cycle": "b", "with_l": 2.0, "without_l": 2.0}, "preview"
+            "preview.no_effect",
+            {"cycle": "b", "label": "E", "with_l": 2.0, "without_l": 2.0},
+            "preview",
         ),
     ]
     paragraphs = findings.render(found).strip().split("\n\n")
