@@ -111,6 +111,10 @@ TEMPLATES = {
     "({per_100km:.1f} against {eco_per_100km:.1f} L/100 km), its trucks keeping "
     "{avg_gap_m:.0f} m on average (its leader up to {gap_max_m:.0f} m from the vehicle ahead; "
     "Eco-DMPC {eco_avg_gap_m:.0f} m).",
+    "fuel.beats_eco_passed_hdv": "Its leader passed the HDV in {passed} of {runs} run(s), up "
+    "to {ahead_m:.0f} m ahead of it, and its trucks drove {distance_km:.2f} km against "
+    "Eco-DMPC's {eco_distance_km:.2f} km: it did not drive the HDV's cycle, so this is no "
+    "like-for-like win.",
     "fuel.beats_eco_beyond_power": "Its trucks ask for more than the engine's power limit "
     "for up to {over_s:.0f} truck-seconds of a run (SUMO drives them and knows no limit): the "
     "win is not one of the same trucks.",

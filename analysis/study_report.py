@@ -713,11 +713,18 @@ def _beyond_eco_losses(cycle: str, runs: pd.DataFrame) -> list[Finding]:
 def _energy_findings(cycle: str, runs: pd.DataFrame, variants: Sequence[str]) -> list[Finding]:
     """The traction and braking energy of Eco-DMPC, the baselines and Eco-DMPC without the
     preview; and every strategy but eco-plus (its own findings) that burns less per 100 km than
-    Eco-DMPC, with how its gaps moved and, where it brakes away less, why that may be."""
+    Eco-DMPC, with how its gaps moved and why that may be: its leader passed the HDV, its trucks
+    went beyond the power limit, or (a hypothesis) they brake away less."""
     if "eco" not in variants:
         return []
     means = runs.groupby("variant", sort=False)[
-        ["traction_energy_kwh", "braking_energy_kwh", "fuel_l_per_100km", "avg_gap_m"]
+        [
+            "traction_energy_kwh",
+            "braking_energy_kwh",
+            "fuel_l_per_100km",
+            "avg_gap_m",
+            "distance_km",
+        ]
     ].mean()
     largest_gap = runs.groupby("variant", sort=False)["leader_gap_max_m"].max()
     eco = means.loc["eco"]
@@ -757,8 +764,25 @@ def _energy_findings(cycle: str, runs: pd.DataFrame, variants: Sequence[str]) ->
             "other_braking_kwh": float(theirs["braking_energy_kwh"]),
         }
         found.append(Finding("fuel.beats_eco", values, "energy"))
-        over_s = float(runs.loc[runs["variant"] == other, "power_over_limit_s"].max())
-        if over_s > 0:  # SUMO's models know no power limit: not a like-for-like win
+        theirs_runs = runs[runs["variant"] == other]
+        passed = theirs_runs[theirs_runs["leader_passed_hdv"].astype(bool)]
+        over_s = float(theirs_runs["power_over_limit_s"].max())
+        if len(passed):  # it did not drive the HDV's cycle
+            found.append(
+                Finding(
+                    "fuel.beats_eco_passed_hdv",
+                    {
+                        **values,
+                        "passed": len(passed),
+                        "runs": len(theirs_runs),
+                        "ahead_m": float(passed["leader_ahead_of_hdv_max_m"].max()),
+                        "distance_km": float(means.loc[other, "distance_km"]),
+                        "eco_distance_km": float(eco["distance_km"]),
+                    },
+                    "energy",
+                )
+            )
+        elif over_s > 0:  # SUMO's models know no power limit: not a like-for-like win
             found.append(
                 Finding("fuel.beats_eco_beyond_power", {**values, "over_s": over_s}, "energy")
             )

@@ -275,6 +275,9 @@ def test_strategies_beating_eco_are_said_so_with_the_braking_or_power_behind_it(
                 "power_over_limit_s": p,
                 "avg_gap_m": 10.0,
                 "leader_gap_max_m": 50.0,
+                "distance_km": 12.0,
+                "leader_passed_hdv": False,
+                "leader_ahead_of_hdv_max_m": -5.0,
             }
             for v, (f, t, b, p) in runs.items()
         ]
@@ -291,3 +294,10 @@ def test_strategies_beating_eco_are_said_so_with_the_braking_or_power_behind_it(
     assert "Eco-DMPC 110.0 and 36.0, DMPC 120.0 and 42.0, IDM 112.0 and 29.0 kWh" in text
     assert "IDM burns less per 100 km than Eco-DMPC on hwfet (59.0 against 60.0" in text
     assert "for up to 300 truck-seconds" in text
+    # A leader that passed the HDV did not drive its cycle: said instead of the power.
+    table.loc[table["variant"] == "acc", ["leader_passed_hdv", "leader_ahead_of_hdv_max_m"]] = (
+        True,
+        3000.0,
+    )
+    keys = [f.key for f in _energy_findings("hwfet", table, list(runs))]
+    assert keys[-2:] == ["fuel.beats_eco", "fuel.beats_eco_passed_hdv"]
