@@ -244,6 +244,7 @@ class PlatoonParams:
             tail_stage_steps=plus.tail_stage_steps,
             hdv_preview_steps=plus.hdv_preview_steps,
             indefinite_qp=plus.indefinite_qp,
+            solver=plus.solver,
         )
 
     def unconnected_dmpc(self) -> DmpcParams:

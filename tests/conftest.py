@@ -19,6 +19,11 @@ from pathlib import Path
 
 import psutil
 import pytest
+from hypothesis import settings
+
+# Property tests draw the same examples on every run: CI fails on a change, not on a draw.
+settings.register_profile("repeatable", derandomize=True, print_blob=True)
+settings.load_profile("repeatable")
 
 START_TIMEOUT_S = 120.0
 """Longest wait for the scheduler and its workers (a loaded 2-core machine is slow)."""

@@ -193,7 +193,7 @@ def test_short_preview_is_refused(leader):
 
 def test_solver_choice_from_params():
     assert EcoNmpcLeader(EcoNmpcParams(solver="ipopt")).solver_name == "ipopt"
-    assert EcoNmpcLeader().solver_name == "sqpmethod"
+    assert EcoNmpcLeader().solver_name == EcoNmpcParams().solver
 
 
 def test_reset_makes_a_step_reproducible(leader):
@@ -406,7 +406,13 @@ def test_preview_beyond_its_length_holds_the_last_speed():
 
 
 def eco_plus_off() -> EcoNmpcParams:
-    off = EcoPlusParams(tail_stages=0, tail_stage_steps=1, follower_fuel=False, indefinite_qp=False)
+    off = EcoPlusParams(
+        tail_stages=0,
+        tail_stage_steps=1,
+        follower_fuel=False,
+        indefinite_qp=False,
+        solver=EcoNmpcParams().solver,
+    )
     return PlatoonParams(eco_plus=off).eco_plus_leader(3)
 
 

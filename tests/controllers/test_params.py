@@ -202,11 +202,14 @@ def test_drag_fit_is_validated(kwargs, message):
 
 
 def test_eco_solver_name_is_validated():
-    assert EcoNmpcParams().solver == "sqpmethod"
+    assert EcoNmpcParams().solver in LEADER_SOLVERS
     for name in LEADER_SOLVERS:
         assert EcoNmpcParams(solver=name).solver == name
     with pytest.raises(ValueError, match=r"EcoNmpcParams\.solver must be one of sqp-daqp, "):
         EcoNmpcParams(solver="snopt")
+    with pytest.raises(ValueError, match=r"indefinite_qp needs solver 'sqpmethod'"):
+        EcoNmpcParams(indefinite_qp=True, solver="sqp-daqp")
+    assert EcoNmpcParams(indefinite_qp=True, solver="sqpmethod").indefinite_qp
 
 
 def test_idm_rejects_negative_jam_distance():
