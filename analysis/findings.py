@@ -67,14 +67,20 @@ TEMPLATES = {
     "fuel.beyond_eco": "On {cycle}, the saving of {label} against Eco-DMPC: "
     "{saving_l_pct:+.2f} % in litres, {saving_per_100km_pct:+.2f} % per 100 km.",
     "fuel.beyond_eco_loses": "On {cycle}, {label} burns more per 100 km than Eco-DMPC in "
-    "{lost} of {seeds} seed(s) (seed {seed_list}), by {excess_min_pct:.2f} % to "
+    "{lost} of {seeds} seeds (seeds {seed_list}), by {excess_min_pct:.2f} % to "
     "{excess_max_pct:.2f} %: there it misses its goal of never burning more than Eco-DMPC.",
-    "fuel.beyond_eco_loses_cut_ins": "In those seeds its leader rides closer to the vehicle "
-    "ahead (median gap {gap_median_m:.1f} m against Eco-DMPC's {eco_gap_median_m:.1f} m) and "
-    "vehicles cut into the platoon more often ({cut_ins:.0f} cut-ins against "
-    "{eco_cut_ins:.0f}). Hypothesis, from the runs studied in docs/choices.md (Eco-plus): from "
-    "close behind the HDV the lane-change check does not let the leader follow the HDV into "
-    "the next lane, so the platoon waits at its lane's end while traffic fills its gaps.",
+    "fuel.beyond_eco_loses_seed": "On {cycle}, {label} burns more per 100 km than Eco-DMPC in "
+    "seed {seed_list} ({lost} of {seeds} seeds), by {excess_max_pct:.2f} %: there it misses its "
+    "goal of never burning more than Eco-DMPC.",
+    "fuel.beyond_eco_loses_cut_ins": "There its leader rides closer to the vehicle ahead "
+    "(median gap {gap_median_m:.1f} m against Eco-DMPC's {eco_gap_median_m:.1f} m), vehicles "
+    "cut into the platoon more often ({cut_ins:.0f} cut-ins against {eco_cut_ins:.0f}), its "
+    "trucks spend {behind_s:.0f} truck-seconds behind foreign vehicles (Eco-DMPC "
+    "{eco_behind_s:.0f}) and the safety layer overrides them {overrides:.0f} times (Eco-DMPC "
+    "{eco_overrides:.0f}). Hypothesis, not tested here: behind a foreign vehicle a truck has "
+    "no plan of its predecessor and brakes where a DMPC with the plan would coast; "
+    "docs/choices.md (Eco-plus) traced the same pattern to the leader's lane changes before "
+    "they trusted the HDV's V2V.",
     "fuel.saving": "On {cycle}, the saving of {label} against {baseline}: {saving_l_pct:+.2f} % "
     "in litres, {saving_per_100km_pct:+.2f} % per 100 km (positive: less fuel).",
     "fuel.saving_over_seeds": "On {cycle}, the saving of {label} against {baseline}: "

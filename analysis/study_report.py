@@ -675,7 +675,13 @@ def _beyond_eco_losses(cycle: str, runs: pd.DataFrame) -> list[Finding]:
     per_seed = pair.pivot_table(
         index="seed",
         columns="variant",
-        values=["fuel_l_per_100km", "cut_ins", "leader_gap_median_m"],
+        values=[
+            "fuel_l_per_100km",
+            "cut_ins",
+            "leader_gap_median_m",
+            "safety_overrides",
+            "time_behind_foreign_s",
+        ],
         dropna=False,  # keep the columns of counts that are NaN (no traffic, no SUMO)
     )
     if {"eco", "eco-plus"} - set(per_seed["fuel_l_per_100km"].columns):
@@ -700,8 +706,13 @@ def _beyond_eco_losses(cycle: str, runs: pd.DataFrame) -> list[Finding]:
         "eco_cut_ins": float(lost[("cut_ins", "eco")].sum()),
         "gap_median_m": float(lost[("leader_gap_median_m", "eco-plus")].median()),
         "eco_gap_median_m": float(lost[("leader_gap_median_m", "eco")].median()),
+        "overrides": float(lost[("safety_overrides", "eco-plus")].sum()),
+        "eco_overrides": float(lost[("safety_overrides", "eco")].sum()),
+        "behind_s": float(lost[("time_behind_foreign_s", "eco-plus")].sum()),
+        "eco_behind_s": float(lost[("time_behind_foreign_s", "eco")].sum()),
     }
-    found = [Finding("fuel.beyond_eco_loses", values, "fuel")]
+    key = "fuel.beyond_eco_loses" if len(lost) > 1 else "fuel.beyond_eco_loses_seed"
+    found = [Finding(key, values, "fuel")]
     if (
         values["cut_ins"] > values["eco_cut_ins"]
         and values["gap_median_m"] < values["eco_gap_median_m"]

@@ -223,6 +223,8 @@ def _pairs_table(per_seed):
                     "fuel_l_per_100km": per_km,
                     "cut_ins": cuts,
                     "leader_gap_median_m": gap,
+                    "safety_overrides": 2 * cuts,
+                    "time_behind_foreign_s": 10.0 * cuts,
                     "truncated": False,
                     "collisions": 0,
                     "teleports": 0,
@@ -238,15 +240,23 @@ def test_eco_plus_losing_seeds_are_named_with_the_cut_ins_behind_them():
         {42: ((30.0, 6, 20.0), (33.0, 15, 8.0)), 1: ((40.0, 10, 30.0), (30.0, 10, 9.0))}
     )
     found = _beyond_eco_losses("us06", table)
-    assert [f.key for f in found] == ["fuel.beyond_eco_loses", "fuel.beyond_eco_loses_cut_ins"]
+    assert [f.key for f in found] == [
+        "fuel.beyond_eco_loses_seed",
+        "fuel.beyond_eco_loses_cut_ins",
+    ]
     values = found[0].values
     assert (values["lost"], values["seeds"], values["seed_list"]) == (1, 2, "42")
     assert values["excess_min_pct"] == pytest.approx(10.0)
     assert (values["cut_ins"], values["eco_cut_ins"]) == (15, 6)
-    assert "in 1 of 2 seed(s) (seed 42), by 10.00 % to 10.00 %" in findings.sentence(found[0])
+    assert "in seed 42 (1 of 2 seeds), by 10.00 %:" in findings.sentence(found[0])
+    assert "overrides them 30 times (Eco-DMPC 12)" in findings.sentence(found[1])
     # Fewer cut-ins: the loss is stated, the cut-in mechanism is not.
     fewer = _pairs_table({42: ((30.0, 6, 20.0), (33.0, 2, 8.0))})
-    assert [f.key for f in _beyond_eco_losses("us06", fewer)] == ["fuel.beyond_eco_loses"]
+    assert [f.key for f in _beyond_eco_losses("us06", fewer)] == ["fuel.beyond_eco_loses_seed"]
+    both = _pairs_table({1: ((30.0, 6, 20.0), (33.0, 9, 8.0)), 2: ((30.0, 6, 20.0), (36.0, 9, 8))})
+    assert "in 2 of 2 seeds (seeds 1, 2), by 10.00 % to 20.00 %" in findings.render(
+        _beyond_eco_losses("us06", both)
+    )
     assert _beyond_eco_losses("us06", _pairs_table({42: ((30.0, 6, 20.0), (29.0, 6, 8.0))})) == []
     checks = {c["check"]: c for c in study_checks(table, pd.DataFrame({"variant": []}))}
     assert checks["Eco-DMPC+ burns no more than Eco-DMPC (per 100 km)"]["detail"] == (
