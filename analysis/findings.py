@@ -55,6 +55,7 @@ TEMPLATES = {
     "beyond.fuel": "`{strategy}` burns {total_l:.2f} L in total, average gap {avg_gap_m:.2f} m.",
     "beyond.savings": "Its savings (positive: less fuel): {vs_dmpc_pct:+.2f} % against DMPC, "
     "{vs_idm_pct:+.2f} % against IDM, {vs_eco_pct:+.2f} % against Eco-DMPC.",
+    "beyond.burns_more": "It burns more than {than}.",
     "beyond.sumo_driven": "SUMO's car-following model drives its trucks (`u_mps2` is empty): "
     "their fuel is the paper's eq. 10-11 at the speeds SUMO gave them.",
     "beyond.linf_decreasing": "Its followers' L-inf spacing errors ({linf}) decrease along the "

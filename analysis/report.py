@@ -271,6 +271,11 @@ def beyond_paper_findings(runs: Mapping[str, Run]) -> list[Finding]:
         if all(b in fuel for b in baselines):
             values = {f"vs_{b}_pct": saving(key, b) for b in baselines}
             found.append(Finding("beyond.savings", values, "beyond", subject))
+            worse = [strategies.label(b) for b in baselines if values[f"vs_{b}_pct"] < 0]
+            if worse:
+                found.append(
+                    Finding("beyond.burns_more", {"than": ", ".join(worse)}, "beyond", subject)
+                )
         if _sumo_driven(run):
             found.append(Finding("beyond.sumo_driven", {}, "beyond", subject))
         linf = list(run.linf_spacing_error_m.values())

@@ -98,6 +98,10 @@ def test_beyond_paper_findings_are_data(runs_with_extras):
     # The fake runs record control inputs: not driven by SUMO.
     assert not [f for f in found if f.key == "beyond.sumo_driven"]
     assert "**ACC (SUMO).** `acc` burns" in findings.render(found)
+    # ACC burns 10 % more than Eco-DMPC (paper fuel x 1.1): said in words, not only by a sign.
+    more = {f.subject: f.values["than"] for f in found if f.key == "beyond.burns_more"}
+    assert more == {"ACC (SUMO)": "Eco-DMPC"}
+    assert "It burns more than Eco-DMPC." in findings.render(found)
 
 
 def test_render_groups_findings_by_topic_and_subject():
