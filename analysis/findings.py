@@ -45,6 +45,7 @@ TOPICS = {
     "runaway": "The HDV and the trucks",
     "fuel": "Fuel",
     "energy": "Where the fuel goes",
+    "gaps": "String stability",
     "preview": "Grade preview",
     "power": "Engine power",
 }
@@ -105,6 +106,15 @@ TEMPLATES = {
     "traffic.leader_passed_hdv": "On {cycle}, the leader truck of {labels} passed the HDV in "
     "{runs} run(s), up to {ahead_m:.0f} m ahead of it: those platoons did not stay behind the "
     "HDV, so their fuel is not that of the HDV's cycle.",
+    "gaps.linf_non_increasing": "On {cycle}, {label}'s followers' L-inf spacing errors "
+    "({linf}) do not grow along the platoon.",
+    "gaps.linf_grows": "On {cycle}, {label}'s followers' L-inf spacing errors ({linf}) grow "
+    "somewhere along the platoon (a follower's exceeds its predecessor's): its platoon is not "
+    "string stable there in the L-inf sense.",
+    "gaps.linf_with_cut_ins": "On {cycle}, vehicles cut in ({cut_ins_min:.0f}-"
+    "{cut_ins_max:.0f} per run): a follower's L-inf spacing error then includes the gap it "
+    "closes after the vehicle leaves, so there the norms measure the traffic more than the "
+    "control.",
     "preview.saves": "On {cycle}, the grade preview saves {saving_l_pct:.2f} % of {label}'s "
     "fuel ({without_l:.2f} L without, {with_l:.2f} L with; per 100 km "
     "{saving_per_100km_pct:+.2f} %).",

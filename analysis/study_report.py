@@ -537,10 +537,58 @@ def study_findings(
                     )
                 )
         found += _fuel_findings(cycle, runs, saved, seeds)
+        found += _linf_findings(cycle, runs)
         found += _preview_findings(cycle, runs, band_max_m if "route" in sections else None)
         if "route" in sections:
             found += _runaway_findings(cycle, runs, band_max_m)
             found += _power_findings(cycle, runs)
+    return found
+
+
+def _linf_columns(table: pd.DataFrame) -> list[str]:
+    return sorted((c for c in table.columns if c.startswith("linf_truck")), key=_truck_number)
+
+
+def _non_increasing(values: Sequence[float]) -> bool:
+    return all(a >= b for a, b in zip(values, values[1:], strict=False))
+
+
+LINF_VARIANTS = ("eco", "eco-plus")
+"""Variants whose followers' L-infinity norms the findings and checks judge along the platoon
+(the paper's string-stability claim for Eco-DMPC, issue 12's goal for eco-plus)."""
+
+
+def _linf_findings(cycle: str, runs: pd.DataFrame) -> list[Finding]:
+    """Whether Eco-DMPC's and eco-plus's followers' L-inf spacing errors (means over the seeds)
+    shrink along the platoon or grow."""
+    columns = _linf_columns(runs)
+    if len(columns) < 2:
+        return []
+    means = runs.groupby("variant", sort=False)[columns].mean()
+    found = []
+    for variant in LINF_VARIANTS:
+        if variant not in means.index or means.loc[variant].isna().any():
+            continue
+        linf = [float(v) for v in means.loc[variant]]
+        key = "gaps.linf_non_increasing" if _non_increasing(linf) else "gaps.linf_grows"
+        values = {
+            "cycle": cycle,
+            "label": _variant_label(variant),
+            "linf": " / ".join(f"{v:.2f}" for v in linf) + " m",
+        }
+        found.append(Finding(key, values, "gaps"))
+    if found and "cut_ins" in runs and runs["cut_ins"].max() > 0:
+        found.append(
+            Finding(
+                "gaps.linf_with_cut_ins",
+                {
+                    "cycle": cycle,
+                    "cut_ins_min": float(runs["cut_ins"].min()),
+                    "cut_ins_max": float(runs["cut_ins"].max()),
+                },
+                "gaps",
+            )
+        )
     return found
 
 
@@ -951,6 +999,16 @@ def study_checks(
             pairs["eco-plus"] <= pairs["eco"],
             "cycles and seeds",
         )
+    columns = _linf_columns(table)
+    for variant in LINF_VARIANTS:
+        runs = table[table["variant"] == variant]
+        if len(columns) > 1 and len(runs):
+            add(
+                f"{_variant_label(variant)}'s followers' L-inf spacing errors do not grow along "
+                "the platoon",
+                runs[columns].apply(lambda row: _non_increasing(list(row)), axis=1),
+                "runs",
+            )
     if "route" in sections:
         limited = table[~table["sumo_driven"] & table["power_limit_kw"].notna()]
         add(

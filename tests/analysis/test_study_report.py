@@ -311,3 +311,54 @@ def test_strategies_beating_eco_are_said_so_with_the_braking_or_power_behind_it(
     )
     keys = [f.key for f in _energy_findings("hwfet", table, list(runs))]
     assert keys[-2:] == ["fuel.beats_eco", "fuel.beats_eco_passed_hdv"]
+
+
+def test_linf_along_the_platoon_findings_and_checks():
+    from analysis.study_report import _linf_findings
+
+    rows = [
+        {
+            "cycle": "c",
+            "seed": 1,
+            "variant": "eco",
+            "cut_ins": 0,
+            "linf_truck1_m": 2.0,
+            "linf_truck2_m": 1.0,
+            "linf_truck3_m": 1.0,
+        },
+        {
+            "cycle": "c",
+            "seed": 1,
+            "variant": "eco-plus",
+            "cut_ins": 3,
+            "linf_truck1_m": 1.0,
+            "linf_truck2_m": 3.0,
+            "linf_truck3_m": 2.0,
+        },
+        {
+            "cycle": "c",
+            "seed": 1,
+            "variant": "idm",
+            "cut_ins": 0,
+            "linf_truck1_m": 9.0,
+            "linf_truck2_m": 99.0,
+            "linf_truck3_m": 1.0,
+        },
+    ]
+    table = pd.DataFrame(rows).assign(
+        truncated=False, collisions=0, teleports=0, fuel_l_per_100km=1.0
+    )
+    found = _linf_findings("c", table)
+    assert [(f.key, f.values.get("label")) for f in found] == [
+        ("gaps.linf_non_increasing", "Eco-DMPC"),  # equal neighbours do not grow
+        ("gaps.linf_grows", "Eco-DMPC+"),
+        ("gaps.linf_with_cut_ins", None),
+    ]
+    assert "(1.00 / 3.00 / 2.00 m) grow somewhere" in findings.render(found)
+    checks = {c["check"]: c for c in study_checks(table, pd.DataFrame({"variant": []}))}
+    assert checks["Eco-DMPC's followers' L-inf spacing errors do not grow along the platoon"][
+        "holds"
+    ]
+    assert not checks["Eco-DMPC+'s followers' L-inf spacing errors do not grow along the platoon"][
+        "holds"
+    ]
