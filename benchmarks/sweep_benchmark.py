@@ -11,6 +11,9 @@ Eight cases of 120 s of US06 in SUMO (strategy eco, seeds 1-8: the background tr
   its case servers are up (median of REPEATS sweeps); ``startup_s[w]`` is that start-up, paid
   once per sweep command.
 - ``throughput_ratio_2_over_1`` = sweep_s[1] / sweep_s[2] (target >= 1.7 on 2 cores).
+- ``two_processes_s``: the machine's own ceiling, without any engine: the eight runs split over
+  two plain processes side by side (four each, in process, started together once warm);
+  ``two_processes_ratio`` = in_process_s / two_processes_s is what two cores give this work.
 - ``overhead_per_case_s`` = (sweep_s[1] - in_process_s) / 8: everything the engine adds to a case
   on one worker (scheduling, the fork, the fresh process's first use of CasADi and libsumo, the
   log and the summary sent back) (target < 1 s); ``scheduling_gap_per_case_s``, the part of it
@@ -23,6 +26,7 @@ Eight cases of 120 s of US06 in SUMO (strategy eco, seeds 1-8: the background tr
 from __future__ import annotations
 
 import contextlib
+import multiprocessing
 import os
 import statistics
 import subprocess
@@ -51,6 +55,33 @@ def _in_process(cases: list, folder: Path) -> float:
         scenario, params = run_inputs(case)
         world = parse_run_args(case.argv).world
         run_scenario(scenario, params, folder / case.case_id, world, quiet=True)
+    return time.perf_counter() - started
+
+
+def _half(cases: list, folder: Path, ready) -> None:
+    """One of the two plain processes: warm up, wait for the other, run its cases."""
+    _in_process([make_case({"world": "ideal", "duration": 1.0, "seed": 1})], folder / "warm")
+    ready.wait()
+    _in_process(cases, folder)
+
+
+def _two_processes(cases: list, folder: Path) -> float:
+    """The cases split over two processes started together, each once warm [s]."""
+    spawn = multiprocessing.get_context("spawn")  # a fresh libsumo per process
+    ready = spawn.Barrier(3)
+    halves = [cases[0::2], cases[1::2]]
+    processes = [
+        spawn.Process(target=_half, args=(half, folder / f"p{i}", ready))
+        for i, half in enumerate(halves)
+    ]
+    for process in processes:
+        process.start()
+    ready.wait()
+    started = time.perf_counter()
+    for process in processes:
+        process.join()
+        if process.exitcode != 0:
+            raise RuntimeError(f"a plain process exited with {process.exitcode}")
     return time.perf_counter() - started
 
 
@@ -90,10 +121,11 @@ def sweep_engine(results: dict) -> None:
             engine.run(warm[:workers], root / f"warm{workers}", resume=False)
             startup_s[workers] = time.perf_counter() - started
             engines[workers] = engine
-        times: dict[str, list[float]] = {"in_process": [], "1": [], "2": []}
+        times: dict[str, list[float]] = {"in_process": [], "two": [], "1": [], "2": []}
         gaps = []
         for i in range(REPEATS):
             times["in_process"].append(_in_process(cases, root / f"seq{i}"))
+            times["two"].append(_two_processes(cases, root / f"two{i}"))
             for workers, engine in engines.items():
                 started = time.perf_counter()
                 outcome = engine.run(cases, root / f"w{workers}-{i}", resume=False)
@@ -106,6 +138,7 @@ def sweep_engine(results: dict) -> None:
             _subprocess_overhead(cases[0], root / f"sub{i}") for i in range(REPEATS)
         )
     in_process = statistics.median(times["in_process"])
+    two_processes = statistics.median(times["two"])
     sweep_s = {w: statistics.median(times[str(w)]) for w in (1, 2)}
     results["sweep"] = {
         "cases": N_CASES,
@@ -114,6 +147,8 @@ def sweep_engine(results: dict) -> None:
         "sweep_s": sweep_s,
         "startup_s": startup_s,
         "throughput_ratio_2_over_1": sweep_s[1] / sweep_s[2],
+        "two_processes_s": two_processes,
+        "two_processes_ratio": in_process / two_processes,
         "overhead_per_case_s": (sweep_s[1] - in_process) / N_CASES,
         "scheduling_gap_per_case_s": statistics.median(gaps),
         "alternatives": {
@@ -136,6 +171,10 @@ def print_sweep(results: dict) -> None:
         ("in one process, one after the other [s]", f"{r['in_process_s']:.2f}"),
         ("sweep on 1 / 2 workers [s]", f"{r['sweep_s'][1]:.2f} / {r['sweep_s'][2]:.2f}"),
         ("throughput 2 workers / 1 worker", f"{r['throughput_ratio_2_over_1']:.2f}"),
+        (
+            "no engine: 2 plain processes [s], throughput vs one",
+            f"{r['two_processes_s']:.2f}, {r['two_processes_ratio']:.2f}",
+        ),
         ("engine overhead per case [s]", f"{r['overhead_per_case_s']:.3f}"),
         ("  of which no case running (1 worker) [s]", f"{r['scheduling_gap_per_case_s']:.3f}"),
         (
