@@ -61,6 +61,16 @@ def _positive_int(text: str) -> int:
     return value
 
 
+def _scheduler_address(text: str) -> str:
+    """A Dask scheduler address, [PROTOCOL://]HOST:PORT, checked before anything is written
+    (whether a scheduler answers there is the engine's check)."""
+    _, _, location = text.rpartition("://")
+    host, _, port = location.rpartition(":")
+    if not host or not port.isdigit() or not 0 < int(port) < 65536:
+        raise argparse.ArgumentTypeError(f"expected [tcp://]HOST:PORT, got {text!r}")
+    return text
+
+
 MAX_TRUCKS = 100
 """Most trucks in one platoon: each builds its own solver and the serial DMPC loop grows with
 them (the longest platoon studied is 25 trucks, benchmarks/run_benchmarks.py)."""
@@ -509,6 +519,7 @@ def add_engine_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--scheduler",
         default=None,
+        type=_scheduler_address,
         metavar="tcp://HOST:PORT",
         help="run the cases on an existing Dask cluster (`dask scheduler`, `dask worker`) "
         "instead of a local one; the workers must see the output folder",
