@@ -6,11 +6,12 @@ Pure decisions on the world's snapshots and side views; the world executes them.
   on the route for ``LaneChangeParams.lookahead_m``, from the lane plan).
 - The HDV asks SUMO to change whenever it is not in that lane; SUMO executes the request when
   its own gap checks allow.
-- The trucks change as a unit: once the HDV is in its lane (or has none to reach), every truck
-  that needs the same move changes in the same step, and only when the target lane is free for
-  every one of them (:func:`safe_to_enter`). Closer than ``urgent_m`` to the end of its lane a
-  truck changes on its own as soon as it is safe for it; until then the step loop's safety layer
-  and the controllers treat the lane end as a stop point.
+- Trucks driven by SUMO's own models (``sumo``, ``acc``, ``cacc``) ask as the HDV does.
+- Controlled trucks change as a unit: once the HDV is in its lane (or has none to reach), every
+  truck that needs the same move changes in the same step, and only when the target lane is free
+  for every one of them (:func:`safe_to_enter`). Closer than ``urgent_m`` to the end of its lane
+  a truck changes on its own as soon as it is safe for it; until then the step loop's safety
+  layer and the controllers treat the lane end as a stop point.
 """
 
 from __future__ import annotations
@@ -123,8 +124,14 @@ def decide(
     hdv_move = direction(snaps[0])
     if hdv_move:
         requests.append((0, hdv_move))
-    if not trucks_controlled or len(snaps) < 2:
+    if len(snaps) < 2:
         return requests
+    if not trucks_controlled:
+        # Trucks driven by SUMO's own models keep to the platoon's lane plan as the HDV does:
+        # each asks whenever it is not in its planned lane, and SUMO changes when its own gap
+        # checks allow (its strategic changes alone would leave them in another lane than the
+        # HDV, which they would then pass).
+        return requests + [(i, move) for i in range(1, len(snaps)) if (move := direction(snaps[i]))]
     moves = [direction(s) for s in snaps]
     trucks = range(1, len(snaps))
     unit_move = moves[1]

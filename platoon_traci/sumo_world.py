@@ -52,9 +52,10 @@ the target lane is free)."""
 LANE_CHANGE_MODE_HDV = 0b10_00_00_00_00
 """The HDV changes lanes only where the platoon's lane plan asks (SUMO's own strategy would pick
 other lanes), when SUMO finds the gaps safe (it adapts the HDV's speed to them)."""
-LANE_CHANGE_MODE_SUMO_DRIVEN = 0b10_00_00_00_01
-"""Trucks driven by SUMO (``sumo`` strategy): the strategic changes SUMO needs to stay on the
-route, nothing else."""
+LANE_CHANGE_MODE_SUMO_DRIVEN = LANE_CHANGE_MODE_HDV
+"""Trucks driven by SUMO's models (``sumo``, ``acc``, ``cacc``): as the HDV, only where the
+platoon's lane plan asks, when SUMO finds the gaps safe (with SUMO's strategic changes as well,
+the two would undo each other's changes, hundreds of times on the motorway)."""
 CONTROLLED_TRUCK_ACCEL_CAP_MPS2 = 10.0
 """SUMO accel of controlled trucks [m/s^2], above any acceleration the plant reaches (|u| <= 4)."""
 LANE_CHANGE_DURATION_S = 1.0

@@ -160,3 +160,12 @@ def test_a_platoon_vehicle_ahead_in_the_target_lane_needs_no_time_gap():
     assert lanes.safe_to_enter(close, 20.0, set(), params, 0.1, 5.0, 0.5, frozenset({"hdv"}))
     slower = SideView(True, leader=Neighbor("hdv", 5.0, 5.0, 4.5))
     assert not lanes.safe_to_enter(slower, 20.0, set(), params, 0.1, 5.0, 0.5, frozenset({"hdv"}))
+
+
+def test_trucks_driven_by_sumo_ask_for_their_planned_lane_each_on_its_own():
+    """No unit, no safety check of ours: SUMO's gap checks decide when each change happens."""
+    params = LaneChangeParams()
+    requests = lanes.decide(wanting(1), IDS, blocked_for(1), lambda *_: False, params, False)
+    assert requests == [(1, 1), (2, 1)]
+    settled = lanes.decide(wanting(0), IDS, free, lambda *_: True, params, False)
+    assert settled == []
