@@ -13,7 +13,9 @@ tests check correctness, this script measures speed on the machine it runs on.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import cProfile
+import importlib
 import json
 import platform
 import pstats
@@ -145,6 +147,59 @@ def _profile_breakdown(stats: pstats.Stats) -> dict[str, float]:
     return out
 
 
+ACCOUNTED_PARTS = {
+    "SUMO step": ("platoon_traci.sumo_world", "SumoWorld", "advance"),
+    "reading SUMO (snapshots)": ("platoon_traci.sumo_world", "SumoWorld", "snapshot"),
+    "commanding SUMO": ("platoon_traci.sumo_world", "SumoWorld", "command"),
+    "controllers (leader + followers)": ("controllers.platoon", "PlatoonController", "step"),
+    "safety bound": ("platoon_traci.loop", None, "_safe_speed"),
+    "building the controllers": ("platoon_traci.run", None, "build_platoon"),
+}
+"""Parts of a run timed without a profiler: (module, class or None, function)."""
+
+
+@contextlib.contextmanager
+def _accounting(totals: dict[str, float]):
+    """Wrap each part of ACCOUNTED_PARTS with a wall-clock counter for the duration."""
+    restore = []
+    for label, (module_name, class_name, name) in ACCOUNTED_PARTS.items():
+        owner = importlib.import_module(module_name)
+        if class_name is not None:
+            owner = getattr(owner, class_name)
+        original = getattr(owner, name)
+
+        def counted(*args, _original=original, _label=label, **kwargs):
+            started = time.perf_counter()
+            try:
+                return _original(*args, **kwargs)
+            finally:
+                totals[_label] += time.perf_counter() - started
+
+        setattr(owner, name, counted)
+        restore.append((owner, name, original))
+        totals.setdefault(label, 0.0)
+    try:
+        yield totals
+    finally:
+        for owner, name, original in restore:
+            setattr(owner, name, original)
+
+
+def _accounted_run(strategy: str) -> dict[str, float]:
+    """Where a default run's wall time goes, part by part [s] (one run, no profiler)."""
+    totals: dict[str, float] = {}
+    with _accounting(totals):
+        summary, _ = _run(strategy, "sumo")
+    loop_s = summary["loop_wall_time_s"]
+    in_loop = sum(v for k, v in totals.items() if k != "building the controllers")
+    totals["rest of the step loop (plant, following, events, records)"] = loop_s - in_loop
+    totals["rest outside the loop (SUMO start, summary)"] = (
+        summary["wall_time_s"] - loop_s - totals["building the controllers"]
+    )
+    totals["whole run"] = summary["wall_time_s"]
+    return totals
+
+
 def sumo_overhead(results: dict) -> None:
     """Whole default run (US06, background traffic, 0.1 s): eco against the sumo strategy."""
     runs: dict[str, list[float]] = {"sumo": [], "eco": []}
@@ -162,6 +217,7 @@ def sumo_overhead(results: dict) -> None:
         "wall_s": walls,
         "ratio_eco_over_sumo": walls["eco"] / walls["sumo"],
         "profile_s": breakdown,
+        "accounting_s": {strategy: _accounted_run(strategy) for strategy in ("sumo", "eco")},
     }
 
 
@@ -309,6 +365,14 @@ def _print_table(results: dict) -> None:
         print("  where the time goes in the eco run (cProfile, cumulative seconds):")
         for part, seconds in r["profile_s"].items():
             line(f"  {part}", f"{seconds:.2f}")
+        accounting = r.get("accounting_s")
+        if accounting:
+            print("  where the time goes, one run each, no profiler: sumo / eco [s]")
+            for part in accounting["eco"]:
+                line(
+                    f"  {part}",
+                    f"{accounting['sumo'].get(part, 0.0):.2f} / {accounting['eco'][part]:.2f}",
+                )
     r = results.get("motorway_overhead")
     if r:
         print(f"shipped motorway in traffic (US06, step 0.1 s), median of {REPEATS}:")
