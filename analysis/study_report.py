@@ -55,6 +55,17 @@ SECTIONS = ("traffic", "route")
 """Optional parts of the report: ``traffic`` (lane changes, cut-ins, overrides, the HDV held
 back), ``route`` (engine power; the elevation panel of the route figure shows whenever the road
 has a grade)."""
+SUMMARY_COUNTERS = (
+    "collisions",
+    "teleports",
+    "solver_failures",
+    "constraint_violation_max_m",
+    "lane_changes",
+    "cut_ins",
+    "safety_overrides",
+    "sumo_overrides",
+)
+"""Summary keys a run's row takes as they are."""
 METRIC_COLUMNS = (
     "duration_s",
     "truncated",
@@ -67,14 +78,7 @@ METRIC_COLUMNS = (
     "leader_ahead_of_hdv_max_m",
     "leader_beyond_band_pct",
     "leader_passed_hdv",
-    "collisions",
-    "teleports",
-    "solver_failures",
-    "constraint_violation_max_m",
-    "lane_changes",
-    "cut_ins",
-    "safety_overrides",
-    "sumo_overrides",
+    *SUMMARY_COUNTERS,
     "time_behind_foreign_s",
     "hdv_behind_cycle_max_m",
     "hdv_tracking_rms_mps",
@@ -285,14 +289,7 @@ def run_metrics(run: Run) -> dict[str, Any]:
         "elevation_gain_m": _finite_or_nan((s.get("road") or {}).get("elevation_gain_m")),
     }
     for key in (
-        "collisions",
-        "teleports",
-        "solver_failures",
-        "constraint_violation_max_m",
-        "lane_changes",
-        "cut_ins",
-        "safety_overrides",
-        "sumo_overrides",
+        *SUMMARY_COUNTERS,
         "hdv_behind_cycle_max_m",
         "hdv_tracking_rms_mps",
         "wall_time_s",

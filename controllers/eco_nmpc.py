@@ -40,6 +40,7 @@ from controllers.interface import (
     Plan,
     interval_mean_speed,
 )
+from controllers.leader_ocp import path_rows
 from controllers.leader_solvers import (
     LeaderProblem,
     build_leader_solver,
@@ -103,14 +104,7 @@ def leader_nlp(params: EcoNmpcParams, fuel: FuelParams, prediction: PredictionMa
         penalty += terminal_value_ml(
             params, fuel, gap[-1], speed[-1], predecessor_speed[-1], grade_ahead[-1]
         )
-    constraints = ca.vertcat(
-        power_slack - power,
-        gap - time_gap * speed + gap_slack,
-        gap - time_gap * speed - gap_slack,
-        speed + speed_slack,
-        speed - speed_slack,
-        accel,
-    )
+    constraints = path_rows(power_slack, power, gap, speed, accel, time_gap, gap_slack, speed_slack)
     return {
         "x": ca.vertcat(u, power_slack, gap_slack, speed_slack),
         "p": ca.vertcat(x0, predecessor_speed, time_gap, grade_ahead),

@@ -32,6 +32,20 @@ N_ROWS = 6
 v + eps_v, v - eps_v, a."""
 
 
+def path_rows(power_slack, power, gap, speed, accel, time_gap, gap_slack, speed_slack):
+    """The N_ROWS path rows, in their order, for one stage (scalars) or all stages at once
+    (vectors, each row a block): the one definition both forms of the problem use."""
+    policy_gap = gap - time_gap * speed
+    return ca.vertcat(
+        power_slack - power,
+        policy_gap + gap_slack,
+        policy_gap - gap_slack,
+        speed + speed_slack,
+        speed - speed_slack,
+        accel,
+    )
+
+
 def leader_ocp(
     condensed: dict, params: EcoNmpcParams, fuel: FuelParams, model: LinearModel
 ) -> tuple[dict, np.ndarray]:
@@ -59,16 +73,7 @@ def leader_ocp(
         if k == 0:
             rows.append(x - x0)
             equality += [True] * N_STATES
-        rows.append(
-            ca.vertcat(
-                s - power,
-                gap - time_gap * speed + gap_slack,
-                gap - time_gap * speed - gap_slack,
-                speed + speed_slack,
-                speed - speed_slack,
-                accel,
-            )
-        )
+        rows.append(path_rows(s, power, gap, speed, accel, time_gap, gap_slack, speed_slack))
         equality += [False] * N_ROWS
     decision.append(states[N])
     u = ca.vertcat(*[w[0] for w in stages])
