@@ -45,7 +45,9 @@ SCENARIOS: dict[str, list[str]] = {name: ["--scenario", name] for name in catalo
 """Every shipped scenario (``platoon run --scenario NAME``), US06 on each: new ones join by
 themselves. Short routes (merge) end before the cycle does."""
 
-_OFF = {"tail_stages": 0, "follower_fuel": False, "indefinite_qp": False}
+_OFF = {"tail_stages": 0, "follower_fuel": False}
+_INDEFINITE = {"indefinite_qp": True, "solver": "sqpmethod"}
+"""qpOASES on the exact, indefinite Hessian (eco-plus's solver before sqp-daqp)."""
 
 
 @dataclass(frozen=True)
@@ -71,44 +73,49 @@ VARIANTS = (
         EcoPlusParams(**{**_OFF, "terminal_kinetic_weight": 1.0}),
     ),
     Variant("+ terminal gap charge 1.0", EcoPlusParams(**{**_OFF, "terminal_gap_weight": 1.0})),
-    Variant("+ indefinite QP", EcoPlusParams(**{**_OFF, "indefinite_qp": True})),
+    Variant("+ indefinite QP (sqpmethod)", EcoPlusParams(**_OFF, **_INDEFINITE)),
     Variant("N = 15 (uniform)", EcoPlusParams(**{**_OFF, "tail_stages": 5, "tail_stage_steps": 1})),
     Variant(
         "N = 20 (uniform)", EcoPlusParams(**{**_OFF, "tail_stages": 10, "tail_stage_steps": 1})
     ),
     Variant(
-        "N = 20 (uniform) + indefinite QP",
-        EcoPlusParams(tail_stages=10, tail_stage_steps=1, follower_fuel=False),
+        "N = 20 (uniform), sqpmethod + indefinite QP",
+        EcoPlusParams(tail_stages=10, tail_stage_steps=1, follower_fuel=False, **_INDEFINITE),
     ),
     Variant(
-        "10 + 2 x 5 s tail (20 s, 12 stages) + indefinite QP",
+        "10 + 2 x 5 s tail (20 s, 12 stages)",
         EcoPlusParams(tail_stages=2, tail_stage_steps=5, follower_fuel=False),
     ),
     Variant(
         "10 + 5 x 4 s tail (30 s, 15 stages)",
-        EcoPlusParams(tail_stages=5, tail_stage_steps=4, follower_fuel=False, indefinite_qp=False),
-    ),
-    Variant(
-        "10 + 5 x 4 s tail (30 s, 15 stages) + indefinite QP",
         EcoPlusParams(tail_stages=5, tail_stage_steps=4, follower_fuel=False),
     ),
     Variant(
-        "10 + 10 x 2 s tail (30 s, 20 stages) + indefinite QP",
+        "10 + 5 x 4 s tail (30 s, 15 stages), sqpmethod with eigen-clip",
+        EcoPlusParams(tail_stages=5, tail_stage_steps=4, follower_fuel=False, solver="sqpmethod"),
+    ),
+    Variant(
+        "10 + 5 x 4 s tail (30 s, 15 stages), sqpmethod + indefinite QP",
+        EcoPlusParams(tail_stages=5, tail_stage_steps=4, follower_fuel=False, **_INDEFINITE),
+    ),
+    Variant(
+        "10 + 10 x 2 s tail (30 s, 20 stages)",
         EcoPlusParams(tail_stages=10, tail_stage_steps=2, follower_fuel=False),
     ),
+    Variant("10 + 4 x 5 s tail (30 s, 14 stages)", EcoPlusParams(follower_fuel=False)),
     Variant(
-        "10 + 4 x 5 s tail (30 s, 14 stages) + indefinite QP",
-        EcoPlusParams(follower_fuel=False),
-    ),
-    Variant(
-        "10 + 5 x 6 s tail (40 s, 15 stages) + indefinite QP",
+        "10 + 5 x 6 s tail (40 s, 15 stages)",
         EcoPlusParams(tail_stages=5, tail_stage_steps=6, follower_fuel=False),
     ),
     Variant(
-        "10 + 5 x 4 s tail (30 s, 15 stages), followers' fuel, indefinite QP",
+        "10 + 5 x 4 s tail (30 s, 15 stages), followers' fuel",
         EcoPlusParams(tail_stages=5, tail_stage_steps=4),
     ),
-    Variant("eco-plus (10 + 4 x 5 s, followers' fuel, indefinite QP)", EcoPlusParams()),
+    Variant("eco-plus (10 + 4 x 5 s, followers' fuel, sqp-daqp)", EcoPlusParams()),
+    Variant("eco-plus on sqpmethod + indefinite QP", EcoPlusParams(**_INDEFINITE)),
+    Variant("eco-plus, 10 + 2 x 5 s tail (20 s)", EcoPlusParams(tail_stages=2)),
+    Variant("eco-plus, 10 + 3 x 5 s tail (25 s)", EcoPlusParams(tail_stages=3)),
+    Variant("eco-plus, 10 + 5 x 5 s tail (35 s)", EcoPlusParams(tail_stages=5)),
     Variant(
         "eco-plus + terminal kinetic-energy credit 0.3", EcoPlusParams(terminal_kinetic_weight=0.3)
     ),

@@ -435,11 +435,14 @@ class EcoPlusParams:
     """``EcoNmpcParams.terminal_gap_weight`` [-]."""
     hdv_preview_steps: int | None = None
     """``EcoNmpcParams.hdv_preview_steps``: None previews the HDV over the whole 30 s plan."""
-    indefinite_qp: bool = True
-    """``EcoNmpcParams.indefinite_qp``."""
-    solver: str = "sqpmethod"
-    """``EcoNmpcParams.solver``: CasADi's SQP with qpOASES, the one QP solver that takes the
-    indefinite Hessian (eco's default ``sqp-daqp`` clips its eigenvalues)."""
+    indefinite_qp: bool = False
+    """``EcoNmpcParams.indefinite_qp``: True needs ``solver="sqpmethod"`` (qpOASES takes the
+    indefinite Hessian)."""
+    solver: str = "sqp-daqp"
+    """``EcoNmpcParams.solver``: eco's default. ``sqp-daqp`` clips the Hessian's eigenvalues
+    without the stalls of CasADi's eigen-clip on the 14 stages, and reaches the same closed-loop
+    fuel as ``sqpmethod`` on the indefinite Hessian at about half its step time
+    (docs/choices.md)."""
 
     def __post_init__(self) -> None:
         _require_finite(self)

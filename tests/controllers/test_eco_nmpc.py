@@ -445,6 +445,13 @@ def eco_plus_leader() -> EcoNmpcLeader:
     return EcoNmpcLeader(PlatoonParams().eco_plus_leader(3))
 
 
+@pytest.fixture(scope="module")
+def eco_plus_indefinite_leader() -> EcoNmpcLeader:
+    """Eco-plus on qpOASES with the indefinite Hessian (``sqpmethod``)."""
+    indefinite = EcoPlusParams(indefinite_qp=True, solver="sqpmethod")
+    return EcoNmpcLeader(PlatoonParams(eco_plus=indefinite).eco_plus_leader(3))
+
+
 def test_eco_plus_leader_in_a_closed_loop(eco_plus_leader):
     log = closed_loop(eco_plus_leader, stop_and_go, 25.0, 20.0, 0.0, steps=45)
     for k, gap, _, _, command, _, _ in log:
@@ -460,8 +467,9 @@ def test_eco_plus_leader_in_a_closed_loop(eco_plus_leader):
     np.testing.assert_array_equal(u[10:].reshape(4, 5), np.repeat(u[10::5], 5).reshape(4, 5))
 
 
-def test_a_result_with_zero_multipliers_is_no_kkt_point(eco_plus_leader):
+def test_a_result_with_zero_multipliers_is_no_kkt_point(eco_plus_indefinite_leader):
     # A failed indefinite QP returns d = 0 and multipliers of zero; the guard must see it.
+    eco_plus_leader = eco_plus_indefinite_leader
     eco_plus_leader.reset()
     preview = 20.0 + 0.5 * np.arange(31.0)
     command = eco_plus_leader.step(Observation(40.0, 20.0, 0.0, 20.0, preview_speed_mps=preview))
