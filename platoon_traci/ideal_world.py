@@ -74,7 +74,7 @@ class IdealRoad:
     def side_view(self, index: int, direction: int) -> SideView:
         return SideView(False)
 
-    def change_lane(self, index: int, direction: int) -> None:
+    def change_lane(self, index: int, direction: int, sumo_checks_gaps: bool) -> None:
         raise ValueError("the ideal road has a single lane")
 
     def command(self, hdv_speed_mps: float, truck_speeds_mps: Sequence[float] | None) -> None:

@@ -10,8 +10,12 @@ Pure decisions on the world's snapshots and side views; the world executes them.
 - Controlled trucks change as a unit: once the HDV is in its lane (or has none to reach), every
   truck that needs the same move changes in the same step, and only when the target lane is free
   for every one of them (:func:`safe_to_enter`). Closer than ``urgent_m`` to the end of its lane
-  a truck changes on its own as soon as it is safe for it; until then the step loop's safety
-  layer and the controllers treat the lane end as a stop point.
+  a truck asks on its own, front to back, and SUMO merges it as it merges its own vehicles at a
+  lane end: when SUMO's gap checks allow, adapting the truck's speed to a gap
+  (``LaneChangeRequest.sumo_checks_gaps``). Until then the step loop's safety layer and the
+  controllers treat the lane end as a stop point. Our own check there (a free lane next to a
+  truck braking for the lane end) left trucks standing at the lane end for tens of seconds in
+  the motorway's traffic (docs/choices.md).
 """
 
 from __future__ import annotations
@@ -31,7 +35,8 @@ class LaneChangeParams:
     """The platoon's lane must stay on the route at least this far ahead [m]: a lane that ends or
     leaves the route sooner is left in time, and a short acceleration lane is never entered."""
     urgent_m: float = 300.0
-    """Closer than this to the end of its lane a truck changes on its own [m]."""
+    """Closer than this to the end of its lane a truck asks to change on its own, and SUMO's gap
+    checks decide when [m]."""
     min_time_gap_s: float = 0.5
     """Vehicles in the target lane must be at least this time gap away, at the speed of the one
     behind [s]."""
@@ -44,6 +49,20 @@ class LaneChangeParams:
         for name in ("lookahead_m", "urgent_m", "min_time_gap_s", "min_gap_m"):
             if not getattr(self, name) >= 0:
                 raise ValueError(f"LaneChangeParams.{name} must be >= 0")
+
+
+@dataclass(frozen=True)
+class LaneChangeRequest:
+    """One platoon vehicle asks to move one lane in the next step."""
+
+    index: int
+    """Platoon index (0 the HDV, 1 the lead truck, ...)."""
+    direction: int
+    """+1 left, -1 right."""
+    sumo_checks_gaps: bool
+    """True: SUMO changes when its own gap checks allow and adapts the vehicle's speed to the
+    gap (the HDV, trucks SUMO drives, a controlled truck near its lane end). False: the change
+    happens now, the target lane checked free for it (:func:`safe_to_enter`)."""
 
 
 def direction(snap: VehicleSnapshot) -> int:
@@ -109,21 +128,22 @@ def decide(
     is_safe: Callable[[int, SideView, set[str]], bool],
     params: LaneChangeParams,
     trucks_controlled: bool,
-) -> list[tuple[int, int]]:
-    """Lane-change requests of this step: (platoon index, direction).
+) -> list[LaneChangeRequest]:
+    """Lane-change requests of this step.
 
     ``views(i, d)`` gives what vehicle i sees in direction d (queried only for vehicles that want
     to change); ``is_safe(i, view, together)`` says whether truck i may enter that lane while the
     vehicles ``together`` change with it.
 
     The trucks move as a unit once the HDV is settled and every truck wants the same move; a
-    truck close to the end of its lane moves alone, front to back: only after the truck ahead of
-    it has left the lane, so that no truck ever blocks the one ahead of it from leaving.
+    truck close to the end of its lane asks alone, front to back (only after the truck ahead of
+    it has left the lane, so that no truck ever blocks the one ahead of it from leaving), and
+    SUMO's gap checks decide when it moves.
     """
     requests = []
     hdv_move = direction(snaps[0])
     if hdv_move:
-        requests.append((0, hdv_move))
+        requests.append(LaneChangeRequest(0, hdv_move, sumo_checks_gaps=True))
     if len(snaps) < 2:
         return requests
     if not trucks_controlled:
@@ -131,20 +151,23 @@ def decide(
         # each asks whenever it is not in its planned lane, and SUMO changes when its own gap
         # checks allow (its strategic changes alone would leave them in another lane than the
         # HDV, which they would then pass).
-        return requests + [(i, move) for i in range(1, len(snaps)) if (move := direction(snaps[i]))]
+        return requests + [
+            LaneChangeRequest(i, move, sumo_checks_gaps=True)
+            for i in range(1, len(snaps))
+            if (move := direction(snaps[i]))
+        ]
     moves = [direction(s) for s in snaps]
     trucks = range(1, len(snaps))
     unit_move = moves[1]
     if unit_move != 0 and hdv_move == 0 and all(moves[i] == unit_move for i in trucks):
         together = {vehicle_ids[i] for i in trucks}
         if all(is_safe(i, views(i, unit_move), together) for i in trucks):
-            return requests + [(i, unit_move) for i in trucks]
+            return requests + [LaneChangeRequest(i, unit_move, False) for i in trucks]
     for i in trucks:
         if not moves[i]:
             continue
         ahead_left = i == 1 or moves[i - 1] == 0
         if ahead_left and snaps[i].lane_end_m < params.urgent_m:
-            if is_safe(i, views(i, moves[i]), set()):
-                requests.append((i, moves[i]))
+            requests.append(LaneChangeRequest(i, moves[i], sumo_checks_gaps=True))
         break  # the first truck that still has to move blocks the ones behind it
     return requests

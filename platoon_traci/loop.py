@@ -316,8 +316,8 @@ def run_loop(
             lane_change,
             controlled,
         )
-        for index, move in requests:
-            world.change_lane(index, move)
+        for request in requests:
+            world.change_lane(request.index, request.direction, request.sumo_checks_gaps)
         world.command(hdv_next, next_speeds)
         world.advance()
         if on_step is not None:

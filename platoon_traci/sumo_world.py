@@ -52,6 +52,9 @@ the target lane is free)."""
 LANE_CHANGE_MODE_HDV = 0b10_00_00_00_00
 """The HDV changes lanes only where the platoon's lane plan asks (SUMO's own strategy would pick
 other lanes), when SUMO finds the gaps safe (it adapts the HDV's speed to them)."""
+LANE_CHANGE_MODE_SUMO_CHECKED = LANE_CHANGE_MODE_HDV
+"""A controlled truck near the end of its lane: it changes when SUMO finds the gaps safe, and
+SUMO adapts its speed to a gap (as it merges its own vehicles there)."""
 LANE_CHANGE_MODE_SUMO_DRIVEN = LANE_CHANGE_MODE_HDV
 """Trucks driven by SUMO's models (``sumo``, ``acc``, ``cacc``): as the HDV, only where the
 platoon's lane plan asks, when SUMO finds the gaps safe (with SUMO's strategic changes as well,
@@ -134,6 +137,7 @@ class SumoWorld:
         self._lengths = [v.length_m for v in vehicles]
         self._min_gaps = [HDV_MIN_GAP_M] + [TRUCK_MIN_GAP_M] * (len(vehicles) - 1)
         self._decel_cache: dict[str, float] = {}
+        self._lane_change_modes: dict[str, int] = {}
         self._collision_pairs: set[tuple[str, str]] = set()
         self._collisions = 0
         self._teleports = 0
@@ -289,13 +293,14 @@ class SumoWorld:
             api.vehicle.setSpeedFactor(vid, 1.0)
             if i > 0 and self.setup.controlled:
                 api.vehicle.setSpeedMode(vid, SPEED_MODE_CONTROLLED)
-                api.vehicle.setLaneChangeMode(vid, LANE_CHANGE_MODE_COORDINATED)
+                self._lane_change_modes[vid] = LANE_CHANGE_MODE_COORDINATED
                 others = " ".join(v for v in self.vehicle_ids if v != vid)
                 api.vehicle.setParameter(vid, "carFollowModel.ignoreIDs", others)
             elif i > 0:
-                api.vehicle.setLaneChangeMode(vid, LANE_CHANGE_MODE_SUMO_DRIVEN)
+                self._lane_change_modes[vid] = LANE_CHANGE_MODE_SUMO_DRIVEN
             else:
-                api.vehicle.setLaneChangeMode(vid, LANE_CHANGE_MODE_HDV)
+                self._lane_change_modes[vid] = LANE_CHANGE_MODE_HDV
+            api.vehicle.setLaneChangeMode(vid, self._lane_change_modes[vid])
 
     def _insert_platoon(self) -> None:
         api = self.api
@@ -438,10 +443,16 @@ class SumoWorld:
 
     # --- acting ---------------------------------------------------------------------------
 
-    def change_lane(self, index: int, direction: int) -> None:
-        self.api.vehicle.changeLaneRelative(
-            self.vehicle_ids[index], direction, LANE_CHANGE_DURATION_S
-        )
+    def change_lane(self, index: int, direction: int, sumo_checks_gaps: bool) -> None:
+        vid = self.vehicle_ids[index]
+        if index > 0 and self.setup.controlled:
+            mode = (
+                LANE_CHANGE_MODE_SUMO_CHECKED if sumo_checks_gaps else LANE_CHANGE_MODE_COORDINATED
+            )
+            if self._lane_change_modes[vid] != mode:
+                self.api.vehicle.setLaneChangeMode(vid, mode)
+                self._lane_change_modes[vid] = mode
+        self.api.vehicle.changeLaneRelative(vid, direction, LANE_CHANGE_DURATION_S)
 
     def command(self, hdv_speed_mps: float, truck_speeds_mps: Sequence[float] | None) -> None:
         vehicle = self.api.vehicle

@@ -89,8 +89,10 @@ class World(Protocol):
         """What platoon vehicle ``index`` sees in the adjacent lane (+1 left, -1 right)."""
         ...
 
-    def change_lane(self, index: int, direction: int) -> None:
-        """Move platoon vehicle ``index`` one lane (+1 left, -1 right) in the next step."""
+    def change_lane(self, index: int, direction: int, sumo_checks_gaps: bool) -> None:
+        """Move platoon vehicle ``index`` one lane (+1 left, -1 right): in the next step, or,
+        with ``sumo_checks_gaps``, once the world's own gap checks allow (request it again
+        every step until it happens)."""
         ...
 
     def command(self, hdv_speed_mps: float, truck_speeds_mps: Sequence[float] | None) -> None:

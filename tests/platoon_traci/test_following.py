@@ -112,25 +112,38 @@ def decide(snaps, views):
     return lanes.decide(snaps, IDS, views, is_safe, params, trucks_controlled=True)
 
 
+def moves(requests):
+    """(index, direction, SUMO checks the gaps) of each request."""
+    return [(r.index, r.direction, r.sumo_checks_gaps) for r in requests]
+
+
 def test_the_trucks_change_together_when_the_lane_is_free_for_every_one():
-    assert decide(wanting(1), free) == [(1, 1), (2, 1)]
+    # Checked free by us: the change happens in the next step.
+    assert moves(decide(wanting(1), free)) == [(1, 1, False), (2, 1, False)]
 
 
 def test_one_truck_blocked_blocks_the_unit():
     assert decide(wanting(1), blocked_for(2)) == []
 
 
-def test_near_the_lane_end_the_front_truck_goes_alone_and_the_rear_waits_for_it():
-    # The leader may go alone; truck1 is blocked by the car: only the leader changes.
-    assert decide(wanting(1, lane_end_m=200.0), blocked_for(2)) == [(1, 1)]
-    # The leader blocked: truck1 must not pass it by changing first.
-    assert decide(wanting(1, lane_end_m=200.0), blocked_for(1)) == []
+def test_near_the_lane_end_the_front_truck_asks_alone_and_sumo_checks_its_gaps():
+    # A free lane still takes the unit; blocked for either truck, the leader asks alone and SUMO
+    # merges it when its gap checks allow; truck1 waits until the leader has left the lane, so
+    # that it never passes it.
+    assert moves(decide(wanting(1, lane_end_m=200.0), free)) == [(1, 1, False), (2, 1, False)]
+    for views in (blocked_for(1), blocked_for(2)):
+        assert moves(decide(wanting(1, lane_end_m=200.0), views)) == [(1, 1, True)]
+    leader_left = wanting(1, lane_end_m=200.0)
+    leader_left[1] = VehicleSnapshot(1090.5, 20.0, 0.0, TRUCK, lane_index=1, target_lane_index=1)
+    assert moves(decide(leader_left, blocked_for(2))) == [(2, 1, True)]
+    # Farther from the lane end a blocked unit waits.
+    assert moves(decide(wanting(1, lane_end_m=400.0), blocked_for(1))) == []
 
 
 def test_the_hdv_changes_first():
     hdv_not_yet = wanting(1)
     hdv_not_yet[0] = VehicleSnapshot(1100.0, 20.0, 0.0, 4.5, lane_index=0, target_lane_index=1)
-    assert decide(hdv_not_yet, free) == [(0, 1)]
+    assert moves(decide(hdv_not_yet, free)) == [(0, 1, True)]
 
 
 @pytest.mark.parametrize(
@@ -166,6 +179,6 @@ def test_trucks_driven_by_sumo_ask_for_their_planned_lane_each_on_its_own():
     """No unit, no safety check of ours: SUMO's gap checks decide when each change happens."""
     params = LaneChangeParams()
     requests = lanes.decide(wanting(1), IDS, blocked_for(1), lambda *_: False, params, False)
-    assert requests == [(1, 1), (2, 1)]
+    assert moves(requests) == [(1, 1, True), (2, 1, True)]
     settled = lanes.decide(wanting(0), IDS, free, lambda *_: True, params, False)
     assert settled == []
