@@ -136,9 +136,10 @@ def decide(
     vehicles ``together`` change with it.
 
     The trucks move as a unit once the HDV is settled and every truck wants the same move; a
-    truck close to the end of its lane asks alone, front to back (only after the truck ahead of
-    it has left the lane, so that no truck ever blocks the one ahead of it from leaving), and
-    SUMO's gap checks decide when it moves.
+    truck close to the end of its lane asks alone, front to back (only after the vehicle ahead
+    of it, the HDV or a truck, has changed: no truck ever passes the one ahead of it by changing
+    first, nor the HDV, whose platoon would then be ahead of it), and SUMO's gap checks decide
+    when it moves.
     """
     requests = []
     hdv_move = direction(snaps[0])
@@ -166,7 +167,8 @@ def decide(
     for i in trucks:
         if not moves[i]:
             continue
-        ahead_left = i == 1 or moves[i - 1] == 0
+        # The vehicle ahead moved first: the HDV for the lead truck, else the truck ahead.
+        ahead_left = hdv_move == 0 if i == 1 else moves[i - 1] == 0
         if ahead_left and snaps[i].lane_end_m < params.urgent_m:
             requests.append(LaneChangeRequest(i, moves[i], sumo_checks_gaps=True))
         break  # the first truck that still has to move blocks the ones behind it

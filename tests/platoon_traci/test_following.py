@@ -136,6 +136,10 @@ def test_near_the_lane_end_the_front_truck_asks_alone_and_sumo_checks_its_gaps()
     leader_left = wanting(1, lane_end_m=200.0)
     leader_left[1] = VehicleSnapshot(1090.5, 20.0, 0.0, TRUCK, lane_index=1, target_lane_index=1)
     assert moves(decide(leader_left, blocked_for(2))) == [(2, 1, True)]
+    # The HDV has not changed yet: the lead truck waits for it even at the lane end.
+    hdv_not_yet = wanting(1, lane_end_m=200.0)
+    hdv_not_yet[0] = VehicleSnapshot(1100.0, 20.0, 0.0, 4.5, lane_index=0, target_lane_index=1)
+    assert moves(decide(hdv_not_yet, blocked_for(1))) == [(0, 1, True)]
     # Farther from the lane end a blocked unit waits.
     assert moves(decide(wanting(1, lane_end_m=400.0), blocked_for(1))) == []
 
