@@ -115,25 +115,26 @@ def compiled(function: ca.Function) -> ca.Function:
     """``function`` as C code compiled to a shared library, else ``function`` itself.
 
     The SX virtual machine spends ~10x the time of the compiled code on the SQP's derivatives.
-    Libraries are cached by a hash of the generated source (which holds every number of the
-    problem), so each distinct problem is compiled once per machine (about a second). Without
-    a C compiler (``$CC``, else ``cc``), or if compiling fails, the function is returned as it
-    is: slower, the same numbers.
+    Libraries are cached by a hash of the function's serialized expression graph (which holds
+    every number of the problem; a quarter of the time of generating the C source, which only
+    a cache miss does), CasADi's version and the compiler, so each distinct problem is compiled
+    once per machine (about a second). Without a C compiler (``$CC``, else ``cc``), or if
+    compiling fails, the function is returned as it is: slower, the same numbers.
     """
     compiler = shutil.which(os.environ.get("CC", "cc"))
     if compiler is None:
         return function
-    with tempfile.TemporaryDirectory() as tmp:
-        name = function.name()
-        source = Path(tmp) / f"{name}.c"
-        generator = ca.CodeGenerator(f"{name}.c", {"with_header": False})
-        generator.add(function)
-        generator.generate(f"{tmp}/")
-        text = source.read_bytes()
-        digest = hashlib.sha256(text + compiler.encode()).hexdigest()[:20]
-        cache = compile_cache_dir()
-        library = cache / f"{name}_{digest}.so"
-        if not library.exists():
+    name = function.name()
+    key = "\n".join([function.serialize(), ca.__version__, compiler])
+    digest = hashlib.sha256(key.encode()).hexdigest()[:20]
+    cache = compile_cache_dir()
+    library = cache / f"{name}_{digest}.so"
+    if not library.exists():
+        with tempfile.TemporaryDirectory() as tmp:
+            source = Path(tmp) / f"{name}.c"
+            generator = ca.CodeGenerator(f"{name}.c", {"with_header": False})
+            generator.add(function)
+            generator.generate(f"{tmp}/")
             try:
                 cache.mkdir(parents=True, exist_ok=True)
                 partial = Path(tmp) / "partial.so"
