@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass
+from functools import cached_property
 
 import casadi as ca
 import numpy as np
@@ -127,7 +128,8 @@ class StageLayout:
     periods: np.ndarray
     """Control periods per stage, shape (N,) [-]."""
 
-    @property
+    # Cached: the controller asks for these at every step (the arrays are never modified).
+    @cached_property
     def uniform(self) -> bool:
         return bool(np.all(self.periods == 1))
 
@@ -136,16 +138,25 @@ class StageLayout:
         return int(self.end_steps[-1])
 
     def expand(self, stage_inputs: np.ndarray) -> np.ndarray:
-        """Inputs over the T periods from the N stage inputs."""
-        return np.repeat(stage_inputs, self.periods)
+        """Inputs over the T periods from the N stage inputs (``stage_inputs`` itself when
+        every stage is one period)."""
+        return stage_inputs if self.uniform else np.repeat(stage_inputs, self.periods)
+
+    @cached_property
+    def _state_rows(self) -> np.ndarray:
+        return (3 * (self.end_steps - 1)[:, None] + np.arange(3)).ravel()
 
     def state_rows(self) -> np.ndarray:
         """Rows of the stacked prediction X (3 per period) at the stage ends."""
-        return (3 * (self.end_steps - 1)[:, None] + np.arange(3)).ravel()
+        return self._state_rows
+
+    @cached_property
+    def _stage_ends(self) -> list[int]:
+        return (self.end_steps - 1).tolist()
 
     def at_stages(self, per_period):
         """Values at the stage ends from values at periods k+1..k+T (numpy or CasADi)."""
-        return per_period if self.uniform else per_period[(self.end_steps - 1).tolist()]
+        return per_period if self.uniform else per_period[self._stage_ends]
 
     def stage_sum(self, per_stage):
         """Sum over the stages, each counted once per control period it spans."""
@@ -278,6 +289,11 @@ class EcoNmpcLeader:
         self.vehicle = vehicle or VehicleParams()
         self.fuel = fuel or FuelParams()
         self.road = road
+        self._level_road_limit_mps = (
+            float(road.speed_limit_mps[0])
+            if road is not None and road.is_level_with_one_limit
+            else None
+        )
         self.unconnected = unconnected or UnconnectedFollowingParams()
         self.sample_time_s = self.params.sample_time_s
         p, N, T = self.params, self.params.stage_count, self.params.prediction_steps
@@ -415,6 +431,9 @@ class EcoNmpcLeader:
         s0 = observation.route_position_m
         if self.road is None or not math.isfinite(s0):
             return np.zeros(N), np.full(N, math.inf), speeds[1:]
+        if self._level_road_limit_mps is not None:
+            # Level, one speed limit: the same everywhere (0 beyond the profile too).
+            return np.zeros(N), np.full(N, self._level_road_limit_mps), speeds[1:]
         ahead = positions_ahead_m(s0, speeds, p.sample_time_s)[1:]
         if p.grade_preview:
             grade = self.road.grade_at(ahead)

@@ -95,6 +95,11 @@ class RoadProfile:
     def is_flat(self) -> bool:
         return bool(np.all(self.elevation_m == self.elevation_m[0]))
 
+    @property
+    def is_level_with_one_limit(self) -> bool:
+        """Grade 0 on every segment and one speed limit: the same road everywhere."""
+        return not np.any(self._grades) and self.speed_limit_mps.size == 1
+
     def grade_at(self, position_m: float | np.ndarray) -> float | np.ndarray:
         """Grade (rise over run, positive uphill) at ``position_m`` [-]; 0 outside the profile.
 

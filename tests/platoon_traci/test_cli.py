@@ -141,3 +141,15 @@ def test_entry_point_runs_and_reports(tmp_path):
     assert result.stderr == ""
     assert "total" in result.stdout and "qpOASES" not in result.stdout
     assert (tmp_path / "trajectories.csv").is_file() and (tmp_path / "summary.json").is_file()
+
+
+def test_a_reader_that_closes_the_pipe_early_gets_no_traceback(tmp_path):
+    """``platoon run ... | head -1``: the reader has gone when the command prints its summary."""
+    exe = Path(sys.executable).with_name("platoon")
+    command = ["run", "--world", "ideal", "--duration", "2", "--quiet", "--out", str(tmp_path)]
+    process = subprocess.Popen([str(exe), *command], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    process.stdout.close()  # before the command has written anything
+    _, err = process.communicate(timeout=120)
+    assert process.returncode == 1
+    assert b"Traceback" not in err and b"BrokenPipeError" not in err, err.decode()
+    assert (tmp_path / "summary.json").is_file()  # the run itself finished
