@@ -96,7 +96,12 @@ class _Recorded:
 
 
 def with_solver(params: PlatoonParams, solver: str) -> PlatoonParams:
-    return replace(params, eco=replace(params.eco, solver=solver))
+    """Both Eco-NMPC leaders (eco's and eco-plus's) on ``solver``."""
+    return replace(
+        params,
+        eco=replace(params.eco, solver=solver),
+        eco_plus=replace(params.eco_plus, solver=solver),
+    )
 
 
 def closed_loop(scenario: ScenarioParams, params: PlatoonParams, world: str) -> dict:
