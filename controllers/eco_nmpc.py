@@ -143,12 +143,9 @@ class StageLayout:
         return stage_inputs if self.uniform else np.repeat(stage_inputs, self.periods)
 
     @cached_property
-    def _state_rows(self) -> np.ndarray:
-        return (3 * (self.end_steps - 1)[:, None] + np.arange(3)).ravel()
-
     def state_rows(self) -> np.ndarray:
         """Rows of the stacked prediction X (3 per period) at the stage ends."""
-        return self._state_rows
+        return (3 * (self.end_steps - 1)[:, None] + np.arange(3)).ravel()
 
     @cached_property
     def _stage_ends(self) -> list[int]:
@@ -170,7 +167,7 @@ class StageLayout:
                 + ca.DM(prediction.Gamma) @ u
                 + ca.DM(prediction.Lambda) @ predecessor_speed
             )
-        rows = self.state_rows()
+        rows = self.state_rows
         blocking = np.repeat(np.eye(len(self.periods)), self.periods, axis=0)
         return (
             ca.DM(prediction.Phi[rows]) @ x0
@@ -289,11 +286,6 @@ class EcoNmpcLeader:
         self.vehicle = vehicle or VehicleParams()
         self.fuel = fuel or FuelParams()
         self.road = road
-        self._level_road_limit_mps = (
-            float(road.speed_limit_mps[0])
-            if road is not None and road.is_level_with_one_limit
-            else None
-        )
         self.unconnected = unconnected or UnconnectedFollowingParams()
         self.sample_time_s = self.params.sample_time_s
         p, N, T = self.params, self.params.stage_count, self.params.prediction_steps
@@ -401,7 +393,7 @@ class EcoNmpcLeader:
         time_gap = parameters[3 + T]
         grade = self._layout.at_stages(parameters[4 + T :])
         lbg, ubg = self._lbg, self._ubg
-        states = self._predicted_states(u, parameters)[self._layout.state_rows()]
+        states = self._predicted_states(u, parameters)[self._layout.state_rows]
         gap, speed = states[0::3], states[1::3]
         power = tractive_power_kw(
             speed, states[2::3], platoon_drag(self.params, self.fuel)[0], grade, self.fuel
@@ -431,9 +423,6 @@ class EcoNmpcLeader:
         s0 = observation.route_position_m
         if self.road is None or not math.isfinite(s0):
             return np.zeros(N), np.full(N, math.inf), speeds[1:]
-        if self._level_road_limit_mps is not None:
-            # Level, one speed limit: the same everywhere (0 beyond the profile too).
-            return np.zeros(N), np.full(N, self._level_road_limit_mps), speeds[1:]
         ahead = positions_ahead_m(s0, speeds, p.sample_time_s)[1:]
         if p.grade_preview:
             grade = self.road.grade_at(ahead)

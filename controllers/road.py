@@ -75,6 +75,9 @@ class RoadProfile:
             if grades.shape != (s.size - 1,):
                 raise ValueError("RoadProfile.segment_grade needs one grade per segment")
         object.__setattr__(self, "_grades", grades)
+        # Array lookups the Eco-NMPC makes at every step are skipped where the road is the same
+        # everywhere (the paper's highway, the ideal road).
+        object.__setattr__(self, "_level", not np.any(grades))
         # Python lists for the scalar lookups of the step loop (numpy is slow on scalars).
         object.__setattr__(self, "_knots", s.tolist())
         object.__setattr__(self, "_grade_list", self._grades.tolist())
@@ -95,11 +98,6 @@ class RoadProfile:
     def is_flat(self) -> bool:
         return bool(np.all(self.elevation_m == self.elevation_m[0]))
 
-    @property
-    def is_level_with_one_limit(self) -> bool:
-        """Grade 0 on every segment and one speed limit: the same road everywhere."""
-        return not np.any(self._grades) and self.speed_limit_mps.size == 1
-
     def grade_at(self, position_m: float | np.ndarray) -> float | np.ndarray:
         """Grade (rise over run, positive uphill) at ``position_m`` [-]; 0 outside the profile.
 
@@ -111,6 +109,8 @@ class RoadProfile:
                 return self._grade_list[segment]
             return 0.0
         s = np.asarray(position_m, dtype=float)
+        if self._level:  # 0 everywhere, outside the profile too: no lookup
+            return 0.0 if s.ndim == 0 else np.zeros(s.shape)
         segment = np.searchsorted(self.position_m, s, side="right") - 1
         inside = (segment >= 0) & (segment < self._grades.size)
         grade = np.where(inside, self._grades[np.clip(segment, 0, self._grades.size - 1)], 0.0)
@@ -126,6 +126,8 @@ class RoadProfile:
         if isinstance(position_m, float | int):
             return self._limits[max(bisect.bisect_right(self._starts, position_m) - 1, 0)]
         s = np.asarray(position_m, dtype=float)
+        if len(self._limits) == 1:  # one limit everywhere: no lookup
+            return self._limits[0] if s.ndim == 0 else np.full(s.shape, self._limits[0])
         index = np.clip(np.searchsorted(self.limit_start_m, s, side="right") - 1, 0, None)
         limit = self.speed_limit_mps[index]
         return float(limit) if limit.ndim == 0 else limit

@@ -14,8 +14,8 @@ Pure decisions on the world's snapshots and side views; the world executes them.
   lane end: when SUMO's gap checks allow, adapting the truck's speed to a gap
   (``LaneChangeRequest.sumo_checks_gaps``). Until then the step loop's safety layer and the
   controllers treat the lane end as a stop point. Our own check there (a free lane next to a
-  truck braking for the lane end) left trucks standing at the lane end for tens of seconds in
-  the motorway's traffic (docs/choices.md).
+  truck braking for the lane end) left trucks standing at the lane end in the motorway's
+  traffic, the last of them for about 12 s (docs/choices.md).
 """
 
 from __future__ import annotations
@@ -163,7 +163,9 @@ def decide(
     if unit_move != 0 and hdv_move == 0 and all(moves[i] == unit_move for i in trucks):
         together = {vehicle_ids[i] for i in trucks}
         if all(is_safe(i, views(i, unit_move), together) for i in trucks):
-            return requests + [LaneChangeRequest(i, unit_move, False) for i in trucks]
+            return requests + [
+                LaneChangeRequest(i, unit_move, sumo_checks_gaps=False) for i in trucks
+            ]
     for i in trucks:
         if not moves[i]:
             continue

@@ -138,6 +138,7 @@ class SumoWorld:
         self._min_gaps = [HDV_MIN_GAP_M] + [TRUCK_MIN_GAP_M] * (len(vehicles) - 1)
         self._decel_cache: dict[str, float] = {}
         self._lane_change_modes: dict[str, int] = {}
+        """Lane-change mode of each controlled truck (the only ones whose mode changes)."""
         self._collision_pairs: set[tuple[str, str]] = set()
         self._collisions = 0
         self._teleports = 0
@@ -293,14 +294,14 @@ class SumoWorld:
             api.vehicle.setSpeedFactor(vid, 1.0)
             if i > 0 and self.setup.controlled:
                 api.vehicle.setSpeedMode(vid, SPEED_MODE_CONTROLLED)
+                api.vehicle.setLaneChangeMode(vid, LANE_CHANGE_MODE_COORDINATED)
                 self._lane_change_modes[vid] = LANE_CHANGE_MODE_COORDINATED
                 others = " ".join(v for v in self.vehicle_ids if v != vid)
                 api.vehicle.setParameter(vid, "carFollowModel.ignoreIDs", others)
             elif i > 0:
-                self._lane_change_modes[vid] = LANE_CHANGE_MODE_SUMO_DRIVEN
+                api.vehicle.setLaneChangeMode(vid, LANE_CHANGE_MODE_SUMO_DRIVEN)
             else:
-                self._lane_change_modes[vid] = LANE_CHANGE_MODE_HDV
-            api.vehicle.setLaneChangeMode(vid, self._lane_change_modes[vid])
+                api.vehicle.setLaneChangeMode(vid, LANE_CHANGE_MODE_HDV)
 
     def _insert_platoon(self) -> None:
         api = self.api

@@ -21,7 +21,6 @@ from controllers.interface import STATUS_OK, Observation
 from controllers.params import EcoNmpcParams, EcoPlusParams, FuelParams, VehicleParams
 from controllers.plant import TruckPlant
 from controllers.platoon import PlatoonParams
-from controllers.road import RoadProfile
 
 N, TS, TAU = 10, 1.0, 0.5
 SUBSTEPS = 10  # plant steps of 0.1 s per control period (the input is held)
@@ -484,20 +483,3 @@ def test_a_result_with_zero_multipliers_is_no_kkt_point(eco_plus_indefinite_lead
     assert eco_plus_leader._stationary(result)
     zeroed = {**result, "lam_g": 0 * result["lam_g"], "lam_x": 0 * result["lam_x"]}
     assert not eco_plus_leader._stationary(zeroed)
-
-
-def test_a_level_road_with_one_limit_reads_the_same_without_lookups():
-    """The shortcut for level roads gives what the lookups give, beyond the profile's end too."""
-    road = RoadProfile.flat(500.0, speed_limit_mps=30.0)
-    assert road.is_level_with_one_limit
-    assert not RoadProfile(
-        np.array([0.0, 100.0]), np.array([0.0, 1.0]), np.array([0.0]), np.array([30.0])
-    ).is_level_with_one_limit
-    fast = EcoNmpcLeader(road=road)
-    looked_up = EcoNmpcLeader(road=road)
-    looked_up._level_road_limit_mps = None  # the general path: grade and limit looked up
-    for position in (0.0, 250.0, 480.0, 900.0):
-        observation = Observation(30.0, 25.0, 0.0, 25.0, route_position_m=position)
-        pairs = zip(fast._road_ahead(observation), looked_up._road_ahead(observation), strict=True)
-        for a, b in pairs:
-            np.testing.assert_array_equal(a, b)

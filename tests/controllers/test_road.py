@@ -77,3 +77,23 @@ def test_positions_ahead_integrate_the_speed_plan_by_the_trapezoid_rule():
     np.testing.assert_allclose(
         positions_ahead_m(100.0, np.array([10.0, 12.0, 12.0]), 1.0), [100.0, 111.0, 123.0]
     )
+
+
+def test_a_level_road_with_one_limit_reads_the_same_without_lookups():
+    """The shortcut for level roads with one limit gives what the lookups give: grade 0 and
+    the limit, beyond the profile's end too, for arrays and scalars."""
+    level = RoadProfile.flat(500.0, speed_limit_mps=30.0)
+    two_equal_limits = RoadProfile(  # the same road, looked up
+        np.array([0.0, 500.0]), np.zeros(2), np.array([0.0, 250.0]), np.array([30.0, 30.0])
+    )
+    positions = np.array([0.0, 250.0, 480.0, 900.0])
+    np.testing.assert_array_equal(level.grade_at(positions), np.zeros(4))
+    np.testing.assert_array_equal(
+        level.speed_limit_at(positions), two_equal_limits.speed_limit_at(positions)
+    )
+    assert level.grade_at(np.float64(900.0)) == 0.0
+    assert level.speed_limit_at(np.float64(900.0)) == 30.0
+    graded = RoadProfile(
+        np.array([0.0, 100.0]), np.array([0.0, 1.0]), np.array([0.0]), np.array([30.0])
+    )
+    np.testing.assert_array_equal(graded.grade_at(np.array([50.0, 150.0])), [0.01, 0.0])
