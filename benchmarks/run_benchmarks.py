@@ -17,6 +17,7 @@ import contextlib
 import cProfile
 import importlib
 import json
+import math
 import platform
 import pstats
 import subprocess
@@ -32,7 +33,7 @@ from sweep_benchmark import print_sweep, sweep_engine
 
 from controllers.platoon import PlatoonParams
 from outputs.names import SUMMARY, TRAJECTORIES
-from outputs.writing import jsonable
+from outputs.writing import jsonable, write_csv_atomic
 from platoon_traci.cli import main as cli_main
 from platoon_traci.run import run_scenario
 from platoon_traci.scenario import ScenarioParams
@@ -154,8 +155,14 @@ ACCOUNTED_PARTS = {
     "controllers (leader + followers)": ("controllers.platoon", "PlatoonController", "step"),
     "safety bound": ("platoon_traci.loop", None, "_safe_speed"),
     "building the controllers": ("platoon_traci.run", None, "build_platoon"),
+    "writing the CSV files (after the run's wall time)": (
+        "platoon_traci.run",
+        None,
+        "write_csv_atomic",
+    ),
 }
 """Parts of a run timed without a profiler: (module, class or None, function)."""
+OUTSIDE_THE_LOOP = ("building the controllers", "writing the CSV files (after the run's wall time)")
 
 
 @contextlib.contextmanager
@@ -185,13 +192,47 @@ def _accounting(totals: dict[str, float]):
             setattr(owner, name, original)
 
 
-def _accounted_run(strategy: str) -> dict[str, float]:
-    """Where a default run's wall time goes, part by part [s] (one run, no profiler)."""
+def _unrelated_work(seconds: float) -> None:
+    """Python and numpy work that touches other memory than SUMO's, for ``seconds``."""
+    end = time.perf_counter() + seconds
+    k = 0
+    while time.perf_counter() < end:
+        matrix = _BUSY_MATRICES[k % len(_BUSY_MATRICES)]
+        matrix @ matrix
+        sum(_BUSY_LISTS[(97 * k) % len(_BUSY_LISTS)])
+        k += 1
+
+
+_BUSY_MATRICES = [np.random.default_rng(k).standard_normal((60, 60)) for k in range(20)]
+_BUSY_LISTS = [[float(k)] * 50 for k in range(5000)]
+
+
+def _accounted_run(strategy: str, busy_s_per_step: float = 0.0) -> dict[str, float]:
+    """Where a default run's wall time goes, part by part [s] (one run, no profiler).
+
+    ``busy_s_per_step``: that much unrelated work (``_unrelated_work``) before every SUMO step,
+    outside every part's timing.
+    """
     totals: dict[str, float] = {}
     with _accounting(totals):
-        summary, _ = _run(strategy, "sumo")
+        if busy_s_per_step > 0:
+            from platoon_traci.sumo_world import SumoWorld
+
+            timed_advance = SumoWorld.advance
+
+            def busy_advance(world, _timed=timed_advance):
+                _unrelated_work(busy_s_per_step)
+                return _timed(world)
+
+            SumoWorld.advance = busy_advance
+            try:
+                summary, _ = _run(strategy, "sumo")
+            finally:
+                SumoWorld.advance = timed_advance
+        else:
+            summary, _ = _run(strategy, "sumo")
     loop_s = summary["loop_wall_time_s"]
-    in_loop = sum(v for k, v in totals.items() if k != "building the controllers")
+    in_loop = sum(v for k, v in totals.items() if k not in OUTSIDE_THE_LOOP)
     totals["rest of the step loop (plant, following, events, records)"] = loop_s - in_loop
     totals["rest outside the loop (SUMO start, summary)"] = (
         summary["wall_time_s"] - loop_s - totals["building the controllers"]
@@ -213,12 +254,53 @@ def sumo_overhead(results: dict) -> None:
     _run("eco", "sumo")
     profiler.disable()
     breakdown = _profile_breakdown(pstats.Stats(profiler))
+    accounting = {strategy: _accounted_run(strategy) for strategy in ("sumo", "eco")}
+    # SUMO's step is longer in the eco run. Is it SUMO's work for the commanded trucks, or the
+    # caches the controllers' Python leaves cold? The sumo strategy once more, with as much
+    # unrelated work before every step as eco adds per step.
+    steps = summary["steps"]
+    added_s = accounting["eco"]["whole run"] - accounting["sumo"]["whole run"]
+    busy_s = max(added_s, 0.0) / steps
+    busy = _accounted_run("sumo", busy_s)
     results["sumo_overhead"] = {
         "wall_s": walls,
         "ratio_eco_over_sumo": walls["eco"] / walls["sumo"],
         "profile_s": breakdown,
-        "accounting_s": {strategy: _accounted_run(strategy) for strategy in ("sumo", "eco")},
+        "accounting_s": accounting,
+        "sumo_step_after_unrelated_work": {
+            "work_per_step_us": 1e6 * busy_s,
+            "steps": steps,
+            "sumo_step_s": {
+                "sumo": accounting["sumo"]["SUMO step"],
+                "sumo with the work": busy["SUMO step"],
+                "eco": accounting["eco"]["SUMO step"],
+            },
+        },
+        "csv_writer_s": _csv_writer_times(),
     }
+
+
+def _csv_writer_times() -> dict[str, float]:
+    """Writing a default eco run's trajectories: our writer against ``DataFrame.to_csv`` with
+    the same 9 digits, best of REPEATS [s]."""
+    with tempfile.TemporaryDirectory() as tmp:
+        run_scenario(ScenarioParams(strategy="eco"), PlatoonParams(), Path(tmp), "sumo", quiet=True)
+        frame = pd.read_csv(Path(tmp) / TRAJECTORIES)
+        writers = {
+            "write_csv (pyarrow)": lambda: write_csv_atomic(frame, Path(tmp) / "ours.csv"),
+            "DataFrame.to_csv(float_format='%.9g')": lambda: frame.to_csv(
+                Path(tmp) / "pandas.csv", index=False, float_format="%.9g"
+            ),
+        }
+        times = {}
+        for name, write in writers.items():
+            best = math.inf
+            for _ in range(REPEATS):
+                started = time.perf_counter()
+                write()
+                best = min(best, time.perf_counter() - started)
+            times[name] = best
+    return {"rows": len(frame), **times}
 
 
 def _cli_run(args: list[str]) -> tuple[dict, pd.DataFrame]:
@@ -373,6 +455,20 @@ def _print_table(results: dict) -> None:
                     f"  {part}",
                     f"{accounting['sumo'].get(part, 0.0):.2f} / {accounting['eco'][part]:.2f}",
                 )
+        cold = r.get("sumo_step_after_unrelated_work")
+        if cold:
+            print(
+                f"  SUMO's step in all, with {cold['work_per_step_us']:.0f} us of unrelated work "
+                "before every step of the sumo strategy [s]:"
+            )
+            for label, seconds in cold["sumo_step_s"].items():
+                line(f"  {label}", f"{seconds:.2f}")
+        writer = r.get("csv_writer_s")
+        if writer:
+            print(f"  writing the eco run's trajectories ({writer['rows']} rows), best of 3 [s]:")
+            for label, seconds in writer.items():
+                if label != "rows":
+                    line(f"  {label}", f"{seconds:.3f}")
     r = results.get("motorway_overhead")
     if r:
         print(f"shipped motorway in traffic (US06, step 0.1 s), median of {REPEATS}:")

@@ -423,6 +423,8 @@ class EcoNmpcLeader:
         s0 = observation.route_position_m
         if self.road is None or not math.isfinite(s0):
             return np.zeros(N), np.full(N, math.inf), speeds[1:]
+        if self.road.is_uniform:  # nothing to look up where the leader will be
+            return np.zeros(N), np.full(N, self.road.speed_limit_mps[0]), speeds[1:]
         ahead = positions_ahead_m(s0, speeds, p.sample_time_s)[1:]
         if p.grade_preview:
             grade = self.road.grade_at(ahead)

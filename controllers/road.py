@@ -98,6 +98,12 @@ class RoadProfile:
     def is_flat(self) -> bool:
         return bool(np.all(self.elevation_m == self.elevation_m[0]))
 
+    @property
+    def is_uniform(self) -> bool:
+        """Level everywhere (outside the profile too) with one speed limit: every lookup
+        answers the same, wherever it is made."""
+        return self._level and len(self._limits) == 1
+
     def grade_at(self, position_m: float | np.ndarray) -> float | np.ndarray:
         """Grade (rise over run, positive uphill) at ``position_m`` [-]; 0 outside the profile.
 

@@ -5,6 +5,8 @@ A reader never sees a half-written file: an interrupted write leaves the previou
 
 from __future__ import annotations
 
+import csv
+import io
 import json
 import math
 import os
@@ -16,6 +18,16 @@ from typing import IO, Any
 
 import numpy as np
 import pandas as pd
+import pyarrow as pa
+import pyarrow.compute as pc
+import pyarrow.csv as pa_csv
+
+CSV_SIGNIFICANT_DIGITS = 9
+"""Significant digits of the floats in CSV files (what ``%.9g`` keeps): 1e-9 relative, below
+every tolerance the analysis and the tests use (1e-5 m of a 16 km route)."""
+
+_EXACT_POWERS_OF_TEN = 22
+"""10^k is exact in binary64 for |k| <= 22: scaling by it rounds once."""
 
 
 def jsonable(value: Any) -> Any:
@@ -68,8 +80,77 @@ def write_text_atomic(text: str, path: Path) -> None:
     write_atomic(path, lambda h: h.write(text))
 
 
+def significant(values: np.ndarray, digits: int = CSV_SIGNIFICANT_DIGITS) -> np.ndarray:
+    """``values`` rounded to ``digits`` significant decimal digits, as a new array: the doubles
+    ``float(f"{x:.{digits}g}")`` reads back, whose shortest round-trip text has at most
+    ``digits`` digits. Zeros, infinities and NaN are kept.
+
+    x is scaled by an exact power of ten (one rounding, within an ulp of x * 10^k) and rounded
+    to an integer, which an exact power of ten scales back with one more correctly rounded
+    operation. Where the scaled value lies within 1e-6 of a tie, or the power of ten would not be
+    exact (magnitudes below ~1e-14 or above ~1e31), the value is formatted on its own.
+    """
+    x = np.asarray(values, dtype=float)
+    out = x.copy()
+    nonzero = np.flatnonzero(np.isfinite(x) & (x != 0.0))
+    v = x[nonzero]
+    k = (digits - 1) - np.floor(np.log10(np.abs(v)))
+    exact = np.abs(k) <= _EXACT_POWERS_OF_TEN
+    up, down = exact & (k >= 0), exact & (k < 0)
+    scaled = np.empty_like(v)
+    scaled[up] = v[up] * 10.0 ** k[up]
+    scaled[down] = v[down] / 10.0 ** -k[down]
+    integer = np.rint(scaled)
+    rounded = np.empty_like(v)
+    rounded[up] = integer[up] / 10.0 ** k[up]
+    rounded[down] = integer[down] * 10.0 ** -k[down]
+    alone = ~exact | (np.abs(scaled - np.floor(scaled) - 0.5) < 1e-6)
+    rounded[alone] = [float(f"{value:.{digits}g}") for value in v[alone]]
+    out[nonzero] = rounded
+    return out
+
+
+def _csv_column(column: pd.Series) -> pa.Array:
+    """One column as Arrow writes it the way ``DataFrame.to_csv`` did: floats to
+    CSV_SIGNIFICANT_DIGITS digits, booleans as ``True``/``False``, anything that is not a
+    number as its text; missing values empty."""
+    if pd.api.types.is_bool_dtype(column) and not column.hasnans:
+        return pa.array(np.where(column.to_numpy(bool), "True", "False"))
+    if pd.api.types.is_float_dtype(column):
+        return pa.array(significant(column.to_numpy(float)), from_pandas=True)
+    if pd.api.types.is_integer_dtype(column):
+        return pa.array(column, from_pandas=True)
+    return pa.array(column.astype("string"), type=pa.string(), from_pandas=True)
+
+
+def write_csv(frame: pd.DataFrame, handle: IO[bytes]) -> None:
+    """``frame`` as CSV (no index) to a binary ``handle``, by Arrow's C++ writer (a tenth of
+    the time of ``DataFrame.to_csv`` with a float format, which formats every value in Python).
+
+    Text is quoted only when it has to be: when any value holds a comma, a quote or a line
+    break, Arrow quotes every text value (still CSV that any reader reads the same).
+    """
+    names = [str(name) for name in frame.columns]
+    header = io.StringIO()
+    csv.writer(header, lineterminator="\n").writerow(names)
+    handle.write(header.getvalue().encode())
+    if frame.empty:
+        return
+    columns = [_csv_column(frame[name]) for name in frame.columns]
+    table = pa.Table.from_arrays(columns, names=[f"c{i}" for i in range(len(columns))])
+    needs_quotes = any(
+        pc.any(pc.match_substring_regex(column, '[,"\r\n]')).as_py()
+        for column in columns
+        if pa.types.is_string(column.type)
+    )
+    options = pa_csv.WriteOptions(
+        include_header=False, quoting_style="needed" if needs_quotes else "none"
+    )
+    pa_csv.write_csv(table, handle, options)
+
+
 def write_csv_atomic(frame: pd.DataFrame, path: Path) -> None:
-    write_atomic(path, lambda h: frame.to_csv(h, index=False, float_format="%.9g"))
+    write_atomic(path, lambda h: write_csv(frame, h), binary=True)
 
 
 def write_json_atomic(data: Any, path: Path) -> None:

@@ -273,7 +273,7 @@ def run_loop(
                         speed = bound
                         safety_steps += 1
                     if safety_episodes.update(k, overridden):
-                        events.add(t, ids[k + 1], "safety_override", cause)
+                        events.add(t, ids[k + 1], "safety_override", _cause_text(cause))
                 next_speeds.append(speed)
                 previous_speed[k] = me.speed_mps
             commanded = next_speeds
@@ -367,8 +367,10 @@ def _safe_speed(
     hdv_announced_mps: float | None,
     dt: float,
     params: PlatoonParams,
-) -> tuple[float, str]:
-    """The safety layer's bound on platoon vehicle ``index``'s next speed, and its cause.
+) -> tuple[float, tuple[str, float] | None]:
+    """The safety layer's bound on platoon vehicle ``index``'s next speed, and its cause: the
+    vehicle ahead and its gap [m], or "" and the distance to the lane's end [m] (the event's
+    text is written only when an override starts, by ``_cause_text``).
 
     The next speed of a platoon member ahead is known when it is a truck already decided in
     this step (its V2V plan) or the HDV while it drives its cycle (``hdv_announced_mps``);
@@ -376,7 +378,7 @@ def _safe_speed(
     """
     me = snaps[index]
     safety, b = params.safety, params.vehicle.max_brake_decel_mps2
-    bound, cause = math.inf, ""
+    bound, cause = math.inf, None
     if me.leader_id:
         if me.leader_id in members:
             j = ids.index(me.leader_id)
@@ -401,7 +403,7 @@ def _safe_speed(
             min_gap_m=safety.min_gap_m,
             leader_next_speed_mps=known,
         )
-        cause = f"{me.leader_id} ahead at {gap:.1f} m"
+        cause = (me.leader_id, gap)
     if math.isfinite(me.lane_end_m):
         at_end = safe_speed_mps(
             me.lane_end_m,
@@ -413,8 +415,14 @@ def _safe_speed(
             min_gap_m=safety.min_gap_m,
         )
         if at_end < bound:
-            bound, cause = at_end, f"lane end in {me.lane_end_m:.1f} m"
+            bound, cause = at_end, ("", me.lane_end_m)
     return bound, cause
+
+
+def _cause_text(cause: tuple[str, float]) -> str:
+    """The ``safety_override`` event's detail for a cause of ``_safe_speed``."""
+    ahead, distance_m = cause
+    return f"{ahead} ahead at {distance_m:.1f} m" if ahead else f"lane end in {distance_m:.1f} m"
 
 
 def _lane_change_events(events: EventLog, t: float, ids, snaps, previous) -> None:

@@ -97,3 +97,6 @@ def test_a_level_road_with_one_limit_reads_the_same_without_lookups():
         np.array([0.0, 100.0]), np.array([0.0, 1.0]), np.array([0.0]), np.array([30.0])
     )
     np.testing.assert_array_equal(graded.grade_at(np.array([50.0, 150.0])), [0.01, 0.0])
+    assert level.is_uniform
+    assert not two_equal_limits.is_uniform  # two limits: looked up, even when they agree
+    assert not graded.is_uniform
