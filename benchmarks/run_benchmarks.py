@@ -92,6 +92,36 @@ def controller_loop(results: dict) -> None:
         }
 
 
+def follower_qp_solvers(results: dict) -> None:
+    """The DMPC's QP on DAQP (default) and OSQP, closed loop on US06 (ideal road), interleaved:
+    follower step medians, and how far the platoons' results are apart."""
+    base = PlatoonParams()
+    out: dict = {}
+    for strategy in ("eco", "dmpc"):
+        steps: dict[str, list[float]] = {"daqp": [], "osqp": []}
+        summaries = {}
+        for _ in range(REPEATS):
+            for solver in steps:
+                params = replace(base, dmpc=replace(base.dmpc, qp_solver=solver))
+                summary, frame = _run(strategy, "ideal", params)
+                followers = _solve_times_ms(frame, lambda i: i >= 1)
+                steps[solver].append(1e3 * float(np.median(followers)))
+                summaries[solver] = summary
+        daqp, osqp = summaries["daqp"], summaries["osqp"]
+        out[strategy] = {
+            "follower_step_us_median": {k: float(np.median(v)) for k, v in steps.items()},
+            "fuel_relative_difference_max": max(
+                abs(daqp["fuel_l"][k] / osqp["fuel_l"][k] - 1.0) for k in daqp["fuel_l"]
+            ),
+            "linf_difference_max_m": max(
+                abs(daqp["linf_spacing_error_m"][k] - osqp["linf_spacing_error_m"][k])
+                for k in daqp["linf_spacing_error_m"]
+            ),
+            "solver_failures": {k: summaries[k]["solver_failures"] for k in summaries},
+        }
+    results["follower_qp_solvers"] = out
+
+
 def ipopt_reference(results: dict) -> None:
     """Closed-loop fuel of the default leader solver against a tightly converged IPOPT."""
     base = PlatoonParams()
@@ -421,6 +451,19 @@ def _print_table(results: dict) -> None:
                 ", ".join(f"{k} {v:.3f}" for k, v in r["linf_spacing_error_m"].items()),
             )
             line("solver failures", str(r["solver_failures"]))
+    r = results.get("follower_qp_solvers")
+    if r:
+        print(f"DMPC followers' QP, DAQP against OSQP, closed loop on US06, median of {REPEATS}:")
+        for strategy, row in r.items():
+            us = row["follower_step_us_median"]
+            line(
+                f"{strategy}: follower step daqp / osqp [us]",
+                f"{us['daqp']:.0f} / {us['osqp']:.0f}",
+            )
+            line(
+                f"{strategy}: largest fuel difference, L-inf difference [m]",
+                f"{row['fuel_relative_difference_max']:.1e}, {row['linf_difference_max_m']:.1e}",
+            )
     r = results.get("ipopt_reference")
     if r:
         print(f"Eco-NMPC {r['default_solver']} against IPOPT (tol 1e-10), closed loop on US06:")
@@ -531,6 +574,7 @@ def main(argv: list[str] | None = None) -> int:
     }
     if "loop" in args.only:
         controller_loop(results)
+        follower_qp_solvers(results)
     if "ipopt" in args.only:
         ipopt_reference(results)
     if "sumo" in args.only:

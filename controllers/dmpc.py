@@ -1,4 +1,4 @@
-"""Follower DMPC of eq. 15-18, a condensed QP solved by OSQP.
+"""Follower DMPC of eq. 15-18, a condensed QP solved by DAQP (or OSQP).
 
 The QP's Hessian and constraint matrix do not depend on the state, so they are built and
 factored once; each step only updates the linear cost and the bounds, and warm-starts.
@@ -15,6 +15,7 @@ import osqp
 import scipy.linalg
 import scipy.sparse as sp
 
+from controllers.daqp_kernel import DaqpKernel
 from controllers.dynamics import LinearModel, discretize_zoh, follower_model, prediction_matrices
 from controllers.fuel import accel_at_power_mps2
 from controllers.interface import (
@@ -289,15 +290,22 @@ class DmpcFollower:
         self._lower = np.concatenate([np.full(N, lim.u_min_mps2), np.zeros(4 * N)])
         self._upper = np.concatenate([np.full(N, lim.u_max_mps2), np.zeros(4 * N)])
         self._q = np.concatenate([np.zeros(N), np.full(N, p.spacing_violation_penalty)])
-        self._qp = QpKernel(
-            sp.csc_matrix(np.triu(hessian)),
-            self._q,
-            sp.csc_matrix(constraint),
-            self._lower,
-            self._upper,
-            settings,
-            use_osqp_wrapper,
-        )
+        if p.qp_solver == "daqp":
+            if osqp_settings or use_osqp_wrapper:
+                raise ValueError("osqp_settings and use_osqp_wrapper need qp_solver='osqp'")
+            # The u bounds and slack >= 0 bound one variable each, in the variables' order.
+            simple_rows = np.concatenate([np.arange(N), np.arange(4 * N, 5 * N)])
+            self._qp = DaqpKernel(hessian, constraint, simple_rows)
+        else:
+            self._qp = QpKernel(
+                sp.csc_matrix(np.triu(hessian)),
+                self._q,
+                sp.csc_matrix(constraint),
+                self._lower,
+                self._upper,
+                settings,
+                use_osqp_wrapper,
+            )
         inf = self._qp.infinity
         # Rows that never change: u bounds, one-sided error rows, slack >= 0.
         self._upper[2 * N : 3 * N] = inf

@@ -37,8 +37,7 @@ import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import connected_components
 
-DAQP_INFINITY = 1e30
-"""DAQP reads bounds at or beyond this magnitude as absent."""
+from controllers.daqp_kernel import DAQP_INFINITY
 
 
 @dataclass(frozen=True)

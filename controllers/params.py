@@ -464,6 +464,10 @@ MAX_DESIRED_GAP_M = 1000.0
 reduction beyond about 200 m), and larger values only overflow the layout of the start."""
 
 
+DMPC_QP_SOLVERS = ("daqp", "osqp")
+"""What ``DmpcParams.qp_solver`` may name."""
+
+
 @dataclass(frozen=True)
 class DmpcParams:
     """Follower DMPC of eq. 15-18 (Table II)."""
@@ -502,8 +506,18 @@ class DmpcParams:
     spacing_violation_penalty: float = 1.0e3
     """Exact L1 penalty on the spacing-error bounds of eq. 17-18 [cost per m]. OPEN CHOICE: the
     bounds are softened (the hard eq. 18 is infeasible at the start of a trip)."""
+    qp_solver: str = "daqp"
+    """The QP solver of every DMPC step: "daqp" (dual active set, exact, hot-started from the
+    previous step's active set) or "osqp" (ADMM with polishing, the solver of version 0.1). Both
+    give the same solutions to ~1e-11 (benchmarks/run_benchmarks.py); DAQP in a tenth of the
+    time."""
 
     def __post_init__(self) -> None:
+        _require(
+            self.qp_solver in DMPC_QP_SOLVERS,
+            f"DmpcParams.qp_solver must be one of {', '.join(DMPC_QP_SOLVERS)}, "
+            f"got {self.qp_solver!r}",
+        )
         _require_finite(self, may_be_inf=("first_follower_error_max_m",))
         _require_positive(
             self, "sample_time_s", "horizon_steps", "input_weight", "spacing_violation_penalty"

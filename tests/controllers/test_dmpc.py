@@ -12,7 +12,9 @@ from scipy.optimize import linprog
 from controllers.dmpc import DmpcFollower, SpacingBound, terminal_weight
 from controllers.dynamics import discretize_zoh, follower_model
 from controllers.interface import STATUS_FALLBACK, STATUS_OK, STATUS_SOFTENED, Observation, Plan
-from controllers.params import DmpcParams, VehicleParams
+from controllers.params import DMPC_QP_SOLVERS, DmpcParams, VehicleParams
+
+OSQP = DmpcParams(qp_solver="osqp")
 
 TAU, TS, N = 0.5, 1.0, 10
 D_S = 5.0
@@ -316,13 +318,29 @@ def test_infeasible_states_are_softened_minimally(bound, fresh_solutions, discre
     assert not failures, "\n".join(failures)
 
 
-def test_direct_kernel_matches_the_osqp_wrapper():
-    for x0, accel_pred, peak in random_states(seed=3, count=15):
+@pytest.mark.parametrize("bound", BOUNDS)
+def test_daqp_and_osqp_give_the_same_steps(bound):
+    """Two solvers of the same strictly convex QP: DAQP's exact solution and OSQP's polished
+    one agree to round-off, including where the slack is active."""
+    daqp_follower = DmpcFollower(spacing_bound=bound)
+    osqp_follower = DmpcFollower(OSQP, spacing_bound=bound)
+    softened = 0
+    for x0, accel_pred, peak in random_states(seed=5, count=40):
         obs = observation(x0, predecessor_plan(accel_pred), peak)
-        direct = DmpcFollower(spacing_bound=SpacingBound.STRING).step(obs)
-        wrapped = DmpcFollower(spacing_bound=SpacingBound.STRING, use_osqp_wrapper=True).step(obs)
-        assert (direct.status, direct.iterations) == (wrapped.status, wrapped.iterations)
-        np.testing.assert_allclose(direct.plan.u_mps2, wrapped.plan.u_mps2, atol=1e-12)
+        a, b = daqp_follower.step(obs), osqp_follower.step(obs)
+        assert a.status == b.status != STATUS_FALLBACK
+        softened += a.status == STATUS_SOFTENED
+        np.testing.assert_allclose(a.plan.u_mps2, b.plan.u_mps2, atol=1e-8)
+        np.testing.assert_allclose(a.plan.gap_m, b.plan.gap_m, atol=1e-8)
+    assert softened > 0  # the comparison covers the penalised slack too
+
+
+def test_osqp_options_need_osqp():
+    with pytest.raises(ValueError, match="qp_solver='osqp'"):
+        DmpcFollower(osqp_settings={"max_iter": 1})
+    with pytest.raises(ValueError, match="qp_solver must be one of daqp, osqp"):
+        DmpcParams(qp_solver="qpoases")
+    assert DMPC_QP_SOLVERS[0] == DmpcParams().qp_solver == "daqp"
 
 
 def test_predicted_errors_respect_the_bounds_when_feasible(discrete_paper_model):
@@ -423,12 +441,13 @@ def test_feasible_states_that_once_fell_back_are_solved(
 # --- former defects, kept as regression tests ---
 
 
+@pytest.mark.parametrize("solver", DMPC_QP_SOLVERS)
 @pytest.mark.parametrize(
     ("bound", "x0", "accel_pred", "peak"), sorted(KNOWN_DEFECT_STATES, key=str)
 )
-def test_slow_admm_states_are_solved_accurately(bound, x0, accel_pred, peak):
+def test_slow_admm_states_are_solved_accurately(bound, x0, accel_pred, peak, solver):
     """ADMM needs about 4500 iterations here; "solved inaccurate" used to be accepted."""
-    command = DmpcFollower(spacing_bound=bound).step(
+    command = DmpcFollower(DmpcParams(qp_solver=solver), spacing_bound=bound).step(
         observation(x0, predecessor_plan(accel_pred), peak)
     )
     a = command.plan.accel_mps2[1:]
@@ -439,8 +458,9 @@ def test_slow_admm_states_are_solved_accurately(bound, x0, accel_pred, peak):
 
 
 def test_fallback_plan_respects_the_acceleration_bounds():
-    # max_iter = 1 forces the fallback; LQR wants a hard brake (closing at 5 m/s, 3 m short).
-    follower = DmpcFollower(osqp_settings={"max_iter": 1})
+    # OSQP's max_iter = 1 forces the fallback; LQR wants a hard brake (closing at 5 m/s, 3 m
+    # short).
+    follower = DmpcFollower(OSQP, osqp_settings={"max_iter": 1})
     command = follower.step(observation((-3.0, -5.0, 0.0)))
     assert command.status == STATUS_FALLBACK
     assert command.plan.accel_mps2.min() >= -3.0 - BOUND_TOL, command.plan.accel_mps2
@@ -474,8 +494,8 @@ def test_reset_follower_solves_like_a_fresh_one(bound, fresh_solutions):
 def test_direct_osqp_kernel_matches_the_public_wrapper(bound):
     """The fast path (compiled solver called directly) gives the reference solutions exactly:
     same iterates, so the tolerance is 1e-12."""
-    fast = DmpcFollower(spacing_bound=bound)
-    reference = DmpcFollower(spacing_bound=bound, use_osqp_wrapper=True)
+    fast = DmpcFollower(OSQP, spacing_bound=bound)
+    reference = DmpcFollower(OSQP, spacing_bound=bound, use_osqp_wrapper=True)
     for x0, accel_pred, peak in random_states(seed=99, count=40):
         obs = observation(x0, predecessor_plan(accel_pred), peak)
         a, b = fast.step(obs), reference.step(obs)

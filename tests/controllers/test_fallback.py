@@ -18,7 +18,7 @@ from controllers.interface import (
     Observation,
     Plan,
 )
-from controllers.params import EcoNmpcParams, SolverFaultParams, VehicleParams
+from controllers.params import DmpcParams, EcoNmpcParams, SolverFaultParams, VehicleParams
 from controllers.plant import TruckPlant
 from controllers.solver_faults import FaultInjector
 
@@ -266,7 +266,7 @@ def test_commands_count_consecutive_failures_and_give_their_reason(make):
 
 
 def test_a_solver_failure_carries_the_solvers_status():
-    follower = DmpcFollower(osqp_settings={"max_iter": 1})
+    follower = DmpcFollower(DmpcParams(qp_solver="osqp"), osqp_settings={"max_iter": 1})
     first = follower.step(Observation(D_S - 3.0, 25.0, 0.0, 20.0))
     second = follower.step(Observation(D_S - 3.0, 25.0, 0.0, 20.0))
     assert (first.status, first.fallback_reason) == (STATUS_FALLBACK, "maximum iterations reached")

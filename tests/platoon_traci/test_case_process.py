@@ -63,7 +63,8 @@ def test_a_failing_case_reports_its_error_line_and_the_server_goes_on(server, tm
 def test_a_stop_request_ends_the_running_case(server, tmp_path):
     stop = threading.Event()
     threading.Timer(1.0, stop.set).start()
-    outcome = server.run(_request(tmp_path, "--world=ideal"), stop.is_set)  # the whole US06
+    # The whole US06 with 25 trucks: several seconds (4 trucks' take about one).
+    outcome = server.run(_request(tmp_path, "--world=ideal", "--trucks=25"), stop.is_set)
     assert outcome["status"] == "interrupted"
     # The 600 s trip did not finish: the run either wrote nothing yet or the steps so far,
     # marked interrupted (platoon_traci.interrupts).

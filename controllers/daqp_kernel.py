@@ -1,0 +1,87 @@
+"""DAQP (dual active-set QP, Arnström et al. 2022) for the small dense QPs of the controllers.
+
+The DMPC's QP (controllers/dmpc.py) has 2N variables and 5N rows, N = 10: an active-set method
+solves it exactly in a few microseconds, hot-started from the previous step's active set, where
+ADMM needs tens to hundreds of iterations to reach its tolerance and then polishes.
+"""
+
+from __future__ import annotations
+
+import daqp
+import numpy as np
+
+DAQP_INFINITY = 1e30
+"""DAQP reads bounds at or beyond this magnitude as absent."""
+
+DAQP_EXIT_FLAGS = {
+    1: "optimal",
+    2: "soft optimal",
+    -1: "infeasible",
+    -2: "cycling",
+    -3: "unbounded",
+    -4: "iteration limit",
+    -5: "nonconvex",
+    -6: "overdetermined initial working set",
+}
+"""DAQP's exit flags (daqp/include/constants.h)."""
+
+
+class DaqpKernel:
+    """``min z'Hz/2 + q'z s.t. lower <= C z <= upper`` on DAQP, with C fixed and its rows given
+    in the caller's order: the rows that bound one variable each, variable by variable (DAQP's
+    simple bounds), and the general rows.
+
+    Built once (H factored by DAQP at the first solve); a solve updates the linear cost and the
+    bounds and keeps the active set of the previous solve (hot start). The same interface as
+    ``controllers.dmpc.QpKernel`` (OSQP): ``solve``, ``reset``, ``clip``, ``infinity``.
+
+    Parameters
+    ----------
+    hessian : H, symmetric positive definite (n x n)
+    constraint : C (m x n)
+    simple_rows : the rows of C that are the identity, in the order of the variables (n rows)
+    """
+
+    def __init__(self, hessian: np.ndarray, constraint: np.ndarray, simple_rows: np.ndarray):
+        n = hessian.shape[0]
+        simple_rows = np.asarray(simple_rows, dtype=int)
+        if simple_rows.shape != (n,) or not np.array_equal(constraint[simple_rows], np.eye(n)):
+            raise ValueError("DaqpKernel: simple_rows must be the rows of C that are I, in order")
+        general = np.setdiff1d(np.arange(constraint.shape[0]), simple_rows)
+        self.infinity = DAQP_INFINITY
+        self._order = np.concatenate([simple_rows, general])
+        self._hessian = np.ascontiguousarray(hessian, dtype=float)
+        self._rows = np.ascontiguousarray(constraint[general], dtype=float)
+        # DAQP's vectors, filled in place at every solve.
+        self._q = np.zeros(n)
+        self._upper = np.zeros(constraint.shape[0])
+        self._lower = np.zeros(constraint.shape[0])
+        self._model: daqp.Model | None = None
+
+    def reset(self) -> None:
+        """Forget the active set: the next solve starts cold."""
+        self._model = None
+
+    def clip(self, bounds: np.ndarray) -> np.ndarray:
+        return np.clip(bounds, -self.infinity, self.infinity)
+
+    def solve(
+        self, q: np.ndarray, lower: np.ndarray, upper: np.ndarray, x_warm: np.ndarray | None
+    ) -> tuple[np.ndarray, bool, int, str]:
+        """Solution, whether it solved, iterations (working-set changes), DAQP's exit status.
+        ``x_warm`` is not used: the previous active set is the warm start."""
+        del x_warm
+        self._q[:] = q
+        np.take(upper, self._order, out=self._upper)
+        np.take(lower, self._order, out=self._lower)
+        if self._model is None:
+            self._model = daqp.Model()
+            self._model.setup(self._hessian, self._q, self._rows, self._upper, self._lower)
+        else:
+            self._model.update(f=self._q, bupper=self._upper, blower=self._lower)
+        x, _, exitflag, info = self._model.solve()
+        solved = exitflag == 1
+        if not solved:
+            self._model = None  # never hot-start from a failed working set
+        status = DAQP_EXIT_FLAGS.get(exitflag, f"exit flag {exitflag}")
+        return np.asarray(x), solved, int(info["iterations"]), status
