@@ -203,7 +203,7 @@ def test_an_unreachable_scheduler_is_one_line(tmp_path, capsys, monkeypatch):
 
 @pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM])
 def test_a_signal_ends_the_sweep_with_a_valid_table(tmp_path, dask_scheduler, signum):
-    """Whole US06 trips (about a second each on the ideal road): the signal comes while cases run."""
+    """Whole US06 trips (about a second each, ideal road): the signal comes while cases run."""
     spec = _spec(tmp_path, '[base]\nworld = "ideal"\n[grid]\ngap = [3, 4, 5, 6, 7, 8]\n')
     out = tmp_path / "out"
     sweep = subprocess.Popen(
