@@ -271,14 +271,19 @@ def _accounted_run(strategy: str, busy_s_per_step: float = 0.0) -> dict[str, flo
     return totals
 
 
+OVERHEAD_PAIRS = 5
+"""sumo / eco run pairs of the overhead figure: this VM moves single runs by 10-20 %."""
+
+
 def sumo_overhead(results: dict) -> None:
     """Whole default run (US06, background traffic, 0.1 s): eco against the sumo strategy."""
     runs: dict[str, list[float]] = {"sumo": [], "eco": []}
-    for _ in range(REPEATS):  # alternate, so that machine noise hits both alike
+    for _ in range(OVERHEAD_PAIRS):  # alternate, so that machine noise hits both alike
         for strategy in runs:
             summary, _ = _run(strategy, "sumo")
             runs[strategy].append(summary["wall_time_s"])
     walls = {strategy: float(np.median(times)) for strategy, times in runs.items()}
+    pair_ratios = [eco / sumo for sumo, eco in zip(runs["sumo"], runs["eco"], strict=True)]
     profiler = cProfile.Profile()
     profiler.enable()
     _run("eco", "sumo")
@@ -293,8 +298,10 @@ def sumo_overhead(results: dict) -> None:
     busy_s = max(added_s, 0.0) / steps
     busy = _accounted_run("sumo", busy_s)
     results["sumo_overhead"] = {
+        "pairs": OVERHEAD_PAIRS,
         "wall_s": walls,
         "ratio_eco_over_sumo": walls["eco"] / walls["sumo"],
+        "pair_ratios": pair_ratios,
         "profile_s": breakdown,
         "accounting_s": accounting,
         "sumo_step_after_unrelated_work": {
@@ -483,10 +490,12 @@ def _print_table(results: dict) -> None:
     if r:
         print(
             f"whole default run in SUMO (US06, background traffic, step 0.1 s), "
-            f"median of {REPEATS}:"
+            f"median of {r.get('pairs', REPEATS)}:"
         )
         line("wall time sumo / eco [s]", f"{r['wall_s']['sumo']:.2f} / {r['wall_s']['eco']:.2f}")
         line("ratio eco / sumo", f"{r['ratio_eco_over_sumo']:.2f}")
+        if "pair_ratios" in r:
+            line("ratio of each pair", " ".join(f"{x:.2f}" for x in r["pair_ratios"]))
         print("  where the time goes in the eco run (cProfile, cumulative seconds):")
         for part, seconds in r["profile_s"].items():
             line(f"  {part}", f"{seconds:.2f}")
