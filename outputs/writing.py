@@ -117,7 +117,7 @@ def _csv_column(column: pd.Series) -> pa.Array:
     if pd.api.types.is_bool_dtype(column) and not column.hasnans:
         return pa.array(np.where(column.to_numpy(bool), "True", "False"))
     if pd.api.types.is_float_dtype(column):
-        return pa.array(significant(column.to_numpy(float)), from_pandas=True)
+        return pa.array(significant(column.to_numpy(float, na_value=np.nan)), from_pandas=True)
     if pd.api.types.is_integer_dtype(column):
         return pa.array(column, from_pandas=True)
     return pa.array(column.astype("string"), type=pa.string(), from_pandas=True)

@@ -70,6 +70,8 @@ def test_written_values_read_back_as_the_pandas_writer_wrote_them():
             "status": pd.array([None if i % 3 else "ok" for i in range(200)], dtype="string"),
             "flag": np.arange(200) % 2 == 0,
             "limit": np.where(np.arange(200) % 7 == 0, np.inf, 25.0),
+            "nullable": pd.array([None if i % 5 == 0 else i / 3 for i in range(200)], "Float64"),
+            "maybe": pd.array([None if i % 4 == 0 else i % 3 == 0 for i in range(200)], "boolean"),
         }
     )
     ours = pd.read_csv(io.StringIO(_written(frame)))
