@@ -495,7 +495,7 @@ class EcoNmpcLeader:
             # Primal warm start only: sqpmethod tests convergence with the multipliers it is
             # given, and shifted ones can declare a new problem solved at iteration 0.
             self._warm = {"x": solution}
-            u = np.clip(solution[:N], lim.u_min_mps2, lim.u_max_mps2)
+            u = np.minimum(np.maximum(solution[:N], lim.u_min_mps2), lim.u_max_mps2)
             violation = float(solution[2 * N :].max(initial=0.0))
             status = STATUS_SOFTENED if violation > SOFT_VIOLATION_TOL_M else STATUS_OK
             fuel_ml = float(result["f"])

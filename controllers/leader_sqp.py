@@ -34,6 +34,7 @@ from pathlib import Path
 import casadi as ca
 import daqp
 import numpy as np
+from scipy.linalg.lapack import dsyevd
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import connected_components
 
@@ -433,6 +434,7 @@ class DaqpSqp:
         )
         self._weights_before[:] = 0.0
         history: list[float] = []
+        merit_at_x = False  # the merit's outputs were evaluated at x
         self.iterations = self.qp_iterations = 0
         self.evaluation_time_s = self.qp_time_s = 0.0
         self.return_status = "Maximum_Iterations_Exceeded"
@@ -446,7 +448,11 @@ class DaqpSqp:
                 self.return_status = "Solve_Succeeded"
                 break
             for block, transform_t in zip(blocks, self._transforms_t, strict=True):
-                values, vectors = np.linalg.eigh(block)
+                # LAPACK's dsyevd, as np.linalg.eigh calls it (the same numbers) at a third of
+                # the time of numpy's wrapper.
+                values, vectors, info = dsyevd(block, lower=1)
+                if info != 0:
+                    raise np.linalg.LinAlgError(f"dsyevd did not converge (info {info})")
                 # T = V diag(1/sqrt(clipped values)), read by CasADi as tt = T' (_Bound).
                 np.divide(vectors, np.sqrt(np.maximum(values, s.hessian_margin)), out=transform_t)
             started = time.perf_counter()
@@ -490,6 +496,7 @@ class DaqpSqp:
             alpha = 1.0
             started = time.perf_counter()
             np.add(x, step, out=self._trial)
+            merit_at_x = False
             for _ in range(s.max_line_search):
                 if step_size <= s.tiny_step:
                     # Below the QP's own accuracy (its rows hold to ~1e-9, which the penalties
@@ -498,6 +505,7 @@ class DaqpSqp:
                 merit()
                 trial = float(merit.outputs[0][0]) + float(merit.outputs[1][0])
                 if trial <= reference + s.armijo * alpha * slope:
+                    merit_at_x = True  # the trial point becomes x
                     break
                 alpha *= 0.5
                 np.multiply(step, alpha, out=self._trial)
@@ -510,8 +518,9 @@ class DaqpSqp:
                 lam_g += alpha * (lam_g_qp - lam_g)
                 lam_x += alpha * (lam_x_qp - lam_x)
             self._weights_before[:] = weights
-        merit.inputs[0][:] = x
-        merit()
+        if not merit_at_x:
+            merit.inputs[0][:] = x
+            merit()
         solution = np.empty(self.n_x)
         solution[order] = x
         return solution, float(merit.outputs[0][0]), merit.outputs[2].copy(), converged
