@@ -420,7 +420,8 @@ class DaqpSqp:
         self._p[:] = p
         self._lbx[:], self._ubx[:] = lbx[order], ubx[order]
         self._lbg[:], self._ubg[:] = lbg, ubg
-        np.clip(np.asarray(x0, dtype=float)[order], self._lbx, self._ubx, out=x)
+        np.maximum(np.asarray(x0, dtype=float)[order], self._lbx, out=x)
+        np.minimum(x, self._ubx, out=x)  # np.clip costs twice as much on short arrays
         curvature, qp_data, merit, after_qp = (
             self._curvature,
             self._qp_data,
