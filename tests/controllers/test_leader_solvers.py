@@ -72,6 +72,30 @@ def test_sqp_counts_its_iterations_and_a_solution_needs_one_more_step():
     assert leader._solver.stats()["iter_count"] >= 1
 
 
+@pytest.mark.parametrize("max_iterations", [1, 2, 50])
+@pytest.mark.parametrize(
+    "line_search",
+    [
+        {},  # every line search here accepts a point
+        {"tiny_step": 1e3},  # every step taken whole, without a line search
+        {"armijo": 0.99, "max_line_search": 1},  # the line search gives up after one trial
+    ],
+)
+def test_sqp_returns_the_cost_and_constraints_of_its_point(max_iterations, line_search):
+    """f and g come from the line search's last evaluation where it was at the returned point,
+    else from one more: either way they are the NLP's at x, however the iterations ended."""
+    leader = EcoNmpcLeader()
+    nlp = leader_nlp(leader.params, leader.fuel, leader.prediction)
+    evaluate = ca.Function("fg", [nlp["x"], nlp["p"]], [nlp["f"], nlp["g"]])
+    sqp = DaqpSqp(nlp, SqpSettings(max_iterations=max_iterations, **line_search))
+    p, bounds = _powered_problem(leader)
+    for guess in (np.zeros(4 * N), np.full(4 * N, 0.3)):
+        x, f, g, _ = sqp.solve(guess, p, *bounds)
+        f_at_x, g_at_x = evaluate(x, p)
+        assert f == pytest.approx(float(f_at_x), rel=1e-12, abs=1e-12)
+        np.testing.assert_allclose(g, np.asarray(g_at_x).ravel(), rtol=1e-12, atol=1e-12)
+
+
 def test_reset_makes_the_sqp_exactly_reproducible():
     leader = EcoNmpcLeader(EcoNmpcParams(solver="sqp-daqp"))
     obs = Observation(43.0, 20.0, 0.5, 20.0, preview_speed_mps=20.0 + 0.8 * T)
