@@ -280,8 +280,9 @@ def sumo_overhead(results: dict) -> None:
     runs: dict[str, list[float]] = {"sumo": [], "eco": []}
     for _ in range(OVERHEAD_PAIRS):  # alternate, so that machine noise hits both alike
         for strategy in runs:
-            summary, _ = _run(strategy, "sumo")
+            summary, frame = _run(strategy, "sumo")
             runs[strategy].append(summary["wall_time_s"])
+    eco_trajectories, steps = frame, summary["steps"]  # the last pair's eco run
     walls = {strategy: float(np.median(times)) for strategy, times in runs.items()}
     pair_ratios = [eco / sumo for sumo, eco in zip(runs["sumo"], runs["eco"], strict=True)]
     profiler = cProfile.Profile()
@@ -293,7 +294,6 @@ def sumo_overhead(results: dict) -> None:
     # SUMO's step is longer in the eco run. Is it SUMO's work for the commanded trucks, or the
     # caches the controllers' Python leaves cold? The sumo strategy once more, with as much
     # unrelated work before every step as eco adds per step.
-    steps = summary["steps"]
     added_s = accounting["eco"]["whole run"] - accounting["sumo"]["whole run"]
     busy_s = max(added_s, 0.0) / steps
     busy = _accounted_run("sumo", busy_s)
@@ -313,16 +313,14 @@ def sumo_overhead(results: dict) -> None:
                 "eco": accounting["eco"]["SUMO step"],
             },
         },
-        "csv_writer_s": _csv_writer_times(),
+        "csv_writer_s": _csv_writer_times(eco_trajectories),
     }
 
 
-def _csv_writer_times() -> dict[str, float]:
-    """Writing a default eco run's trajectories: our writer against ``DataFrame.to_csv`` with
-    the same 9 digits, best of REPEATS [s]."""
+def _csv_writer_times(frame: pd.DataFrame) -> dict[str, float]:
+    """Writing a default eco run's trajectories (``frame``): our writer against
+    ``DataFrame.to_csv`` with the same 9 digits, best of REPEATS [s]."""
     with tempfile.TemporaryDirectory() as tmp:
-        run_scenario(ScenarioParams(strategy="eco"), PlatoonParams(), Path(tmp), "sumo", quiet=True)
-        frame = pd.read_csv(Path(tmp) / TRAJECTORIES)
         writers = {
             "write_csv (pyarrow)": lambda: write_csv_atomic(frame, Path(tmp) / "ours.csv"),
             "DataFrame.to_csv(float_format='%.9g')": lambda: frame.to_csv(
@@ -517,7 +515,10 @@ def _print_table(results: dict) -> None:
                 line(f"  {label}", f"{seconds:.2f}")
         writer = r.get("csv_writer_s")
         if writer:
-            print(f"  writing the eco run's trajectories ({writer['rows']} rows), best of 3 [s]:")
+            print(
+                f"  writing the eco run's trajectories ({writer['rows']} rows), "
+                f"best of {REPEATS} [s]:"
+            )
             for label, seconds in writer.items():
                 if label != "rows":
                     line(f"  {label}", f"{seconds:.3f}")

@@ -277,15 +277,6 @@ class DmpcFollower:
             ]
         )
         hessian = scipy.linalg.block_diag(hessian_u, 2.0 * SLACK_QUADRATIC_WEIGHT * np.eye(N))
-        settings = dict(
-            verbose=False,
-            eps_abs=1e-5,
-            eps_rel=1e-5,
-            polishing=True,
-            max_iter=10000,
-            warm_starting=True,
-        )
-        settings.update(osqp_settings or {})
         lim = p.limits
         self._lower = np.concatenate([np.full(N, lim.u_min_mps2), np.zeros(4 * N)])
         self._upper = np.concatenate([np.full(N, lim.u_max_mps2), np.zeros(4 * N)])
@@ -297,6 +288,15 @@ class DmpcFollower:
             simple_rows = np.concatenate([np.arange(N), np.arange(4 * N, 5 * N)])
             self._qp = DaqpKernel(hessian, constraint, simple_rows)
         else:
+            settings = dict(
+                verbose=False,
+                eps_abs=1e-5,
+                eps_rel=1e-5,
+                polishing=True,
+                max_iter=10000,
+                warm_starting=True,
+            )
+            settings.update(osqp_settings or {})
             self._qp = QpKernel(
                 sp.csc_matrix(np.triu(hessian)),
                 self._q,

@@ -13,6 +13,17 @@ class InputError(ValueError):
     """Bad user input: the CLI prints the message on one line and exits non-zero."""
 
 
+def input_file(path: str | Path, what: str) -> Path:
+    """``path`` as a Path when it names a file; else ``InputError`` saying that ``what`` (e.g.
+    "cycle file") is a directory or is not found."""
+    path = Path(path)
+    if path.is_dir():
+        raise InputError(f"{what} {path} is a directory, not a file")
+    if not path.is_file():
+        raise InputError(f"{what} not found: {path}")
+    return path
+
+
 MAX_CYCLE_SPEED_MPS = 100.0
 """Fastest speed a drive cycle may ask of the HDV [m/s] (360 km/h: above any road vehicle's;
 a larger value is a unit mistake)."""
@@ -60,11 +71,7 @@ class DriveCycle:
         """Read a CSV with columns time_s, speed_mps; lines starting with '#' are comments."""
         if not str(path).strip():
             raise InputError("--cycle is empty: give a shipped cycle's name or a CSV file")
-        path = Path(path)
-        if path.is_dir():
-            raise InputError(f"cycle file {path} is a directory, not a file")
-        if not path.is_file():
-            raise InputError(f"cycle file not found: {path}")
+        path = input_file(path, "cycle file")
         try:
             frame = pd.read_csv(path, comment="#")
         except OSError as exc:

@@ -20,7 +20,7 @@ import numpy as np
 import sumolib
 
 from controllers.road import RoadProfile
-from platoon_traci.cycle import InputError
+from platoon_traci.cycle import InputError, input_file
 
 PLATOON_CLASSES = ("passenger", "truck")
 """vClasses that the platoon's lanes must allow: the HDV (a car) and the trucks."""
@@ -99,11 +99,7 @@ class RoutePlan:
 
 def read_network(path: str | Path) -> sumolib.net.Net:
     """The network at ``path`` with its internal lanes; ``InputError`` when it cannot be read."""
-    net_path = Path(path)
-    if net_path.is_dir():
-        raise InputError(f"network {net_path} is a directory, not a file")
-    if not net_path.is_file():
-        raise InputError(f"network file not found: {net_path}")
+    net_path = input_file(path, "network file")
     try:
         return sumolib.net.readNet(str(net_path), withInternal=True)
     except Exception as exc:  # sumolib raises whatever its XML parser raises

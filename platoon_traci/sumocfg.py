@@ -13,7 +13,7 @@ import xml.etree.ElementTree as ElementTree
 from dataclasses import dataclass
 from pathlib import Path
 
-from platoon_traci.cycle import InputError
+from platoon_traci.cycle import InputError, input_file
 
 
 @dataclass(frozen=True)
@@ -59,11 +59,7 @@ def _seconds(root: ElementTree.Element, key: str, path: Path) -> float | None:
 
 def read_sumocfg(path: str | Path) -> SumoConfig:
     """The network, demand, additional files and clocks of a SUMO configuration."""
-    cfg = Path(path)
-    if cfg.is_dir():
-        raise InputError(f"SUMO configuration {cfg} is a directory, not a file")
-    if not cfg.is_file():
-        raise InputError(f"SUMO configuration not found: {cfg}")
+    cfg = input_file(path, "SUMO configuration")
     try:
         root = ElementTree.parse(cfg).getroot()
     except OSError as exc:
