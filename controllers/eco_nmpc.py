@@ -293,6 +293,7 @@ class EcoNmpcLeader:
         self.model = discretize_zoh(leader_model(self.vehicle.tau_s), p.sample_time_s)
         self.prediction = prediction_matrices(self.model, T)
         self._layout = stage_layout(p)
+        self._drag_coeff = platoon_drag(p, self.fuel)[0]
         self.fallback_connected = self._fallback_law(0.0)
         self.fallback_unconnected = self._fallback_law(self.unconnected.time_gap_s)
         self._faults = FaultInjector(solver_faults, fault_stream)
@@ -395,9 +396,7 @@ class EcoNmpcLeader:
         lbg, ubg = self._lbg, self._ubg
         states = self._predicted_states(u, parameters)[self._layout.state_rows]
         gap, speed = states[0::3], states[1::3]
-        power = tractive_power_kw(
-            speed, states[2::3], platoon_drag(self.params, self.fuel)[0], grade, self.fuel
-        )
+        power = tractive_power_kw(speed, states[2::3], self._drag_coeff, grade, self.fuel)
         policy_gap = gap - time_gap * speed
         gap_slack = np.maximum(
             0.0, np.maximum(lbg[N : 2 * N] - policy_gap, policy_gap - ubg[2 * N : 3 * N])
@@ -575,8 +574,9 @@ class EcoNmpcLeader:
         return per_period[self._layout.end_steps - self._layout.periods]
 
     def _plan(self, x0: np.ndarray, u: np.ndarray, parameters: np.ndarray) -> Plan:
-        future = self._predicted_states(u, parameters)
-        states = np.vstack([x0, future.reshape(-1, 3)])
+        states = np.empty((self.params.prediction_steps + 1, 3))  # plans outlive steps
+        states[0] = x0
+        states[1:] = self._predicted_states(u, parameters).reshape(-1, 3)
         return Plan(
             u_mps2=self._layout.expand(u),
             accel_mps2=states[:, 2],

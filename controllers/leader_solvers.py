@@ -160,18 +160,25 @@ class DaqpLeaderSolver:
 
     When the SQP does not converge it runs again from a cold start (no multipliers, no active
     set: those of the previous problem shape its first Hessian and QP), and when that does not
-    converge either, ``backup`` (IPOPT) solves the problem from the same guess. ``stats()``
+    converge either, the backup (IPOPT) solves the problem from the same guess. ``stats()``
     says which one solved it (``"solved_by"``: ``"sqp"``, ``"sqp-cold"``, ``"backup"``);
     benchmarks/leader_solvers.py counts them.
+
+    ``build_backup`` builds the backup when it is first needed: IPOPT's set-up is a sixth of
+    the leader's build, and most runs never call it.
     """
 
     plugin = "sqp-daqp"
 
     def __init__(
-        self, nlp: dict, settings: SqpSettings, backup: CasadiLeaderSolver | None = None
+        self,
+        nlp: dict,
+        settings: SqpSettings,
+        build_backup: Callable[[], LeaderSolver] | None = None,
     ) -> None:
         self._sqp = DaqpSqp(nlp, settings)
-        self._backup = backup
+        self._build_backup = build_backup
+        self._backup: LeaderSolver | None = None
         self._stats: dict = {}
 
     def bounds(self, lbx, ubx, lbg, ubg) -> dict:
@@ -199,8 +206,10 @@ class DaqpLeaderSolver:
             stats.update(success=converged, return_status=sqp.return_status, solved_by=solved_by)
             if converged:
                 break
-        if not converged and self._backup is not None:
+        if not converged and self._build_backup is not None:
             sqp.reset()  # the next call starts cold: the SQP's multipliers are not a solution's
+            if self._backup is None:
+                self._backup = self._build_backup()
             backup = self._backup
             result = backup(p=p, x0=x0, **backup.bounds(lbx, ubx, lbg, ubg))
             backup_stats = backup.stats()
@@ -322,7 +331,7 @@ def _ipopt(problem: LeaderProblem) -> LeaderSolver:
 
 def _sqp_daqp(problem: LeaderProblem) -> LeaderSolver:
     settings = SqpSettings(max_iterations=problem.params.max_sqp_iterations)
-    return DaqpLeaderSolver(problem.nlp, settings, backup=_ipopt(problem))
+    return DaqpLeaderSolver(problem.nlp, settings, build_backup=lambda: _ipopt(problem))
 
 
 @dataclass(frozen=True)

@@ -103,6 +103,17 @@ class SqpSettings:
             raise ValueError("SqpSettings.penalty_descent must be in (0, 1)")
 
 
+def _source_of_this_module() -> str | None:
+    """This module's code (it derives the SQP's functions from the NLP), None if unreadable."""
+    try:
+        return Path(__file__).read_text(encoding="utf-8")
+    except OSError:  # pragma: no cover - installed without sources
+        return None
+
+
+_THIS_SOURCE = _source_of_this_module()
+
+
 def compile_cache_dir() -> Path:
     """Where compiled CasADi functions are kept: $SUMO_PLATOON_CACHE, else the user cache."""
     if "SUMO_PLATOON_CACHE" in os.environ:
@@ -111,21 +122,25 @@ def compile_cache_dir() -> Path:
     return Path(base) / "sumo-platoon" / "casadi"
 
 
-def compiled(function: ca.Function) -> ca.Function:
+def compiled(function: ca.Function, made_from: str | None = None) -> ca.Function:
     """``function`` as C code compiled to a shared library, else ``function`` itself.
 
     The SX virtual machine spends ~10x the time of the compiled code on the SQP's derivatives.
-    Libraries are cached by a hash of the function's serialized expression graph (which holds
-    every number of the problem; a quarter of the time of generating the C source, which only
-    a cache miss does), CasADi's version and the compiler, so each distinct problem is compiled
-    once per machine (about a second). Without a C compiler (``$CC``, else ``cc``), or if
-    compiling fails, the function is returned as it is: slower, the same numbers.
+    Libraries are cached by a hash of what the function is made from, CasADi's version and the
+    compiler, so each distinct problem is compiled once per machine (about a second). What it
+    is made from is ``made_from`` when the caller says it (anything that determines the
+    function: cheaper to serialize than derivatives), else the function's own serialized
+    expression graph, which holds every number of the problem. Without a C compiler (``$CC``,
+    else ``cc``), or if compiling fails, the function is returned as it is: slower, the same
+    numbers.
     """
     compiler = shutil.which(os.environ.get("CC", "cc"))
     if compiler is None:
         return function
     name = function.name()
-    key = "\n".join([function.serialize(), ca.__version__, compiler])
+    if made_from is None:
+        made_from = function.serialize()
+    key = "\n".join([name, made_from, ca.__version__, compiler])
     digest = hashlib.sha256(key.encode()).hexdigest()[:20]
     cache = compile_cache_dir()
     library = cache / f"{name}_{digest}.so"
@@ -333,7 +348,22 @@ class DaqpSqp:
             ),
         }
         if self.settings.compile_functions:
-            functions = {name: compiled(function) for name, function in functions.items()}
+            # The functions are made from the NLP by this module's code with these settings:
+            # serializing those takes a fifteenth of the time of serializing the derivatives.
+            made_from = None
+            if _THIS_SOURCE is not None:
+                used = ("diagonal_curvature", "linear_curvature", "penalty_margin")
+                made_from = "\n".join(
+                    [
+                        fg.serialize(),
+                        _THIS_SOURCE,
+                        repr(DAQP_INFINITY),
+                        *(repr(getattr(self.settings, name)) for name in used),
+                    ]
+                )
+            functions = {
+                name: compiled(function, made_from) for name, function in functions.items()
+            }
 
         # Shared input arrays (filled in place), then the bound functions.
         self._x, self._p = np.zeros(n), np.zeros(p.numel())

@@ -3,15 +3,15 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from controllers.dynamics import discretize_zoh, vehicle_model
 from controllers.params import VehicleParams
 
 
-@dataclass(frozen=True)
-class PlantState:
-    """Longitudinal state of one truck."""
+class PlantState(NamedTuple):
+    """Longitudinal state of one truck (a named tuple: one is made for every truck at every
+    SUMO step, in half the time of a frozen dataclass)."""
 
     speed_mps: float
     accel_mps2: float

@@ -104,6 +104,12 @@ class RoadProfile:
         answers the same, wherever it is made."""
         return self._level and len(self._limits) == 1
 
+    @property
+    def single_speed_limit_mps(self) -> float | None:
+        """The speed limit of the whole route (outside the profile too) [m/s], None where the
+        limit changes along it."""
+        return self._limits[0] if len(self._limits) == 1 else None
+
     def grade_at(self, position_m: float | np.ndarray) -> float | np.ndarray:
         """Grade (rise over run, positive uphill) at ``position_m`` [-]; 0 outside the profile.
 

@@ -135,6 +135,8 @@ def run_loop(
     road = world.road
     road_is_flat = road.is_flat
     power_limited = math.isfinite(params.vehicle.max_power_kw)
+    # One speed limit along the whole route needs no lookup per truck and step.
+    one_limit = road.single_speed_limit_mps
     trucks = set(ids[1:])
 
     held_u = [0.0] * n_trucks
@@ -259,7 +261,7 @@ def run_loop(
                 speed = state.speed_mps
                 plant_accel[k] = state.accel_mps2
                 # The truck's speed governor holds the road's limit (SUMO would cap it there).
-                limit = float(road.speed_limit_at(me.pos_m))
+                limit = one_limit if one_limit is not None else float(road.speed_limit_at(me.pos_m))
                 if speed > limit:
                     speed = max(limit, min(me.speed_mps, speed))
                     plant_accel[k] = (speed - me.speed_mps) / dt

@@ -96,10 +96,18 @@ def test_sqp_hands_over_to_its_backup_and_says_so(problem, solvers):
     # One iteration never converges (the convergence test comes before the second QP): the
     # SQP fails, fails again from a cold start, and IPOPT solves the state.
     state = load_state(STATES[0])
-    backup = build_leader_solver("ipopt", problem)
-    capped = DaqpLeaderSolver(problem.nlp, SqpSettings(max_iterations=1), backup=backup)
+    built = []
+
+    def build_backup():
+        built.append(build_leader_solver("ipopt", problem))
+        return built[-1]
+
+    capped = DaqpLeaderSolver(problem.nlp, SqpSettings(max_iterations=1), build_backup)
+    assert not built  # IPOPT is built when it is first needed, once
     result, stats = solve(capped, state)
     assert stats["solved_by"] == "backup" and stats["success"]
+    solve(capped, state)
+    assert len(built) == 1
     assert stats["iter_count"] > 2  # two SQP iterations, then IPOPT's
     reference, _ = solve(solvers["ipopt"], state)
     np.testing.assert_allclose(result["x"], np.asarray(reference["x"]).ravel(), atol=1e-9)

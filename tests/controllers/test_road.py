@@ -100,3 +100,6 @@ def test_a_level_road_with_one_limit_reads_the_same_without_lookups():
     assert level.is_uniform
     assert not two_equal_limits.is_uniform  # two limits: looked up, even when they agree
     assert not graded.is_uniform
+    for road in (level, graded):
+        assert road.single_speed_limit_mps == road.speed_limit_at(900.0) == 30.0
+    assert two_equal_limits.single_speed_limit_mps is None
