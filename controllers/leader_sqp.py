@@ -122,6 +122,18 @@ def compile_cache_dir() -> Path:
     return Path(base) / "sumo-platoon" / "casadi"
 
 
+def _c_compiler() -> str | None:
+    """The C compiler that builds the libraries (``$CC``, else ``cc``), None without one."""
+    return shutil.which(os.environ.get("CC", "cc"))
+
+
+def cached_library(name: str, made_from: str, compiler: str) -> Path:
+    """Where the library of the function ``name`` made from ``made_from`` is cached."""
+    key = "\n".join([name, made_from, ca.__version__, compiler])
+    digest = hashlib.sha256(key.encode()).hexdigest()[:20]
+    return compile_cache_dir() / f"{name}_{digest}.so"
+
+
 def compiled(function: ca.Function, made_from: str | None = None) -> ca.Function:
     """``function`` as C code compiled to a shared library, else ``function`` itself.
 
@@ -134,16 +146,14 @@ def compiled(function: ca.Function, made_from: str | None = None) -> ca.Function
     else ``cc``), or if compiling fails, the function is returned as it is: slower, the same
     numbers.
     """
-    compiler = shutil.which(os.environ.get("CC", "cc"))
+    compiler = _c_compiler()
     if compiler is None:
         return function
     name = function.name()
-    if made_from is None:
-        made_from = function.serialize()
-    key = "\n".join([name, made_from, ca.__version__, compiler])
-    digest = hashlib.sha256(key.encode()).hexdigest()[:20]
-    cache = compile_cache_dir()
-    library = cache / f"{name}_{digest}.so"
+    library = cached_library(
+        name, function.serialize() if made_from is None else made_from, compiler
+    )
+    cache = library.parent
     if not library.exists():
         with tempfile.TemporaryDirectory() as tmp:
             source = Path(tmp) / f"{name}.c"
@@ -206,6 +216,172 @@ def _hessian_structure(sparsity: ca.Sparsity) -> tuple[np.ndarray, list[np.ndarr
     return np.array(diagonal, dtype=int), blocks
 
 
+SQP_FUNCTIONS = (
+    "sqp_curvature",
+    "sqp_qp_data",
+    "sqp_step",
+    "sqp_merit",
+    "sqp_structure",
+)
+"""The compiled functions of :class:`DaqpSqp`."""
+
+
+def _made_from(fg: ca.Function, settings: SqpSettings) -> str | None:
+    """What the SQP's functions are made from: the NLP, this module's code and the settings it
+    uses (serialized in a fifteenth of the time of the derivatives); None without the code."""
+    if _THIS_SOURCE is None:
+        return None
+    used = ("diagonal_curvature", "linear_curvature", "penalty_margin")
+    return "\n".join(
+        [
+            fg.serialize(),
+            _THIS_SOURCE,
+            repr(DAQP_INFINITY),
+            *(repr(getattr(settings, name)) for name in used),
+        ]
+    )
+
+
+def _cached_functions(made_from: str) -> dict[str, ca.Function] | None:
+    """The SQP's compiled functions from the cache, None unless all of them are there."""
+    compiler = _c_compiler()
+    if compiler is None:
+        return None
+    libraries = {name: cached_library(name, made_from, compiler) for name in SQP_FUNCTIONS}
+    if not all(library.exists() for library in libraries.values()):
+        return None
+    return {name: ca.external(name, str(library)) for name, library in libraries.items()}
+
+
+def _derived_functions(nlp: dict, fg: ca.Function, settings: SqpSettings) -> dict[str, ca.Function]:
+    """The SQP's functions (SQP_FUNCTIONS) derived from the NLP (``fg``: its (x, p) -> (f, g))."""
+    x, p, f, g = nlp["x"], nlp["p"], nlp["f"], nlp["g"]
+    n, m = x.numel(), g.numel()
+    margin = settings.diagonal_curvature
+    lam_g = ca.SX.sym("lam_g", m)
+    hessian = ca.hessian(f + ca.dot(lam_g, g), x)[0]
+    diagonal, blocks = _hessian_structure(hessian.sparsity())
+    # Internally x is permuted: the diagonal variables first (DAQP's simple bounds), then
+    # each dense block.
+    order = np.concatenate([diagonal, *blocks]).astype(int)
+    nd = diagonal.size
+    nb = n - nd
+    offsets = np.cumsum([nd] + [b.size for b in blocks])
+    bounds = zip(offsets[:-1], offsets[1:], strict=True)
+    block_slices = [slice(int(a), int(b)) for a, b in bounds]
+
+    # Symbols in the permuted order.
+    xp = ca.SX.sym("x", n)
+    f_p, g_p = fg(xp[np.argsort(order).tolist()], p)
+    lam_x = ca.SX.sym("lam_x", n)
+    lbx, ubx = ca.SX.sym("lbx", n), ca.SX.sym("ubx", n)
+    lbg, ubg = ca.SX.sym("lbg", m), ca.SX.sym("ubg", m)
+    grad = ca.gradient(f_p, xp)
+    jac = ca.jacobian(g_p, xp)
+    hess_p = ca.hessian(f_p + ca.dot(lam_g, g_p), xp)[0]
+    violation = ca.fmax(lbg - g_p, 0) + ca.fmax(g_p - ubg, 0)
+    weights = ca.SX.sym("weights", m)  # the merit's penalty of each row
+    # Blocks' transforms T (d_b = T z_b): a C array holding T, read column-major as T'.
+    transforms_t = [
+        ca.SX.sym(f"T{k}", sl.stop - sl.start, sl.stop - sl.start)
+        for k, sl in enumerate(block_slices)
+    ]
+    columns, bound_rows, gradient = [jac[:, :nd]], [], [grad[:nd]]
+    for sl, tt in zip(block_slices, transforms_t, strict=True):
+        t = tt.T
+        columns.append(jac[:, sl.start : sl.stop] @ t)
+        gradient.append(t.T @ grad[sl.start : sl.stop])
+        row = ca.SX(sl.stop - sl.start, n)
+        row[:, sl.start : sl.stop] = t
+        bound_rows.append(row)
+    qp_matrix = ca.vertcat(ca.horzcat(*columns), *bound_rows)
+    linear = np.array([not hess_p.has_nz(i, i) for i in range(nd)])
+    floor = ca.DM(np.where(linear, settings.linear_curvature, margin))
+    qp_curvature = ca.vertcat(ca.fmax(ca.diag(hess_p)[:nd], floor), ca.DM.ones(nb))
+    # After each QP: its solution z and multipliers (DAQP's order: simple bounds, rows,
+    # the blocks' bound rows) in x's terms, the merit's penalties (one per row, at least
+    # the penalty margin times the row's multiplier) and the measures of the step.
+    z_qp, lam_qp = ca.SX.sym("z", n), ca.SX.sym("lam", n + m)
+    weights_before = ca.SX.sym("weights_before", m)
+    violation_in, grad_in = ca.SX.sym("violation", m), ca.SX.sym("grad", n)
+    qp_curvature_in = ca.SX.sym("qp_curvature", n)
+    step = ca.vertcat(
+        z_qp[:nd],
+        *[
+            tt.T @ z_qp[sl.start : sl.stop]
+            for sl, tt in zip(block_slices, transforms_t, strict=True)
+        ],
+    )
+    step_lam_g = lam_qp[nd : nd + m]
+    step_weights = ca.fmax(weights_before, settings.penalty_margin * ca.fabs(step_lam_g))
+
+    def clipped(bound):
+        return ca.fmin(ca.fmax(bound, -DAQP_INFINITY), DAQP_INFINITY)
+
+    qp_upper = clipped(ca.vertcat(ubx[:nd] - xp[:nd], ubg - g_p, ubx[nd:] - xp[nd:]))
+    qp_lower = clipped(ca.vertcat(lbx[:nd] - xp[:nd], lbg - g_p, lbx[nd:] - xp[nd:]))
+    functions = {
+        # Hessian blocks, and the convergence measures of the point with its multipliers.
+        "sqp_curvature": ca.Function(
+            "sqp_curvature",
+            [xp, p, lam_g, lam_x, lbg, ubg],
+            [
+                *[ca.densify(hess_p[sl, sl]) for sl in block_slices],
+                ca.mmax(violation),
+                ca.mmax(ca.fabs(grad + jac.T @ lam_g + lam_x)),
+            ],
+        ),
+        # The QP in DAQP's layout (matrices transposed: DAQP reads rows), and the merit.
+        "sqp_qp_data": ca.Function(
+            "sqp_qp_data",
+            [xp, p, *transforms_t, lbx, ubx, lbg, ubg],
+            [
+                ca.densify(ca.diag(qp_curvature)),
+                ca.densify(ca.vertcat(*gradient)),
+                ca.densify(qp_matrix.T),
+                qp_upper,
+                qp_lower,
+                f_p,
+                violation,
+                ca.densify(grad),
+                ca.densify(qp_curvature),
+            ],
+        ),
+        "sqp_step": ca.Function(
+            "sqp_step",
+            [
+                z_qp,
+                lam_qp,
+                *transforms_t,
+                weights_before,
+                violation_in,
+                grad_in,
+                qp_curvature_in,
+            ],
+            [
+                step,
+                step_lam_g,
+                ca.vertcat(lam_qp[:nd], lam_qp[nd + m :]),
+                step_weights,
+                ca.dot(step_weights, violation_in),
+                ca.dot(grad_in, step),
+                ca.dot(z_qp, qp_curvature_in * z_qp),
+                ca.mmax(ca.fabs(step)),
+            ],
+        ),
+        "sqp_merit": ca.Function(
+            "sqp_merit", [xp, p, lbg, ubg, weights], [f_p, ca.dot(weights, violation), g_p]
+        ),
+        # The permutation and the blocks, so that a cached library needs no derivation.
+        "sqp_structure": ca.Function(
+            "sqp_structure",
+            [],
+            [ca.DM(order), ca.DM([nd, *(sl.stop - sl.start for sl in block_slices)])],
+        ),
+    }
+    return functions
+
+
 class DaqpSqp:
     """SQP on ``min f(x, p) s.t. lbx <= x <= ubx, lbg <= g(x, p) <= ubg`` with DAQP QPs.
 
@@ -227,143 +403,29 @@ class DaqpSqp:
 
     def __init__(self, nlp: dict, settings: SqpSettings | None = None) -> None:
         self.settings = settings or SqpSettings()
-        margin = self.settings.diagonal_curvature
         x, p, f, g = nlp["x"], nlp["p"], nlp["f"], nlp["g"]
         n, m = x.numel(), g.numel()
         self.n_x, self.n_g = n, m
-        lam_g = ca.SX.sym("lam_g", m)
-        hessian = ca.hessian(f + ca.dot(lam_g, g), x)[0]
-        diagonal, blocks = _hessian_structure(hessian.sparsity())
-        # Internally x is permuted: the diagonal variables first (DAQP's simple bounds), then
-        # each dense block.
-        order = self._order = np.concatenate([diagonal, *blocks]).astype(int)
-        nd = self._n_diagonal = diagonal.size
-        nb = n - nd
-        offsets = np.cumsum([nd] + [b.size for b in blocks])
+        fg = ca.Function("fg", [x, p], [f, g])
+        functions = None
+        made_from = _made_from(fg, self.settings) if self.settings.compile_functions else None
+        if made_from is not None:
+            functions = _cached_functions(made_from)
+        if functions is None:
+            functions = _derived_functions(nlp, fg, self.settings)
+            if self.settings.compile_functions:
+                functions = {
+                    name: compiled(function, made_from) for name, function in functions.items()
+                }
+        order, sizes = (
+            np.asarray(v, dtype=float).ravel().astype(int)
+            for v in functions["sqp_structure"].call([])
+        )
+        self._order, nd = order, int(sizes[0])
+        self._n_diagonal = nd
+        offsets = np.cumsum(sizes)
         bounds = zip(offsets[:-1], offsets[1:], strict=True)
         self._block_slices = [slice(int(a), int(b)) for a, b in bounds]
-
-        # Symbols in the permuted order.
-        xp = ca.SX.sym("x", n)
-        fg = ca.Function("fg", [x, p], [f, g])
-        f_p, g_p = fg(xp[np.argsort(order).tolist()], p)
-        lam_x = ca.SX.sym("lam_x", n)
-        lbx, ubx = ca.SX.sym("lbx", n), ca.SX.sym("ubx", n)
-        lbg, ubg = ca.SX.sym("lbg", m), ca.SX.sym("ubg", m)
-        grad = ca.gradient(f_p, xp)
-        jac = ca.jacobian(g_p, xp)
-        hess_p = ca.hessian(f_p + ca.dot(lam_g, g_p), xp)[0]
-        violation = ca.fmax(lbg - g_p, 0) + ca.fmax(g_p - ubg, 0)
-        weights = ca.SX.sym("weights", m)  # the merit's penalty of each row
-        # Blocks' transforms T (d_b = T z_b): a C array holding T, read column-major as T'.
-        transforms_t = [
-            ca.SX.sym(f"T{k}", sl.stop - sl.start, sl.stop - sl.start)
-            for k, sl in enumerate(self._block_slices)
-        ]
-        columns, bound_rows, gradient = [jac[:, :nd]], [], [grad[:nd]]
-        for sl, tt in zip(self._block_slices, transforms_t, strict=True):
-            t = tt.T
-            columns.append(jac[:, sl.start : sl.stop] @ t)
-            gradient.append(t.T @ grad[sl.start : sl.stop])
-            row = ca.SX(sl.stop - sl.start, n)
-            row[:, sl.start : sl.stop] = t
-            bound_rows.append(row)
-        qp_matrix = ca.vertcat(ca.horzcat(*columns), *bound_rows)
-        linear = np.array([not hess_p.has_nz(i, i) for i in range(nd)])
-        floor = ca.DM(np.where(linear, self.settings.linear_curvature, margin))
-        qp_curvature = ca.vertcat(ca.fmax(ca.diag(hess_p)[:nd], floor), ca.DM.ones(nb))
-        # After each QP: its solution z and multipliers (DAQP's order: simple bounds, rows,
-        # the blocks' bound rows) in x's terms, the merit's penalties (one per row, at least
-        # the penalty margin times the row's multiplier) and the measures of the step.
-        z_qp, lam_qp = ca.SX.sym("z", n), ca.SX.sym("lam", n + m)
-        weights_before = ca.SX.sym("weights_before", m)
-        violation_in, grad_in = ca.SX.sym("violation", m), ca.SX.sym("grad", n)
-        qp_curvature_in = ca.SX.sym("qp_curvature", n)
-        step = ca.vertcat(
-            z_qp[:nd],
-            *[
-                tt.T @ z_qp[sl.start : sl.stop]
-                for sl, tt in zip(self._block_slices, transforms_t, strict=True)
-            ],
-        )
-        step_lam_g = lam_qp[nd : nd + m]
-        step_weights = ca.fmax(weights_before, self.settings.penalty_margin * ca.fabs(step_lam_g))
-
-        def clipped(bound):
-            return ca.fmin(ca.fmax(bound, -DAQP_INFINITY), DAQP_INFINITY)
-
-        qp_upper = clipped(ca.vertcat(ubx[:nd] - xp[:nd], ubg - g_p, ubx[nd:] - xp[nd:]))
-        qp_lower = clipped(ca.vertcat(lbx[:nd] - xp[:nd], lbg - g_p, lbx[nd:] - xp[nd:]))
-        functions = {
-            # Hessian blocks, and the convergence measures of the point with its multipliers.
-            "sqp_curvature": ca.Function(
-                "sqp_curvature",
-                [xp, p, lam_g, lam_x, lbg, ubg],
-                [
-                    *[ca.densify(hess_p[sl, sl]) for sl in self._block_slices],
-                    ca.mmax(violation),
-                    ca.mmax(ca.fabs(grad + jac.T @ lam_g + lam_x)),
-                ],
-            ),
-            # The QP in DAQP's layout (matrices transposed: DAQP reads rows), and the merit.
-            "sqp_qp_data": ca.Function(
-                "sqp_qp_data",
-                [xp, p, *transforms_t, lbx, ubx, lbg, ubg],
-                [
-                    ca.densify(ca.diag(qp_curvature)),
-                    ca.densify(ca.vertcat(*gradient)),
-                    ca.densify(qp_matrix.T),
-                    qp_upper,
-                    qp_lower,
-                    f_p,
-                    violation,
-                    ca.densify(grad),
-                    ca.densify(qp_curvature),
-                ],
-            ),
-            "sqp_step": ca.Function(
-                "sqp_step",
-                [
-                    z_qp,
-                    lam_qp,
-                    *transforms_t,
-                    weights_before,
-                    violation_in,
-                    grad_in,
-                    qp_curvature_in,
-                ],
-                [
-                    step,
-                    step_lam_g,
-                    ca.vertcat(lam_qp[:nd], lam_qp[nd + m :]),
-                    step_weights,
-                    ca.dot(step_weights, violation_in),
-                    ca.dot(grad_in, step),
-                    ca.dot(z_qp, qp_curvature_in * z_qp),
-                    ca.mmax(ca.fabs(step)),
-                ],
-            ),
-            "sqp_merit": ca.Function(
-                "sqp_merit", [xp, p, lbg, ubg, weights], [f_p, ca.dot(weights, violation), g_p]
-            ),
-        }
-        if self.settings.compile_functions:
-            # The functions are made from the NLP by this module's code with these settings:
-            # serializing those takes a fifteenth of the time of serializing the derivatives.
-            made_from = None
-            if _THIS_SOURCE is not None:
-                used = ("diagonal_curvature", "linear_curvature", "penalty_margin")
-                made_from = "\n".join(
-                    [
-                        fg.serialize(),
-                        _THIS_SOURCE,
-                        repr(DAQP_INFINITY),
-                        *(repr(getattr(self.settings, name)) for name in used),
-                    ]
-                )
-            functions = {
-                name: compiled(function, made_from) for name, function in functions.items()
-            }
 
         # Shared input arrays (filled in place), then the bound functions.
         self._x, self._p = np.zeros(n), np.zeros(p.numel())

@@ -3,10 +3,13 @@ the bounds in closed loop, and the multiple-shooting form is the condensed one."
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import casadi as ca
 import numpy as np
 import pytest
 
+from controllers import leader_sqp
 from controllers.eco_nmpc import EcoNmpcLeader, leader_nlp
 from controllers.interface import STATUS_OK, Observation
 from controllers.leader_ocp import OcpLayout, leader_ocp
@@ -135,6 +138,35 @@ def test_compiled_functions_are_cached(tmp_path, monkeypatch):
     assert len(libraries) == 1 and float(first(2.0)) == 8.0
     compiled(function)
     assert list(tmp_path.glob("*")) == libraries  # reused, not rebuilt
+
+
+def test_a_cached_sqp_is_loaded_without_deriving_it(monkeypatch):
+    """Once its libraries are cached, the SQP is built from them alone (no derivatives), with
+    the same structure and, bit for bit, the same solution; another NLP is derived anew."""
+    if leader_sqp._c_compiler() is None:
+        pytest.skip("without a C compiler nothing is compiled, nor cached")
+    leader = EcoNmpcLeader()
+    nlp = leader_nlp(leader.params, leader.fuel, leader.prediction)
+    p, bounds = _powered_problem(leader)
+    with monkeypatch.context() as patch:
+        patch.setattr(leader_sqp, "_cached_functions", lambda made_from: None)
+        derived = DaqpSqp(nlp)  # derived, and compiled (or found compiled under its key)
+    calls = []
+    monkeypatch.setattr(leader_sqp, "_derived_functions", lambda *args: calls.append(args) or 1 / 0)
+    loaded = DaqpSqp(nlp)
+    assert not calls
+    np.testing.assert_array_equal(loaded._order, derived._order)
+    assert loaded._block_slices == derived._block_slices
+    first, second = (sqp.solve(np.zeros(4 * N), p, *bounds) for sqp in (derived, loaded))
+    assert first[3] and second[3]
+    np.testing.assert_array_equal(first[0], second[0])
+    heavier = replace(
+        leader.params, state_violation_penalty=2 * leader.params.state_violation_penalty
+    )
+    other = leader_nlp(heavier, leader.fuel, leader.prediction)
+    with pytest.raises(ZeroDivisionError):
+        DaqpSqp(other, SqpSettings())  # not cached under another problem's key
+    assert len(calls) == 1
 
 
 def test_multiple_shooting_form_is_the_condensed_problem():
