@@ -114,6 +114,13 @@ def leader_nlp(params: EcoNmpcParams, fuel: FuelParams, prediction: PredictionMa
     }
 
 
+def _constant(size: int, value: float) -> np.ndarray:
+    """A read-only array of ``size`` times ``value``."""
+    array = np.full(size, value)
+    array.flags.writeable = False
+    return array
+
+
 @dataclass(frozen=True)
 class StageLayout:
     """Where the NLP's stages sit in the plan's uniform grid of T control periods.
@@ -294,6 +301,12 @@ class EcoNmpcLeader:
         self.prediction = prediction_matrices(self.model, T)
         self._layout = stage_layout(p)
         self._drag_coeff = platoon_drag(p, self.fuel)[0]
+        self._power_limited = math.isfinite(self.vehicle.max_power_kw)
+        # What a level road with one limit (or none) gives at every step: read-only constants.
+        road_limit = self.road.speed_limit_mps[0] if self.road is not None else math.inf
+        self._level, self._unlimited, self._road_limit, self._accel_max = (
+            _constant(T, value) for value in (0.0, math.inf, road_limit, p.limits.a_max_mps2)
+        )
         self.fallback_connected = self._fallback_law(0.0)
         self.fallback_unconnected = self._fallback_law(self.unconnected.time_gap_s)
         self._faults = FaultInjector(solver_faults, fault_stream)
@@ -394,7 +407,9 @@ class EcoNmpcLeader:
         time_gap = parameters[3 + T]
         grade = self._layout.at_stages(parameters[4 + T :])
         lbg, ubg = self._lbg, self._ubg
-        states = self._predicted_states(u, parameters)[self._layout.state_rows]
+        states = self._predicted_states(u, parameters)
+        if not self._layout.uniform:
+            states = states[self._layout.state_rows]
         gap, speed = states[0::3], states[1::3]
         power = tractive_power_kw(speed, states[2::3], self._drag_coeff, grade, self.fuel)
         policy_gap = gap - time_gap * speed
@@ -406,8 +421,11 @@ class EcoNmpcLeader:
         )
         return np.concatenate([u, np.maximum(power, 0.0), gap_slack, speed_slack])
 
-    def _road_ahead(self, observation: Observation) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Grade, speed limit and predicted own speed at steps k+1..k+N (N: the plan's steps).
+    def _road_ahead(
+        self, observation: Observation
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+        """Grade, speed limit and predicted own speed at steps k+1..k+N (N: the plan's steps);
+        the speeds only where they are needed (a road to look up, an engine's power limit).
 
         Positions and speeds come from the previous plan shifted by one step (the current speed
         held on the first call): the grade and the limits are read where the leader expects to
@@ -415,15 +433,20 @@ class EcoNmpcLeader:
         """
         p, N = self.params, self.params.prediction_steps
         v0 = observation.speed_mps
-        if self._previous_speeds is None:
-            speeds = np.full(N + 1, v0)
-        else:
-            speeds = np.concatenate([[v0], self._previous_speeds[2:], self._previous_speeds[-1:]])
         s0 = observation.route_position_m
-        if self.road is None or not math.isfinite(s0):
-            return np.zeros(N), np.full(N, math.inf), speeds[1:]
-        if self.road.is_uniform:  # nothing to look up where the leader will be
-            return np.zeros(N), np.full(N, self.road.speed_limit_mps[0]), speeds[1:]
+        lookups = self.road is not None and math.isfinite(s0) and not self.road.is_uniform
+        speeds = None
+        if lookups or self._power_limited:  # where the leader will be, and how fast
+            if self._previous_speeds is None:
+                speeds = np.full(N + 1, v0)
+            else:
+                previous = self._previous_speeds
+                speeds = np.concatenate([[v0], previous[2:], previous[-1:]])
+        if not lookups:  # the same grade and limit wherever the leader will be
+            own_speed = None if speeds is None else speeds[1:]
+            if self.road is None or not math.isfinite(s0):
+                return self._level, self._unlimited, own_speed
+            return self._level, self._road_limit, own_speed
         ahead = positions_ahead_m(s0, speeds, p.sample_time_s)[1:]
         if p.grade_preview:
             grade = self.road.grade_at(ahead)
@@ -462,8 +485,8 @@ class EcoNmpcLeader:
         )
         grade, speed_limit, own_speed = self._road_ahead(observation)
         speed_max = np.minimum(p.speed_max_mps, speed_limit)
-        accel_max = np.full(T, lim.a_max_mps2)
-        if math.isfinite(self.vehicle.max_power_kw):
+        accel_max = self._accel_max
+        if self._power_limited:
             engine = accel_at_power_mps2(
                 self.vehicle.max_power_kw,
                 own_speed,
@@ -523,7 +546,7 @@ class EcoNmpcLeader:
     def _failure(self, stats: dict, result: dict, solution: np.ndarray) -> str:
         """Why the solve failed (CasADi's return status, qualified), or "" if it converged."""
         status = str(stats.get("return_status") or "unknown")
-        if not np.all(np.isfinite(solution)):
+        if not np.isfinite(solution).all():
             return f"non-finite solution ({status})"
         if stats["success"]:
             return ""
