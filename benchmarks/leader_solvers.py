@@ -39,6 +39,7 @@ from unittest import mock
 import numpy as np
 
 import controllers.platoon as platoon_module
+from controllers import leader_sqp
 from controllers.eco_nmpc import EcoNmpcLeader
 from controllers.interface import STATUS_FALLBACK
 from controllers.leader_solvers import SOLVERS
@@ -252,50 +253,90 @@ class _TimedSolver:
         return getattr(self.inner, name)
 
 
+class _SqpTimers:
+    """Times the DAQP SQP's compiled-function evaluations and its QPs (update and solve) from
+    outside, patched in for the replay only: the controller's own step carries no timers. The
+    wrappers add a fraction of a microsecond to each of the parts they time."""
+
+    def __init__(self) -> None:
+        self.evaluations_s = self.qp_s = 0.0
+        timers, evaluate, solve_qp = self, leader_sqp._Bound.__call__, leader_sqp.DaqpSqp._solve_qp
+
+        def timed_evaluate(bound) -> None:
+            started = time.perf_counter()
+            evaluate(bound)
+            timers.evaluations_s += time.perf_counter() - started
+
+        def timed_qp(sqp):
+            started = time.perf_counter()
+            try:
+                return solve_qp(sqp)
+            finally:
+                timers.qp_s += time.perf_counter() - started
+
+        self._patches = [
+            mock.patch.object(leader_sqp._Bound, "__call__", timed_evaluate),
+            mock.patch.object(leader_sqp.DaqpSqp, "_solve_qp", timed_qp),
+        ]
+
+    def __enter__(self) -> _SqpTimers:
+        for patch in self._patches:
+            patch.start()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        for patch in self._patches:
+            patch.stop()
+
+
 def step_breakdown(observations: list, solver: str, repeats: int) -> dict:
     """Where a solver's step goes, replaying the leader's recorded observations [us].
 
     Medians over the steps (then over the repeats) of: the whole step, the solver call, the
-    CasADi evaluations and the QP inside it (solvers that report them); the SQP's own Python is
-    the call less those two, the controller's share the step less the call.
+    compiled evaluations and the QP inside it (``sqp-daqp``, timed by ``_SqpTimers``; NaN for
+    the others); the SQP's own Python is the call less those two, the controller's share the
+    step less the call.
     """
     leader = EcoNmpcLeader(solver=solver)
     timed = _TimedSolver(leader._solver)
     leader._solver = timed
+    ours = solver == "sqp-daqp"
     parts: dict[str, list[float]] = {}
-    for _ in range(repeats):
-        leader.reset()
-        rows = []
-        for observation in observations:
-            command = leader.step(observation)
-            stats = timed.stats()
-            evaluations = stats.get("t_wall_evaluations", np.nan)
-            qp = stats.get("t_wall_QP", np.nan)
-            call = timed.last_call_s
-            rows.append(
-                (
-                    command.solve_time_s,
-                    call,
-                    evaluations,
-                    qp,
-                    call - evaluations - qp,
-                    command.solve_time_s - call,
+    timers = _SqpTimers()
+    with timers:  # patched in for the whole replay
+        for _ in range(repeats):
+            leader.reset()
+            rows = []
+            for observation in observations:
+                timers.evaluations_s = timers.qp_s = 0.0
+                command = leader.step(observation)
+                evaluations = timers.evaluations_s if ours else np.nan
+                qp = timers.qp_s if ours else np.nan
+                call = timed.last_call_s
+                rows.append(
+                    (
+                        command.solve_time_s,
+                        call,
+                        evaluations,
+                        qp,
+                        call - evaluations - qp,
+                        command.solve_time_s - call,
+                    )
                 )
-            )
-        medians = 1e6 * np.median(np.array(rows), axis=0)
-        for key, value in zip(
-            (
-                "step_us",
-                "solver_call_us",
-                "evaluations_us",
-                "qp_us",
-                "sqp_python_us",
-                "controller_us",
-            ),
-            medians,
-            strict=True,
-        ):
-            parts.setdefault(key, []).append(float(value))
+            medians = 1e6 * np.median(np.array(rows), axis=0)
+            for key, value in zip(
+                (
+                    "step_us",
+                    "solver_call_us",
+                    "evaluations_us",
+                    "qp_us",
+                    "sqp_python_us",
+                    "controller_us",
+                ),
+                medians,
+                strict=True,
+            ):
+                parts.setdefault(key, []).append(float(value))
     return {"solver": solver, **{k: float(np.median(v)) for k, v in parts.items()}}
 
 

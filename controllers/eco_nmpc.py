@@ -343,6 +343,7 @@ class EcoNmpcLeader:
         self._bounds_key: tuple | None = None
         self._bounds: dict = {}
         self._parameters = np.zeros(3 + 2 * T + 1)
+        self._free = self._free_responses(self._parameters)  # set again at every step
         with stdout_silenced():
             # A solve that needs QP iterations, so that qpOASES is instantiated here.
             warm_up = np.concatenate(
@@ -391,15 +392,17 @@ class EcoNmpcLeader:
             u = shifted_stage_inputs(self._layout, self._warm["x"][:N])
         return {"x0": self._feasible_slacks(u, parameters)}
 
-    def _predicted_states(self, u: np.ndarray, parameters: np.ndarray) -> np.ndarray:
-        """Stacked states at k+1..k+T from the stage inputs u."""
+    def _free_responses(self, parameters: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The stacked states' responses to x0 and to the predecessor's speeds, Phi x0 and
+        Lambda v_p: the same for every input sequence of a step."""
         T = self.params.prediction_steps
-        x0, predecessor_speed = parameters[:3], parameters[3 : 3 + T]
-        return (
-            self.prediction.Phi @ x0
-            + self.prediction.Gamma @ self._layout.expand(u)
-            + self.prediction.Lambda @ predecessor_speed
-        )
+        return self.prediction.Phi @ parameters[:3], self.prediction.Lambda @ parameters[3 : 3 + T]
+
+    def _predicted_states(self, u: np.ndarray) -> np.ndarray:
+        """Stacked states at k+1..k+T from the stage inputs u, at this step's x0 and predecessor
+        speeds."""
+        from_x0, from_predecessor = self._free
+        return from_x0 + self.prediction.Gamma @ self._layout.expand(u) + from_predecessor
 
     def _feasible_slacks(self, u: np.ndarray, parameters: np.ndarray) -> np.ndarray:
         """Complete inputs u with the slacks that make the guess feasible."""
@@ -407,7 +410,7 @@ class EcoNmpcLeader:
         time_gap = parameters[3 + T]
         grade = self._layout.at_stages(parameters[4 + T :])
         lbg, ubg = self._lbg, self._ubg
-        states = self._predicted_states(u, parameters)
+        states = self._predicted_states(u)
         if not self._layout.uniform:
             states = states[self._layout.state_rows]
         gap, speed = states[0::3], states[1::3]
@@ -503,6 +506,7 @@ class EcoNmpcLeader:
         parameters[3 : 3 + T] = predecessor_speed
         parameters[3 + T] = 0.0 if observation.connected else self.unconnected.time_gap_s
         parameters[4 + T :] = grade
+        self._free = self._free_responses(parameters)
         stats: dict = {}
         if self._faults.inject():
             solved, reason = False, FALLBACK_INJECTED
@@ -599,7 +603,7 @@ class EcoNmpcLeader:
     def _plan(self, x0: np.ndarray, u: np.ndarray, parameters: np.ndarray) -> Plan:
         states = np.empty((self.params.prediction_steps + 1, 3))  # plans outlive steps
         states[0] = x0
-        states[1:] = self._predicted_states(u, parameters).reshape(-1, 3)
+        states[1:] = self._predicted_states(u).reshape(-1, 3)
         return Plan(
             u_mps2=self._layout.expand(u),
             accel_mps2=states[:, 2],

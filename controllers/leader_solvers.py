@@ -194,15 +194,13 @@ class DaqpLeaderSolver:
         sqp = self._sqp
         x0 = np.asarray(x0, dtype=float).ravel()
         p = np.asarray(p, dtype=float).ravel()
-        stats = {"iter_count": 0, "qp_iterations": 0, "t_wall_evaluations": 0.0, "t_wall_QP": 0.0}
+        stats = {"iter_count": 0, "qp_iterations": 0}
         for solved_by in ("sqp", "sqp-cold"):
             if solved_by == "sqp-cold":
                 sqp.reset()
             x, f, g, converged = sqp.solve(x0, p, lbx, ubx, lbg, ubg)
             stats["iter_count"] += sqp.iterations
             stats["qp_iterations"] += sqp.qp_iterations
-            stats["t_wall_evaluations"] += sqp.evaluation_time_s
-            stats["t_wall_QP"] += sqp.qp_time_s
             stats.update(success=converged, return_status=sqp.return_status, solved_by=solved_by)
             if converged:
                 break

@@ -27,7 +27,6 @@ import os
 import shutil
 import subprocess
 import tempfile
-import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -466,10 +465,6 @@ class DaqpSqp:
         self.iterations = 0
         self.qp_iterations = 0
         self.return_status = ""
-        self.evaluation_time_s = 0.0
-        """Wall time of the last call in CasADi evaluations [s]."""
-        self.qp_time_s = 0.0
-        """Wall time of the last call in DAQP (update and solve) [s]."""
 
     def reset(self) -> None:
         """Forget the multipliers and the QP's active set (a new trip)."""
@@ -480,14 +475,12 @@ class DaqpSqp:
 
     def _solve_qp(self) -> tuple[np.ndarray, np.ndarray, int, int]:
         H, c, A, upper, lower = self._qp_data.outputs[:5]
-        started = time.perf_counter()
         if self._qp_ready:
             self._qp.update(H=H, f=c, A=A, bupper=upper, blower=lower)
         else:
             self._qp.setup(H, c, A, upper, lower)
             self._qp_ready = True
         z, _, exitflag, info = self._qp.solve()
-        self.qp_time_s += time.perf_counter() - started
         return z, info["lam"], exitflag, int(info["iterations"])
 
     def solve(
@@ -529,13 +522,10 @@ class DaqpSqp:
         history: list[float] = []
         merit_at_x = False  # the merit's outputs were evaluated at x
         self.iterations = self.qp_iterations = 0
-        self.evaluation_time_s = self.qp_time_s = 0.0
         self.return_status = "Maximum_Iterations_Exceeded"
         converged = False
         for iteration in range(s.max_iterations):
-            started = time.perf_counter()
             curvature()
-            self.evaluation_time_s += time.perf_counter() - started
             if iteration > 0 and primal[0] <= s.tol_primal and dual[0] <= s.tol_dual:
                 converged = True
                 self.return_status = "Solve_Succeeded"
@@ -548,9 +538,7 @@ class DaqpSqp:
                     raise np.linalg.LinAlgError(f"dsyevd did not converge (info {info})")
                 # T = V diag(1/sqrt(clipped values)), read by CasADi as tt = T' (_Bound).
                 np.divide(vectors, np.sqrt(np.maximum(values, s.hessian_margin)), out=transform_t)
-            started = time.perf_counter()
             qp_data()
-            self.evaluation_time_s += time.perf_counter() - started
             z, lam, exitflag, qp_iterations = self._solve_qp()
             self.iterations += 1
             self.qp_iterations += qp_iterations
@@ -558,14 +546,12 @@ class DaqpSqp:
                 self.return_status = f"QP_Failed_{exitflag}"
                 self.reset()
                 break
-            started = time.perf_counter()
             self._z[:], self._lam_qp[:] = z, lam
             # One penalty per row, at least its multiplier: a single one (the largest multiplier,
             # of an acceleration row in mL per m/s^2) would price the epigraph rows' second-order
             # error in kW thousands of times above their multipliers (mL per kW) and stall the
             # line search (the Maratos effect) wherever a bound binds.
             after_qp()
-            self.evaluation_time_s += time.perf_counter() - started
             step_size = float(size[0])
             if step_size <= s.tol_step:
                 lam_g[:], lam_x[:] = lam_g_qp, lam_x_qp
@@ -587,7 +573,6 @@ class DaqpSqp:
             reference = max(history[-s.merit_memory :])
             slope = min(float(gradient_step[0]) - penalty, 0.0)
             alpha = 1.0
-            started = time.perf_counter()
             np.add(x, step, out=self._trial)
             merit_at_x = False
             for _ in range(s.max_line_search):
@@ -603,7 +588,6 @@ class DaqpSqp:
                 alpha *= 0.5
                 np.multiply(step, alpha, out=self._trial)
                 self._trial += x
-            self.evaluation_time_s += time.perf_counter() - started
             x[:] = self._trial
             if alpha == 1.0:
                 lam_g[:], lam_x[:] = lam_g_qp, lam_x_qp
