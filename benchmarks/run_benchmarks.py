@@ -278,11 +278,25 @@ OVERHEAD_PAIRS = 5
 def sumo_overhead(results: dict) -> None:
     """Whole default run (US06, background traffic, 0.1 s): eco against the sumo strategy."""
     runs: dict[str, list[float]] = {"sumo": [], "eco": []}
+    # The controllers' steps in the eco runs, and on the ideal road right after each pair: the
+    # same code, with and without SUMO's step between two control instants.
+    controller_steps: dict[str, dict[str, list[float]]] = {
+        world: {"leader_ms": [], "follower_us": []} for world in ("sumo", "ideal")
+    }
+
+    def record_steps(world: str, frame: pd.DataFrame) -> None:
+        leader = _solve_times_ms(frame, lambda i: i == 0)
+        followers = _solve_times_ms(frame, lambda i: i > 0)
+        controller_steps[world]["leader_ms"].append(float(np.median(leader)))
+        controller_steps[world]["follower_us"].append(1e3 * float(np.median(followers)))
+
     for _ in range(OVERHEAD_PAIRS):  # alternate, so that machine noise hits both alike
         for strategy in runs:
             summary, frame = _run(strategy, "sumo")
             runs[strategy].append(summary["wall_time_s"])
-    eco_trajectories, steps = frame, summary["steps"]  # the last pair's eco run
+        record_steps("sumo", frame)
+        eco_trajectories, steps = frame, summary["steps"]  # the last pair's eco run
+        record_steps("ideal", _run("eco", "ideal")[1])
     walls = {strategy: float(np.median(times)) for strategy, times in runs.items()}
     pair_ratios = [eco / sumo for sumo, eco in zip(runs["sumo"], runs["eco"], strict=True)]
     profiler = cProfile.Profile()
@@ -302,6 +316,10 @@ def sumo_overhead(results: dict) -> None:
         "wall_s": walls,
         "ratio_eco_over_sumo": walls["eco"] / walls["sumo"],
         "pair_ratios": pair_ratios,
+        "controller_steps_median": {
+            world: {name: float(np.median(values)) for name, values in figures.items()}
+            for world, figures in controller_steps.items()
+        },
         "profile_s": breakdown,
         "accounting_s": accounting,
         "sumo_step_after_unrelated_work": {
@@ -494,6 +512,19 @@ def _print_table(results: dict) -> None:
         line("ratio eco / sumo", f"{r['ratio_eco_over_sumo']:.2f}")
         if "pair_ratios" in r:
             line("ratio of each pair", " ".join(f"{x:.2f}" for x in r["pair_ratios"]))
+        steps = r.get("controller_steps_median")
+        if steps:
+            print(
+                "  controller steps, medians, in the eco runs / on the ideal road after each pair:"
+            )
+            line(
+                "  leader [ms]",
+                f"{steps['sumo']['leader_ms']:.3f} / {steps['ideal']['leader_ms']:.3f}",
+            )
+            line(
+                "  follower [us]",
+                f"{steps['sumo']['follower_us']:.0f} / {steps['ideal']['follower_us']:.0f}",
+            )
         print("  where the time goes in the eco run (cProfile, cumulative seconds):")
         for part, seconds in r["profile_s"].items():
             line(f"  {part}", f"{seconds:.2f}")
