@@ -164,8 +164,9 @@ class DaqpLeaderSolver:
     says which one solved it (``"solved_by"``: ``"sqp"``, ``"sqp-cold"``, ``"backup"``);
     benchmarks/leader_solvers.py counts them.
 
-    ``build_backup`` builds the backup when it is first needed: IPOPT's set-up is a sixth of
-    the leader's build, and most runs never call it.
+    ``build_backup`` builds the backup when it is first needed: IPOPT's set-up (about 10 ms)
+    takes as long as building the rest of the leader from the compile cache, and most runs
+    never call it.
     """
 
     plugin = "sqp-daqp"
