@@ -26,6 +26,7 @@ import tempfile
 import time
 from dataclasses import replace
 from pathlib import Path
+from unittest import mock
 
 import numpy as np
 import pandas as pd
@@ -37,6 +38,7 @@ from outputs.writing import jsonable, write_csv_atomic
 from platoon_traci.cli import main as cli_main
 from platoon_traci.run import run_scenario
 from platoon_traci.scenario import ScenarioParams
+from platoon_traci.sumo_world import SumoWorld
 
 RESULTS = Path(__file__).with_name("results.json")
 REPEATS = 3
@@ -245,21 +247,14 @@ def _accounted_run(strategy: str, busy_s_per_step: float = 0.0) -> dict[str, flo
     """
     totals: dict[str, float] = {}
     with _accounting(totals):
-        if busy_s_per_step > 0:
-            from platoon_traci.sumo_world import SumoWorld
+        timed_advance = SumoWorld.advance
 
-            timed_advance = SumoWorld.advance
+        def busy_advance(world):
+            _unrelated_work(busy_s_per_step)
+            return timed_advance(world)
 
-            def busy_advance(world, _timed=timed_advance):
-                _unrelated_work(busy_s_per_step)
-                return _timed(world)
-
-            SumoWorld.advance = busy_advance
-            try:
-                summary, _ = _run(strategy, "sumo")
-            finally:
-                SumoWorld.advance = timed_advance
-        else:
+        patch = mock.patch.object(SumoWorld, "advance", busy_advance)
+        with patch if busy_s_per_step > 0 else contextlib.nullcontext():
             summary, _ = _run(strategy, "sumo")
     loop_s = summary["loop_wall_time_s"]
     in_loop = sum(v for k, v in totals.items() if k not in OUTSIDE_THE_LOOP)

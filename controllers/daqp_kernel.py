@@ -33,7 +33,7 @@ class DaqpKernel:
 
     Built once (H factored by DAQP at the first solve); a solve updates the linear cost and the
     bounds and keeps the active set of the previous solve (hot start). The same interface as
-    ``controllers.dmpc.QpKernel`` (OSQP): ``solve``, ``reset``, ``clip``, ``infinity``.
+    ``controllers.dmpc.QpKernel`` (OSQP): ``solve``, ``reset``, ``infinity``.
 
     Parameters
     ----------
@@ -61,9 +61,6 @@ class DaqpKernel:
     def reset(self) -> None:
         """Forget the active set: the next solve starts cold."""
         self._model = None
-
-    def clip(self, bounds: np.ndarray) -> np.ndarray:
-        return np.clip(bounds, -self.infinity, self.infinity)
 
     def solve(
         self, q: np.ndarray, lower: np.ndarray, upper: np.ndarray, x_warm: np.ndarray | None

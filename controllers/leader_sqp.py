@@ -215,6 +215,13 @@ def _hessian_structure(sparsity: ca.Sparsity) -> tuple[np.ndarray, list[np.ndarr
     return np.array(diagonal, dtype=int), blocks
 
 
+def _block_slices(sizes) -> list[slice]:
+    """Where each dense block sits in the permuted variables, from the number of diagonal
+    variables (first) and the blocks' sizes."""
+    offsets = np.cumsum(sizes)
+    return [slice(int(a), int(b)) for a, b in zip(offsets[:-1], offsets[1:], strict=True)]
+
+
 SQP_FUNCTIONS = (
     "sqp_curvature",
     "sqp_qp_data",
@@ -265,9 +272,7 @@ def _derived_functions(nlp: dict, fg: ca.Function, settings: SqpSettings) -> dic
     order = np.concatenate([diagonal, *blocks]).astype(int)
     nd = diagonal.size
     nb = n - nd
-    offsets = np.cumsum([nd] + [b.size for b in blocks])
-    bounds = zip(offsets[:-1], offsets[1:], strict=True)
-    block_slices = [slice(int(a), int(b)) for a, b in bounds]
+    block_slices = _block_slices([nd, *(b.size for b in blocks)])
 
     # Symbols in the permuted order.
     xp = ca.SX.sym("x", n)
@@ -420,11 +425,8 @@ class DaqpSqp:
             np.asarray(v, dtype=float).ravel().astype(int)
             for v in functions["sqp_structure"].call([])
         )
-        self._order, nd = order, int(sizes[0])
-        self._n_diagonal = nd
-        offsets = np.cumsum(sizes)
-        bounds = zip(offsets[:-1], offsets[1:], strict=True)
-        self._block_slices = [slice(int(a), int(b)) for a, b in bounds]
+        self._order = order
+        self._block_slices = _block_slices(sizes)
 
         # Shared input arrays (filled in place), then the bound functions.
         self._x, self._p = np.zeros(n), np.zeros(p.numel())

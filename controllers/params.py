@@ -509,8 +509,8 @@ class DmpcParams:
     qp_solver: str = "daqp"
     """The QP solver of every DMPC step: "daqp" (dual active set, exact, hot-started from the
     previous step's active set) or "osqp" (ADMM with polishing, the solver of version 0.1). Both
-    give the same solutions to ~1e-11 (benchmarks/run_benchmarks.py); DAQP in a tenth of the
-    time."""
+    give the same solutions to ~1e-11; a follower step on DAQP takes about 60 % of one on OSQP
+    (``follower_qp_solvers`` in benchmarks/results.json)."""
 
     def __post_init__(self) -> None:
         _require(
