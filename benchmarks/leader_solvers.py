@@ -8,7 +8,8 @@ default platoon over US06 on the ideal road (``run_scenario(ScenarioParams("eco"
 "ideal")``, the paper's problem); the runs of the solvers are interleaved and repeated, and the
 step times are the median over the repeats of each run's median (p99). Fuel, failures and
 iterations come from the first run (the runs are deterministic). Then the solvers whose fuel is
-within ``FUEL_TOLERANCE`` of IPOPT's and that never fail there, and IPOPT, drive every shipped
+within ``FUEL_TOLERANCE`` of IPOPT's, whose followers' L-infinity spacing errors are within
+``SPACING_TOLERANCE`` of IPOPT's and that never fail there, and IPOPT, drive every shipped
 scenario with every shipped cycle (``platoon run --scenario S --cycle C``, SUMO) for every
 strategy that uses the Eco-NMPC, once each, interleaved: failures (steps on the controller's
 fallback), the solves a solver's own backup took over (``solved_by`` in its stats) and fuel
@@ -42,7 +43,7 @@ import controllers.platoon as platoon_module
 from controllers import leader_sqp
 from controllers.eco_nmpc import EcoNmpcLeader
 from controllers.interface import STATUS_FALLBACK
-from controllers.leader_solvers import SOLVERS
+from controllers.leader_solvers import SOLVERS, DaqpLeaderSolver
 from controllers.params import EcoNmpcParams
 from controllers.platoon import STRATEGIES, PlatoonParams
 from outputs.writing import jsonable
@@ -54,7 +55,10 @@ from sumo_scenarios.catalog import SCENARIOS
 
 RESULTS = Path(__file__).with_name("leader_solvers.json")
 FUEL_TOLERANCE = 1e-3
-"""A solver qualifies when its leader and platoon fuel are within 0.1 % of IPOPT's."""
+"""A solver qualifies when its leader and platoon fuel are within 0.1 % of IPOPT's..."""
+SPACING_TOLERANCE = 1e-2
+"""... and every follower's L-infinity spacing error (Table V) within 1 % of IPOPT's: the
+default must reproduce the paper's tables, not only its fuel."""
 REFERENCE = "ipopt"
 SLOW_STEP_MS = 20.0
 """Solvers whose first run has a median step above this are not repeated (minutes a run)."""
@@ -117,6 +121,7 @@ def closed_loop(scenario: ScenarioParams, params: PlatoonParams, world: str) -> 
     return {
         "leader_fuel_l": summary["fuel_l"]["truck0"],
         "total_fuel_l": summary["fuel_l"]["total"],
+        "linf_spacing_error_m": summary["linf_spacing_error_m"],
         "steps": len(steps),
         "failures": int(sum(s["status"] == STATUS_FALLBACK for s in steps)),
         "backup_solves": int(sum(s["solved_by"] not in ("", "sqp") for s in steps)),
@@ -194,12 +199,24 @@ def compare(
             abs(row["leader_fuel_ratio"] - 1) <= FUEL_TOLERANCE
             and abs(row["total_fuel_ratio"] - 1) <= FUEL_TOLERANCE
         )
-        row["qualifies"] = row["fuel_within_tolerance"] and row["failures"] == 0
+        row["spacing_deviation"] = spacing_deviation(row, reference)
+        row["spacing_within_tolerance"] = bool(row["spacing_deviation"] <= SPACING_TOLERANCE)
+        row["qualifies"] = bool(
+            row["fuel_within_tolerance"]
+            and row["spacing_within_tolerance"]
+            and row["failures"] == 0
+        )
         if row["qualifies"]:
             candidates.append(name)
     if sumo and reference is not None:
         shipped_matrix({**{n: table[n] for n in candidates}, REFERENCE: reference}, progress)
     return {"solvers": table, "fastest_qualified": fastest_qualified(table)}, observations
+
+
+def spacing_deviation(row: dict, reference: dict) -> float:
+    """Largest relative deviation of a follower's L-infinity spacing error from IPOPT's [-]."""
+    ours, theirs = row["linf_spacing_error_m"], reference["linf_spacing_error_m"]
+    return max(abs(ours[truck] / theirs[truck] - 1.0) for truck in theirs)
 
 
 def shipped_matrix(rows: dict[str, dict], progress=print) -> None:
@@ -231,7 +248,7 @@ def shipped_matrix(rows: dict[str, dict], progress=print) -> None:
 
 
 def fastest_qualified(table: dict) -> str | None:
-    """The fastest solver within the fuel tolerance of IPOPT that never failed."""
+    """The fastest solver within the fuel and spacing tolerances of IPOPT that never failed."""
     qualified = [n for n, r in table.items() if r.get("qualifies") and n != REFERENCE]
     return min(qualified, key=lambda n: table[n]["step_ms_median"]) if qualified else None
 
@@ -293,14 +310,14 @@ def step_breakdown(observations: list, solver: str, repeats: int) -> dict:
     """Where a solver's step goes, replaying the leader's recorded observations [us].
 
     Medians over the steps (then over the repeats) of: the whole step, the solver call, the
-    compiled evaluations and the QP inside it (``sqp-daqp``, timed by ``_SqpTimers``; NaN for
-    the others); the SQP's own Python is the call less those two, the controller's share the
-    step less the call.
+    compiled evaluations and the QP inside it (``sqp-daqp`` and ``sqp-daqp-rti``, timed by
+    ``_SqpTimers``; NaN for the others); the SQP's own Python is the call less those two, the
+    controller's share the step less the call.
     """
     leader = EcoNmpcLeader(solver=solver)
     timed = _TimedSolver(leader._solver)
     leader._solver = timed
-    ours = solver == "sqp-daqp"
+    ours = isinstance(timed.inner, DaqpLeaderSolver)
     parts: dict[str, list[float]] = {}
     timers = _SqpTimers()
     with timers:  # patched in for the whole replay
@@ -348,7 +365,7 @@ def print_table(results: dict) -> None:
     )
     header = (
         f"  {'solver':<16} {'step med':>9} {'p99':>8} {'iter':>5} {'fail':>4} "
-        f"{'leader/IPOPT':>12} {'platoon/IPOPT':>13} {'shipped fail':>12}"
+        f"{'leader/IPOPT':>12} {'platoon/IPOPT':>13} {'L-inf dev':>9} {'shipped fail':>12}"
     )
     print(header)
     for name, row in results["solvers"].items():
@@ -358,6 +375,7 @@ def print_table(results: dict) -> None:
             f"{row['iterations_mean']:>5.2f} {row['failures']:>4} "
             f"{row.get('leader_fuel_ratio', float('nan')):>12.6f} "
             f"{row.get('total_fuel_ratio', float('nan')):>13.6f} "
+            f"{row.get('spacing_deviation', float('nan')):>9.2%} "
             f"{shipped:>12}"
         )
     matrix = {n: r["matrix"] for n, r in results["solvers"].items() if "matrix" in r}
@@ -374,7 +392,8 @@ def print_table(results: dict) -> None:
                     f"{run['step_ms_median']:>7.3f} / {run['step_ms_p99']:.2f}"
                 )
     print(
-        f"  fastest within {FUEL_TOLERANCE:.1%} of IPOPT, no failures: "
+        f"  fastest within {FUEL_TOLERANCE:.1%} of IPOPT's fuel and {SPACING_TOLERANCE:.0%} of "
+        "its spacing errors, no failures: "
         f"{results['fastest_qualified']}"
     )
     for name, replay in results.get("replays", {}).items():
@@ -441,6 +460,7 @@ def merged(previous: dict, results: dict) -> dict:
                 row[key] = earlier[key]
             row["qualifies"] = bool(
                 row.get("fuel_within_tolerance")
+                and row.get("spacing_within_tolerance")
                 and row["failures"] == 0
                 and earlier["matrix_failures"] == 0
             )

@@ -32,6 +32,7 @@ import numpy as np
 import pandas as pd
 from sweep_benchmark import print_sweep, sweep_engine
 
+from controllers.params import EcoNmpcParams
 from controllers.platoon import PlatoonParams
 from outputs.names import SUMMARY, TRAJECTORIES
 from outputs.writing import jsonable, write_csv_atomic
@@ -268,11 +269,21 @@ def _accounted_run(strategy: str, busy_s_per_step: float = 0.0) -> dict[str, flo
 
 OVERHEAD_PAIRS = 5
 """sumo / eco run pairs of the overhead figure: this VM moves single runs by 10-20 %."""
+RTI = "sqp-daqp-rti"
+RTI_VARIANT = f"eco, {RTI}"
+"""The overhead figure's eco run with the leader as a real-time iteration."""
 
 
 def sumo_overhead(results: dict) -> None:
     """Whole default run (US06, background traffic, 0.1 s): eco against the sumo strategy."""
-    runs: dict[str, list[float]] = {"sumo": [], "eco": []}
+    # The leader as a real-time iteration too (one SQP iteration per control instant), the
+    # fastest option whose fuel matches: what the default's converged solves cost on top.
+    variants = {
+        "sumo": ("sumo", None),
+        RTI_VARIANT: ("eco", replace(PlatoonParams(), eco=replace(EcoNmpcParams(), solver=RTI))),
+        "eco": ("eco", None),  # last: its trajectories are the pair's eco_trajectories
+    }
+    runs: dict[str, list[float]] = {name: [] for name in variants}
     # The controllers' steps in the eco runs, and on the ideal road right after each pair: the
     # same code, with and without SUMO's step between two control instants.
     controller_steps: dict[str, dict[str, list[float]]] = {
@@ -286,9 +297,9 @@ def sumo_overhead(results: dict) -> None:
         controller_steps[world]["follower_us"].append(1e3 * float(np.median(followers)))
 
     for _ in range(OVERHEAD_PAIRS):  # alternate, so that machine noise hits both alike
-        for strategy in runs:
-            summary, frame = _run(strategy, "sumo")
-            runs[strategy].append(summary["wall_time_s"])
+        for name, (strategy, params) in variants.items():
+            summary, frame = _run(strategy, "sumo", params)
+            runs[name].append(summary["wall_time_s"])
         record_steps("sumo", frame)
         eco_trajectories, steps = frame, summary["steps"]  # the last pair's eco run
         record_steps("ideal", _run("eco", "ideal")[1])
@@ -310,6 +321,7 @@ def sumo_overhead(results: dict) -> None:
         "pairs": OVERHEAD_PAIRS,
         "wall_s": walls,
         "ratio_eco_over_sumo": walls["eco"] / walls["sumo"],
+        "ratio_eco_rti_over_sumo": walls[RTI_VARIANT] / walls["sumo"],
         "pair_ratios": pair_ratios,
         "controller_steps_median": {
             world: {name: float(np.median(values)) for name, values in figures.items()}
@@ -505,6 +517,8 @@ def _print_table(results: dict) -> None:
         )
         line("wall time sumo / eco [s]", f"{r['wall_s']['sumo']:.2f} / {r['wall_s']['eco']:.2f}")
         line("ratio eco / sumo", f"{r['ratio_eco_over_sumo']:.2f}")
+        if "ratio_eco_rti_over_sumo" in r:
+            line(f"ratio eco ({RTI}) / sumo", f"{r['ratio_eco_rti_over_sumo']:.2f}")
         if "pair_ratios" in r:
             line("ratio of each pair", " ".join(f"{x:.2f}" for x in r["pair_ratios"]))
         steps = r.get("controller_steps_median")

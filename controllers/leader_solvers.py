@@ -328,9 +328,15 @@ def _ipopt(problem: LeaderProblem) -> LeaderSolver:
     return CasadiLeaderSolver("ipopt", problem.nlp, IPOPT_OPTIONS)
 
 
-def _sqp_daqp(problem: LeaderProblem) -> LeaderSolver:
-    settings = SqpSettings(max_iterations=problem.params.max_sqp_iterations)
-    return DaqpLeaderSolver(problem.nlp, settings, build_backup=lambda: _ipopt(problem))
+def _sqp_daqp(real_time_iterations: int | None) -> Callable[[LeaderProblem], LeaderSolver]:
+    def build(problem: LeaderProblem) -> LeaderSolver:
+        settings = SqpSettings(
+            max_iterations=problem.params.max_sqp_iterations,
+            real_time_iterations=real_time_iterations,
+        )
+        return DaqpLeaderSolver(problem.nlp, settings, build_backup=lambda: _ipopt(problem))
+
+    return build
 
 
 @dataclass(frozen=True)
@@ -343,9 +349,14 @@ class SolverEntry:
 
 SOLVERS: dict[str, SolverEntry] = {
     "sqp-daqp": SolverEntry(
-        _sqp_daqp,
+        _sqp_daqp(None),
         "SQP of controllers/leader_sqp.py: exact Hessian, eigen-clip, DAQP, L1 merit with one "
         "penalty per row; cold retry, then IPOPT, when it does not converge",
+    ),
+    "sqp-daqp-rti": SolverEntry(
+        _sqp_daqp(1),
+        "sqp-daqp as a real-time iteration: one SQP iteration per control instant once a solve "
+        "has converged; to convergence after a reset or a failed QP",
     ),
     "sqpmethod": SolverEntry(_sqpmethod(None), "CasADi sqpmethod, qpOASES, eigen-clip"),
     "sqpmethod-qrqp": SolverEntry(_sqpmethod("qrqp"), "CasADi sqpmethod, qrqp, eigen-clip"),

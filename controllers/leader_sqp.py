@@ -46,6 +46,13 @@ class SqpSettings:
 
     max_iterations: int = 50
     """SQP iterations (QP solves) per call [-]."""
+    real_time_iterations: int | None = None
+    """None: every call iterates to convergence. k >= 1: once a call has converged, each later
+    call stops after k iterations and accepts its iterate, as the real-time iteration does
+    (Diehl, Bock & Schloeder 2005; acados's RTI): a control instant's problem is the previous
+    one shifted by a period, so the shifted solution is close to its solution and each call's
+    iterations continue from where the last one stopped. After a reset (a new trip, a failed
+    QP) the next call iterates to convergence again [-]."""
     tol_primal: float = 1e-4
     """Largest constraint violation at a solution (kW, m, m/s, m/s^2) [-]."""
     tol_dual: float = 1e-4
@@ -84,6 +91,8 @@ class SqpSettings:
         for name in ("max_iterations", "max_line_search", "merit_memory"):
             if getattr(self, name) < 1:
                 raise ValueError(f"SqpSettings.{name} must be >= 1")
+        if self.real_time_iterations is not None and self.real_time_iterations < 1:
+            raise ValueError("SqpSettings.real_time_iterations must be None or >= 1")
         for name in (
             "tol_primal",
             "tol_dual",
@@ -464,16 +473,19 @@ class DaqpSqp:
         )
         self._qp = daqp.Model()
         self._qp_ready = False
+        self._converged_before = False
         self.iterations = 0
         self.qp_iterations = 0
         self.return_status = ""
 
     def reset(self) -> None:
-        """Forget the multipliers and the QP's active set (a new trip)."""
+        """Forget the multipliers and the QP's active set (a new trip): the next call iterates
+        to convergence, whatever ``real_time_iterations`` says."""
         self._lam_g[:] = 0.0
         self._lam_x[:] = 0.0
         self._qp = daqp.Model()
         self._qp_ready = False
+        self._converged_before = False
 
     def _solve_qp(self) -> tuple[np.ndarray, np.ndarray, int, int]:
         H, c, A, upper, lower = self._qp_data.outputs[:5]
@@ -499,7 +511,9 @@ class DaqpSqp:
         ``iterations``, ``qp_iterations`` and ``return_status`` describe the call. The
         multipliers of this solution shape the Hessian of the first iteration of the next call
         (there is no convergence test before a first QP step: the previous multipliers do not
-        belong to the new problem).
+        belong to the new problem). With ``real_time_iterations`` set and a converged call
+        before, ``converged`` means that each of its QPs solved (``return_status``
+        "Real_Time_Iteration", unless it converged within them).
         """
         s = self.settings
         order = self._order
@@ -526,7 +540,9 @@ class DaqpSqp:
         self.iterations = self.qp_iterations = 0
         self.return_status = "Maximum_Iterations_Exceeded"
         converged = False
-        for iteration in range(s.max_iterations):
+        real_time = s.real_time_iterations is not None and self._converged_before
+        limit = min(s.real_time_iterations, s.max_iterations) if real_time else s.max_iterations
+        for iteration in range(limit):
             curvature()
             if iteration > 0 and primal[0] <= s.tol_primal and dual[0] <= s.tol_dual:
                 converged = True
@@ -597,6 +613,11 @@ class DaqpSqp:
                 lam_g += alpha * (lam_g_qp - lam_g)
                 lam_x += alpha * (lam_x_qp - lam_x)
             self._weights_before[:] = weights
+        else:
+            if real_time:  # every QP solved: the real-time iteration's iterate
+                converged = True
+                self.return_status = "Real_Time_Iteration"
+        self._converged_before = converged
         if not merit_at_x:
             merit.inputs[0][:] = x
             merit()

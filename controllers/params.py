@@ -261,6 +261,7 @@ class SafetyParams:
 
 LEADER_SOLVERS = (
     "sqp-daqp",
+    "sqp-daqp-rti",
     "sqpmethod",
     "sqpmethod-qrqp",
     "sqpmethod-osqp",
@@ -314,10 +315,13 @@ class EcoNmpcParams:
     the bounds are softened so that the problem is always feasible; large enough to be exact."""
     solver: str = "sqp-daqp"
     """NLP solver, one of ``LEADER_SOLVERS``: "sqp-daqp" (the default: an SQP with DAQP
-    subproblems, the fastest whose closed-loop fuel is within 0.1 % of IPOPT's and that never
-    fails on the shipped scenarios and cycles, benchmarks/leader_solvers.py), "sqpmethod"
-    (CasADi's SQP with qpOASES), "sqpmethod-<qp solver>" (CasADi's SQP with another QP
-    solver), "fatrop", "ipopt" (interior point, the reference)."""
+    subproblems, the fastest whose closed loop matches IPOPT's, fuel within 0.1 % and spacing
+    errors within 1 %, and that never fails on the shipped scenarios and cycles,
+    benchmarks/leader_solvers.py), "sqp-daqp-rti" (the same SQP as a real-time iteration: one
+    SQP iteration per control instant once a solve has converged; the same fuel to 1e-4, a
+    third faster, the followers' spacing errors a few percent off), "sqpmethod" (CasADi's SQP
+    with qpOASES), "sqpmethod-<qp solver>" (CasADi's SQP with another QP solver), "fatrop",
+    "ipopt" (interior point, the reference)."""
     max_sqp_iterations: int = 50
     """Iteration cap of the SQP solver [-]."""
     grade_preview: bool = True

@@ -11,6 +11,7 @@ import pytest
 
 from controllers import leader_sqp
 from controllers.eco_nmpc import EcoNmpcLeader, leader_nlp
+from controllers.fuel import fuel_rate
 from controllers.interface import STATUS_OK, Observation
 from controllers.leader_ocp import OcpLayout, leader_ocp
 from controllers.leader_solvers import SOLVERS
@@ -28,7 +29,8 @@ POWERED = [
 ]
 # qrqp and OSQP stall on these QPs and FATROP fails on some of these states from a cold start
 # (benchmarks/leader_solvers.py counts its failures): no single-step test for them.
-AGREEING = ["sqp-daqp", "sqpmethod", "sqpmethod-daqp", "sqpmethod-hpipm"]
+# sqp-daqp-rti's first call after a reset iterates to convergence like sqp-daqp.
+AGREEING = ["sqp-daqp", "sqp-daqp-rti", "sqpmethod", "sqpmethod-daqp", "sqpmethod-hpipm"]
 
 
 @pytest.fixture(scope="module")
@@ -75,6 +77,61 @@ def test_sqp_counts_its_iterations_and_a_solution_needs_one_more_step():
     assert leader._solver.stats()["iter_count"] >= 1
 
 
+def test_the_real_time_iteration_takes_one_iteration_a_call_once_a_solve_converged():
+    leader = EcoNmpcLeader()
+    nlp = leader_nlp(leader.params, leader.fuel, leader.prediction)
+    rti = DaqpSqp(nlp, SqpSettings(real_time_iterations=1))
+    full = DaqpSqp(nlp)
+    p, bounds = _powered_problem(leader)
+    x, _, _, converged = rti.solve(np.zeros(4 * N), p, *bounds)
+    assert converged and rti.iterations > 2 and rti.return_status != "Real_Time_Iteration"
+    # The next instant's problem: the HDV 0.5 m/s faster over the horizon.
+    p_next = p.copy()
+    p_next[3 : 3 + N] += 0.5
+    full.solve(np.zeros(4 * N), p, *bounds)
+    x_full, _, _, _ = full.solve(x, p_next, *bounds)
+    assert full.iterations > 1  # one QP is not a converged solution of it
+    x_rti, _, _, converged = rti.solve(x, p_next, *bounds)
+    assert converged and rti.iterations == 1 and rti.return_status == "Real_Time_Iteration"
+    # One QP from the previous solution moves most of the way to the new one.
+    assert np.abs(x_rti - x_full).max() < 0.1 * np.abs(x - x_full).max()
+    rti.reset()  # a new trip: to convergence again
+    again, _, _, converged = rti.solve(np.zeros(4 * N), p, *bounds)
+    assert converged and rti.iterations > 2
+    np.testing.assert_array_equal(again, x)
+
+
+def test_the_real_time_leader_burns_what_the_converged_one_burns_in_closed_loop():
+    """Over a seeded HDV drive (the plant at 0.1 s, eq. 10-11 fuel) the two leaders burn the
+    same to far less than the 0.1 % benchmarks/leader_solvers.py admits, every step solved."""
+    fuel_params = FuelParams()
+    burnt = {}
+    for solver in ("sqp-daqp", "sqp-daqp-rti"):
+        leader = EcoNmpcLeader(solver=solver)
+        rng = np.random.default_rng(3)
+        knots = np.clip(18.0 + np.cumsum(rng.uniform(-2.0, 2.0, 60)), 0.0, 33.0)
+        plant = TruckPlant(VehicleParams(), 0.1)
+        gap, v, a, litres, iterations = 20.0, float(knots[0]), 0.0, 0.0, []
+        for k in range(40):
+            preview = np.interp(k + T, np.arange(knots.size), knots)
+            command = leader.step(
+                Observation(gap, v, a, float(preview[0]), preview_speed_mps=preview)
+            )
+            assert command.status != "fallback", (solver, k)
+            iterations.append(command.iterations)
+            for j in range(10):
+                t = k + 0.1 * j
+                litres += 0.1 * fuel_rate(v, a, fuel_params.nominal_drag_coeff, 0.0, fuel_params)
+                state = plant.step(v, a, command.u_mps2)
+                hdv = np.interp([t, t + 0.1], np.arange(knots.size), knots)
+                gap += 0.05 * float(hdv.sum()) - state.distance_m
+                v, a = state.speed_mps, state.accel_mps2
+        burnt[solver] = litres
+        if solver == "sqp-daqp-rti":
+            assert iterations[0] > 1 and set(iterations[1:]) == {1}
+    assert burnt["sqp-daqp-rti"] == pytest.approx(burnt["sqp-daqp"], rel=1e-3)
+
+
 @pytest.mark.parametrize("max_iterations", [1, 2, 50])
 @pytest.mark.parametrize(
     "line_search",
@@ -99,8 +156,9 @@ def test_sqp_returns_the_cost_and_constraints_of_its_point(max_iterations, line_
         np.testing.assert_allclose(g, np.asarray(g_at_x).ravel(), rtol=1e-12, atol=1e-12)
 
 
-def test_reset_makes_the_sqp_exactly_reproducible():
-    leader = EcoNmpcLeader(EcoNmpcParams(solver="sqp-daqp"))
+@pytest.mark.parametrize("solver", ["sqp-daqp", "sqp-daqp-rti"])
+def test_reset_makes_the_sqp_exactly_reproducible(solver):
+    leader = EcoNmpcLeader(EcoNmpcParams(solver=solver))
     obs = Observation(43.0, 20.0, 0.5, 20.0, preview_speed_mps=20.0 + 0.8 * T)
     first = leader.step(obs)
     leader.step(Observation(10.0, 25.0, -1.0, 20.0, preview_speed_mps=np.full(N + 1, 18.0)))
@@ -190,10 +248,11 @@ def test_multiple_shooting_form_is_the_condensed_problem():
     assert np.all(equality[layout.equality_rows]) and not np.any(equality[layout.path_rows])
 
 
-def test_closed_loop_with_the_sqp_respects_the_bounds():
+@pytest.mark.parametrize("solver", ["sqp-daqp", "sqp-daqp-rti"])
+def test_closed_loop_with_the_sqp_respects_the_bounds(solver):
     # Property over seeded random HDV drives: every plan within the input, acceleration and
     # speed bounds, and the real (0.1 s plant) gap within [d_min, d_max] up to the softening.
-    leader = EcoNmpcLeader()
+    leader = EcoNmpcLeader(solver=solver)
     vehicle = VehicleParams()
     plant = TruckPlant(vehicle, 0.1)
     fuel = FuelParams()
@@ -232,6 +291,7 @@ def test_closed_loop_with_the_sqp_respects_the_bounds():
         ("penalty_descent", 0.0),
         ("linear_curvature", 0.0),
         ("tiny_step", -1.0),
+        ("real_time_iterations", 0),
     ],
 )
 def test_sqp_settings_reject_values_outside_their_range(field, value):
