@@ -8,16 +8,16 @@ default platoon over US06 on the ideal road (``run_scenario(ScenarioParams("eco"
 "ideal")``, the paper's problem); the runs of the solvers are interleaved and repeated, and the
 step times are the median over the repeats of each run's median (p99). Fuel, failures and
 iterations come from the first run (the runs are deterministic). Then the solvers whose fuel is
-within ``FUEL_TOLERANCE`` of IPOPT's, whose followers' L-infinity spacing errors are within
-``SPACING_TOLERANCE`` of IPOPT's and that never fail there, and IPOPT, drive every shipped
+within ``FUEL_TOLERANCE`` of IPOPT's and that never fail there, and IPOPT, drive every shipped
 scenario with every shipped cycle (``platoon run --scenario S --cycle C``, SUMO) for every
 strategy that uses the Eco-NMPC, once each, interleaved: failures (steps on the controller's
 fallback), the solves a solver's own backup took over (``solved_by`` in its stats) and fuel
-against IPOPT's on the same run. The fastest of the solvers that never fail anywhere is the one
-``EcoNmpcParams.solver`` should default to; the table says which. Last, the default solver's
-step is split into its parts (CasADi evaluations, QP, the SQP's own Python, the controller
-around it) on a replay of the recorded leader observations, which the other qualified solvers
-replay too (interleaved).
+against IPOPT's on the same run. The fastest of the solvers that never fail anywhere and whose
+followers' L-infinity spacing errors on the ideal road are within ``SPACING_TOLERANCE`` of
+IPOPT's is the one ``EcoNmpcParams.solver`` should default to; the table says which. Last, the
+default solver's step is split into its parts (CasADi evaluations, QP, the SQP's own Python, the
+controller around it) on a replay of the recorded leader observations, which the other
+qualified solvers replay too (interleaved).
 
 Writes ``benchmarks/leader_solvers.json`` (``--merge``: adds the solvers run to the rows
 already there, e.g. the slow ``sqpmethod-qrqp`` and ``sqpmethod-osqp`` run once on their own,
@@ -206,8 +206,8 @@ def compare(
             and row["spacing_within_tolerance"]
             and row["failures"] == 0
         )
-        if row["qualifies"]:
-            candidates.append(name)
+        if row["fuel_within_tolerance"] and row["failures"] == 0:
+            candidates.append(name)  # the shipped runs show its failures, whatever its spacing
     if sumo and reference is not None:
         shipped_matrix({**{n: table[n] for n in candidates}, REFERENCE: reference}, progress)
     return {"solvers": table, "fastest_qualified": fastest_qualified(table)}, observations

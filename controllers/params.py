@@ -318,10 +318,11 @@ class EcoNmpcParams:
     subproblems, the fastest whose closed loop matches IPOPT's, fuel within 0.1 % and spacing
     errors within 1 %, and that never fails on the shipped scenarios and cycles,
     benchmarks/leader_solvers.py), "sqp-daqp-rti" (the same SQP as a real-time iteration: one
-    SQP iteration per control instant once a solve has converged; the same fuel to 1e-4, a
-    third faster, the followers' spacing errors a few percent off), "sqpmethod" (CasADi's SQP
-    with qpOASES), "sqpmethod-<qp solver>" (CasADi's SQP with another QP solver), "fatrop",
-    "ipopt" (interior point, the reference)."""
+    SQP iteration per control instant once a solve has converged; IPOPT's fuel to 1e-4 in
+    about two thirds of the step time, but the followers' L-infinity spacing errors up to 8 %
+    off IPOPT's on US06), "sqpmethod" (CasADi's SQP with qpOASES), "sqpmethod-<qp solver>"
+    (CasADi's SQP with another QP solver), "fatrop", "ipopt" (interior point, the
+    reference)."""
     max_sqp_iterations: int = 50
     """Iteration cap of the SQP solver [-]."""
     grade_preview: bool = True
