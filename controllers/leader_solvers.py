@@ -169,8 +169,6 @@ class DaqpLeaderSolver:
     never call it.
     """
 
-    plugin = "sqp-daqp"
-
     def __init__(
         self,
         nlp: dict,
