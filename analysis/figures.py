@@ -336,3 +336,40 @@ def plot_fuel_per_distance(
         ax.grid(True, axis="y", alpha=0.3)
     fig.suptitle(title)
     return _save(fig, path)
+
+
+def plot_savings(
+    intervals: pd.DataFrame,
+    path: str | PathLike[str],
+    title: str = "Saving per 100 km",
+    label: Callable[[str], str] = strategies.label,
+) -> Path:
+    """Bars of each variant's saving per 100 km against each baseline (one panel per
+    baseline), with whiskers over its 95 % confidence interval where there is one (rows of
+    ``analysis.study_report.savings_intervals``: ``saving_per_100km_pct`` and its ``_low``,
+    ``_high`` ends)."""
+    if intervals.empty:
+        raise ValueError("the savings figure needs at least one strategy against a baseline")
+    baselines = list(dict.fromkeys(intervals["baseline"]))
+    fig = Figure(figsize=(4.0 * len(baselines), 4.2), layout="constrained")
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(1, len(baselines), squeeze=False, sharey=True)[0]
+    for ax, baseline in zip(axes, baselines, strict=True):
+        rows = intervals[intervals["baseline"] == baseline]
+        names = [str(v) for v in rows["variant"]]
+        x = np.arange(len(names))
+        mean = rows["saving_per_100km_pct"].to_numpy(dtype=float)
+        low = rows["saving_per_100km_low_pct"].to_numpy(dtype=float)
+        high = rows["saving_per_100km_high_pct"].to_numpy(dtype=float)
+        ax.bar(x, mean, color=[_color(v, i) for i, v in enumerate(names)])
+        has = np.isfinite(low) & np.isfinite(high) & np.isfinite(mean)
+        if has.any():  # one seed: no interval, no whisker
+            whiskers = np.vstack([mean[has] - low[has], high[has] - mean[has]])
+            ax.errorbar(x[has], mean[has], yerr=whiskers, fmt="none", ecolor="black", capsize=3)
+        ax.axhline(0.0, color="black", linewidth=0.8)
+        ax.set_xticks(x, [label(v) for v in names], rotation=30, ha="right", fontsize="small")
+        ax.set_title(f"against {label(str(baseline))}", fontsize="medium")
+        ax.grid(True, axis="y", alpha=0.3)
+    axes[0].set_ylabel("saving per 100 km [%] (positive: less fuel)")
+    fig.suptitle(title)
+    return _save(fig, path)

@@ -86,15 +86,29 @@ TEMPLATES = {
     "fuel.saving": "On {cycle}, the saving of {label} against {baseline}: {saving_l_pct:+.2f} % "
     "in litres, {saving_per_100km_pct:+.2f} % per 100 km (positive: less fuel).",
     "fuel.saving_over_seeds": "On {cycle}, the saving of {label} against {baseline}: "
-    "{saving_l_pct:+.2f} % in litres, {saving_per_100km_pct:+.2f} % per 100 km (positive: less "
-    "fuel; means over {seeds} seeds, per 100 km from {per_100km_min_pct:+.2f} % to "
-    "{per_100km_max_pct:+.2f} %).",
+    "{saving_l_pct:+.2f} % in litres, {saving_per_100km_pct:+.2f} % per 100 km "
+    "[{confidence_pct:.0f} % CI {per_100km_low_pct:+.2f}, {per_100km_high_pct:+.2f}], "
+    "{diff_l_per_100km:+.2f} L/100 km [{diff_low_l_per_100km:+.2f}, "
+    "{diff_high_l_per_100km:+.2f}] (positive saving, negative difference: less fuel; means over "
+    "{seeds} seeds paired with the baseline's, intervals by Student's t over them).",
     "fuel.litres_and_distance_disagree": "On {cycle}, {label} burns {fewer} litres than "
     "{baseline} ({saving_l_pct:+.2f} %) but {more_per_km} fuel per 100 km "
     "({saving_per_100km_pct:+.2f} %): its trucks drove {distance_km:.2f} km against "
     "{baseline_distance_km:.2f} km in the same time, so the litres alone mislead.",
     "seeds.ordering": "On {cycle}, {label} burns less than {baseline} per 100 km in {wins} of "
     "{seeds} seeds (in litres: {wins_l} of {seeds}).",
+    "seeds.saving_significant": "The {confidence_pct:.0f} % confidence interval of {label}'s "
+    "saving against {baseline} per 100 km, {per_100km_low_pct:+.2f} to {per_100km_high_pct:+.2f} "
+    "% (Student's t over {seeds} paired seeds), excludes zero: it burns less at "
+    "{confidence_pct:.0f} % confidence.",
+    "seeds.excess_significant": "The {confidence_pct:.0f} % confidence interval of {label}'s "
+    "saving against {baseline} per 100 km, {per_100km_low_pct:+.2f} to {per_100km_high_pct:+.2f} "
+    "% (Student's t over {seeds} paired seeds), excludes zero: it burns more at "
+    "{confidence_pct:.0f} % confidence.",
+    "seeds.difference_not_significant": "The {confidence_pct:.0f} % confidence interval of "
+    "{label}'s saving against {baseline} per 100 km, {per_100km_low_pct:+.2f} to "
+    "{per_100km_high_pct:+.2f} % (Student's t over {seeds} paired seeds), includes zero: these "
+    "seeds do not show which of the two burns less.",
     "seeds.distance_spread": "On {cycle}, traffic holds the HDV back differently in each run: "
     "the trucks' distance ranges from {min_km:.2f} to {max_km:.2f} km over the runs and the HDV "
     "fell up to {behind_max_m:.0f} m behind its cycle, so fuel per 100 km is the fairer "

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Any
@@ -20,6 +20,13 @@ import pandas as pd
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from analysis.confidence import (
+    CONFIDENCE_LABEL,
+    PairedInterval,
+    format_interval,
+    paired_difference,
+    paired_saving_pct,
+)
 from analysis.runs import safety_metrics
 from controllers.fuel import tractive_power_kw
 from controllers.params import FuelParams
@@ -201,35 +208,59 @@ def goals_table(table: pd.DataFrame) -> pd.DataFrame:
 
 
 def fuel_table(table: pd.DataFrame) -> pd.DataFrame:
-    """Per scenario and strategy: fuel per 100 km before and after (means over the seeds) and
-    the change paired by seed."""
+    """Per scenario and strategy: fuel per 100 km before and after (means over the seeds), and
+    after against before paired by seed (``analysis.confidence``): the change [%] (minus the
+    saving, positive: more fuel after) and the difference [L/100 km], each the mean over the
+    ``seeds`` both ran with the ends of its 95 % interval (``_low``, ``_high``; NaN for one
+    seed)."""
     rows = []
     for (scenario, strategy), group in table.groupby(["scenario", "strategy"], sort=False):
         before = group[group["model"] == "before"].set_index("seed")
         after = group[group["model"] == "after"].set_index("seed")
-        seeds = before.index.intersection(after.index)
-        change = 100.0 * (
-            after.loc[seeds, "fuel_l_per_100km"] / before.loc[seeds, "fuel_l_per_100km"] - 1.0
-        )
+        change = paired_saving_pct(before["fuel_l_per_100km"], after["fuel_l_per_100km"]).negated()
+        diff = paired_difference(before["fuel_l_per_100km"], after["fuel_l_per_100km"])
         rows.append(
             {
                 "scenario": scenario,
                 "strategy": strategy,
                 "before_l_per_100km": float(before["fuel_l_per_100km"].mean()),
                 "after_l_per_100km": float(after["fuel_l_per_100km"].mean()),
-                "change_pct": float(change.mean()),
-                "change_min_pct": float(change.min()),
-                "change_max_pct": float(change.max()),
+                "change_pct": change.mean,
+                "change_low_pct": change.low,
+                "change_high_pct": change.high,
+                "diff_l_per_100km": diff.mean,
+                "diff_low_l_per_100km": diff.low,
+                "diff_high_l_per_100km": diff.high,
                 "before_drag_ratio": float(before["follower_drag_ratio"].mean()),
                 "after_drag_ratio": float(after["follower_drag_ratio"].mean()),
                 "before_braking_kwh": float(before["braking_kwh_per_100km"].mean()),
                 "after_braking_kwh": float(after["braking_kwh_per_100km"].mean()),
                 "before_gap_m": float(before["mean_truck_gap_m"].mean()),
                 "after_gap_m": float(after["mean_truck_gap_m"].mean()),
-                "seeds": len(seeds),
+                "seeds": change.n,
             }
         )
     return pd.DataFrame(rows)
+
+
+def _interval(row: Mapping[str, Any], stem: str, unit: str) -> PairedInterval:
+    """An interval of ``fuel_table`` back from its row."""
+    return PairedInterval(
+        int(row["seeds"]), row[f"{stem}{unit}"], row[f"{stem}_low{unit}"], row[f"{stem}_high{unit}"]
+    )
+
+
+def _fuel_shown(fuel: pd.DataFrame) -> pd.DataFrame:
+    """``fuel_table`` with the change and the difference as text: mean [low, high]."""
+    shown = fuel.copy()
+    records = fuel.to_dict("records")
+    shown["change"] = [
+        format_interval(_interval(r, "change", "_pct"), with_n=False) for r in records
+    ]
+    shown["diff"] = [
+        format_interval(_interval(r, "diff", "_l_per_100km"), with_n=False) for r in records
+    ]
+    return shown
 
 
 def _markdown(frame: pd.DataFrame, columns: Sequence[tuple[str, str]], digits: int = 2) -> str:
@@ -289,9 +320,9 @@ FUEL_COLUMNS = [
     ("strategy", "strategy"),
     ("before_l_per_100km", "before [L/100 km]"),
     ("after_l_per_100km", "after [L/100 km]"),
-    ("change_pct", "change, paired by seed [%]"),
-    ("change_min_pct", "min [%]"),
-    ("change_max_pct", "max [%]"),
+    ("seeds", "paired seeds (n)"),
+    ("change", f"change, paired by seed [%] [{CONFIDENCE_LABEL} CI]"),
+    ("diff", f"after - before [L/100 km] [{CONFIDENCE_LABEL} CI]"),
     ("before_drag_ratio", "followers' C_d/C_n before"),
     ("after_drag_ratio", "after"),
     ("before_braking_kwh", "braked before [kWh/100 km]"),
@@ -350,9 +381,19 @@ def _findings(goals: pd.DataFrame, fuel: pd.DataFrame, table: pd.DataFrame) -> s
         fuel["before_braking_kwh"].mean(),
         fuel["after_braking_kwh"].mean(),
     )
+    changes = [_interval(r, "change", "_pct") for r in fuel.to_dict("records")]
+    signs = [c.sign for c in changes if c.n > 1]
+    confidence = (
+        f"; the {CONFIDENCE_LABEL} confidence interval over the paired seeds (Student's t) "
+        f"lies above zero for {signs.count(1)}, below zero for {signs.count(-1)} and includes "
+        f"zero for {signs.count(0)} of {len(signs)}"
+        if signs
+        else ""
+    )
     lines.append(
         f"- Fuel per 100 km after against before, paired by seed: {change.mean():+.1f} % on "
-        f"average ({change.min():+.1f} % to {change.max():+.1f} % over scenarios and strategies). "
+        f"average ({change.min():+.1f} % to {change.max():+.1f} % over scenarios and "
+        f"strategies{confidence}). "
         "Two effects pull apart: the followers draft less at the larger gaps (their mean "
         f"C_d/C_n {fuel['before_drag_ratio'].mean():.3f} before, "
         f"{fuel['after_drag_ratio'].mean():.3f} after), and the trucks brake away "
@@ -515,7 +556,7 @@ column shows the worst value over the seeds. "-": the situation never occurred.
 
 ## Fuel
 
-{_markdown(fuel, FUEL_COLUMNS, digits=3)}
+{_markdown(_fuel_shown(fuel), FUEL_COLUMNS, digits=3)}
 
 ![Minimum time gaps behind the V2V partner and fuel per run, before and after]({figure})
 

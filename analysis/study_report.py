@@ -8,6 +8,9 @@ writes into ``out_dir``:
 - ``study_summary.csv``: per cycle and variant, the mean, minimum and maximum over the seeds;
 - ``study_savings.csv``: per cycle, seed and variant, the savings against DMPC and IDM, in
   litres and per 100 km;
+- ``study_savings_ci.csv``: per cycle, variant and baseline, those savings and the difference
+  in fuel per 100 km as means over the paired seeds with their 95 % confidence intervals
+  (``analysis.confidence``);
 - ``report.md``: the tables by cycle, the findings (``analysis.findings``), the checks and the
   figures; ``study.json``: the same, machine-readable; ``figures/*.png``.
 
@@ -31,6 +34,13 @@ import numpy as np
 import pandas as pd
 
 from analysis import figures, paper, signals, strategies, tables
+from analysis.confidence import (
+    CONFIDENCE_LABEL,
+    PairedInterval,
+    format_interval,
+    paired_difference,
+    paired_saving_pct,
+)
 from analysis.findings import Finding, as_records, render
 from analysis.runs import Run, load_run
 from controllers.fuel import tractive_power_kw
@@ -40,6 +50,7 @@ from outputs.names import (
     REPORT,
     STUDY_CSV,
     STUDY_JSON,
+    STUDY_SAVINGS_CI_CSV,
     STUDY_SAVINGS_CSV,
     STUDY_SUMMARY_CSV,
 )
@@ -148,8 +159,12 @@ _HEADERS = {
     "below_safe_gap_s": "Below the safe gap [truck-s]",
     "min_ttc_s": "Min. TTC (SSM) [s]",
     "overrides_per_truck_10min": "Overrides per truck per 10 min, max",
-    **{f"vs_{b}_l_pct": f"vs {paper.strategy_label(b)} [%]" for b in BASELINES},
-    **{f"vs_{b}_per_100km_pct": f"vs {paper.strategy_label(b)} per 100 km [%]" for b in BASELINES},
+    "baseline": "Against",
+    "seeds": "Seeds (n)",
+    "saving_l_pct": "Saving in litres [%]",
+    "saving_per_100km_pct": "Saving per 100 km [%]",
+    "diff_l_per_100km": "Difference [L/100 km]",
+    "per_100km_at_95": "Per 100 km at 95 %",
 }
 _COUNT_FORMAT = "{:.0f}"
 _FORMATS = {
@@ -159,6 +174,7 @@ _FORMATS = {
     "solver_failures": _COUNT_FORMAT,
     "wall_time_s": "{:.1f}",
     "seed": "{:.0f}",
+    "seeds": "{:.0f}",
     "peak_power_kw": "{:.0f}",
     "power_limit_kw": "{:.0f}",
     "power_over_limit_s": "{:.1f}",
@@ -401,6 +417,84 @@ def savings_frame(table: pd.DataFrame, baselines: Sequence[str] = BASELINES) -> 
     return pd.DataFrame(rows)
 
 
+SAVING_INTERVALS = (
+    ("saving_l", "_pct", "fuel_total_l", paired_saving_pct),
+    ("saving_per_100km", "_pct", "fuel_l_per_100km", paired_saving_pct),
+    ("diff", "_l_per_100km", "fuel_l_per_100km", paired_difference),
+)
+"""The intervals of a variant against a baseline: (column stem, unit suffix, ``study.csv``
+metric, ``analysis.confidence`` function): the saving in platoon litres and per 100 km, and
+the difference in fuel per 100 km (variant - baseline)."""
+INTERVAL_COLUMNS = (
+    "cycle",
+    "variant",
+    "baseline",
+    "seeds",
+    *(
+        f"{stem}{end}{unit}"
+        for stem, unit, _, _ in SAVING_INTERVALS
+        for end in ("", "_low", "_high")
+    ),
+)
+"""Columns of ``study_savings_ci.csv`` (``savings_intervals``)."""
+
+
+def _per_seed(runs: pd.DataFrame, variant: str, metric: str) -> pd.Series:
+    """One cycle's ``metric`` of ``variant``, indexed by seed."""
+    rows = runs[runs["variant"] == variant]
+    return pd.Series(rows[metric].to_numpy(dtype=float), index=rows["seed"].to_numpy())
+
+
+def pair_intervals(runs: pd.DataFrame, variant: str, baseline: str) -> dict[str, PairedInterval]:
+    """One cycle's intervals of ``variant`` against ``baseline`` over the seeds both ran, by
+    column stem (``SAVING_INTERVALS``)."""
+    return {
+        stem: interval(_per_seed(runs, baseline, metric), _per_seed(runs, variant, metric))
+        for stem, _, metric, interval in SAVING_INTERVALS
+    }
+
+
+def savings_intervals(table: pd.DataFrame, baselines: Sequence[str] = BASELINES) -> pd.DataFrame:
+    """Per cycle, variant and baseline run in the cycle (not against itself), in the table's
+    order: ``seeds`` (n, those of the saving per 100 km) and, for each of ``SAVING_INTERVALS``,
+    the mean over the paired seeds and the ends of its 95 % confidence interval (Student's t,
+    ``analysis.confidence``; NaN for one seed): ``saving_l_pct``, ``saving_l_low_pct``,
+    ``saving_l_high_pct``, ``saving_per_100km_pct``, ..., ``diff_l_per_100km``,
+    ``diff_low_l_per_100km``, ``diff_high_l_per_100km``."""
+    rows = []
+    for cycle, runs in table.groupby("cycle", sort=False):
+        variants = list(dict.fromkeys(runs["variant"]))
+        for variant in variants:
+            for b in baselines:
+                if b == variant or b not in variants:
+                    continue
+                intervals = pair_intervals(runs, variant, b)
+                row: dict[str, Any] = {
+                    "cycle": cycle,
+                    "variant": variant,
+                    "baseline": b,
+                    "seeds": intervals["saving_per_100km"].n,
+                }
+                for stem, unit, _, _ in SAVING_INTERVALS:
+                    found = intervals[stem]
+                    row[f"{stem}{unit}"] = found.mean
+                    row[f"{stem}_low{unit}"] = found.low
+                    row[f"{stem}_high{unit}"] = found.high
+                rows.append(row)
+    return pd.DataFrame(rows, columns=list(INTERVAL_COLUMNS))
+
+
+def _interval(row: Mapping[str, Any], stem: str, unit: str) -> PairedInterval:
+    """An interval back from a row of ``savings_intervals``."""
+    return PairedInterval(
+        int(row["seeds"]), row[f"{stem}{unit}"], row[f"{stem}_low{unit}"], row[f"{stem}_high{unit}"]
+    )
+
+
+AT_95 = {1: "less fuel", -1: "more fuel", 0: "no difference shown"}
+"""What the interval of a saving says, by its sign (``PairedInterval.sign``)."""
+
+
 def _variant_label(variant: str) -> str:
     return strategies.label(variant)
 
@@ -443,23 +537,23 @@ def _fuel_md(summary: pd.DataFrame) -> str:
     return _md(shown)
 
 
-def _savings_md(savings: pd.DataFrame) -> str:
-    columns = [c for c in savings.columns if c.startswith("vs_")]
+def _savings_md(intervals: pd.DataFrame) -> str:
+    """One row per variant and baseline: n, the savings and the difference, each as the mean
+    and its 95 % interval in brackets, and what the interval of the saving per 100 km says."""
     rows = []
-    for variant, group in savings.groupby("variant", sort=False):
-        row: dict[str, Any] = {"variant": variant}
-        for column in columns:
-            values = group[column].astype(float)
-            if not values.notna().any():
-                row[column] = math.nan
-            elif len(group) > 1:
-                row[column] = _spread(values.mean(), values.min(), values.max(), "{:+.2f}")
-            else:
-                row[column] = float(values.iloc[0])
-        rows.append(row)
-    frame = pd.DataFrame(rows, columns=["variant", *columns])
-    numeric = all(pd.api.types.is_numeric_dtype(frame[c]) for c in columns)
-    return _md(frame, {c: "{:+.2f}" for c in columns} if numeric else {})
+    for row in intervals.to_dict("records"):
+        shown: dict[str, Any] = {
+            "variant": row["variant"],
+            "baseline": strategies.label(row["baseline"]),
+            "seeds": row["seeds"],
+        }
+        for stem, unit, _, _ in SAVING_INTERVALS:
+            shown[f"{stem}{unit}"] = format_interval(_interval(row, stem, unit), with_n=False)
+        per_km = _interval(row, "saving_per_100km", "_pct")
+        shown["per_100km_at_95"] = AT_95[per_km.sign] if per_km.n > 1 else "–"
+        rows.append(shown)
+    columns = ["variant", "baseline", "seeds", *(f"{s}{u}" for s, u, _, _ in SAVING_INTERVALS)]
+    return _md(pd.DataFrame(rows, columns=[*columns, "per_100km_at_95"]))
 
 
 def _gaps_md(summary: pd.DataFrame) -> str:
@@ -637,9 +731,10 @@ tables)."""
 def _fuel_findings(
     cycle: str, runs: pd.DataFrame, saved: pd.DataFrame, seeds: int
 ) -> list[Finding]:
-    """The ranking per 100 km, the headline variants' savings against the baselines (with their
-    seed counts), eco-plus against eco, and every pair where litres and fuel per 100 km rank
-    the other way round."""
+    """The ranking per 100 km, the headline variants' savings against the baselines (over
+    several seeds with their paired 95 % intervals, how many seeds they win and whether the
+    interval excludes zero), eco-plus against eco, and every pair where litres and fuel per
+    100 km rank the other way round."""
     means = runs.groupby("variant", sort=False)[["fuel_l_per_100km", "distance_km"]].mean()
     ranking = means["fuel_l_per_100km"].sort_values()
     found = [
@@ -664,21 +759,16 @@ def _fuel_findings(
             per_km = mine[f"vs_{b}_per_100km_pct"].astype(float)
             if not litres.notna().any():
                 continue
+            intervals = pair_intervals(runs, variant, b)
             values = {
                 "cycle": cycle,
                 "label": _variant_label(variant),
                 "baseline": strategies.label(b),
-                "saving_l_pct": float(litres.mean()),
-                "saving_per_100km_pct": float(per_km.mean()),
+                "saving_l_pct": intervals["saving_l"].mean,
+                "saving_per_100km_pct": intervals["saving_per_100km"].mean,
             }
             if variant in HEADLINE_VARIANTS:
                 if seeds > 1:
-                    spread = {
-                        "seeds": seeds,
-                        "per_100km_min_pct": float(per_km.min()),
-                        "per_100km_max_pct": float(per_km.max()),
-                    }
-                    found.append(Finding("fuel.saving_over_seeds", {**values, **spread}, "fuel"))
                     found.append(
                         Finding(
                             "seeds.ordering",
@@ -693,6 +783,7 @@ def _fuel_findings(
                             "seeds",
                         )
                     )
+                    found += _interval_findings(values, intervals)
                 else:
                     found.append(Finding("fuel.saving", values, "fuel"))
             if np.sign(values["saving_l_pct"]) != np.sign(values["saving_per_100km_pct"]):
@@ -712,26 +803,57 @@ def _fuel_findings(
                 )
     found += _energy_findings(cycle, runs, variants)
     if {"eco", "eco-plus"} <= set(variants):
-        eco = means.loc["eco", "fuel_l_per_100km"]
-        litres = runs.groupby("variant")["fuel_total_l"].mean()
-        found.append(
-            Finding(
-                "fuel.beyond_eco",
-                {
-                    "cycle": cycle,
-                    "label": _variant_label("eco-plus"),
-                    "saving_l_pct": tables.improvement_pct(
-                        litres["eco-plus"], litres["eco"], litres["eco"]
-                    ),
-                    "saving_per_100km_pct": tables.improvement_pct(
-                        means.loc["eco-plus", "fuel_l_per_100km"], eco, eco
-                    ),
-                },
-                "fuel",
-            )
-        )
+        intervals = pair_intervals(runs, "eco-plus", "eco")
+        values = {
+            "cycle": cycle,
+            "label": _variant_label("eco-plus"),
+            "baseline": strategies.label("eco"),
+            "saving_l_pct": intervals["saving_l"].mean,
+            "saving_per_100km_pct": intervals["saving_per_100km"].mean,
+        }
+        found.append(Finding("fuel.beyond_eco", values, "fuel"))
+        if seeds > 1 and intervals["saving_per_100km"].n > 1:
+            found.append(_significance(values, intervals["saving_per_100km"]))
         found += _beyond_eco_losses(cycle, runs)
     return found
+
+
+SIGNIFICANCE_KEYS = {
+    1: "seeds.saving_significant",
+    -1: "seeds.excess_significant",
+    0: "seeds.difference_not_significant",
+}
+"""The finding on a saving's 95 % interval, by its sign (``PairedInterval.sign``)."""
+
+
+def _significance(values: Mapping[str, Any], per_km: PairedInterval) -> Finding:
+    """Whether the 95 % interval of a saving per 100 km excludes zero, and on which side."""
+    stated = {
+        **values,
+        "seeds": per_km.n,
+        "confidence_pct": per_km.confidence * 100.0,
+        "per_100km_low_pct": per_km.low,
+        "per_100km_high_pct": per_km.high,
+    }
+    return Finding(SIGNIFICANCE_KEYS[per_km.sign], stated, "seeds")
+
+
+def _interval_findings(
+    values: Mapping[str, Any], intervals: Mapping[str, PairedInterval]
+) -> list[Finding]:
+    """A headline saving over several seeds: the means with their paired 95 % intervals, and
+    whether the interval of the saving per 100 km excludes zero (no interval for one pair)."""
+    per_km, diff = intervals["saving_per_100km"], intervals["diff"]
+    if per_km.n < 2:
+        return [Finding("fuel.saving", values, "fuel")]
+    significance = _significance(values, per_km)
+    stated = {
+        **significance.values,
+        "diff_l_per_100km": diff.mean,
+        "diff_low_l_per_100km": diff.low,
+        "diff_high_l_per_100km": diff.high,
+    }
+    return [Finding("fuel.saving_over_seeds", stated, "fuel"), significance]
 
 
 def _beyond_eco_losses(cycle: str, runs: pd.DataFrame) -> list[Finding]:
@@ -966,19 +1088,37 @@ def _power_findings(cycle: str, runs: pd.DataFrame) -> list[Finding]:
     return [Finding(key, values, "power")]
 
 
+def _interval_detail(table: pd.DataFrame, variant: str, baseline: str, metric: str) -> str:
+    """``; saving [%], mean [95 % CI]: us06 +5.63 [+2.41, +8.85] (n = 3), excludes 0, less
+    fuel``: per cycle, the variant's saving in ``metric`` against the baseline, paired by
+    seed; empty when no cycle has both."""
+    parts = []
+    for cycle, runs in table.groupby("cycle", sort=False):
+        saving = paired_saving_pct(
+            _per_seed(runs, baseline, metric), _per_seed(runs, variant, metric)
+        )
+        if saving.n == 0:
+            continue
+        verdict = f", excludes 0, {AT_95[saving.sign]}" if saving.sign else ", includes 0"
+        verdict = verdict if saving.n > 1 else ""
+        parts.append(f"{cycle} {format_interval(saving)}{verdict}")
+    return f"; saving [%], mean [{CONFIDENCE_LABEL} CI]: " + "; ".join(parts) if parts else ""
+
+
 def study_checks(
     table: pd.DataFrame, savings: pd.DataFrame, sections: Sequence[str] = ()
 ) -> list[dict[str, Any]]:
     """Pass/fail statements on every run (``check``, ``holds``: True, False or None when not
-    evaluable, ``detail``: the counts behind it)."""
+    evaluable, ``detail``: the counts behind it and, for a comparison of fuel, the 95 %
+    interval of the saving per cycle, ``_interval_detail``)."""
     checks: list[dict[str, Any]] = []
 
-    def add(check: str, ok: pd.Series, what: str) -> None:
+    def add(check: str, ok: pd.Series, what: str, detail: str = "") -> None:
         checks.append(
             {
                 "check": check,
                 "holds": bool(ok.all()) if len(ok) else None,
-                "detail": f"{int(ok.sum())} of {len(ok)} {what}",
+                "detail": f"{int(ok.sum())} of {len(ok)} {what}{detail}",
             }
         )
 
@@ -994,11 +1134,13 @@ def study_checks(
             "Eco-DMPC burns less than DMPC (litres)",
             eco["vs_dmpc_l_pct"].dropna() > 0,
             "cycles and seeds",
+            _interval_detail(table, "eco", "dmpc", "fuel_total_l"),
         )
         add(
             "Eco-DMPC burns less than DMPC (per 100 km)",
             eco["vs_dmpc_per_100km_pct"].dropna() > 0,
             "cycles and seeds",
+            _interval_detail(table, "eco", "dmpc", "fuel_l_per_100km"),
         )
     by_seed = table.pivot_table(
         index=["cycle", "seed"], columns="variant", values="fuel_l_per_100km"
@@ -1009,6 +1151,7 @@ def study_checks(
             "Eco-DMPC burns less than IDM (per 100 km)",
             pairs["eco"] < pairs["idm"],
             "cycles and seeds",
+            _interval_detail(table, "eco", "idm", "fuel_l_per_100km"),
         )
     if {"eco", "eco-plus"} <= set(by_seed.columns):
         pairs = by_seed[["eco", "eco-plus"]].dropna()
@@ -1016,6 +1159,7 @@ def study_checks(
             f"{_variant_label('eco-plus')} burns no more than Eco-DMPC (per 100 km)",
             pairs["eco-plus"] <= pairs["eco"],
             "cycles and seeds",
+            _interval_detail(table, "eco-plus", "eco", "fuel_l_per_100km"),
         )
     columns = _linf_columns(table)
     for variant in LINF_VARIANTS:
@@ -1077,6 +1221,7 @@ def build_study_report(
     table = study_table(index, root)
     summary = summary_table(table)
     savings = savings_frame(table)
+    intervals = savings_intervals(table)
     findings = study_findings(table, savings, spec.sections, _band_max_m(root, index))
     checks = study_checks(table, savings, spec.sections)
 
@@ -1106,11 +1251,22 @@ def build_study_report(
             "fuel": fuel.relative_to(out).as_posix(),
             "seed": str(first_seed),
         }
+        saved = intervals[intervals["cycle"] == cycle]
+        if len(saved):
+            plotted = figures.plot_savings(
+                saved,
+                fig_dir / f"savings_{cycle}.png",
+                title=f"Saving per 100 km, {cycle} (whiskers: {CONFIDENCE_LABEL} confidence "
+                "interval over the paired seeds)",
+                label=_variant_label,
+            )
+            figs[str(cycle)]["savings"] = plotted.relative_to(out).as_posix()
 
     write_csv_atomic(table, out / STUDY_CSV)
     write_csv_atomic(summary, out / STUDY_SUMMARY_CSV)
     write_csv_atomic(savings, out / STUDY_SAVINGS_CSV)
-    text = _markdown(spec, table, summary, savings, findings, checks, figs)
+    write_csv_atomic(intervals, out / STUDY_SAVINGS_CI_CSV)
+    text = _markdown(spec, table, summary, intervals, findings, checks, figs)
     report = out / REPORT
     write_text_atomic(text, report)
     write_json_atomic(
@@ -1118,9 +1274,12 @@ def build_study_report(
             "runs": jsonable(table.to_dict("records")),
             "summary": jsonable(summary.to_dict("records")),
             "savings": jsonable(savings.to_dict("records")),
+            "savings_intervals": jsonable(intervals.to_dict("records")),
             "savings_convention": {
                 "formula": "(fuel_baseline - fuel) / fuel_baseline * 100, same cycle and seed",
                 "baselines": list(BASELINES),
+                "interval": f"two-sided {CONFIDENCE_LABEL}, Student's t over the seeds both ran "
+                "(mean +- t(n - 1) * sd / sqrt(n), sd with ddof 1); none for one seed",
             },
             "findings": as_records(findings),
             "checks": checks,
@@ -1163,7 +1322,7 @@ def _markdown(
     spec: StudyReportSpec,
     table: pd.DataFrame,
     summary: pd.DataFrame,
-    savings: pd.DataFrame,
+    intervals: pd.DataFrame,
     findings: list[Finding],
     checks: list[dict[str, Any]],
     figs: Mapping[str, Mapping[str, str]],
@@ -1179,8 +1338,11 @@ def _markdown(
         "(fuel_baseline - fuel) / fuel_baseline x 100 against the baseline's run of the same "
         "cycle and seed, positive when the strategy burns less"
         + (
-            f"; with {seeds} seeds, a cell shows the mean over the seeds and, in brackets, "
-            "their range"
+            f"; with {seeds} seeds, a fuel cell shows the mean over the seeds and, in "
+            "brackets, their range, and a saving or difference the mean over the n seeds both "
+            f"strategies ran and, in square brackets, its two-sided {CONFIDENCE_LABEL} confidence "
+            "interval: Student's t with n - 1 degrees of freedom over the per-seed values, "
+            "paired by seed (mean +- t x sd / sqrt(n))"
             if seeds > 1
             else ""
         )
@@ -1200,10 +1362,19 @@ def _markdown(
         ),
     ]
     for cycle, part in summary.groupby("cycle", sort=False):
-        saved = savings[savings["cycle"] == cycle]
+        saved = intervals[intervals["cycle"] == cycle]
         out.append(f"## Cycle {cycle}\n")
         out += ["### Fuel\n", _fuel_md(part)]
-        out += ["### Savings against DMPC and IDM\n", _savings_md(saved)]
+        out += [
+            "### Savings against DMPC and IDM\n",
+            "Each strategy against each baseline over the n seeds both ran: the saving in "
+            "platoon litres and per 100 km (positive: less fuel) and the difference of the fuel "
+            "per 100 km (strategy - baseline, negative: less fuel), each the mean over the "
+            f"seeds with its {CONFIDENCE_LABEL} confidence interval in brackets (Student's t over "
+            "the paired seeds; none for one seed). The last column: whether the interval of "
+            "the saving per 100 km excludes zero.\n",
+            _savings_md(saved),
+        ]
         out += [
             "### Gaps and L-infinity norms of the spacing errors\n",
             "Average gap: over time and all trucks, the leader's included; the leader's "
@@ -1258,6 +1429,12 @@ def _markdown(
                 f"![Fuel per 100 km by strategy ({cycle}; whiskers: range over the "
                 f"seeds)]({fig['fuel']})\n"
             )
+            if "savings" in fig:
+                out.append(
+                    f"![Saving per 100 km against DMPC and IDM by strategy ({cycle}; whiskers: "
+                    f"{CONFIDENCE_LABEL} confidence interval over the paired seeds)]"
+                    f"({fig['savings']})\n"
+                )
     out += [
         "## Runs\n",
         _md(

@@ -1,5 +1,7 @@
 """The report on a sweep: ``report.md``, ``summary_by_parameter.csv`` and a figure per numeric
-parameter axis, from the sweep's ``results.parquet`` (``platoon report SWEEP_DIR``)."""
+parameter axis, from the sweep's ``results.parquet`` (``platoon report SWEEP_DIR``); with a
+``seed`` axis, each parameter's values against its first one, paired by seed
+(``analysis.sweeps.paired_by_seed``)."""
 
 from __future__ import annotations
 
@@ -8,7 +10,10 @@ from collections.abc import Sequence
 from os import PathLike
 from pathlib import Path
 
+import pandas as pd
+
 from analysis import figures, sweeps, tables
+from analysis.confidence import CONFIDENCE_LABEL, PairedInterval, format_interval
 from outputs.names import FIGURES_DIR, REPORT
 from outputs.writing import write_csv_atomic, write_text_atomic
 
@@ -30,8 +35,10 @@ _HEADERS = {
     "fuel_total_l": "Fuel [L]",
     "avg_gap_m": "Avg gap [m]",
     "case_wall_time_s": "Wall time [s]",
+    "pairs": "Pairs (n)",
 }
 _FORMATS = {
+    "pairs": "{:.0f}",
     "collisions_sum": "{:.0f}",
     "teleports_sum": "{:.0f}",
     "solver_failures_sum": "{:.0f}",
@@ -41,6 +48,36 @@ _FORMATS = {
 
 def _file_name(parameter: str) -> str:
     return re.sub(r"[^A-Za-z0-9_.=-]", "_", parameter)
+
+
+def _with_paired_text(part: pd.DataFrame, parameter: str) -> pd.DataFrame:
+    """A parameter's summary with its paired differences (``sweeps.PAIRED_COLUMNS``) as one
+    column of text, ``mean [low, high]`` (``baseline`` on its own row); without them when the
+    summary has none."""
+    if "baseline" not in part or part["baseline"].isna().all():
+        return part.drop(columns=[c for c in sweeps.PAIRED_COLUMNS if c in part])
+    baseline = str(part["baseline"].dropna().iloc[0])
+    text = [
+        "baseline"
+        if str(row["value"]) == baseline
+        else format_interval(
+            PairedInterval(
+                int(row["pairs"]),
+                row["diff_l_per_100km"],
+                row["diff_low_l_per_100km"],
+                row["diff_high_l_per_100km"],
+            ),
+            with_n=False,
+        )
+        for row in part.to_dict("records")
+    ]
+    shown = part.drop(columns=[c for c in sweeps.PAIRED_COLUMNS if c != "pairs"])
+    header = (
+        f"Against {parameter} = {baseline}: fuel per 100 km difference [L/100 km] "
+        f"({CONFIDENCE_LABEL} CI)"
+    )
+    shown[header] = text
+    return shown
 
 
 def build_sweep_report(
@@ -87,8 +124,19 @@ def build_sweep_report(
         lines.append("\n## Cases that did not finish\n")
         shown = bad[["case_id", *sweeps.varied_parameters(frame), "status", "error"]]
         lines.append(tables.markdown_table(shown))
+    if sweeps.SEED_AXIS in sweeps.varied_parameters(frame) and sweeps.PAIRED_METRIC in frame:
+        lines.append(
+            f"With a `{sweeps.SEED_AXIS}` axis, every table but the seed's pairs each finished "
+            "case with the finished case of the same seed and the same other parameters at the "
+            "table's first value (the baseline, as the sweep lists its values) and shows the "
+            "mean difference of the trucks' fuel per 100 km (`summary.json`'s "
+            "`fuel_l_per_100km.mean`; negative: less fuel than the baseline) over the n pairs, "
+            f"with its two-sided {CONFIDENCE_LABEL} confidence interval in brackets (Student's t "
+            "with n - 1 degrees of freedom; none for one pair).\n"
+        )
     for parameter in grouped:
         part = summary[summary["parameter"] == parameter].drop(columns="parameter")
+        part = _with_paired_text(part, parameter)
         lines.append(f"\n## By `{parameter}`\n")
         lines.append(
             tables.markdown_table(

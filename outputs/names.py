@@ -40,6 +40,9 @@ STUDY_SUMMARY_CSV = "study_summary.csv"
 """A scenario study's means and ranges over the seeds, per cycle and strategy."""
 STUDY_SAVINGS_CSV = "study_savings.csv"
 """A scenario study's savings against DMPC and IDM, per cycle, seed and strategy."""
+STUDY_SAVINGS_CI_CSV = "study_savings_ci.csv"
+"""A scenario study's savings against DMPC and IDM over the paired seeds, with their 95 %
+confidence intervals, per cycle, strategy and baseline."""
 STUDY_JSON = "study.json"
 """A scenario study's tables, findings and checks, machine-readable."""
 

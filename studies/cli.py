@@ -298,7 +298,7 @@ def cmd_scenario_study(args: argparse.Namespace) -> int:
     base = _base(args)
     strategies = parse_strategies(args.strategies, args.world)
     cycles = parse_cycles(args.cycles) if args.cycles is not None else None
-    seeds = parse_seeds(args.seeds) if args.seeds is not None else None
+    seeds = parse_seeds(args.seeds, study.seeds[0])
     docs = Path(args.docs) if args.docs else None
     with _engine(args) as engine:
         report = study_runs.scenario_study(
@@ -335,7 +335,7 @@ def cmd_safety(args: argparse.Namespace) -> int:
     strategies = (
         parse_strategies(args.strategies, args.world) if args.strategies else SAFETY_STRATEGIES
     )
-    seeds = parse_seeds(args.seeds)
+    seeds = parse_seeds(args.seeds, SAFETY_SEEDS[0])
     docs = Path(args.docs) if args.docs else None
     with _engine(args) as engine:
         written = safety_study(
@@ -343,6 +343,26 @@ def cmd_safety(args: argparse.Namespace) -> int:
         )
     print("wrote " + ", ".join(str(p) for p in written) + f" (runs under {out})")
     return 0
+
+
+def add_seeds_argument(parser: argparse.ArgumentParser, defaults: Sequence[int]) -> None:
+    """``--seeds``: a count from the study's first default seed on, or a list of seeds; the
+    default written in the form that gives ``defaults``."""
+    first = defaults[0]
+    consecutive = tuple(defaults) == tuple(range(first, first + len(defaults)))
+    default = (
+        str(len(defaults))
+        if consecutive and len(defaults) > 1
+        else ",".join(str(s) for s in defaults) + ("," if len(defaults) == 1 else "")
+    )
+    parser.add_argument(
+        "--seeds",
+        default=default,
+        metavar="N|S1,S2,...",
+        help=f"SUMO seeds of the traffic: a count N runs N seeds from {first} on ({first}, "
+        f"{first + 1}, ...), a comma-separated list runs those seeds (one seed: {first},); "
+        "replaces --seed",
+    )
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -419,14 +439,7 @@ def build_parser() -> argparse.ArgumentParser:
             + ",".join(study.cycles)
             + "); replaces --cycle",
         )
-        command.add_argument(
-            "--seeds",
-            default=None,
-            metavar="S1,S2,...",
-            help="SUMO seeds of the background traffic (default: "
-            + ",".join(str(s) for s in study.seeds)
-            + "); replaces --seed",
-        )
+        add_seeds_argument(command, study.seeds)
         command.add_argument(
             "--docs",
             default="docs",
@@ -460,12 +473,7 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="S1,S2,...",
         help="strategies to compare (default: " + ",".join(SAFETY_STRATEGIES) + ")",
     )
-    safety.add_argument(
-        "--seeds",
-        default=",".join(str(s) for s in SAFETY_SEEDS),
-        metavar="S1,S2,...",
-        help="SUMO seeds of the traffic; replaces --seed",
-    )
+    add_seeds_argument(safety, SAFETY_SEEDS)
     safety.add_argument(
         "--docs", default=None, help="also publish DOCS/safety.md and DOCS/figures/safety/"
     )

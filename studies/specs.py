@@ -283,6 +283,19 @@ NO_GRADE_PREVIEW = {
 holds (``--no-grade-preview``), by strategy."""
 
 
+FIRST_SEED = 42
+"""The studies' first SUMO seed: their default seeds, and the count form of ``--seeds``, start
+here."""
+TRAFFIC_SEED_COUNT = 10
+"""Default number of seeds of a study in traffic: each seed is other traffic, and the savings'
+confidence intervals (Student's t over the paired seeds) narrow with their number."""
+
+
+def seed_range(count: int, first: int = FIRST_SEED) -> tuple[int, ...]:
+    """``count`` consecutive SUMO seeds from ``first`` on: (42, 43, ...)."""
+    return tuple(range(first, first + count))
+
+
 @dataclass(frozen=True)
 class ScenarioStudy:
     """Strategies compared on one shipped scenario, for drive cycles and seeds (a grid)."""
@@ -295,7 +308,8 @@ class ScenarioStudy:
     cycles: tuple[str, ...]
     """Default drive cycles (shipped names or CSV files)."""
     seeds: tuple[int, ...]
-    """Default SUMO seeds (the background traffic)."""
+    """Default SUMO seeds (the background traffic); the count form of ``--seeds`` starts at
+    the first."""
     grade_preview_variant: bool
     """Add Eco-DMPC without the grade preview beside Eco-DMPC."""
     sections: tuple[str, ...]
@@ -311,7 +325,7 @@ SCENARIO_STUDIES: dict[str, ScenarioStudy] = {
         "motorway",
         "motorway",
         ("us06",),
-        (42, 43, 44),
+        seed_range(TRAFFIC_SEED_COUNT),
         grade_preview_variant=False,
         sections=("traffic",),
         title="The strategies on the motorway, in traffic",
@@ -328,7 +342,7 @@ SCENARIO_STUDIES: dict[str, ScenarioStudy] = {
         "hills",
         "hilly",
         ("us06", "hwfet"),
-        (42,),
+        (FIRST_SEED,),  # no traffic: every seed drives the same
         grade_preview_variant=True,
         sections=("route",),
         title="The strategies on hills, with and without grade preview",
@@ -363,11 +377,31 @@ def cycle_name(cycle: str) -> str:
     return cycle if cycle in CYCLES else Path(cycle).stem
 
 
-def parse_seeds(text: str) -> tuple[int, ...]:
-    """``"42,43"`` -> (42, 43): distinct integers, else ``InputError``."""
-    items = [item.strip() for item in text.split(",")]
-    if not text.strip() or any(not item for item in items):
-        raise InputError(f"--seeds must be a comma-separated list of integers; got {text!r}")
+def parse_seeds(text: str, first: int = FIRST_SEED) -> tuple[int, ...]:
+    """``--seeds``: a count, ``"3"`` -> (first, first + 1, first + 2) (``seed_range``), or a
+    comma-separated list of distinct integers, ``"42,44"`` -> (42, 44), a trailing comma
+    allowed (one seed: ``"42,"`` -> (42,)); else ``InputError``."""
+    stripped = text.strip()
+    if stripped and "," not in stripped:
+        try:
+            count = int(stripped)
+        except ValueError:
+            raise InputError(
+                f"--seeds must be a count of seeds (e.g. 10) or a comma-separated list of "
+                f"seeds (e.g. 42,43; one seed: 42,); got {text!r}"
+            ) from None
+        if count < 1:
+            raise InputError(
+                f"--seeds: a count of seeds must be at least 1, got {count} (one seed is a "
+                "list with a comma, e.g. 42,)"
+            )
+        return seed_range(count, first)
+    items = [item.strip() for item in stripped.removesuffix(",").split(",")]
+    if any(not item for item in items):
+        raise InputError(
+            f"--seeds must be a count of seeds (e.g. 10) or a comma-separated list of seeds "
+            f"(e.g. 42,43; one seed: 42,); got {text!r}"
+        )
     try:
         seeds = tuple(int(item) for item in items)
     except ValueError:
@@ -438,5 +472,5 @@ def scenario_study_cases(
 SAFETY_STRATEGIES = ("eco", "eco-plus", "dmpc")
 """What `platoon safety` compares: the strategies whose leader and followers are the project's
 controllers."""
-SAFETY_SEEDS = (42, 43, 44)
-"""`platoon safety`'s default SUMO seeds (the traffic)."""
+SAFETY_SEEDS = seed_range(TRAFFIC_SEED_COUNT)
+"""`platoon safety`'s default SUMO seeds (the traffic of the motorway and the arterial)."""

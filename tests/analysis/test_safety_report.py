@@ -77,7 +77,15 @@ def test_goals_take_the_worst_seed_and_fuel_pairs_the_seeds():
     fuel = fuel_table(table).iloc[0]
     assert fuel["before_l_per_100km"] == pytest.approx(110.0)
     assert fuel["after_l_per_100km"] == pytest.approx(109.0)
-    # Paired by seed: +10 % and -10 %.
+    # Paired by seed: +10 % and -10 % (mean 0, s = 20 / sqrt(2)), +10 and -12 L/100 km (mean
+    # -1, s = 22 / sqrt(2)); half-widths t_{0.975, 1} s / sqrt(2), t_{0.975, 1} = 12.706205.
+    assert fuel["seeds"] == 2
     assert fuel["change_pct"] == pytest.approx(0.0)
-    assert fuel["change_min_pct"] == pytest.approx(-10.0)
-    assert fuel["change_max_pct"] == pytest.approx(10.0)
+    assert fuel["change_low_pct"] == pytest.approx(-12.706205 * 10.0)
+    assert fuel["change_high_pct"] == pytest.approx(12.706205 * 10.0)
+    assert fuel["diff_l_per_100km"] == pytest.approx(-1.0)
+    assert fuel["diff_high_l_per_100km"] == pytest.approx(-1.0 + 12.706205 * 11.0)
+    # One seed after: a mean, no interval.
+    one = fuel_table(table.drop(index=3)).iloc[0]
+    assert one["seeds"] == 1 and one["change_pct"] == pytest.approx(10.0)
+    assert math.isnan(one["change_low_pct"]) and math.isnan(one["diff_high_l_per_100km"])

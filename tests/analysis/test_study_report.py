@@ -1,5 +1,6 @@
 """The scenario-study report (`platoon motorway`, `platoon hills`) on small fake run folders:
-means and ranges over seeds, savings per seed, checks, findings as data, the elevation."""
+means and ranges over seeds, savings per seed and their paired 95 % intervals, checks, findings
+as data, the elevation."""
 
 from __future__ import annotations
 
@@ -17,11 +18,18 @@ from analysis.study_report import (
     is_study,
     rebuild_study_report,
     savings_frame,
+    savings_intervals,
     study_checks,
     study_table,
     summary_table,
 )
-from outputs.names import STUDY_CSV, STUDY_JSON, STUDY_SAVINGS_CSV, STUDY_SUMMARY_CSV
+from outputs.names import (
+    STUDY_CSV,
+    STUDY_JSON,
+    STUDY_SAVINGS_CI_CSV,
+    STUDY_SAVINGS_CSV,
+    STUDY_SUMMARY_CSV,
+)
 
 LINF = {"truck1": 2.0, "truck2": 1.0, "truck3": 0.5}
 # (seed, strategy) -> (platoon fuel [L], distance per truck [km], lane changes, cut-ins)
@@ -93,7 +101,12 @@ def test_checks_count_what_holds(study):
     assert checks["at least one cut-in in every run"]["holds"] is False
     assert checks["at least one cut-in in every run"]["detail"] == "5 of 6 runs"
     eco = checks["Eco-DMPC burns less than DMPC (litres)"]
-    assert eco["holds"] is False and eco["detail"] == "1 of 2 cycles and seeds"
+    # Litres: seed 1 saves 20 %, seed 2 -7.14 %: mean 6.43, half-width t_{0.975,1} x 27.14 / 2.
+    assert eco["holds"] is False
+    assert eco["detail"] == (
+        "1 of 2 cycles and seeds; saving [%], mean [95 % CI]: us06 +6.43 [-166.01, +178.87] "
+        "(n = 2), includes 0"
+    )
     assert checks["Eco-DMPC burns less than DMPC (per 100 km)"]["holds"] is True
 
 
@@ -105,7 +118,7 @@ def test_report_files_findings_and_rebuild(study):
     assert text.startswith("# A study\n\nWhy.")
     assert "### Traffic" in text and "### Engine power" not in text
     assert "42.50 (40.00 to 45.00)" in text  # mean and range over the two seeds
-    for name in (STUDY_CSV, STUDY_SUMMARY_CSV, STUDY_SAVINGS_CSV, STUDY_JSON):
+    for name in (STUDY_CSV, STUDY_SUMMARY_CSV, STUDY_SAVINGS_CSV, STUDY_SAVINGS_CI_CSV, STUDY_JSON):
         assert (out / name).is_file()
     assert (out / "figures" / "route_us06.png").stat().st_size > 1000
     assert (out / "figures" / "fuel_us06.png").stat().st_size > 1000
@@ -124,6 +137,73 @@ def test_report_files_findings_and_rebuild(study):
     again = rebuild_study_report(out, root / "again")
     assert again.read_text() == text
     assert pd.read_csv(root / "again" / STUDY_CSV).equals(pd.read_csv(out / STUDY_CSV))
+
+
+T_975_2 = 4.302652729749464
+"""Student's t quantile for a two-sided 95 % interval over three seeds (two degrees of
+freedom), from a table."""
+
+
+def test_savings_over_three_seeds_with_their_paired_intervals(tmp_path, fake_run):
+    """DMPC burns 50 L in every seed, Eco-DMPC 45, 40 and 44 L, all over 10 km: savings of 10,
+    20 and 12 % (mean 14, s = sqrt(28)), 12.5, 25 and 15 L/100 km less (mean 17.5,
+    s = sqrt(43.75))."""
+    rows = []
+    for seed, eco in zip((42, 43, 44), (45.0, 40.0, 44.0), strict=True):
+        for strategy, fuel in (("eco", eco), ("dmpc", 50.0)):
+            folder = f"us06/seed{seed}/{strategy}"
+            per_truck = {f"truck{i}": fuel / 4 for i in range(4)}
+            fake_run(
+                tmp_path / folder,
+                strategy,
+                per_truck,
+                10.0,
+                LINF,
+                distance_m={t: 10_000.0 for t in per_truck},
+                fuel_l_per_100km={"mean": fuel / 4 / 10.0 * 100},
+            )
+            rows.append(
+                {"cycle": "us06", "seed": seed, "variant": strategy, "strategy": strategy}
+                | {"run_dir": folder}
+            )
+    index = pd.DataFrame(rows, columns=list(INDEX_COLUMNS))
+    saving_half = T_975_2 * np.sqrt(28.0) / np.sqrt(3.0)
+    diff_half = T_975_2 * np.sqrt(43.75) / np.sqrt(3.0)
+
+    intervals = savings_intervals(study_table(index, tmp_path)).set_index(["variant", "baseline"])
+    eco = intervals.loc[("eco", "dmpc")]
+    assert eco["seeds"] == 3
+    assert eco["saving_per_100km_pct"] == pytest.approx(14.0)
+    assert eco["saving_per_100km_low_pct"] == pytest.approx(14.0 - saving_half)
+    assert eco["saving_l_high_pct"] == pytest.approx(14.0 + saving_half)  # the same distance
+    assert eco["diff_l_per_100km"] == pytest.approx(-17.5)
+    assert eco["diff_high_l_per_100km"] == pytest.approx(-17.5 + diff_half)
+    assert list(intervals.index) == [("eco", "dmpc")]  # no baseline against itself, none IDM
+
+    out = tmp_path / "report"
+    text = build_study_report(index, tmp_path, out, StudyReportSpec("Three seeds")).read_text()
+    # Strategy, baseline, n, litres, per 100 km, difference, what the interval says.
+    row = next(line for line in text.splitlines() if line.startswith("| Eco-DMPC | DMPC |"))
+    assert row == (
+        "| Eco-DMPC | DMPC | 3 | +14.00 [+0.86, +27.14] | +14.00 [+0.86, +27.14] "
+        "| -17.50 [-33.93, -1.07] | less fuel |"
+    )
+    assert "Student's t with n - 1 degrees of freedom" in text
+    assert (out / "figures" / "savings_us06.png").stat().st_size > 1000
+    data = json.loads((out / STUDY_JSON).read_text())
+    checks = {c["check"]: c for c in data["checks"]}
+    assert checks["Eco-DMPC burns less than DMPC (per 100 km)"]["detail"] == (
+        "3 of 3 cycles and seeds; saving [%], mean [95 % CI]: us06 +14.00 [+0.86, +27.14] (n = 3), "
+        "excludes 0, less fuel"
+    )
+    found = [findings.Finding(f["key"], f["values"], f["topic"]) for f in data["findings"]]
+    (significant,) = findings.values_of(found, "seeds.saving_significant")
+    assert significant["per_100km_low_pct"] == pytest.approx(14.0 - saving_half)
+    (over_seeds,) = findings.values_of(found, "fuel.saving_over_seeds")
+    assert over_seeds["diff_low_l_per_100km"] == pytest.approx(-17.5 - diff_half)
+    assert "[95 % CI +0.86, +27.14], -17.50 L/100 km [-33.93, -1.07]" in text
+    saved = pd.read_csv(out / STUDY_SAVINGS_CI_CSV)
+    assert list(saved.columns[:4]) == ["cycle", "variant", "baseline", "seeds"]
 
 
 def test_rebuild_refuses_a_folder_without_a_study(tmp_path):
@@ -259,8 +339,8 @@ def test_eco_plus_losing_seeds_are_named_with_the_cut_ins_behind_them():
     )
     assert _beyond_eco_losses("us06", _pairs_table({42: ((30.0, 6, 20.0), (29.0, 6, 8.0))})) == []
     checks = {c["check"]: c for c in study_checks(table, pd.DataFrame({"variant": []}))}
-    assert checks["Eco-DMPC+ burns no more than Eco-DMPC (per 100 km)"]["detail"] == (
-        "1 of 2 cycles and seeds"
+    assert checks["Eco-DMPC+ burns no more than Eco-DMPC (per 100 km)"]["detail"].startswith(
+        "1 of 2 cycles and seeds; saving [%], mean [95 % CI]: us06 +7.50 ["  # (30 - 33) / 30, +25 %
     )
 
 

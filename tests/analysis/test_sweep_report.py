@@ -87,3 +87,44 @@ def test_platoon_report_on_a_sweep_folder(tmp_path, capsys):
     assert main(["report", str(tmp_path / "sweep"), "--by", "gapp"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "no parameter 'gapp'" in err[0]
+
+
+def test_a_seed_axis_pairs_each_value_with_the_first_by_seed(tmp_path):
+    """Fuel per 100 km = 100 + gap + seed x (1 for dmpc): dmpc - eco is the seed at each gap,
+    paired with the case of the same seed and gap; gap 8 - gap 5 is 3 in every pair. The
+    failed case (dmpc, gap 10, seed 2) pairs with nothing."""
+    frame = _results(tmp_path / "sweep")
+    frame["fuel_l_per_100km_mean"] = (
+        100 + frame["gap"] + frame["seed"] * (frame["strategy"] == "dmpc")
+    ).where(frame["status"] == "ok")
+    frame.to_parquet(tmp_path / "sweep" / RESULTS_PARQUET, index=False)
+
+    by_strategy = sweeps.summary_by(frame, "strategy").set_index("strategy")
+    eco, dmpc = by_strategy.loc["eco"], by_strategy.loc["dmpc"]
+    assert eco["baseline"] == "eco" and np.isnan(eco["pairs"]) and np.isnan(eco["diff_l_per_100km"])
+    assert dmpc["pairs"] == 5  # 3 gaps x 2 seeds, less the failed case
+    assert dmpc["diff_l_per_100km"] == pytest.approx((1 + 2 + 1 + 2 + 1) / 5)
+    # Five differences 1, 2, 1, 2, 1: s = sqrt(1.2 / 4), t_{0.975, 4} = 2.776445 from a table.
+    half = 2.776445105 * np.sqrt(1.2 / 4) / np.sqrt(5)
+    assert dmpc["diff_low_l_per_100km"] == pytest.approx(1.4 - half)
+    gap = sweeps.summary_by(frame, "gap").set_index("gap")
+    assert gap.loc[8.0, "diff_l_per_100km"] == pytest.approx(3.0)
+    assert gap.loc[8.0, "diff_high_l_per_100km"] == pytest.approx(3.0)  # no spread
+    assert gap.loc[10.0, "pairs"] == 3
+    assert "baseline" not in sweeps.summary_by(frame, "seed")
+
+    text = build_sweep_report(tmp_path / "sweep", tmp_path / "out").read_text()
+    assert "Against strategy = eco: fuel per 100 km difference [L/100 km] (95 % CI)" in text
+    assert f"| 5 | +1.40 [{1.4 - half:+.2f}, {1.4 + half:+.2f}] |" in text
+    assert "| +3.00 [+3.00, +3.00] |" in text
+    summary = pd.read_csv(tmp_path / "out" / SUMMARY_CSV)
+    assert set(sweeps.PAIRED_COLUMNS) <= set(summary.columns)
+    # `platoon report DIR` on the sweep's folder writes the same.
+    assert main(["report", str(tmp_path / "sweep")]) == 0
+    assert (tmp_path / "sweep" / "report" / REPORT).read_text() == text
+
+
+def test_without_a_seed_axis_nothing_is_paired(tmp_path):
+    frame = _results(tmp_path / "sweep")
+    frame = frame[frame["seed"] == 1].assign(fuel_l_per_100km_mean=100.0)
+    assert "baseline" not in sweeps.summary_by(frame, "strategy")

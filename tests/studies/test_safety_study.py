@@ -42,7 +42,7 @@ def test_the_command_refuses_a_scenario_in_one_line(capsys):
 
 def test_a_short_study_writes_its_report_table_and_docs(tmp_path, dask_scheduler):
     out, docs = tmp_path / "out", tmp_path / "docs"
-    args = ["safety", "--duration", "30", "--seeds", "42", "--strategies", "dmpc", "--quiet"]
+    args = ["safety", "--duration", "30", "--seeds", "42,", "--strategies", "dmpc", "--quiet"]
     assert main([*args, "--scheduler", dask_scheduler, "--out", str(out), "--docs", str(docs)]) == 0
     table = pd.read_csv(out / SAFETY_CSV)
     assert set(table["model"]) == {"before", "after"}

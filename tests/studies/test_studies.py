@@ -28,13 +28,15 @@ from outputs.names import (
 from platoon_traci.cycle import InputError
 from platoon_traci.engine import Engine
 from studies import run as study_runs
-from studies.cli import main
+from studies.cli import build_parser, main
 from studies.publish import code_version, publish_report
 from studies.specs import (
     OPEN_PARAMETERS,
+    SAFETY_SEEDS,
     SCENARIO_STUDIES,
     default_strategies,
     parse_gaps,
+    parse_seeds,
     parse_strategies,
 )
 
@@ -214,6 +216,45 @@ def test_parse_gaps_rejects(text):
         parse_gaps(text)
 
 
+def test_parse_seeds_a_count_from_the_first_seed_or_a_list():
+    assert parse_seeds("3") == (42, 43, 44)
+    assert parse_seeds(" 2 ", first=7) == (7, 8)
+    assert parse_seeds("42,44") == (42, 44)
+    assert parse_seeds("42,") == (42,)  # one seed, not 42 of them
+    assert parse_seeds("5, 1,") == (5, 1)
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("0", "a count of seeds must be at least 1, got 0"),
+        ("-2", "a count of seeds must be at least 1, got -2"),
+        ("2.5", "must be a count of seeds (e.g. 10) or a comma-separated list"),
+        ("", "must be a count of seeds"),
+        (",", "must be a count of seeds"),
+        ("1,,2", "must be a count of seeds"),
+        ("1,x", "not an integer in '1,x'"),
+        ("1,1", "a seed is repeated in '1,1'"),
+    ],
+)
+def test_parse_seeds_rejects(text, message):
+    with pytest.raises(InputError) as caught:
+        parse_seeds(text)
+    assert message in str(caught.value) and "\n" not in str(caught.value)
+
+
+def test_the_traffic_studies_run_ten_seeds_by_default_and_hills_one():
+    """The defaults the parser gives, read back as ``--seeds`` reads them."""
+    parser = build_parser()
+    for command, seeds in (
+        ("motorway", tuple(range(42, 52))),
+        ("safety", tuple(range(42, 52))),
+        ("hills", (42,)),  # no traffic on the hilly road: every seed drives the same
+    ):
+        assert parse_seeds(parser.parse_args([command]).seeds) == seeds
+    assert SCENARIO_STUDIES["motorway"].seeds == SAFETY_SEEDS == tuple(range(42, 52))
+
+
 def _bad_inputs(tmp: Path, make: bool = True) -> dict[str, list[str]]:
     not_a_run, broken = tmp / "empty", tmp / "broken"
     if make:
@@ -316,6 +357,8 @@ STUDY_BAD_INPUTS = (
     ("reproduce", "empty strategy list", ["--strategies", ""]),
     ("hills", "seeds not integers", ["--seeds", "1,x"]),
     ("hills", "repeated seed", ["--seeds", "1,1"]),
+    ("motorway", "a count of no seeds", ["--seeds", "0"]),
+    ("hills", "a count that is not an integer", ["--seeds", "2.5"]),
     ("hills", "empty cycle list", ["--cycles", ""]),
     ("hills", "--cycle instead of --cycles", ["--cycle", "hwfet"]),
     ("hills", "its own preview variant switched off", ["--no-grade-preview"]),
