@@ -360,6 +360,7 @@ class DmpcFollower:
         self._previous_u: np.ndarray | None = None
         self._previous_speeds: np.ndarray | None = None
         self._predecessor_error_peak_m = 0.0
+        self._gap_offset_m = 0.0
 
     def reset(self) -> None:
         self._predecessor_error_peak_m = 0.0
@@ -382,7 +383,11 @@ class DmpcFollower:
     def spacing_error_bounds(self, observation: Observation) -> tuple[float, float]:
         """Bounds of eq. 18 for this step [m]; updates the predecessor's running peak."""
         p = self.params
-        lowest = self.min_gap_m - p.desired_gap_m  # the gap never planned below min_gap_m
+        # The gap never planned below min_gap_m (without h v: a margin while the speed falls).
+        lowest = self.min_gap_m - p.desired_gap_m
+        if observation.gap_offset_m:
+            # gap = e + d + h v + offset: at the current speed, exact.
+            lowest -= observation.gap_offset_m + p.time_headway_s * observation.speed_mps
         if self.spacing_bound is SpacingBound.FIRST_FOLLOWER:
             return max(-p.first_follower_error_min_m, lowest), p.first_follower_error_max_m
         measured = observation.predecessor_spacing_error_m
@@ -401,7 +406,10 @@ class DmpcFollower:
         p = self.params
         return np.array(
             [
-                observation.gap_m - p.desired_gap_m - p.time_headway_s * observation.speed_mps,
+                observation.gap_m
+                - p.desired_gap_m
+                - p.time_headway_s * observation.speed_mps
+                - observation.gap_offset_m,
                 observation.predecessor_speed_mps - observation.speed_mps,
                 observation.accel_mps2,
             ]
@@ -426,6 +434,7 @@ class DmpcFollower:
         bound = (
             safe.standstill_gap_m
             - p.desired_gap_m
+            - self._gap_offset_m
             - v * v / (2.0 * b)
             - safe.leader_stop_m(predecessor_speeds_mps)
             + slope * predecessor_speeds_mps
@@ -489,6 +498,7 @@ class DmpcFollower:
         started = time.perf_counter()
         p, N = self.params, self.params.horizon_steps
         lim, inf = p.limits, self._qp.infinity
+        self._gap_offset_m = observation.gap_offset_m
         x0 = self.state(observation)
         if observation.predecessor_plan is None and not p.use_hdv_preview:
             predecessor_speeds = np.full(N + 1, observation.predecessor_speed_mps)
@@ -531,6 +541,7 @@ class DmpcFollower:
                 states = free + self.prediction.Gamma @ x[:N]
                 speeds = ahead - states[1::3]
                 gap = states[0::3] + p.desired_gap_m + p.time_headway_s * speeds
+                gap += self._gap_offset_m
                 if np.all(gap + x[N:] >= safe.gap_m(speeds, ahead) - SAFE_GAP_TOL_M):
                     break
                 self._set_safe_gap_rows(safe, speeds, ahead, error_free, free[1::3])
@@ -594,6 +605,6 @@ class DmpcFollower:
             u_mps2=u,
             accel_mps2=accel,
             speed_mps=speed,
-            gap_m=spacing_error + p.desired_gap_m + p.time_headway_s * speed,
+            gap_m=spacing_error + p.desired_gap_m + p.time_headway_s * speed + self._gap_offset_m,
             spacing_error_m=spacing_error,
         )

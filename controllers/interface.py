@@ -69,6 +69,11 @@ class Observation:
     route_position_m: float = math.nan
     """The truck's position along its route [m] (odometer frame), where its map (a
     ``RoadProfile``) gives the grade and the speed limit ahead."""
+    gap_offset_m: float = 0.0
+    """How much of the gap the spacing policy does not count yet [m]: a truck switching
+    between its platoon gap and the larger gap of a degraded V2V link starts from the gap it has
+    (the offset) and moves to the new policy's as the offset ramps to 0. The DMPC's spacing
+    error is gap - d - h v - offset; its safe gap is always kept on the whole gap."""
     safe_gap: SafeGap | None = None
     """The safe gap the plan must keep to the predecessor at every stage (``controllers.safety``:
     the assumptions toward what it is); None: the plan keeps none (the paper's controllers)."""

@@ -20,9 +20,10 @@ import numpy as np
 
 from controllers.dmpc import DmpcFollower, SpacingBound
 from controllers.eco_nmpc import EcoNmpcLeader
+from controllers.estimator import EstimatorParams, KalmanEstimator
 from controllers.fuel import drag_coefficient
 from controllers.idm import IdmDriver
-from controllers.interface import Command, Controller, Observation
+from controllers.interface import Command, Controller, Observation, Plan
 from controllers.params import (
     DmpcParams,
     EcoNmpcParams,
@@ -35,10 +36,11 @@ from controllers.params import (
     UnconnectedFollowingParams,
     VehicleParams,
 )
+from controllers.predictors import AheadState, Predictor, PredictorParams
 from controllers.road import RoadProfile
 from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE, SafeGap, SafeGapModel
 from controllers.sensors import SensorNoise, SensorNoiseParams
-from controllers.v2v import V2VChannel, V2VParams
+from controllers.v2v import HDV_STREAM, V2VChannel, V2VParams
 
 
 @dataclass(frozen=True)
@@ -60,6 +62,9 @@ class TruckMeasurement:
     stop_point: bool = False
     """What the truck follows is a point to stop before (a lane end, a red light), not a
     vehicle (only when ``connected`` is False)."""
+    ahead_id: str = ""
+    """Which vehicle (or stop point) the truck follows: a new one restarts the estimator's and
+    the predictor's knowledge of it."""
 
 
 DRAG_REFERENCE_SPEED_MPS = 25.0
@@ -109,6 +114,9 @@ class PlatoonController:
         *,
         time_gap_s: float = 0.0,
         safe_gap: SafeGapModel | None = None,
+        predictor: PredictorParams | None = None,
+        estimator: EstimatorParams | None = None,
+        step_s: float = 0.1,
     ) -> None:
         if not trucks:
             raise ValueError("a platoon needs at least one truck")
@@ -125,8 +133,38 @@ class PlatoonController:
         """The safe-gap model whose assumptions the controllers' plans keep (None: none)."""
         self.sample_time_s = periods.pop()
         self._was_connected = [True] * len(self.trucks)
-        self.channel = V2VChannel(v2v or V2VParams(), self.sample_time_s, len(self.trucks))
+        self.v2v = v2v or V2VParams()
+        n = len(self.trucks)
+        # Link i carries truck i's plans to truck i + 1.
+        self.channel = V2VChannel(self.v2v, self.sample_time_s, n)
+        self.hdv_channel = V2VChannel(self.v2v, self.sample_time_s, 1, HDV_STREAM)
+        """The HDV's CACC messages to the leader: the same latency and loss, its own losses."""
         self.noise = SensorNoise(noise or SensorNoiseParams())
+        self.predictor = predictor or PredictorParams()
+        self.predictors = [Predictor(self.predictor, self.sample_time_s) for _ in range(n)]
+        self.estimator = estimator or EstimatorParams()
+        self.estimators: list[KalmanEstimator] | None = None
+        if self.estimator.filtering:
+            noise_params = self.noise.params
+            self.estimators = [
+                KalmanEstimator(
+                    self.estimator, step_s, noise_params.gap_std_m, noise_params.speed_std_mps
+                )
+                for _ in range(n)
+            ]
+        self.degraded = [False] * n
+        """Per truck: its V2V partner's plans are missing or too old, and it follows the
+        partner as a vehicle without V2V (``V2VParams.degrade_after_s``)."""
+        self._fresh_since = [math.nan] * n
+        self.gap_offsets = [0.0] * n
+        """Per truck: the part of its gap its spacing policy does not count yet [m]
+        (``Observation.gap_offset_m``), ramping to 0 after its link degraded or recovered."""
+        self._link_mode: list[bool | None] = [None] * n
+        self._fused = [math.nan] * n  # when the newest message fused was made [s]
+        self._offset_time = [math.nan] * n
+        self.channel_events: list[tuple[float, int, str, str]] = []
+        """(time [s], truck, kind, detail) of every degradation and recovery, for the loop to
+        take (``take_channel_events``)."""
 
     @property
     def controllers(self) -> list[Controller]:
@@ -143,7 +181,105 @@ class PlatoonController:
                 truck.unconnected.reset()
         self._was_connected = [True] * len(self.trucks)
         self.channel.reset()
+        self.hdv_channel.reset()
         self.noise.reset()
+        for predictor in self.predictors:
+            predictor.reset()
+        for estimator in self.estimators or ():
+            estimator.reset()
+        self.degraded = [False] * len(self.trucks)
+        self._fresh_since = [math.nan] * len(self.trucks)
+        self.gap_offsets = [0.0] * len(self.trucks)
+        self._link_mode = [None] * len(self.trucks)
+        self._fused = [math.nan] * len(self.trucks)
+        self._offset_time = [math.nan] * len(self.trucks)
+        self.channel_events = []
+
+    @property
+    def senses_every_step(self) -> bool:
+        """The estimator wants every simulation step's measurements (``sense``)."""
+        return self.estimators is not None
+
+    @property
+    def hears_hdv(self) -> bool:
+        """The leader uses the HDV's CACC message (``broadcast_hdv``)."""
+        return self.predictor.name == "v2v" or self.estimators is not None
+
+    def sense(self, measurements: Sequence[TruckMeasurement]) -> None:
+        """One simulation step's sensor readings (with the sensor noise), for the estimator."""
+        if self.estimators is None:
+            return
+        for estimator, m in zip(self.estimators, measurements, strict=True):
+            m = self.noise.measure(m)
+            key = (m.ahead_id, m.connected, m.stop_point)
+            estimator.update(m.gap_m, m.speed_mps, m.accel_mps2, m.predecessor_speed_mps, key)
+
+    def broadcast_hdv(self, time_s: float, speed_mps: float, accel_mps2: float) -> None:
+        """The HDV's CACC message at a control instant (its speed and acceleration), sent over
+        the V2V channel to the leader."""
+        ts = self.sample_time_s
+        message = Plan(
+            u_mps2=np.array([accel_mps2]),
+            accel_mps2=np.array([accel_mps2, accel_mps2]),
+            speed_mps=np.array([speed_mps, max(0.0, speed_mps + accel_mps2 * ts)]),
+            gap_m=np.array([math.nan, math.nan]),
+        )
+        self.hdv_channel.send(0, time_s, message)
+
+    def _ramp(self, index: int, time_s: float, m: TruckMeasurement, degraded: bool | None) -> float:
+        """Truck ``index``'s gap offset at ``time_s`` (``gap_offsets``): on a switch between its
+        platoon gap and the degraded link's the gap it has minus the new policy's, then
+        ramping to 0 at ``V2VParams.gap_ramp_mps``; 0 outside these two modes (``degraded``
+        None: it follows something else)."""
+        previous, self._link_mode[index] = self._link_mode[index], degraded
+        offset = self.gap_offsets[index]
+        if degraded is None:
+            offset = 0.0
+        elif previous is not None and previous != degraded:
+            if degraded:
+                wanted = (
+                    self.unconnected.standstill_gap_m + self.unconnected.time_gap_s * m.speed_mps
+                )
+            else:
+                wanted = self.desired_gap_m + self.time_gap_s * m.speed_mps
+            offset = m.gap_m - wanted
+        elif offset != 0.0:
+            step = self.v2v.gap_ramp_mps * (time_s - self._offset_time[index])
+            offset = math.copysign(max(0.0, abs(offset) - step), offset)
+        self._offset_time[index] = time_s
+        self.gap_offsets[index] = offset
+        return offset
+
+    def take_channel_events(self) -> list[tuple[float, int, str, str]]:
+        events, self.channel_events = self.channel_events, []
+        return events
+
+    def _degrade(self, index: int, time_s: float, plan: Plan | None, age_s: float) -> bool:
+        """Truck ``index``'s V2V mode at ``time_s``: degraded when its partner's newest plan is
+        missing or older than ``degrade_after_s``, back after ``recover_after_s`` of plans young
+        enough (hysteresis); every switch is an event."""
+        p = self.v2v
+        fresh = plan is not None and age_s <= p.degrade_after_s + 1e-9
+        if not fresh:
+            self._fresh_since[index] = math.nan
+            if not self.degraded[index]:
+                self.degraded[index] = True
+                why = "no plan" if plan is None else f"plan {age_s:.1f} s old"
+                self.channel_events.append((time_s, index, "v2v_degraded", why))
+            return True
+        if math.isnan(self._fresh_since[index]):
+            self._fresh_since[index] = time_s
+        if self.degraded[index] and time_s - self._fresh_since[index] >= p.recover_after_s - 1e-9:
+            self.degraded[index] = False
+            self.channel_events.append(
+                (
+                    time_s,
+                    index,
+                    "v2v_restored",
+                    f"plans {age_s:.1f} s old for {p.recover_after_s:g} s",
+                )
+            )
+        return self.degraded[index]
 
     def spacing_error_m(self, index: int, m: TruckMeasurement) -> float:
         """Truck ``index``'s spacing error under the policy that applies to it [m]."""
@@ -175,7 +311,8 @@ class PlatoonController:
         if m.connected != self._was_connected[index] and truck.connected is not truck.unconnected:
             controller.forget_plan()
             if m.connected and isinstance(controller, DmpcFollower):
-                controller.relax_string_bound(self.spacing_error_m(index, m))
+                error = self.spacing_error_m(index, m) - self.gap_offsets[index]
+                controller.relax_string_bound(error)
         self._was_connected[index] = m.connected
         return controller
 
@@ -185,24 +322,74 @@ class PlatoonController:
         hdv_preview_mps: np.ndarray,
         time_s: float = 0.0,
         first: int = 0,
+        shape_hdv_forecast: Callable[[np.ndarray], np.ndarray] | None = None,
     ) -> list[Command]:
         """One control instant at ``time_s``: ``measurements[0]`` is the leader,
-        ``hdv_preview_mps`` the HDV speed at k, k+1, ..., k+N [m/s].
+        ``hdv_preview_mps`` the drive cycle's HDV speed at k, k+1, ..., k+N [m/s] (used by the
+        ``oracle`` predictor only).
 
-        The measurements pass through the sensor noise; follower i receives its predecessor's
-        plan through the V2V channel; without a plan young enough it predicts its predecessor at
-        its measured speed. ``first`` > 0 plans again for trucks ``first``.. only (the trucks
-        ahead keep their plans): the commands returned are theirs."""
+        The measurements pass through the sensor noise, or the estimator sees them (``sense``)
+        and the controllers get its estimates; follower i receives its predecessor's plan
+        through the V2V channel; a truck without a plan of what it follows forecasts it with
+        its predictor. ``shape_hdv_forecast`` (forecast -> forecast) adds what the leader knows
+        of the HDV's road (a red light ahead of it). ``first`` > 0 plans again for trucks
+        ``first``.. only (the trucks ahead keep their plans): the commands returned are
+        theirs."""
         if len(measurements) != len(self.trucks):
             raise ValueError(f"{len(measurements)} measurements for {len(self.trucks)} trucks")
-        measurements = [self.noise.measure(m) for m in measurements]
+        ahead_accel = [math.nan] * len(measurements)
+        if self.estimators is None:
+            measurements = [self.noise.measure(m) for m in measurements]
+        else:
+            if not all(estimator.ready for estimator in self.estimators):
+                self.sense(measurements)  # a caller that did not sense this step
+            estimated = []
+            for k, (estimator, m) in enumerate(zip(self.estimators, measurements, strict=True)):
+                gap, speed, accel, speed_ahead, accel_ahead = estimator.estimate()
+                estimated.append(
+                    replace(
+                        m,
+                        gap_m=gap,
+                        speed_mps=speed,
+                        accel_mps2=accel,
+                        predecessor_speed_mps=speed_ahead,
+                    )
+                )
+                ahead_accel[k] = accel_ahead
+            measurements = estimated
+        horizon = len(hdv_preview_mps) - 1
         commands: list[Command] = []
         for i, m in enumerate(measurements):
             if i < first:
                 continue
-            # None when no plan is young enough: the follower keeps its controller and predicts
-            # its predecessor from measurements (Observation.predecessor_speed_profile).
-            plan = self.channel.receive(i - 1, time_s) if i > 0 and m.connected else None
+            plan, age = None, math.nan
+            channel = self.channel if i > 0 else self.hdv_channel
+            if m.connected and (i > 0 or self.hears_hdv):
+                plan = channel.receive(max(i - 1, 0), time_s)
+                age = channel.last_age_s
+            made = channel.last_made_s if plan is not None else math.nan
+            if plan is not None and self.estimators is not None and made != self._fused[i]:
+                # Each message once (a replan off the schedule receives the same one again).
+                self._fused[i] = made
+                estimator = self.estimators[i]
+                estimator.fuse_broadcast(float(plan.speed_mps[0]), float(plan.accel_mps2[0]))
+                m = replace(m, predecessor_speed_mps=float(estimator.estimate()[3]))
+                ahead_accel[i] = float(estimator.estimate()[4])
+            broadcast_accel = math.nan
+            if i == 0:
+                # The HDV's message feeds the estimator and the v2v predictor, not the plan.
+                broadcast_accel = float(plan.accel_mps2[0]) if plan is not None else math.nan
+                plan = None
+            link_degraded = None
+            if i > 0 and m.connected:
+                link_degraded = self._degrade(i, time_s, plan, age)
+                if link_degraded:
+                    # The way a CACC falls back to ACC: the partner as a vehicle without V2V.
+                    m, plan = replace(m, connected=False), None
+            offset = self._ramp(i, time_s, m, link_degraded)
+            ahead = AheadState(
+                time_s, m.predecessor_speed_mps, ahead_accel[i], broadcast_accel, m.ahead_id
+            )
             controller = self._switch(i, m)
             common = dict(
                 gap_m=m.gap_m,
@@ -212,12 +399,11 @@ class PlatoonController:
                 connected=m.connected,
                 route_position_m=m.route_position_m,
                 safe_gap=self._safe_gap(i, m),
+                gap_offset_m=offset,
             )
-            if not m.connected:
-                observation = Observation(**common)
-            elif i == 0:
-                observation = Observation(**common, preview_speed_mps=hdv_preview_mps)
-            else:
+            predictor = self.predictors[i]
+            if plan is not None:
+                predictor.observe(ahead)
                 previous = measurements[i - 1]
                 observation = Observation(
                     **common,
@@ -226,6 +412,14 @@ class PlatoonController:
                         self.spacing_error_m(i - 1, previous) if i > 1 else math.nan
                     ),
                 )
+            else:
+                behind_hdv = i == 0 and m.connected
+                forecast = predictor.forecast(
+                    ahead, horizon, hdv_preview_mps if behind_hdv else None
+                )
+                if behind_hdv and shape_hdv_forecast is not None:
+                    forecast = shape_hdv_forecast(forecast)
+                observation = Observation(**common, preview_speed_mps=forecast)
             command = controller.step(observation)
             commands.append(command)
             if i + 1 < len(self.trucks):
@@ -253,6 +447,11 @@ class PlatoonParams:
     eco_plus: EcoPlusParams = field(default_factory=EcoPlusParams)
     spacing: SpacingParams = field(default_factory=SpacingParams)
     """The spacing policy (the paper's constant d_s by default)."""
+    predictor: PredictorParams = field(default_factory=PredictorParams)
+    """How a truck forecasts what it follows without a V2V plan (the paper's oracle preview of
+    the HDV by default)."""
+    estimator: EstimatorParams = field(default_factory=EstimatorParams)
+    """The state estimator between the sensors and the controllers (none by default)."""
 
     def __post_init__(self) -> None:
         periods = {self.eco.sample_time_s, self.dmpc.sample_time_s, self.idm.sample_time_s}
@@ -434,7 +633,7 @@ def _dmpc_followers(
 
 
 def _platoon(
-    params: PlatoonParams, trucks: Sequence[TruckControl | Controller], safe_gap
+    params: PlatoonParams, trucks: Sequence[TruckControl | Controller], safe_gap, step_s: float
 ) -> PlatoonController:
     return PlatoonController(
         trucks,
@@ -444,6 +643,9 @@ def _platoon(
         params.noise,
         time_gap_s=params.platoon_time_gap_s,
         safe_gap=safe_gap,
+        predictor=params.predictor,
+        estimator=params.estimator,
+        step_s=step_s,
     )
 
 
@@ -461,31 +663,34 @@ def _eco_leader(params: PlatoonParams, design: EcoNmpcParams, road, safe_gap) ->
     )
 
 
-def _eco(params: PlatoonParams, n_trucks: int, road, safe_gap) -> PlatoonController:
+def _eco(params: PlatoonParams, n_trucks: int, road, safe_gap, step_s) -> PlatoonController:
     leader = _eco_leader(params, params.eco_leader(), road, safe_gap)
     followers = _dmpc_followers(params, n_trucks - 1, road)
-    return _platoon(params, [TruckControl(leader, leader), *followers], safe_gap)
+    return _platoon(params, [TruckControl(leader, leader), *followers], safe_gap, step_s)
 
 
-def _eco_plus(params: PlatoonParams, n_trucks: int, road, safe_gap) -> PlatoonController:
+def _eco_plus(params: PlatoonParams, n_trucks: int, road, safe_gap, step_s) -> PlatoonController:
     leader = _eco_leader(params, params.eco_plus_leader(n_trucks - 1), road, safe_gap)
     followers = _dmpc_followers(params, n_trucks - 1, road)
-    return _platoon(params, [TruckControl(leader, leader), *followers], safe_gap)
+    return _platoon(params, [TruckControl(leader, leader), *followers], safe_gap, step_s)
 
 
-def _dmpc(params: PlatoonParams, n_trucks: int, road, safe_gap) -> PlatoonController:
+def _dmpc(params: PlatoonParams, n_trucks: int, road, safe_gap, step_s) -> PlatoonController:
     # The baseline leader is a DMPC "follower" of the HDV with the follower-1 bounds.
     leader = _dmpc_truck(params, 0, SpacingBound.FIRST_FOLLOWER, road, params.leader_dmpc())
-    return _platoon(params, [leader, *_dmpc_followers(params, n_trucks - 1, road)], safe_gap)
+    trucks = [leader, *_dmpc_followers(params, n_trucks - 1, road)]
+    return _platoon(params, trucks, safe_gap, step_s)
 
 
-def _idm(params: PlatoonParams, n_trucks: int, road, safe_gap) -> PlatoonController:
+def _idm(params: PlatoonParams, n_trucks: int, road, safe_gap, step_s) -> PlatoonController:
     # A human driver follows whatever is ahead the same way, and plans nothing to keep.
     del safe_gap
-    return _platoon(params, [IdmDriver(params.idm) for _ in range(n_trucks)], None)
+    return _platoon(params, [IdmDriver(params.idm) for _ in range(n_trucks)], None, step_s)
 
 
-Builder = Callable[[PlatoonParams, int, RoadProfile | None, SafeGapModel | None], PlatoonController]
+Builder = Callable[
+    [PlatoonParams, int, RoadProfile | None, SafeGapModel | None, float], PlatoonController
+]
 STRATEGIES: dict[str, Builder] = {
     "eco": _eco,
     "eco-plus": _eco_plus,
@@ -516,4 +721,4 @@ def build_platoon(
     safe_gap = None
     if params.safety.in_plans:
         safe_gap = SafeGapModel(params.safety, params.vehicle, step_s, params.v2v.delay_s)
-    return STRATEGIES[strategy](params, n_trucks, road, safe_gap)
+    return STRATEGIES[strategy](params, n_trucks, road, safe_gap, step_s)

@@ -23,6 +23,8 @@ from controllers.interface import Plan
 
 STREAM = 7131
 """Random stream of the channel's losses (beside the run's seed)."""
+HDV_STREAM = 7132
+"""Random stream of the losses of the HDV's messages to the leader."""
 
 
 MAX_DELAY_S = 3600.0
@@ -41,6 +43,23 @@ class V2VParams:
     """How long after the newest plan should have been followed by another one a follower still
     uses it [s]: a plan older than delay + this is not used. OPEN CHOICE: three lost messages in
     a row; a 10 s plan then still covers several seconds ahead."""
+    degrade_after_s: float = 0.5
+    """A follower whose partner's newest plan is older than this [s] (or that has none)
+    degrades: it follows the partner as a vehicle without V2V, with the time gap of
+    ``UnconnectedFollowingParams``, as a CACC falls back to ACC. OPEN CHOICE: a plan from an
+    earlier control instant is stale (CACC needs latencies of a tenth of a second); 1.5 s,
+    which bridges one lost plan, left the platoon string unstable at a 1 s latency
+    (docs/choices.md)."""
+    recover_after_s: float = 30.0
+    """A degraded follower returns to its platoon gap after plans young enough arrived for this
+    long [s] (hysteresis). OPEN CHOICE: every switch moves the gap by tens of metres; with 5 s
+    a channel losing 10 % of the messages switched 94 times in 600 s of US06 and cost 17 % more
+    fuel than with 30 s (docs/choices.md)."""
+    gap_ramp_mps: float = 1.0
+    """How fast a follower moves from one spacing policy's gap to the other's when its link
+    degrades or recovers [m/s]: the change of policy is a ramp, not a step of tens of metres
+    (``Observation.gap_offset_m``). OPEN CHOICE: opening 40 m takes 40 s at 1 m/s, a gentle
+    0.1 m/s^2 for a second or two."""
     seed: int = 0
     """Seed of the losses [-]; a run sets it to its scenario's seed (``--seed``)."""
 
@@ -53,6 +72,10 @@ class V2VParams:
             raise ValueError(f"V2VParams.loss must be in [0, 1), got {self.loss!r}")
         if not (self.max_silence_s >= 0 and math.isfinite(self.max_silence_s)):
             raise ValueError("V2VParams.max_silence_s must be a finite number >= 0 s")
+        for name in ("degrade_after_s", "recover_after_s", "gap_ramp_mps"):
+            value = getattr(self, name)
+            if not (value >= 0 and math.isfinite(value)):
+                raise ValueError(f"V2VParams.{name} must be a finite number >= 0, got {value!r}")
 
     @property
     def perfect(self) -> bool:
@@ -102,7 +125,9 @@ class ChannelCounts:
 class V2VChannel:
     """Links 0..n-1: link i carries truck i's plans to truck i + 1."""
 
-    def __init__(self, params: V2VParams, sample_time_s: float, n_links: int) -> None:
+    def __init__(
+        self, params: V2VParams, sample_time_s: float, n_links: int, stream: int = STREAM
+    ) -> None:
         steps = params.delay_s / sample_time_s
         if abs(steps - round(steps)) > 1e-9:
             raise ValueError(
@@ -112,15 +137,21 @@ class V2VChannel:
         self.params = params
         self.sample_time_s = sample_time_s
         self.counts = ChannelCounts()
-        self._rng = np.random.default_rng([params.seed, STREAM])
+        self._stream = stream
+        self._rng = np.random.default_rng([params.seed, stream])
         self._queues: list[deque[tuple[float, Plan]]] = [deque() for _ in range(n_links)]
         self._newest: list[tuple[float, Plan] | None] = [None] * n_links
+        self.last_age_s = math.nan
+        """Age of the plan the last ``receive`` returned [s] (NaN: it returned none)."""
+        self.last_made_s = math.nan
+        """When the plan the last ``receive`` returned was made [s] (NaN: it returned none)."""
 
     def reset(self) -> None:
         self.counts = ChannelCounts()
-        self._rng = np.random.default_rng([self.params.seed, STREAM])
+        self._rng = np.random.default_rng([self.params.seed, self._stream])
         self._queues = [deque() for _ in self._queues]
         self._newest = [None] * len(self._newest)
+        self.last_age_s = self.last_made_s = math.nan
 
     def send(self, link: int, time_s: float, plan: Plan) -> None:
         """Truck ``link`` broadcasts ``plan``, computed at ``time_s``."""
@@ -140,7 +171,9 @@ class V2VChannel:
         too_old = self.params.delay_s + self.params.max_silence_s + tolerance
         if newest is None or time_s - newest[0] > too_old:
             self.counts.stale += 1
+            self.last_age_s = self.last_made_s = math.nan
             return None
-        age = time_s - newest[0]
+        self.last_made_s = newest[0]
+        age = self.last_age_s = time_s - newest[0]
         self.counts.max_age_used_s = max(self.counts.max_age_used_s, age)
         return shift_plan(newest[1], age / self.sample_time_s)

@@ -16,6 +16,7 @@ from dataclasses import fields
 from pathlib import Path
 from typing import Any
 
+from controllers.estimator import ESTIMATORS
 from controllers.params import (
     SAFETY_MODELS,
     SPACING_POLICIES,
@@ -25,6 +26,7 @@ from controllers.params import (
     VehicleParams,
 )
 from controllers.platoon import STRATEGIES, PlatoonParams
+from controllers.predictors import PREDICTORS, ROAD_PREDICTOR
 from controllers.sensors import SensorNoiseParams
 from controllers.v2v import V2VParams
 from outputs.names import OUTPUTS
@@ -158,6 +160,24 @@ def add_scenario_arguments(parser: argparse.ArgumentParser, *, with_gap: bool = 
         "'road' (the actuation lag and the V2V latency, other vehicles braking at 8 m/s^2, "
         "2 m at standstill, 2 s behind vehicles without V2V, kept in the plans, signals "
         "planned); default: paper on the paper's highway, road on every other scenario",
+    )
+    parser.add_argument(
+        "--predictor",
+        choices=PREDICTORS,
+        default=None,
+        help="how a truck forecasts what it follows without a V2V plan (the HDV, a vehicle that "
+        "cut in): 'oracle' (the drive cycle's preview of the HDV, the paper's assumption), "
+        "'constant-speed', 'constant-acceleration' (decaying), 'v2v' (the HDV's CACC message, "
+        "a truck's plan), 'ar' (online autoregression); default: oracle on the paper's "
+        f"highway, {ROAD_PREDICTOR} (chosen by `platoon predictors`) on every other scenario",
+    )
+    parser.add_argument(
+        "--estimator",
+        choices=ESTIMATORS,
+        default=None,
+        help="state estimator between the sensors and the controllers: 'none' (raw "
+        "measurements) or 'kalman' (docs/choices.md); default: kalman wherever "
+        "--gap-noise-std or --speed-noise-std is on, else none",
     )
     parser.add_argument(
         "--trucks",
@@ -469,6 +489,21 @@ def _spacing_and_safety(args: argparse.Namespace) -> list[tuple[str, str, Any]]:
     return assignments + [("--safety-model", path, v) for path, v in SAFETY_MODELS[model].items()]
 
 
+def _knowledge(args: argparse.Namespace) -> list[tuple[str, str, Any]]:
+    """The assignments of ``--predictor`` and ``--estimator`` with their defaults: the oracle
+    on the paper's highway, ``ROAD_PREDICTOR`` elsewhere; the Kalman filter where there is
+    sensor noise."""
+    predictor = getattr(args, "predictor", None) or (
+        "oracle" if laboratory(args) else ROAD_PREDICTOR
+    )
+    noisy = bool(getattr(args, "gap_noise_std", 0.0) or getattr(args, "speed_noise_std", 0.0))
+    estimator = getattr(args, "estimator", None) or ("kalman" if noisy else "none")
+    return [
+        ("--predictor", "predictor.name", predictor),
+        ("--estimator", "estimator.kind", estimator),
+    ]
+
+
 def controllers_from_args(args: argparse.Namespace) -> PlatoonParams:
     """The controllers' parameters of the options: the dedicated options (``--tau``, ``--gap``,
     ``--spacing``, ``--safety-model``, ...) first, then ``--param``, applied at once, so that
@@ -481,6 +516,7 @@ def controllers_from_args(args: argparse.Namespace) -> PlatoonParams:
             ("--scenario", f"vehicle.{name}", v) for name, v in shipped.vehicle_overrides.items()
         ]
     options += _spacing_and_safety(args)
+    options += _knowledge(args)
     if getattr(args, "max_power", None) is not None:
         options.append(("--max-power", "vehicle.max_power_kw", args.max_power))
     if hasattr(args, "gap"):

@@ -34,7 +34,10 @@ PLATOON = "platoon"
 FOREIGN = "foreign"
 LANE_END = "lane_end"
 SIGNAL = "signal"
-FOLLOW_MODES = (PLATOON, FOREIGN, LANE_END, SIGNAL)
+DEGRADED = "degraded"
+"""Recorded instead of ``PLATOON`` while the truck's V2V link is degraded (its partner's plans
+missing or too old): it follows its partner as a vehicle without V2V."""
+FOLLOW_MODES = (PLATOON, FOREIGN, LANE_END, SIGNAL, DEGRADED)
 STOP_MODES = (LANE_END, SIGNAL)
 """Modes in which the truck follows a point to stop before, not a vehicle."""
 

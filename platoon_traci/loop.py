@@ -279,28 +279,30 @@ def run_loop(
         solve_ms = [math.nan] * n_trucks
         status = [""] * n_trucks
         scheduled = step % period == 0
+        measurements = None
+        if controlled and platoon.senses_every_step:
+            measurements = _measurements(followed, snaps, accel)
+            platoon.sense(measurements)
         if controlled and (scheduled or replan_from is not None):
             # Off the schedule, the overridden truck and those behind it plan again from what
             # it actually does, so that what they broadcast is what they will do.
             first = 0 if scheduled else replan_from
             replans += not scheduled
             replan_from = None
-            measurements = [
-                TruckMeasurement(
-                    f.gap_m,
-                    snaps[k + 1].speed_mps,
-                    accel[k],
-                    f.speed_mps,
-                    connected=f.connected,
-                    route_position_m=snaps[k + 1].pos_m,
-                    stop_point=f.mode in following.STOP_MODES,
-                )
-                for k, f in enumerate(followed)
-            ]
+            if measurements is None:
+                measurements = _measurements(followed, snaps, accel)
+            if scheduled and platoon.hears_hdv:
+                platoon.broadcast_hdv(t, hdv.speed_mps, hdv.accel_mps2)
             preview = cycle.preview_behind(t, hdv.speed_mps, horizon, sample_time, recovery)
+            shape = None
             if signal_stops is not None:
-                preview = following.stopping_for_signal(preview, hdv, sample_time, HDV_DECEL_MPS2)
-            commands = platoon.step(measurements, preview, t, first)
+
+                def shape(forecast, hdv=hdv):
+                    return following.stopping_for_signal(forecast, hdv, sample_time, HDV_DECEL_MPS2)
+
+            commands = platoon.step(measurements, preview, t, first, shape)
+            for when, k, kind, detail in platoon.take_channel_events():
+                events.add(when, ids[k + 1], kind, detail)
             for k, command in enumerate(commands, start=first):
                 planned[k] = (t, command.plan, (followed[k].mode, followed[k].vehicle_id))
                 held_u[k] = command.u_mps2
@@ -370,16 +372,22 @@ def run_loop(
                 previous_speed[k] = me.speed_mps
             commanded = next_speeds
 
+        modes = [f.mode for f in followed]
+        if controlled:
+            for k, degraded in enumerate(platoon.degraded):
+                if degraded and modes[k] == following.PLATOON:
+                    modes[k] = following.DEGRADED
         spacing_error = [math.nan] + [
             spacing_error_m(
                 k,
                 f.gap_m,
                 snaps[k + 1].speed_mps,
-                f.connected,
+                f.connected and modes[k] != following.DEGRADED,
                 desired_gap,
                 params.unconnected,
                 platoon_time_gap,
             )
+            - (platoon.gap_offsets[k] if controlled else 0.0)
             for k, f in enumerate(followed)
         ]
         recorder.record(
@@ -394,7 +402,7 @@ def run_loop(
             solve_ms=[math.nan, *solve_ms],
             status=["", *status],
             predecessor=[s.leader_id for s in snaps],
-            follow_mode=["", *(f.mode for f in followed)],
+            follow_mode=["", *modes],
             cycle_speed=cycle_now,
         )
         speeds_now = [s.speed_mps for s in snaps]
@@ -444,6 +452,24 @@ def run_loop(
         replans=replans,
         brake_limited_steps=brake_limited_steps,
     )
+
+
+def _measurements(followed, snaps, accel) -> list[TruckMeasurement]:
+    """What each truck's sensors report of itself and of what it follows (exact: the sensor
+    noise is the controllers' side, ``PlatoonController``)."""
+    return [
+        TruckMeasurement(
+            f.gap_m,
+            snaps[k + 1].speed_mps,
+            accel[k],
+            f.speed_mps,
+            connected=f.connected,
+            route_position_m=snaps[k + 1].pos_m,
+            stop_point=f.mode in following.STOP_MODES,
+            ahead_id=f"{f.mode}:{f.vehicle_id}",
+        )
+        for k, f in enumerate(followed)
+    ]
 
 
 def _actual_gap(snaps, index: int, ids, members: frozenset[str]) -> float:

@@ -73,6 +73,8 @@ EVENT_KINDS = (
     "safety_override",
     "sumo_override",
     "solver_fallback",
+    "v2v_degraded",
+    "v2v_restored",
     "collision",
     "teleport",
 )
@@ -242,14 +244,15 @@ def summarize(frame: pd.DataFrame) -> dict[str, Any]:
     """Fuel per truck, average gap, L-infinity spacing errors from a trajectories frame.
 
     The L-infinity norms are over the steps where a follower follows its platoon predecessor
-    (``follow_mode`` ``platoon``): behind a foreign vehicle its error is to another policy.
+    (``follow_mode`` ``platoon``, or ``degraded``: with the time gap of a vehicle without V2V,
+    its error to that policy): behind a foreign vehicle its error is to another policy.
     """
     trucks = frame[frame["index"] >= 0]
     last = trucks.groupby("vehicle_id", sort=False)["fuel_l"].last()
     fuel = {vid: float(v) for vid, v in last.items()}
     fuel["total"] = float(sum(fuel.values()))
     followers = trucks[trucks["index"] >= 1]
-    in_platoon = followers[followers["follow_mode"].isin(("platoon", ""))]
+    in_platoon = followers[followers["follow_mode"].isin(("platoon", "degraded", ""))]
     linf = {
         vid: float(group["spacing_error_m"].abs().max()) if len(group) else math.nan
         for vid, group in in_platoon.groupby("vehicle_id", sort=False)

@@ -37,6 +37,7 @@ from platoon_traci.cycle import InputError
 from platoon_traci.engine import Engine
 from studies.specs import (
     DEFAULT_GAPS_M,
+    PREDICTOR_SEEDS,
     SAFETY_SEEDS,
     SAFETY_STRATEGIES,
     SCENARIO_STUDIES,
@@ -345,6 +346,21 @@ def cmd_safety(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_predictors(args: argparse.Namespace) -> int:
+    from studies.predictors import STRATEGIES, predictors_study
+
+    base, out = _base(args), Path(args.out)
+    strategies = parse_strategies(args.strategies, args.world) if args.strategies else STRATEGIES
+    seeds = parse_seeds(args.seeds, PREDICTOR_SEEDS[0])
+    docs = Path(args.docs) if args.docs else None
+    with _engine(args) as engine:
+        written = predictors_study(
+            base, out, engine, docs, _command(args), _echo(args), strategies, seeds
+        )
+    print("wrote " + ", ".join(str(p) for p in written) + f" (runs under {out})")
+    return 0
+
+
 def add_seeds_argument(parser: argparse.ArgumentParser, defaults: Sequence[int]) -> None:
     """``--seeds``: a count from the study's first default seed on, or a list of seeds; the
     default written in the form that gives ``defaults``."""
@@ -476,6 +492,26 @@ def build_parser() -> argparse.ArgumentParser:
     add_seeds_argument(safety, SAFETY_SEEDS)
     safety.add_argument(
         "--docs", default=None, help="also publish DOCS/safety.md and DOCS/figures/safety/"
+    )
+
+    predictors = study_command(
+        "predictors",
+        "every predictor of the vehicle ahead (--predictor) x eco, eco-plus and dmpc on the "
+        "paper's highway (US06), the shipped motorway (US06) and the arterial (UDDS): "
+        "OUT/<scenario>/seed<seed>/<strategy>/<predictor>/, OUT/predictors.md, "
+        "OUT/predictors.csv, and DOCS/predictors.md",
+        cmd_predictors,
+        "runs/predictors",
+    )
+    predictors.add_argument(
+        "--strategies",
+        default=None,
+        metavar="S1,S2,...",
+        help="strategies to compare (default: " + ",".join(SAFETY_STRATEGIES) + ")",
+    )
+    add_seeds_argument(predictors, PREDICTOR_SEEDS)
+    predictors.add_argument(
+        "--docs", default=None, help="also publish DOCS/predictors.md and DOCS/figures/predictors/"
     )
 
     report = add_subcommand(

@@ -474,3 +474,5 @@ SAFETY_STRATEGIES = ("eco", "eco-plus", "dmpc")
 controllers."""
 SAFETY_SEEDS = seed_range(TRAFFIC_SEED_COUNT)
 """`platoon safety`'s default SUMO seeds (the traffic of the motorway and the arterial)."""
+PREDICTOR_SEEDS = seed_range(TRAFFIC_SEED_COUNT)
+"""`platoon predictors`' default SUMO seeds (the traffic of the motorway and the arterial)."""

@@ -253,7 +253,7 @@ def test_serial_step_passes_each_plan_to_the_next_truck():
 
     leader_obs = fakes[0].observations[0]
     assert leader_obs.predecessor_plan is None
-    assert leader_obs.preview_speed_mps is preview
+    np.testing.assert_array_equal(leader_obs.preview_speed_mps, preview)  # the oracle
     assert math.isnan(leader_obs.predecessor_spacing_error_m)
 
     for i in range(1, 4):
