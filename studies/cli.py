@@ -37,6 +37,8 @@ from platoon_traci.cycle import InputError
 from platoon_traci.engine import Engine
 from studies.specs import (
     DEFAULT_GAPS_M,
+    FAULT_HIGHWAY_SEEDS,
+    FAULT_TRAFFIC_SEEDS,
     PREDICTOR_SEEDS,
     SAFETY_SEEDS,
     SAFETY_STRATEGIES,
@@ -319,12 +321,13 @@ def cmd_scenario_study(args: argparse.Namespace) -> int:
 
 
 def cmd_faults(args: argparse.Namespace) -> int:
-    from studies.faults import faults_study
+    from studies.faults import faults_seeds, faults_study
 
     base, out = _base(args), Path(args.out)
+    seeds = faults_seeds(base, args.seeds)
     docs = Path(args.docs) if args.docs else None
     with _engine(args) as engine:
-        written = faults_study(base, out, engine, docs, _command(args), _echo(args))
+        written = faults_study(base, out, engine, docs, _command(args), _echo(args), seeds)
     print("wrote " + ", ".join(str(p) for p in written) + f" and {out / FIGURES_DIR}/")
     return 0
 
@@ -361,9 +364,12 @@ def cmd_predictors(args: argparse.Namespace) -> int:
     return 0
 
 
-def add_seeds_argument(parser: argparse.ArgumentParser, defaults: Sequence[int]) -> None:
+def add_seeds_argument(
+    parser: argparse.ArgumentParser, defaults: Sequence[int], resolved: str | None = None
+) -> None:
     """``--seeds``: a count from the study's first default seed on, or a list of seeds; the
-    default written in the form that gives ``defaults``."""
+    default written in the form that gives ``defaults``, or, with ``resolved`` (how the study
+    chooses its seeds without the option), None."""
     first = defaults[0]
     consecutive = tuple(defaults) == tuple(range(first, first + len(defaults)))
     default = (
@@ -373,11 +379,11 @@ def add_seeds_argument(parser: argparse.ArgumentParser, defaults: Sequence[int])
     )
     parser.add_argument(
         "--seeds",
-        default=default,
+        default=None if resolved else default,
         metavar="N|S1,S2,...",
         help=f"SUMO seeds of the traffic: a count N runs N seeds from {first} on ({first}, "
         f"{first + 1}, ...), a comma-separated list runs those seeds (one seed: {first},); "
-        "replaces --seed",
+        "replaces --seed" + (f"; default: {resolved}" if resolved else ""),
     )
 
 
@@ -465,10 +471,21 @@ def build_parser() -> argparse.ArgumentParser:
 
     faults = study_command(
         "faults",
-        "Eco-DMPC over V2V delay 0-3 s x loss 0-50 %% and three sensor-noise levels; "
-        "OUT/faults.md, OUT/faults.csv, OUT/figures/faults_heatmap.png",
+        "Eco-DMPC over V2V delay 0-3 s x loss 0-50 %% and three sensor-noise levels, for each "
+        "seed, into OUT/seed<seed>/<setting>/; OUT/faults.md (over several seeds: each "
+        "setting's fuel change paired by seed with its 95 %% confidence interval, the worst "
+        "safety figures), OUT/faults.csv, OUT/faults_cells.csv, OUT/figures/faults_heatmap.png",
         cmd_faults,
         "runs/faults",
+    )
+    traffic = FAULT_TRAFFIC_SEEDS
+    add_seeds_argument(
+        faults,
+        traffic,
+        resolved=f"seed {FAULT_HIGHWAY_SEEDS[0]} on the paper's highway (its platoon lane is "
+        "reserved: no traffic reaches the trucks, the seed only redraws the V2V losses and the "
+        f"sensor noise), {len(traffic)} seeds ({traffic[0]}-{traffic[-1]}) with another "
+        "--scenario, --net or --sumocfg",
     )
     faults.add_argument(
         "--docs", default=None, help="also publish DOCS/faults.md and DOCS/figures/"

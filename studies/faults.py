@@ -2,24 +2,29 @@
 
 The cases: every V2V delay x loss of ``DELAYS_S`` x ``LOSSES`` (the fault-free run is delay 0,
 loss 0), then each sensor-noise level of ``NOISE_LEVELS`` with a perfect channel, on the
-command's scenario (by default the paper's US06 highway). The table and the heat maps come
-from the results table (``analysis.faults``); ``--docs`` publishes them as docs/faults.md.
+command's scenario (by default the paper's US06 highway), for each seed (``faults_seeds``):
+the seed is SUMO's traffic and the draws of the losses and the noise. The table and the heat
+maps come from the results table (``analysis.faults``); ``--docs`` publishes them as
+docs/faults.md.
 """
 
 from __future__ import annotations
 
+import argparse
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from analysis.faults import FAULTS_MD, build_faults_report
+from analysis.faults import FAULTS_MD, FaultRun, build_faults_report
 from outputs.names import FIGURES_DIR
 from outputs.writing import write_text_atomic
 from platoon_traci.cases import Case, make_case
+from platoon_traci.cli import laboratory
+from platoon_traci.cycle import InputError
 from platoon_traci.engine import Engine
 from studies.publish import code_version
 from studies.run import Echo, run_cases
-from studies.specs import with_option
+from studies.specs import FAULT_HIGHWAY_SEEDS, FAULT_TRAFFIC_SEEDS, parse_seeds, with_option
 
 DELAYS_S = (0.0, 1.0, 2.0, 3.0)
 """V2V delays of the grid [s]."""
@@ -30,9 +35,44 @@ NOISE_LEVELS = ((0.2, 0.1), (0.5, 0.2), (1.0, 0.5))
 STRATEGY = "eco"
 
 
-def fault_cases(base: Mapping[str, Any]) -> list[tuple[dict[str, float], Case]]:
-    """The grid's cases and their fault settings, the fault-free case first."""
+def _check_base(base: Mapping[str, Any]) -> None:
+    if "seed" in base:
+        raise InputError(
+            "`platoon faults` sets --seed itself (each seed of --seeds runs the whole grid); "
+            "use --seeds"
+        )
+
+
+def faults_seeds(base: Mapping[str, Any], text: str | None) -> tuple[int, ...]:
+    """The study's seeds: ``--seeds`` (``studies.specs.parse_seeds``), or without it
+    ``FAULT_HIGHWAY_SEEDS`` on the paper's highway (``platoon_traci.cli.laboratory``) and
+    ``FAULT_TRAFFIC_SEEDS`` on any other scenario or network (``base`` gives ``scenario``,
+    ``net`` or ``sumocfg``). ``base`` may not set ``seed``."""
+    _check_base(base)
+    if text is not None:
+        return parse_seeds(text)
+    on_the_highway = laboratory(argparse.Namespace(**base))
+    return FAULT_HIGHWAY_SEEDS if on_the_highway else FAULT_TRAFFIC_SEEDS
+
+
+def fault_cases(
+    base: Mapping[str, Any], seeds: Sequence[int] = FAULT_HIGHWAY_SEEDS
+) -> list[tuple[FaultRun, Case]]:
+    """The grid's runs for each seed, into ``seed<seed>/<setting>``: per seed the fault-free
+    case first, then every delay x loss, then the noise levels."""
+    _check_base(base)
     options = with_option(base, "strategy", STRATEGY)
+    out = []
+    for seed in seeds:
+        seeded = with_option(options, "seed", seed)
+        for faults, setting in _settings():
+            folder = f"seed{seed}/{setting}"
+            out.append((FaultRun(seed, faults, folder), _case(seeded, faults, folder)))
+    return out
+
+
+def _settings() -> list[tuple[dict[str, float], str]]:
+    """The grid's fault settings and their folder names, the fault-free setting first."""
     out = []
     for delay in DELAYS_S:
         for loss in LOSSES:
@@ -42,8 +82,7 @@ def fault_cases(base: Mapping[str, Any]) -> list[tuple[dict[str, float], Case]]:
                 "gap_noise_std": 0.0,
                 "speed_noise_std": 0.0,
             }
-            folder = f"v2v_delay={delay:g}s_loss={loss:g}"
-            out.append((faults, _case(options, faults, folder)))
+            out.append((faults, f"v2v_delay={delay:g}s_loss={loss:g}"))
     for gap_std, speed_std in NOISE_LEVELS:
         faults = {
             "v2v_delay": 0.0,
@@ -51,8 +90,7 @@ def fault_cases(base: Mapping[str, Any]) -> list[tuple[dict[str, float], Case]]:
             "gap_noise_std": gap_std,
             "speed_noise_std": speed_std,
         }
-        folder = f"noise_gap={gap_std:g}m_speed={speed_std:g}mps"
-        out.append((faults, _case(options, faults, folder)))
+        out.append((faults, f"noise_gap={gap_std:g}m_speed={speed_std:g}mps"))
     return out
 
 
@@ -69,10 +107,12 @@ def faults_study(
     docs_dir: Path | None,
     command: str,
     echo: Echo | None = print,
+    seeds: Sequence[int] = FAULT_HIGHWAY_SEEDS,
 ) -> Sequence[Path]:
-    """Run the grid into ``out_dir/<setting>/``, write ``out_dir/faults.md``, ``faults.csv`` and
-    ``figures/``, and with ``docs_dir`` publish them there as ``faults.md`` and ``figures/``."""
-    cases = fault_cases(base)
+    """Run the grid for each seed into ``out_dir/seed<seed>/<setting>/``, write
+    ``out_dir/faults.md``, ``faults.csv``, ``faults_cells.csv`` and ``figures/``, and with
+    ``docs_dir`` publish them there as ``faults.md`` and ``figures/``."""
+    cases = fault_cases(base, seeds)
     table = run_cases(engine, [c for _, c in cases], out_dir, echo)
     stamp = f"> Generated by `{command}` from {code_version()}. Do not edit by hand: rerun it.\n"
     written = [build_faults_report(cases, table, out_dir, out_dir / FIGURES_DIR, stamp)]

@@ -476,3 +476,9 @@ SAFETY_SEEDS = seed_range(TRAFFIC_SEED_COUNT)
 """`platoon safety`'s default SUMO seeds (the traffic of the motorway and the arterial)."""
 PREDICTOR_SEEDS = seed_range(TRAFFIC_SEED_COUNT)
 """`platoon predictors`' default SUMO seeds (the traffic of the motorway and the arterial)."""
+FAULT_HIGHWAY_SEEDS = (FIRST_SEED,)
+"""`platoon faults`' default seeds on the paper's highway: its platoon lane is reserved, so no
+traffic reaches the trucks and the seed only redraws the V2V losses and the sensor noise."""
+FAULT_TRAFFIC_SEEDS = seed_range(TRAFFIC_SEED_COUNT)
+"""`platoon faults`' default seeds on any other scenario or an own network (``--net``,
+``--sumocfg``): each seed is other traffic."""

@@ -1,4 +1,5 @@
-"""`platoon faults`: the grid, its table and heat map, and docs publishing (short ideal runs)."""
+"""`platoon faults`: the grid over seeds, its seeds by default, its table and heat map, and docs
+publishing (short ideal runs)."""
 
 from __future__ import annotations
 
@@ -6,19 +7,61 @@ import pandas as pd
 import pytest
 
 from analysis.faults import FAULTS_CSV, FAULTS_MD, HEATMAP_PNG
-from studies.cli import main
-from studies.faults import DELAYS_S, LOSSES, NOISE_LEVELS, fault_cases
+from platoon_traci.cases import run_inputs
+from platoon_traci.cycle import InputError
+from studies.cli import build_parser, main
+from studies.faults import DELAYS_S, LOSSES, NOISE_LEVELS, fault_cases, faults_seeds
 
 pytestmark = pytest.mark.usefixtures("watchdog")
+CELLS = len(DELAYS_S) * len(LOSSES) + len(NOISE_LEVELS)
 
 
 def test_the_grid_has_every_delay_and_loss_then_the_noise_levels():
     cases = fault_cases({"duration": 10.0, "world": "ideal"})
-    assert len(cases) == len(DELAYS_S) * len(LOSSES) + len(NOISE_LEVELS)
+    assert len(cases) == CELLS
     first, case = cases[0]
-    assert first == {"v2v_delay": 0, "v2v_loss": 0, "gap_noise_std": 0, "speed_noise_std": 0}
+    assert first.faults == {
+        "v2v_delay": 0,
+        "v2v_loss": 0,
+        "gap_noise_std": 0,
+        "speed_noise_std": 0,
+    }
     assert "--v2v-delay" not in " ".join(case.argv)  # the fault-free run has default options
     assert len({c.folder for _, c in cases}) == len(cases)
+
+
+def test_two_seeds_run_every_cell_once_per_seed_in_their_own_folders():
+    cases = fault_cases({"duration": 10.0, "world": "ideal"}, seeds=(42, 43))
+    assert len(cases) == 2 * CELLS
+    assert [run.seed for run, _ in cases] == [42] * CELLS + [43] * CELLS
+    assert len({c.folder for _, c in cases}) == len({c.case_id for _, c in cases}) == 2 * CELLS
+    for run, case in cases[:: CELLS - 1]:  # each seed's first and last cell, and one between
+        assert case.folder == run.folder and case.folder.startswith(f"seed{run.seed}/")
+        assert run_inputs(case)[0].seed == run.seed
+    # The same cell under both seeds differs by the seed alone.
+    (_, a), (_, b) = cases[1], cases[CELLS + 1]
+    assert {k: v for k, v in b.options.items() if k != "seed"} == a.options
+    assert b.options["seed"] == 43
+
+
+def test_the_seeds_default_to_one_on_the_papers_highway_and_ten_in_traffic():
+    assert build_parser().parse_args(["faults"]).seeds is None  # resolved by the study
+    assert faults_seeds({}, None) == (42,)
+    assert faults_seeds({"scenario": "highway"}, None) == (42,)
+    assert faults_seeds({"scenario": "motorway"}, None) == tuple(range(42, 52))
+    assert faults_seeds({"sumocfg": "own.sumocfg"}, None) == tuple(range(42, 52))
+    assert faults_seeds({"scenario": "motorway"}, "42,") == (42,)
+    assert faults_seeds({}, "3") == (42, 43, 44)
+
+
+def test_seed_with_the_study_is_refused_in_one_line(tmp_path, capsys):
+    with pytest.raises(InputError, match="sets --seed itself.*--seeds"):
+        fault_cases({"seed": 7})
+    out = tmp_path / "out"
+    assert main(["faults", "--seed", "7", "--world", "ideal", "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--seed itself" in err[0] and "--seeds" in err[0], err
+    assert not out.exists()
 
 
 def test_the_study_writes_its_table_figure_and_docs(tmp_path, dask_scheduler):
@@ -27,6 +70,7 @@ def test_the_study_writes_its_table_figure_and_docs(tmp_path, dask_scheduler):
     assert main([*args, "--scheduler", dask_scheduler, "--out", str(out), "--docs", str(docs)]) == 0
     table = pd.read_csv(out / FAULTS_CSV)
     assert len(table) == 19 and table["fuel_change_pct"].iloc[0] == 0.0
+    assert (table["seed"] == 42).all() and table["run_dir"].str.startswith("seed42/").all()
     assert (table["collisions"] == 0).all()
     lossy = table[(table["delay_s"] == 0) & (table["loss"] == 0.5)].iloc[0]
     assert lossy["messages_lost"] > 0 and lossy["max_plan_age_s"] >= 1.0
