@@ -108,3 +108,17 @@ def test_a_duration_beyond_the_cycle_says_what_the_hdv_did(tmp_path, capsys):
     frame = pd.read_csv(tmp_path / TRAJECTORIES)
     hdv = frame[(frame["role"] == "hdv") & (frame["time_s"] > 600.0)]
     assert len(hdv) and (hdv["speed_mps"] == 0).all()
+
+
+def test_every_event_kind_and_follow_mode_is_documented():
+    """docs/outputs.md names every kind of events.csv in its table and every follow_mode."""
+    from pathlib import Path
+
+    from platoon_traci.following import FOLLOW_MODES
+    from platoon_traci.records import EVENT_KINDS
+
+    text = (Path(__file__).resolve().parents[2] / "docs" / "outputs.md").read_text()
+    missing = [kind for kind in EVENT_KINDS if f"| `{kind}` |" not in text]
+    assert missing == []
+    follow_row = next(line for line in text.splitlines() if line.startswith("| `follow_mode` |"))
+    assert [mode for mode in FOLLOW_MODES if f"`{mode}`" not in follow_row] == []
