@@ -85,6 +85,16 @@ BASELINE_DIR = "baseline"
 Options = Mapping[str, Any]
 
 
+def refuse_own_options(
+    base: Options, owned: Sequence[tuple[str, str]], study: str, why: str
+) -> None:
+    """``InputError`` (one line) when ``base`` sets an option the study sets itself: ``owned``
+    lists (dest, option) pairs, ``why`` says what the study does with them."""
+    for dest, option in owned:
+        if dest in base:
+            raise InputError(f"`platoon {study}` sets {option} itself ({why})")
+
+
 def with_option(options: Options, dest: str, value: Any) -> dict[str, Any]:
     """``options`` with a `run` option set, or a ``--param`` path when ``dest`` has a dot."""
     changed = dict(options)
