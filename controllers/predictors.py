@@ -32,9 +32,10 @@ import numpy as np
 
 PREDICTORS = ("oracle", "constant-speed", "constant-acceleration", "v2v", "ar")
 """The predictors by name (``PredictorParams.name``)."""
-ROAD_PREDICTOR = "constant-acceleration"
-"""The default off the paper's scenario: the best predictor without the oracle in
-``platoon predictors`` (docs/predictors.md)."""
+ROAD_PREDICTOR = "v2v"
+"""The default off the paper's scenario: the predictor without the oracle that burnt least per
+100 km against the oracle over the motorway and the arterial in ``platoon predictors``
+(docs/predictors.md: +2.3 %, constant-acceleration +3.7 %, constant-speed and ar +5.0 %)."""
 
 
 @dataclass(frozen=True)
