@@ -140,6 +140,7 @@ class KalmanEstimator:
     def reset(self) -> None:
         self._x: np.ndarray | None = None
         self._key: object = None
+        self._innovation = np.empty(len(SENSOR_ROWS))
 
     def update(
         self,
@@ -151,7 +152,6 @@ class KalmanEstimator:
     ) -> None:
         """One step's measurements; ``key`` names what is ahead (a new one restarts its part of
         the estimate from this measurement)."""
-        z = np.array([gap_m, speed_mps, accel_mps2, speed_ahead_mps])
         if self._x is None:
             self._x = np.array([gap_m, speed_mps, accel_mps2, speed_ahead_mps, 0.0])
             self._key = key
@@ -160,7 +160,12 @@ class KalmanEstimator:
         if key != self._key:
             x[GAP], x[SPEED_AHEAD], x[ACCEL_AHEAD] = gap_m, speed_ahead_mps, 0.0
             self._key = key
-        self._x = x + self.sensor_gain @ (z - x[list(SENSOR_ROWS)])
+        innovation = self._innovation
+        innovation[0] = gap_m - x[GAP]
+        innovation[1] = speed_mps - x[SPEED]
+        innovation[2] = accel_mps2 - x[ACCEL]
+        innovation[3] = speed_ahead_mps - x[SPEED_AHEAD]
+        self._x = x + self.sensor_gain @ innovation
 
     def fuse_broadcast(self, speed_ahead_mps: float, accel_ahead_mps2: float) -> None:
         """What the vehicle ahead broadcast (shifted to now), after this step's ``update``."""

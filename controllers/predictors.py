@@ -173,7 +173,18 @@ class Predictor:
         self.params = params
         self.sample_time_s = sample_time_s
         self._capacity = int(round(params.history_s / sample_time_s)) + 1
+        self._decay_shapes: dict[int, np.ndarray] = {}
         self.reset()
+
+    def _decay_shape(self, horizon_steps: int) -> np.ndarray:
+        """1 - exp(-t / decay) at t = 0, Ts, .., T Ts [-] (``constant_acceleration``),
+        computed once per horizon."""
+        shape = self._decay_shapes.get(horizon_steps)
+        if shape is None:
+            decay = self.params.accel_decay_s
+            t = self.sample_time_s * np.arange(horizon_steps + 1)
+            shape = self._decay_shapes[horizon_steps] = 1.0 - np.exp(-t / decay)
+        return shape
 
     def reset(self) -> None:
         self._key: str | None = None
@@ -238,9 +249,10 @@ class Predictor:
                 accel = ahead.broadcast_accel_mps2
             if not math.isfinite(accel):
                 accel = self._differenced_accel()
-            return constant_acceleration(
-                ahead.speed_mps, self._clip(accel), horizon_steps, ts, p.accel_decay_s
-            )
+            # constant_acceleration, its time shape computed once (the same arithmetic).
+            shape = self._decay_shape(horizon_steps)
+            speeds = ahead.speed_mps + self._clip(accel) * p.accel_decay_s * shape
+            return np.maximum(speeds, 0.0)
         speeds = np.asarray(self._speeds)
         accels = np.diff(speeds) / ts
         phi = fit_autoregression(accels, p.ar_order, p.ridge)
