@@ -445,6 +445,57 @@ print(int(status[0]))
 """
 
 
+def knowledge(results: dict) -> None:
+    """What a truck's knowledge costs: the Kalman filter's update and the predictors' forecasts
+    (median of 2000 calls each, after 100 to warm up), and the eco run on the ideal road with
+    noise through the filter against the same noise raw, and with the v2v predictor against the
+    oracle (median of REPEATS runs of each, interleaved)."""
+    from controllers.estimator import EstimatorParams, KalmanEstimator
+    from controllers.predictors import AheadState, Predictor, PredictorParams
+    from controllers.sensors import SensorNoiseParams
+
+    def per_call_us(call) -> float:
+        for _ in range(100):
+            call()
+        times = []
+        for _ in range(2000):
+            started = time.perf_counter()
+            call()
+            times.append(time.perf_counter() - started)
+        return 1e6 * float(np.median(times))
+
+    estimator = KalmanEstimator(EstimatorParams(kind="kalman"), 0.1, 0.5, 0.2)
+    estimator.update(5.0, 20.0, 0.0, 20.0, "ahead")
+    figures = {
+        "kalman_update_us": per_call_us(lambda: estimator.update(5.1, 20, 0.1, 20.2, "ahead"))
+    }
+    horizon = PlatoonParams().preview_steps
+    for name in ("constant-acceleration", "v2v", "ar"):
+        predictor = Predictor(PredictorParams(name=name), 1.0)
+        clock = iter(range(10**6))
+
+        def forecast(predictor=predictor, clock=clock) -> None:
+            t = float(next(clock))
+            predictor.forecast(AheadState(t, 20.0 + 3.0 * math.sin(0.3 * t)), horizon)
+
+        figures[f"forecast_{name}_us"] = per_call_us(forecast)
+    noisy = SensorNoiseParams(gap_std_m=0.5, speed_std_mps=0.2)
+    runs = {
+        "eco_noise_kalman": PlatoonParams(noise=noisy, estimator=EstimatorParams(kind="kalman")),
+        "eco_noise_raw": PlatoonParams(noise=noisy),
+        "eco_v2v": PlatoonParams(predictor=PredictorParams(name="v2v")),
+        "eco_oracle": PlatoonParams(),
+    }
+    walls: dict[str, list[float]] = {name: [] for name in runs}
+    for _ in range(REPEATS):
+        for name, params in runs.items():
+            summary, _ = _run("eco", "ideal", params)
+            walls[name].append(summary["loop_wall_time_s"])
+    for name, values in walls.items():
+        figures[f"{name}_loop_s"] = float(np.median(values))
+    results["knowledge"] = figures
+
+
 def memory(results: dict) -> None:
     """Peak RSS of the default `platoon run` (US06, SUMO, eco) in a child process."""
     with tempfile.TemporaryDirectory() as tmp:
@@ -481,6 +532,20 @@ def _print_table(results: dict) -> None:
                 ", ".join(f"{k} {v:.3f}" for k, v in r["linf_spacing_error_m"].items()),
             )
             line("solver failures", str(r["solver_failures"]))
+    r = results.get("knowledge")
+    if r:
+        print("what a truck knows (estimator, predictors), ideal road, eco on US06:")
+        line("Kalman filter update, one truck and step [us]", f"{r['kalman_update_us']:.1f}")
+        for name in ("constant-acceleration", "v2v", "ar"):
+            line(f"forecast {name}, horizon 30 s [us]", f"{r[f'forecast_{name}_us']:.1f}")
+        line(
+            "loop with noise 0.5 m / 0.2 m/s: filtered / raw [s]",
+            f"{r['eco_noise_kalman_loop_s']:.2f} / {r['eco_noise_raw_loop_s']:.2f}",
+        )
+        line(
+            "loop with the v2v predictor / the oracle [s]",
+            f"{r['eco_v2v_loop_s']:.2f} / {r['eco_oracle_loop_s']:.2f}",
+        )
     r = results.get("follower_qp_solvers")
     if r:
         print(f"DMPC followers' QP, DAQP against OSQP, closed loop on US06, median of {REPEATS}:")
@@ -602,8 +667,29 @@ def _print_table(results: dict) -> None:
     print_sweep(results)
 
 
-SECTIONS = ("loop", "ipopt", "sumo", "motorway", "grade", "long", "memory", "sweep", "solvers")
-DEFAULT_SECTIONS = ("loop", "ipopt", "sumo", "motorway", "grade", "long", "memory", "sweep")
+SECTIONS = (
+    "loop",
+    "ipopt",
+    "sumo",
+    "motorway",
+    "grade",
+    "long",
+    "knowledge",
+    "memory",
+    "sweep",
+    "solvers",
+)
+DEFAULT_SECTIONS = (
+    "loop",
+    "ipopt",
+    "sumo",
+    "motorway",
+    "grade",
+    "long",
+    "knowledge",
+    "memory",
+    "sweep",
+)
 """``solvers`` (the leader-solver comparison) runs only when asked for: it takes long."""
 
 
@@ -636,6 +722,8 @@ def main(argv: list[str] | None = None) -> int:
     if "long" in args.only:
         sizes = (4, 10, 25) if args.quick else (4, 10, 25, 50, 100)
         long_platoons(results, sizes, 120.0 if args.quick else 600.0)
+    if "knowledge" in args.only:
+        knowledge(results)
     if "memory" in args.only:
         memory(results)
     if "sweep" in args.only:
