@@ -209,10 +209,18 @@ class PlatoonController:
         """One simulation step's sensor readings (with the sensor noise), for the estimator."""
         if self.estimators is None:
             return
-        for estimator, m in zip(self.estimators, measurements, strict=True):
-            m = self.noise.measure(m)
+        noise = self.noise.params
+        draws = None if noise.silent else self.noise.draws(len(measurements)).tolist()
+        for k, (estimator, m) in enumerate(zip(self.estimators, measurements, strict=True)):
+            gap, speed, ahead = m.gap_m, m.speed_mps, m.predecessor_speed_mps
+            if draws is not None:
+                # SensorNoise.measure's arithmetic, without a new measurement per truck and step.
+                gap_draw, own_draw, ahead_draw = draws[k]
+                gap = gap + noise.gap_std_m * gap_draw
+                speed = max(0.0, speed + noise.speed_std_mps * own_draw)
+                ahead = max(0.0, ahead + noise.speed_std_mps * ahead_draw)
             key = (m.ahead_id, m.connected, m.stop_point)
-            estimator.update(m.gap_m, m.speed_mps, m.accel_mps2, m.predecessor_speed_mps, key)
+            estimator.update(gap, speed, m.accel_mps2, ahead, key)
 
     def broadcast_hdv(self, time_s: float, speed_mps: float, accel_mps2: float) -> None:
         """The HDV's CACC message at a control instant (its speed and acceleration), sent over

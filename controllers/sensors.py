@@ -56,6 +56,11 @@ class SensorNoise:
     def reset(self) -> None:
         self._rng = np.random.default_rng([self.params.seed, STREAM])
 
+    def draws(self, n: int) -> np.ndarray:
+        """Standard normal draws for ``n`` measurements at once, shape (n, 3): (gap, own speed,
+        predecessor speed) each; the same stream as ``n`` calls of ``measure``."""
+        return self._rng.standard_normal((n, 3))
+
     def measure(self, measurement):
         p = self.params
         if p.silent:
