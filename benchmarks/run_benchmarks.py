@@ -679,17 +679,7 @@ SECTIONS = (
     "sweep",
     "solvers",
 )
-DEFAULT_SECTIONS = (
-    "loop",
-    "ipopt",
-    "sumo",
-    "motorway",
-    "grade",
-    "long",
-    "knowledge",
-    "memory",
-    "sweep",
-)
+DEFAULT_SECTIONS = tuple(section for section in SECTIONS if section != "solvers")
 """``solvers`` (the leader-solver comparison) runs only when asked for: it takes long."""
 
 
