@@ -209,16 +209,12 @@ class PlatoonController:
         """One simulation step's sensor readings (with the sensor noise), for the estimator."""
         if self.estimators is None:
             return
-        noise = self.noise.params
-        draws = None if noise.silent else self.noise.draws(len(measurements)).tolist()
+        noise = self.noise
+        draws = None if noise.params.silent else noise.draws(len(measurements)).tolist()
         for k, (estimator, m) in enumerate(zip(self.estimators, measurements, strict=True)):
             gap, speed, ahead = m.gap_m, m.speed_mps, m.predecessor_speed_mps
             if draws is not None:
-                # SensorNoise.measure's arithmetic, without a new measurement per truck and step.
-                gap_draw, own_draw, ahead_draw = draws[k]
-                gap = gap + noise.gap_std_m * gap_draw
-                speed = max(0.0, speed + noise.speed_std_mps * own_draw)
-                ahead = max(0.0, ahead + noise.speed_std_mps * ahead_draw)
+                gap, speed, ahead = noise.noisy(gap, speed, ahead, draws[k])
             key = (m.ahead_id, m.connected, m.stop_point)
             estimator.update(gap, speed, m.accel_mps2, ahead, key)
 

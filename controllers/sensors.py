@@ -61,16 +61,26 @@ class SensorNoise:
         predecessor speed) each; the same stream as ``n`` calls of ``measure``."""
         return self._rng.standard_normal((n, 3))
 
-    def measure(self, measurement):
+    def noisy(
+        self, gap_m: float, speed_mps: float, predecessor_speed_mps: float, draw
+    ) -> tuple[float, float, float]:
+        """The gap [m], own speed and predecessor speed [m/s] with the noise of one ``draws``
+        row; speeds stay >= 0."""
         p = self.params
-        if p.silent:
-            return measurement
-        gap, own, other = self._rng.standard_normal(3)
-        return replace(
-            measurement,
-            gap_m=measurement.gap_m + p.gap_std_m * gap,
-            speed_mps=max(0.0, measurement.speed_mps + p.speed_std_mps * own),
-            predecessor_speed_mps=max(
-                0.0, measurement.predecessor_speed_mps + p.speed_std_mps * other
-            ),
+        gap, own, other = draw
+        return (
+            gap_m + p.gap_std_m * gap,
+            max(0.0, speed_mps + p.speed_std_mps * own),
+            max(0.0, predecessor_speed_mps + p.speed_std_mps * other),
         )
+
+    def measure(self, measurement):
+        if self.params.silent:
+            return measurement
+        gap, speed, predecessor = self.noisy(
+            measurement.gap_m,
+            measurement.speed_mps,
+            measurement.predecessor_speed_mps,
+            self._rng.standard_normal(3),
+        )
+        return replace(measurement, gap_m=gap, speed_mps=speed, predecessor_speed_mps=predecessor)
