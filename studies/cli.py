@@ -332,36 +332,30 @@ def cmd_faults(args: argparse.Namespace) -> int:
     return 0
 
 
+def _strategies_by_seeds_study(args: argparse.Namespace, study, strategies, seeds) -> int:
+    """Run a study over ``--strategies`` (default ``strategies``) and ``--seeds`` (default
+    ``seeds``) and say what it wrote."""
+    base, out = _base(args), Path(args.out)
+    if args.strategies:
+        strategies = parse_strategies(args.strategies, args.world)
+    chosen = parse_seeds(args.seeds, seeds[0])
+    docs = Path(args.docs) if args.docs else None
+    with _engine(args) as engine:
+        written = study(base, out, engine, docs, _command(args), _echo(args), strategies, chosen)
+    print("wrote " + ", ".join(str(p) for p in written) + f" (runs under {out})")
+    return 0
+
+
 def cmd_safety(args: argparse.Namespace) -> int:
     from studies.safety import safety_study
 
-    base, out = _base(args), Path(args.out)
-    strategies = (
-        parse_strategies(args.strategies, args.world) if args.strategies else SAFETY_STRATEGIES
-    )
-    seeds = parse_seeds(args.seeds, SAFETY_SEEDS[0])
-    docs = Path(args.docs) if args.docs else None
-    with _engine(args) as engine:
-        written = safety_study(
-            base, out, engine, docs, _command(args), _echo(args), strategies, seeds
-        )
-    print("wrote " + ", ".join(str(p) for p in written) + f" (runs under {out})")
-    return 0
+    return _strategies_by_seeds_study(args, safety_study, SAFETY_STRATEGIES, SAFETY_SEEDS)
 
 
 def cmd_predictors(args: argparse.Namespace) -> int:
     from studies.predictors import STRATEGIES, predictors_study
 
-    base, out = _base(args), Path(args.out)
-    strategies = parse_strategies(args.strategies, args.world) if args.strategies else STRATEGIES
-    seeds = parse_seeds(args.seeds, PREDICTOR_SEEDS[0])
-    docs = Path(args.docs) if args.docs else None
-    with _engine(args) as engine:
-        written = predictors_study(
-            base, out, engine, docs, _command(args), _echo(args), strategies, seeds
-        )
-    print("wrote " + ", ".join(str(p) for p in written) + f" (runs under {out})")
-    return 0
+    return _strategies_by_seeds_study(args, predictors_study, STRATEGIES, PREDICTOR_SEEDS)
 
 
 def add_seeds_argument(

@@ -17,11 +17,10 @@ from typing import Any
 
 from analysis.predictors_report import PredictorRun, build_predictors_report
 from controllers.predictors import PREDICTORS
-from outputs.names import FIGURES_DIR
 from platoon_traci.cases import Case, make_case
 from platoon_traci.engine import Engine
 from studies.publish import generated_stamp
-from studies.run import Echo, run_cases
+from studies.run import Echo, report_here_and_in_docs, run_cases
 from studies.specs import PREDICTOR_SEEDS, SAFETY_STRATEGIES, refuse_own_options, with_option
 
 
@@ -102,8 +101,8 @@ def predictors_study(
     run_cases(engine, [case for _, case in cases], out_dir, echo)
     runs = [run for run, _ in cases]
     stamp = generated_stamp(command)
-    written = [build_predictors_report(runs, out_dir, out_dir, FIGURES_DIR, stamp)]
-    if docs_dir is not None:
-        figures = f"{FIGURES_DIR}/predictors"
-        written.append(build_predictors_report(runs, out_dir, docs_dir, figures, stamp))
-    return written
+
+    def build(report_dir: Path, figures: str) -> Path:
+        return build_predictors_report(runs, out_dir, report_dir, figures, stamp)
+
+    return report_here_and_in_docs(build, out_dir, docs_dir, "predictors")

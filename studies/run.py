@@ -19,7 +19,14 @@ import pandas as pd
 from analysis.explanations import differences_notes
 from analysis.report import build_report
 from analysis.study_report import StudyReportSpec, build_study_report
-from outputs.names import RESULTS_CSV, RUN_LOG, SAVINGS_CSV, SENSITIVITY_CSV, SWEEP_CSV
+from outputs.names import (
+    FIGURES_DIR,
+    RESULTS_CSV,
+    RUN_LOG,
+    SAVINGS_CSV,
+    SENSITIVITY_CSV,
+    SWEEP_CSV,
+)
 from outputs.writing import write_csv_atomic
 from platoon_traci.cases import Case
 from platoon_traci.cycle import InputError
@@ -275,3 +282,14 @@ def scenario_study(
     if docs_dir is None:
         return report
     return publish_report(out_dir, docs_dir, command or f"platoon {study.name}", f"{study.name}.md")
+
+
+def report_here_and_in_docs(
+    build: Callable[[Path, str], Path], out_dir: Path, docs_dir: Path | None, name: str
+) -> list[Path]:
+    """``build(report_dir, figures_subdir)`` into ``out_dir`` (figures under ``figures/``) and,
+    with ``docs_dir``, into it as well (figures under ``figures/<name>/``)."""
+    written = [build(out_dir, FIGURES_DIR)]
+    if docs_dir is not None:
+        written.append(build(docs_dir, f"{FIGURES_DIR}/{name}"))
+    return written
