@@ -29,6 +29,9 @@ from analysis.confidence import (
     format_interval,
     paired_saving_pct,
 )
+from analysis.runs import RunFormatError
+from analysis.sweeps import read_results
+from outputs.names import FIGURES_DIR, RESULTS_PARQUET
 from outputs.writing import write_csv_atomic, write_text_atomic
 
 FAULTS_MD = "faults.md"
@@ -458,3 +461,47 @@ def build_faults_report(
     target = out_dir / FAULTS_MD
     write_text_atomic(text, target)
     return target
+
+
+def is_faults_study(folder: str | Path) -> bool:
+    """True when a folder holds a fault study: its ``faults.csv`` and ``results.parquet``."""
+    return (Path(folder) / FAULTS_CSV).is_file() and (Path(folder) / RESULTS_PARQUET).is_file()
+
+
+@dataclass(frozen=True)
+class _Case:
+    """What ``faults_table`` needs of a case: its id in the results table."""
+
+    case_id: str
+
+
+def _seed_of(folder: str) -> int:
+    """The seed of a run folder of the grid, ``seed<seed>/<setting>``."""
+    first = folder.split("/")[0]
+    if not first.startswith("seed") or not first[4:].isdigit() or "/" not in folder:
+        raise RunFormatError(f"run folder {folder!r} is not seed<seed>/<setting>")
+    return int(first[4:])
+
+
+def rebuild_faults_report(folder: str | Path, out_dir: str | Path, stamp: str = "") -> Path:
+    """``build_faults_report`` again from a fault study's folder, without simulating: the runs
+    in the order of its ``results.parquet`` (each seed's fault-free run first), their seeds
+    from their folders and their settings from the table's columns (0 where a setting is not
+    a column: the sweep did not vary it); the tables, the report and ``figures/`` into
+    ``out_dir``.
+
+    Raises
+    ------
+    ValueError
+        When the results table is missing or a run folder is not of the grid's form.
+    """
+    results = read_results(folder)
+    cases = []
+    for row in results.to_dict("records"):
+        faults = {s: _number(row.get(s, 0.0)) for s in SETTINGS}
+        faults = {s: 0.0 if math.isnan(v) else v for s, v in faults.items()}
+        run = FaultRun(_seed_of(row["run_dir"]), faults, row["run_dir"])
+        cases.append((run, _Case(row["case_id"])))
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    return build_faults_report(cases, results, out, out / FIGURES_DIR, stamp)

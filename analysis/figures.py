@@ -310,7 +310,7 @@ def plot_fuel_per_distance(
 ) -> Path:
     """Bars of the platoon's litres and the trucks' mean fuel per 100 km by study variant, with
     whiskers from the minimum to the maximum over the seeds (columns of
-    ``analysis.study_report.summary_table``)."""
+    ``analysis.study_aggregate.summary_table``)."""
     if summary.empty:
         raise ValueError("the fuel figure needs at least one strategy")
     fig = Figure(figsize=(8.0, 4.2), layout="constrained")
@@ -346,7 +346,7 @@ def plot_savings(
 ) -> Path:
     """Bars of each variant's saving per 100 km against each baseline (one panel per
     baseline), with whiskers over its 95 % confidence interval where there is one (rows of
-    ``analysis.study_report.savings_intervals``: ``saving_per_100km_pct`` and its ``_low``,
+    ``analysis.study_aggregate.savings_intervals``: ``saving_per_100km_pct`` and its ``_low``,
     ``_high`` ends)."""
     if intervals.empty:
         raise ValueError("the savings figure needs at least one strategy against a baseline")

@@ -28,10 +28,11 @@ from analysis.confidence import (
     paired_saving_pct,
     t_interval,
 )
-from analysis.runs import safety_metrics
+from analysis.runs import RunFormatError, safety_metrics
+from analysis.sweeps import read_results
 from analysis.tables import markdown_table
 from controllers.predictors import PREDICTORS
-from outputs.names import SUMMARY
+from outputs.names import FIGURES_DIR, RESULTS_PARQUET, SUMMARY
 from outputs.writing import write_csv_atomic, write_text_atomic
 
 PREDICTORS_MD = "predictors.md"
@@ -55,6 +56,23 @@ class PredictorRun:
     predictor: str
     folder: str
     """Its run folder, relative to the study's folder."""
+
+    @classmethod
+    def from_folder(cls, folder: str) -> PredictorRun:
+        """The run a folder of the study's grid, ``<scenario>/seed<seed>/<strategy>/<predictor>``,
+        stands for.
+
+        Raises
+        ------
+        RunFormatError
+            When the folder is not of that form.
+        """
+        parts = folder.split("/")
+        if len(parts) != 4 or not parts[1].startswith("seed") or not parts[1][4:].isdigit():
+            raise RunFormatError(
+                f"run folder {folder!r} is not <scenario>/seed<seed>/<strategy>/<predictor>"
+            )
+        return cls(parts[0], int(parts[1][4:]), parts[2], parts[3], folder)
 
 
 def run_row(run: PredictorRun, folder: Path) -> dict[str, Any]:
@@ -314,3 +332,26 @@ against DMPC with the same predictor; in brackets the {CONFIDENCE_LABEL} confide
     path = report_dir / PREDICTORS_MD
     write_text_atomic(text, path)
     return path
+
+
+def is_predictors_study(folder: str | Path) -> bool:
+    """True when a folder holds a predictor study: its ``predictors.csv`` and
+    ``results.parquet``."""
+    folder = Path(folder)
+    return (folder / PREDICTORS_CSV).is_file() and (folder / RESULTS_PARQUET).is_file()
+
+
+def rebuild_predictors_report(folder: str | Path, out_dir: str | Path, stamp: str = "") -> Path:
+    """``build_predictors_report`` again from a predictor study's folder, without simulating:
+    the runs in the order of its ``results.parquet``, where they sit in the grid from their
+    folders; ``predictors.csv`` is written again into the study's folder, the report and its
+    figure into ``out_dir``.
+
+    Raises
+    ------
+    ValueError
+        When the results table is missing or a run folder is not of the grid's form.
+    """
+    folder = Path(folder)
+    runs = [PredictorRun.from_folder(d) for d in read_results(folder)["run_dir"]]
+    return build_predictors_report(runs, folder, Path(out_dir), FIGURES_DIR, stamp)

@@ -8,14 +8,17 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from os import PathLike
 from pathlib import Path
 from typing import Any
 
 import pandas as pd
 
+from analysis.strategies import ordered
+from controllers.params import FuelParams, PlantParams
 from outputs.names import SUMMARY, TRAJECTORIES
+from outputs.schema import TRAJECTORY_TEXT_COLUMNS
 from outputs.writing import number
 
 REQUIRED_SUMMARY_KEYS = ("fuel_l", "avg_gap_m", "linf_spacing_error_m")
@@ -31,9 +34,10 @@ REQUIRED_COLUMNS = (
     "spacing_error_m",
     "fuel_l",
 )
-"""Trajectory columns the figures need."""
+"""Trajectory columns the figures need (of ``outputs.schema.TRAJECTORY_COLUMNS``)."""
 
-_TEXT_COLUMNS = {"vehicle_id": str, "role": str, "edge_id": str, "solver_status": str}
+_TEXT_COLUMNS = {name: str for name in TRAJECTORY_TEXT_COLUMNS}
+"""The schema's text columns, read as text (empty where they do not apply)."""
 
 
 class RunFormatError(ValueError):
@@ -213,6 +217,48 @@ def load_runs(runs: Mapping[str, str | PathLike[str] | Run]) -> dict[str, Run]:
     }
 
 
+def run_folders(folder: Path) -> list[Path]:
+    """The run folders a folder stands for: itself, or its sub-folders with a summary (the
+    output of `platoon compare`)."""
+    if (folder / SUMMARY).is_file():
+        return [folder]
+    return sorted(p.parent for p in folder.glob(f"*/{SUMMARY}"))
+
+
+def runs_by_strategy(folders: Sequence[str | PathLike[str]]) -> dict[str, Path]:
+    """Run folders keyed by the strategy their ``summary.json`` records (``run_folders`` of
+    each folder), in the order of ``analysis.strategies.ordered``.
+
+    Raises
+    ------
+    RunFormatError
+        When a folder does not exist or holds no run, a run is malformed or records no
+        strategy, or two runs have the same strategy.
+    """
+    found: dict[str, Path] = {}
+    for name in folders:
+        folder = Path(name)
+        if not folder.is_dir():
+            raise RunFormatError(f"{folder} is not a run folder: no such directory")
+        candidates = run_folders(folder)
+        if not candidates:
+            raise RunFormatError(
+                f"{folder} is not a run folder: no {SUMMARY} in it or in its sub-folders"
+            )
+        for candidate in candidates:
+            run = load_run(candidate)
+            if run.strategy is None:
+                raise RunFormatError(
+                    f"{candidate / SUMMARY} records no strategy (config.scenario.strategy)"
+                )
+            if run.strategy in found:
+                raise RunFormatError(
+                    f"two runs of strategy {run.strategy!r}: {found[run.strategy]} and {candidate}"
+                )
+            found[run.strategy] = candidate
+    return {key: found[key] for key in ordered(sorted(found))}
+
+
 def read_trajectories(path: Path) -> pd.DataFrame:
     """Read a ``trajectories.csv`` and check the columns the figures use."""
     if not path.is_file():
@@ -230,3 +276,36 @@ def read_trajectories(path: Path) -> pd.DataFrame:
         elif frame[column].dtype == object:
             raise RunFormatError(f"{path}: column {column} is not numeric")
     return frame
+
+
+def _recorded(cls: type, recorded: Mapping[str, Any] | None) -> Any:
+    """``cls`` with the recorded values of its scalar fields (others: the defaults)."""
+    known = {
+        k: number(v) if isinstance(v, str) and v in ("inf", "-inf") else v
+        for k, v in (recorded or {}).items()
+        if k in cls.__dataclass_fields__ and (v is None or isinstance(v, (int, float, str)))
+    }
+    try:
+        return cls(**known)
+    except (TypeError, ValueError):
+        return cls()
+
+
+def scored_fuel_params(config: Mapping[str, Any]) -> FuelParams:
+    """The fuel model a run scored its fuel with: its recorded model (``controllers.fuel``) as
+    its recorded plant (``controllers.plant``) scales it."""
+    controllers = config.get("controllers") or {}
+    model = _recorded(FuelParams, controllers.get("fuel"))
+    return _recorded(PlantParams, controllers.get("plant")).fuel_of(model)
+
+
+def plant_power_limit_kw(config: Mapping[str, Any]) -> float:
+    """The engine power the run's trucks had [kW]: the plant's where it sets one, else the
+    model's (inf: no limit; NaN where the run recorded none)."""
+    controllers = config.get("controllers") or {}
+    plant = (controllers.get("plant") or {}).get("max_power_kw")
+    limit = plant if plant is not None else (controllers.get("vehicle") or {}).get("max_power_kw")
+    try:
+        return float(number(limit)) if limit is not None else math.nan
+    except (TypeError, ValueError):
+        return math.nan

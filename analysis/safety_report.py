@@ -11,7 +11,7 @@ from __future__ import annotations
 import json
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -27,10 +27,10 @@ from analysis.confidence import (
     paired_difference,
     paired_saving_pct,
 )
-from analysis.runs import safety_metrics
+from analysis.runs import RunFormatError, safety_metrics, scored_fuel_params
+from analysis.sweeps import read_results
 from controllers.fuel import tractive_power_kw
-from controllers.params import FuelParams
-from outputs.names import EVENTS, SUMMARY, TRAJECTORIES
+from outputs.names import EVENTS, FIGURES_DIR, RESULTS_PARQUET, SUMMARY, TRAJECTORIES
 from outputs.writing import write_csv_atomic, write_text_atomic
 
 SAFETY_MD = "safety.md"
@@ -52,6 +52,23 @@ class SafetyRun:
     """``before`` (the paper's laboratory on this road) or ``after`` (the road model)."""
     folder: str
     """Its run folder, relative to the study's folder."""
+
+    @classmethod
+    def from_folder(cls, folder: str) -> SafetyRun:
+        """The run a folder of the study's grid, ``<scenario>/seed<seed>/<strategy>/<model>``,
+        stands for.
+
+        Raises
+        ------
+        RunFormatError
+            When the folder is not of that form.
+        """
+        parts = folder.split("/")
+        if len(parts) != 4 or not parts[1].startswith("seed") or not parts[1][4:].isdigit():
+            raise RunFormatError(
+                f"run folder {folder!r} is not <scenario>/seed<seed>/<strategy>/<model>"
+            )
+        return cls(parts[0], int(parts[1][4:]), parts[2], parts[3], folder)
 
 
 @dataclass(frozen=True)
@@ -111,13 +128,6 @@ INFO_COLUMNS = (
 """Beside the goals: the two that cut-ins decide, without the 10 s after a cut-in."""
 
 
-def _fuel_params(summary: dict) -> FuelParams:
-    """The fuel model a run scored its fuel with (its summary's configuration)."""
-    recorded = summary["config"]["controllers"]["fuel"]
-    plain = {f.name for f in fields(FuelParams) if not f.name.startswith("drag_fit")}
-    return FuelParams(**{k: v for k, v in recorded.items() if k in plain})
-
-
 def run_row(run: SafetyRun, folder: Path) -> dict[str, Any]:
     """One run's numbers (the columns of ``safety.csv``)."""
     summary = json.loads((folder / SUMMARY).read_text())
@@ -132,7 +142,7 @@ def run_row(run: SafetyRun, folder: Path) -> dict[str, Any]:
         trucks_frame["accel_mps2"].to_numpy(),
         trucks_frame["drag_coeff"].to_numpy(),
         trucks_frame["grade"].to_numpy(),
-        _fuel_params(summary),
+        scored_fuel_params(summary["config"]),
     )
     step_s = summary["duration_s"] / max(summary["steps"], 1)
     braked_kwh = float(np.maximum(-power, 0.0).sum()) * step_s / 3600.0
@@ -585,3 +595,24 @@ drag, is `safety.csv` in the study's folder.
     target = report_dir / SAFETY_MD
     write_text_atomic(text, target)
     return target
+
+
+def is_safety_study(folder: str | Path) -> bool:
+    """True when a folder holds a safety study: its ``safety.csv`` and ``results.parquet``."""
+    return (Path(folder) / SAFETY_CSV).is_file() and (Path(folder) / RESULTS_PARQUET).is_file()
+
+
+def rebuild_safety_report(folder: str | Path, out_dir: str | Path, stamp: str = "") -> Path:
+    """``build_safety_report`` again from a safety study's folder, without simulating: the runs
+    in the order of its ``results.parquet``, where they sit in the grid from their folders;
+    ``safety.csv`` is written again into the study's folder, the report and its figure into
+    ``out_dir``.
+
+    Raises
+    ------
+    ValueError
+        When the results table is missing or a run folder is not of the grid's form.
+    """
+    folder = Path(folder)
+    runs = [SafetyRun.from_folder(d) for d in read_results(folder)["run_dir"]]
+    return build_safety_report(runs, folder, Path(out_dir), FIGURES_DIR, stamp)

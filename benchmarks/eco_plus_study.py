@@ -34,8 +34,8 @@ from controllers.params import EcoPlusParams
 from controllers.platoon import PlatoonParams
 from outputs.names import SUMMARY, TRAJECTORIES
 from outputs.writing import jsonable
-from platoon_traci.run import run_scenario
 from platoon_traci.scenario import ScenarioParams
+from platoon_traci.simulation import run_scenario
 from sumo_scenarios import catalog
 
 CHOICES_JSON = Path(__file__).with_name("eco_plus_choices.json")
@@ -203,7 +203,7 @@ def cmd_choices(args: argparse.Namespace) -> int:
 
 def _platoon_run(job: tuple[str, list[str], Path]) -> Path:
     strategy, options, out = job
-    command = [sys.executable, "-m", "platoon_traci.cli", "run", "--strategy", strategy]
+    command = [sys.executable, "-m", "studies", "run", "--strategy", strategy]
     subprocess.run([*command, "--out", str(out), "--quiet", *options], check=True)
     return out
 

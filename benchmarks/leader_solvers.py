@@ -47,9 +47,9 @@ from controllers.leader_solvers import SOLVERS, DaqpLeaderSolver
 from controllers.params import EcoNmpcParams
 from controllers.platoon import STRATEGIES, PlatoonParams
 from outputs.writing import jsonable
-from platoon_traci.cli import build_parser, controllers_from_args, scenario_from_args
-from platoon_traci.run import run_scenario
+from platoon_traci.options import RunOptions, controllers_of, scenario_of
 from platoon_traci.scenario import ScenarioParams
+from platoon_traci.simulation import run_scenario
 from sumo_scenarios import paths
 from sumo_scenarios.catalog import SCENARIOS
 
@@ -145,9 +145,9 @@ def ideal_road(solver: str) -> dict:
 def shipped_run(solver: str, strategy: str, scenario: str, cycle: str) -> dict:
     """``platoon run --strategy strategy --scenario scenario --cycle cycle`` (SUMO), as the CLI
     builds it (any option the CLI adds is picked up with its default)."""
-    args = build_parser().parse_args(["run", "--scenario", scenario, "--cycle", cycle])
-    params = with_solver(controllers_from_args(args), solver)
-    return closed_loop(scenario_from_args(args, strategy), params, "sumo")
+    options = RunOptions(scenario=scenario, cycle=cycle)
+    params = with_solver(controllers_of(options), solver)
+    return closed_loop(scenario_of(options, strategy), params, "sumo")
 
 
 def matrix_keys() -> list[tuple[str, str, str]]:

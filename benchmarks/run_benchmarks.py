@@ -36,10 +36,10 @@ from controllers.params import EcoNmpcParams
 from controllers.platoon import PlatoonParams
 from outputs.names import SUMMARY, TRAJECTORIES
 from outputs.writing import jsonable, write_csv_atomic
-from platoon_traci.cli import main as cli_main
-from platoon_traci.run import run_scenario
 from platoon_traci.scenario import ScenarioParams
+from platoon_traci.simulation import run_scenario
 from platoon_traci.sumo_world import SumoWorld
+from studies.cli import main as cli_main
 
 RESULTS = Path(__file__).with_name("results.json")
 REPEATS = 3
@@ -187,9 +187,9 @@ ACCOUNTED_PARTS = {
     "commanding SUMO": ("platoon_traci.sumo_world", "SumoWorld", "command"),
     "controllers (leader + followers)": ("controllers.platoon", "PlatoonController", "step"),
     "safety bound": ("platoon_traci.loop", None, "_safe_speed"),
-    "building the controllers": ("platoon_traci.run", None, "build_platoon"),
+    "building the controllers": ("platoon_traci.simulation", None, "build_platoon"),
     "writing the CSV files (after the run's wall time)": (
-        "platoon_traci.run",
+        "platoon_traci.simulation",
         None,
         "write_csv_atomic",
     ),
@@ -437,7 +437,7 @@ def long_platoons(results: dict, sizes: tuple[int, ...], duration_s: float) -> N
 
 MEASURE_PEAK_RSS = """
 import sys
-from platoon_traci.cli import main
+from studies.cli import main
 main(["run", "--quiet", "--out", sys.argv[1]])
 # VmHWM: the peak resident set of this program (reset by exec, unlike ru_maxrss).
 status = open("/proc/self/status").read().split("VmHWM:")[1].split()

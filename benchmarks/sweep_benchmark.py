@@ -35,9 +35,9 @@ import tempfile
 import time
 from pathlib import Path
 
-from platoon_traci.cases import make_case, parse_run_args, run_inputs
-from platoon_traci.engine import Engine
-from platoon_traci.run import run_scenario
+from platoon_sweep.cases import make_case, parse_run_args, run_inputs
+from platoon_sweep.engine import Engine
+from platoon_traci.simulation import run_scenario
 
 N_CASES = 8
 DURATION_S = 120.0
@@ -87,7 +87,7 @@ def _two_processes(cases: list, folder: Path) -> float:
 
 def _subprocess_overhead(case, folder: Path) -> float:
     """A fresh `platoon run` process for one case, minus the same run in this process."""
-    command = [sys.executable, "-m", "platoon_traci.cli", "run", *case.argv, "--quiet"]
+    command = [sys.executable, "-m", "studies", "run", *case.argv, "--quiet"]
     started = time.perf_counter()
     subprocess.run([*command, f"--out={folder / 'sub'}"], check=True, capture_output=True)
     fresh = time.perf_counter() - started

@@ -7,7 +7,7 @@ Values the paper leaves open are marked ``OPEN CHOICE`` and explained in docs/ch
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field, fields, replace
 
 
 def _require(condition: bool, message: str) -> None:
@@ -193,9 +193,86 @@ class FuelParams:
             _require(getattr(self, name) >= 0, f"FuelParams.{name} must be >= 0")
 
 
+PLANT_FACTOR_RANGE = (0.1, 10.0)
+"""Plant-to-model ratios ``PlantParams`` accepts [-]: a tenth to ten times what the controllers
+believe is a wide mismatch for a truck; beyond it the plant is no truck their model describes
+(and 1e308 overflows eq. 11)."""
+
+
+@dataclass(frozen=True)
+class PlantParams:
+    """The truck as it is, where it differs from what its controllers believe (``VehicleParams``,
+    ``FuelParams``): the simulated plant, the engine's power limit and the fuel the runs are
+    scored with follow these (``plant_vehicle``, ``plant_fuel``), the controllers never see
+    them. The defaults are the matched plant: the truck is what the controllers believe.
+
+    Eq. 4's plant is feedback-linearised (its low-level controller tracks the acceleration
+    whatever the mass and the resistance), so a heavier or draggier truck drives the same until
+    its engine's power binds; it burns other fuel (eq. 11). The lag changes how it drives."""
+
+    mass_factor: float = 1.0
+    """The plant's mass over the model's ``FuelParams.mass_kg`` [-]: the inertia, rolling and
+    grade terms of eq. 11."""
+    drag_factor: float = 1.0
+    """The plant's nominal drag coefficient over the model's ``FuelParams.nominal_drag_coeff``
+    [-]: every C_d of eq. 12-13 (a ratio to C_n), so the aerodynamic term of eq. 11, scales by
+    it."""
+    tau_s: float | None = None
+    """The plant's actuation lag tau of eq. 4 [s], within ``TAU_RANGE_S``; None: the model's
+    ``VehicleParams.tau_s``."""
+    max_power_kw: float | None = None
+    """The plant's engine power, the P of eq. 11 its acceleration is limited at [kW] (> 0, at
+    most ``MAX_POWER_KW`` or inf: no limit); None: the model's ``VehicleParams.max_power_kw``."""
+
+    def __post_init__(self) -> None:
+        _require_finite(self, may_be_inf=("max_power_kw",))
+        low, high = PLANT_FACTOR_RANGE
+        for name in ("mass_factor", "drag_factor"):
+            value = getattr(self, name)
+            _require(
+                low <= value <= high,
+                f"PlantParams.{name} must be in [{low:g}, {high:g}], got {value!r}",
+            )
+        if self.tau_s is not None:
+            low, high = TAU_RANGE_S
+            _require(
+                low <= self.tau_s <= high,
+                f"PlantParams.tau_s must be None or in [{low:g}, {high:g}] s, got {self.tau_s!r}",
+            )
+        if self.max_power_kw is not None:
+            _require(
+                0 < self.max_power_kw <= MAX_POWER_KW or self.max_power_kw == math.inf,
+                f"PlantParams.max_power_kw must be None, in (0, {MAX_POWER_KW:g}] kW or inf (no "
+                f"limit), got {self.max_power_kw!r}",
+            )
+
+    def vehicle_of(self, model: VehicleParams) -> VehicleParams:
+        """The plant's ``VehicleParams``: the model's with this lag and engine power where they
+        are set; ``model`` itself when neither is."""
+        changes = {
+            name: value
+            for name, value in (("tau_s", self.tau_s), ("max_power_kw", self.max_power_kw))
+            if value is not None
+        }
+        return replace(model, **changes) if changes else model
+
+    def fuel_of(self, model: FuelParams) -> FuelParams:
+        """The plant's ``FuelParams``, the fuel model's truth: the model's with the mass and the
+        nominal drag coefficient scaled; ``model`` itself when both factors are 1."""
+        if self.mass_factor == 1.0 and self.drag_factor == 1.0:
+            return model
+        return replace(
+            model,
+            mass_kg=model.mass_kg * self.mass_factor,
+            nominal_drag_coeff=model.nominal_drag_coeff * self.drag_factor,
+        )
+
+
 @dataclass(frozen=True)
 class ActuationLimits:
-    """Bounds on the control input and the acceleration (Table II), shared by all trucks."""
+    """Bounds on the control input and the acceleration
+
+    (Table II), shared by all trucks."""
 
     u_min_mps2: float = -4.0
     """Lower bound of the control input u [m/s^2]."""

@@ -30,6 +30,7 @@ from controllers.params import (
     EcoPlusParams,
     FuelParams,
     IdmParams,
+    PlantParams,
     SafetyParams,
     SolverFaultParams,
     SpacingParams,
@@ -437,6 +438,9 @@ class PlatoonParams:
 
     vehicle: VehicleParams = field(default_factory=VehicleParams)
     fuel: FuelParams = field(default_factory=FuelParams)
+    plant: PlantParams = field(default_factory=PlantParams)
+    """The truck as it is where it differs from ``vehicle`` and ``fuel`` (the controllers'
+    model): the plant, its engine limit and the fuel scored (the matched plant by default)."""
     eco: EcoNmpcParams = field(default_factory=EcoNmpcParams)
     dmpc: DmpcParams = field(default_factory=DmpcParams)
     idm: IdmParams = field(default_factory=IdmParams)
@@ -588,6 +592,16 @@ class PlatoonParams:
             desired_gap_m=self.unconnected.standstill_gap_m,
             time_headway_s=self.unconnected.time_gap_s,
         )
+
+
+def plant_vehicle(params: PlatoonParams) -> VehicleParams:
+    """The simulated truck's ``VehicleParams`` (``PlantParams.vehicle_of``)."""
+    return params.plant.vehicle_of(params.vehicle)
+
+
+def plant_fuel(params: PlatoonParams) -> FuelParams:
+    """The fuel model the runs are scored with (``PlantParams.fuel_of``)."""
+    return params.plant.fuel_of(params.fuel)
 
 
 def _dmpc_truck(

@@ -24,8 +24,9 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Generator, Mapping
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -36,6 +37,8 @@ from controllers.platoon import (
     PlatoonController,
     PlatoonParams,
     TruckMeasurement,
+    plant_fuel,
+    plant_vehicle,
     spacing_error_m,
 )
 from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE, SafeGapModel
@@ -44,7 +47,7 @@ from platoon_traci import following, lanes
 from platoon_traci.cycle import DriveCycle
 from platoon_traci.lanes import LaneChangeParams
 from platoon_traci.records import EventLog, Recorder
-from platoon_traci.world import HDV_DECEL_MPS2, World
+from platoon_traci.world import HDV_DECEL_MPS2, VehicleSnapshot, World
 
 GAP_CROSS_CHECK_TOL_M = 0.05
 """Route-frame gap and the world's own leader gap may differ by this much [m]: they agree to
@@ -107,7 +110,40 @@ class _Episodes:
         return starts
 
 
-def run_loop(
+@dataclass(frozen=True)
+class StepView:
+    """What a controller of the user's sees at one step, before the trucks' inputs are applied
+    (``loop_steps(..., observing=True)``)."""
+
+    time_s: float
+    """Simulation time of the step [s]."""
+    step: int
+    """Index of the step from the start of the loop [-]."""
+    vehicles: tuple[VehicleSnapshot, ...]
+    """The HDV, then the trucks, as the world reports them."""
+    measurements: tuple[TruckMeasurement, ...]
+    """What each truck's sensors report of itself and of what it follows (exact)."""
+    inputs_mps2: tuple[float, ...]
+    """Each truck's held input u, as its controller commanded it [m/s^2]."""
+
+
+StepOverrides = Mapping[int, float]
+"""Inputs u that replace the controllers' for one step, by truck index (0: the leader)
+[m/s^2]."""
+
+
+def run_loop(*args: Any, **kwargs: Any) -> LoopResult:
+    """Drive ``world`` for ``n_steps`` (the arguments of ``loop_steps``) and return what the
+    loop recorded."""
+    steps = loop_steps(*args, **kwargs)
+    try:
+        while True:
+            next(steps)
+    except StopIteration as done:
+        return done.value
+
+
+def loop_steps(
     world: World,
     platoon: PlatoonController | None,
     cycle: DriveCycle,
@@ -119,8 +155,14 @@ def run_loop(
     *,
     unsafe_without_safety_layer: bool = False,
     should_stop: Callable[[], bool] | None = None,
-) -> LoopResult:
+    observing: bool = False,
+) -> Generator[StepView | None, StepOverrides | None, LoopResult]:
     """Drive ``world`` for ``n_steps``; ``platoon=None`` leaves the trucks to the world.
+
+    A generator: once per step, after the controllers and before the plant, it yields a
+    ``StepView`` (``observing``; else None) and takes the inputs that replace the controllers'
+    for that step (``send``; None: the controllers' own). The plant, its lag and the safety
+    layer act on them as on any controller's. It returns the ``LoopResult``.
 
     ``should_stop`` is asked before every step; when it answers True the loop ends there
     (``interrupted``), with every step so far recorded."""
@@ -134,7 +176,9 @@ def run_loop(
     horizon = params.preview_steps
     sample_time = platoon.sample_time_s if platoon else params.dmpc.sample_time_s
     period = steps_per_control(sample_time, dt)
-    plant = TruckPlant(params.vehicle, dt)
+    # The truck as it is (params.plant), not as its controllers believe (params.vehicle, .fuel).
+    real_vehicle, real_fuel = plant_vehicle(params), plant_fuel(params)
+    plant = TruckPlant(real_vehicle, dt)
     recorder = Recorder(ids, n_steps)
     events = EventLog()
     lane_change = lane_change or LaneChangeParams()
@@ -150,7 +194,7 @@ def run_loop(
     controlled = platoon is not None
     road = world.road
     road_is_flat = road.is_flat
-    power_limited = math.isfinite(params.vehicle.max_power_kw)
+    power_limited = math.isfinite(real_vehicle.max_power_kw)
     # One speed limit along the whole route needs no lookup per truck and step.
     one_limit = road.single_speed_limit_mps
     trucks = frozenset(ids[1:])
@@ -314,6 +358,22 @@ def run_loop(
                 if math.isfinite(command.constraint_violation_m):
                     violation_max = max(violation_max, command.constraint_violation_m)
 
+        view = None
+        if observing:
+            if measurements is None:
+                measurements = _measurements(followed, snaps, accel)
+            view = StepView(t, step, tuple(snaps), tuple(measurements), tuple(held_u))
+        overrides = yield view
+        if overrides:
+            if not controlled:
+                raise ValueError("the trucks of a strategy SUMO drives take no inputs")
+            for k, u_mps2 in overrides.items():
+                if not 0 <= k < n_trucks:
+                    raise ValueError(f"no truck {k}: the platoon has trucks 0 to {n_trucks - 1}")
+                if not math.isfinite(u_mps2):
+                    raise ValueError(f"truck {k}: the input must be finite, got {u_mps2}")
+                held_u[k] = float(u_mps2)
+
         # The HDV announces its next speed (its cycle, which the leader's preview also trusts)
         # as long as it drives the cycle; once traffic holds it back, nothing is assumed.
         cycle_now, hdv_next = cycle_speeds[step], cycle_speeds[step + 1]
@@ -331,10 +391,10 @@ def run_loop(
                     drag = drag_coefficient(
                         k,
                         gaps[k + 1] if snaps[k + 1].leader_id in trucks else math.inf,
-                        params.fuel,
+                        real_fuel,
                     )
                     engine_limit = accel_at_power_mps2(
-                        params.vehicle.max_power_kw, me.speed_mps, drag, grades[k + 1], params.fuel
+                        real_vehicle.max_power_kw, me.speed_mps, drag, grades[k + 1], real_fuel
                     )
                 state = plant.step(me.speed_mps, plant_accel[k], held_u[k], engine_limit)
                 speed = state.speed_mps
@@ -585,8 +645,10 @@ def apply_fuel_model(recorder: Recorder, params: PlatoonParams, step_length_s: f
     the same functions the Eco-NMPC cost uses, at the grade under each truck. A truck drafts
     (eq. 12) only behind another truck of the platoon; behind the HDV, a foreign vehicle or
     nothing it has the nominal drag. ``fuel_l`` is the fuel burnt by the end of each step (left
-    Riemann sum of the rate).
+    Riemann sum of the rate). Fuel is the plant's truth: ``plant_fuel(params)``, not the
+    controllers' model.
     """
+    truth = plant_fuel(params)
     speed, accel, gap = (recorder.column(c) for c in ("speed_mps", "accel_mps2", "gap_m"))
     grade = recorder.column("grade")
     predecessor = recorder.text_column("predecessor_id")
@@ -597,8 +659,8 @@ def apply_fuel_model(recorder: Recorder, params: PlatoonParams, step_length_s: f
     for j in range(1, speed.shape[1]):
         behind_truck = np.array([p in trucks for p in predecessor[:, j]], dtype=bool)
         drafting = np.where(behind_truck, gap[:, j], np.inf)
-        drag[:, j] = drag_coefficient(j - 1, drafting, params.fuel)
-        rate[:, j] = fuel_rate(speed[:, j], accel[:, j], drag[:, j], grade[:, j], params.fuel)
+        drag[:, j] = drag_coefficient(j - 1, drafting, truth)
+        rate[:, j] = fuel_rate(speed[:, j], accel[:, j], drag[:, j], grade[:, j], truth)
         fuel[:, j] = np.cumsum(rate[:, j]) * step_length_s
 
 

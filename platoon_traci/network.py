@@ -12,6 +12,7 @@ next edge resets.
 from __future__ import annotations
 
 import math
+import xml.sax
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,6 +23,10 @@ import sumolib
 from controllers.road import RoadProfile
 from platoon_traci.cycle import InputError, input_file
 
+NETWORK_READ_ERRORS = (OSError, EOFError, xml.sax.SAXException, ValueError)
+"""What ``sumolib.net.readNet`` raises for a file that is no readable network (besides
+``KeyError``): unreadable or cut-short gzip (``OSError``, ``EOFError``), not well-formed XML
+(its SAX parser's ``SAXParseException``), a malformed number or shape (``ValueError``)."""
 PLATOON_CLASSES = ("passenger", "truck")
 """vClasses that the platoon's lanes must allow: the HDV (a car) and the trucks."""
 
@@ -102,11 +107,13 @@ def read_network(path: str | Path) -> sumolib.net.Net:
     net_path = input_file(path, "network file")
     try:
         return sumolib.net.readNet(str(net_path), withInternal=True)
-    except Exception as exc:  # sumolib raises whatever its XML parser raises
-        if isinstance(exc, KeyError):  # an element without an attribute sumolib reads
-            detail = f"an element lacks the attribute {exc} (is it a SUMO network?)"
-        else:
-            detail = " ".join(str(exc).split()) or type(exc).__name__
+    except KeyError as exc:  # sumolib's reader looks attributes and ids up by key
+        detail = (
+            f"an element lacks the attribute, or names no element, {exc} (is it a SUMO network?)"
+        )
+        raise InputError(f"network {net_path} cannot be read: {detail}") from None
+    except NETWORK_READ_ERRORS as exc:
+        detail = " ".join(str(exc).split()) or type(exc).__name__
         raise InputError(f"network {net_path} cannot be read: {detail}") from None
 
 

@@ -13,6 +13,7 @@ import numpy as np
 import pandas as pd
 import psutil
 
+from outputs.schema import TRAJECTORY_COLUMN_NAMES
 from platoon_traci.cycle import InputError
 from platoon_traci.safety_measures import safety_measures
 from platoon_traci.world import VehicleSnapshot
@@ -34,31 +35,8 @@ NUMERIC_COLUMNS = (
     "solve_time_ms",
 )
 TEXT_COLUMNS = ("edge_id", "predecessor_id", "follow_mode", "solver_status")
-COLUMNS = (
-    "time_s",
-    "vehicle_id",
-    "role",
-    "index",
-    "edge_id",
-    "lane_index",
-    "pos_m",
-    "x_m",
-    "y_m",
-    "grade",
-    "speed_mps",
-    "accel_mps2",
-    "u_mps2",
-    "predecessor_id",
-    "gap_m",
-    "safe_gap_m",
-    "follow_mode",
-    "spacing_error_m",
-    "drag_coeff",
-    "fuel_rate_lps",
-    "fuel_l",
-    "solve_time_ms",
-    "solver_status",
-)
+COLUMNS = TRAJECTORY_COLUMN_NAMES
+"""Columns of trajectories.csv, in order (``outputs.schema``)."""
 EVENT_COLUMNS = ("time_s", "vehicle_id", "kind", "detail")
 EVENT_KINDS = (
     "lane_change",

@@ -17,6 +17,9 @@ MAX_LEADER_GAP_M = 10_000.0
 MAX_SEED = 2**31 - 1
 """SUMO's --seed is a C int; the controllers' streams take any non-negative integer."""
 
+SUMO_ID_FORBIDDEN = " \t\n\r|\\'\";,<>&"
+"""Characters SUMO refuses in a vehicle's id ("vehicle cannot be created", SUMO 1.28)."""
+
 SUMO_STRATEGY = "sumo"
 """Trucks driven by SUMO's own car-following model (no controllers)."""
 
@@ -158,6 +161,20 @@ class ScenarioParams:
     """Name of the shipped scenario these settings started from ("custom" otherwise)."""
     sumocfg_path: str = ""
     """The SUMO configuration the network, demand and clocks were read from, if any."""
+    vehicle_id_prefix: str = "platoon."
+    """Put before the platoon's names (``hdv``, ``truck0``, ...) to make the ids SUMO knows its
+    vehicles by, so that they cannot collide with the demand's (SUMO refuses a second vehicle of
+    an id); records and outputs keep the names. "": SUMO's ids are the names. A prefix that
+    still collides with the demand's ids is refused. The prefix does not change the results: the
+    shipped motorway, highway, hilly, arterial and merge runs are identical with and without it
+    (every column of trajectories.csv but the wall-clock ``solve_time_ms``, and events.csv)."""
+    traci_address: str = ""
+    """``HOST:PORT`` of a running SUMO to attach to as a TraCI client (a co-simulator's, or one
+    started with the arguments of ``platoon_traci.sumo_world.sumo_arguments``); "": start SUMO
+    in this process (libsumo)."""
+    traci_order: int = 1
+    """This client's TraCI order (``setOrder``) when attached: every client of a SUMO needs its
+    own; with several, SUMO runs their commands of a step in this order."""
 
     def __post_init__(self) -> None:
         if self.n_trucks < 1:
@@ -209,6 +226,24 @@ class ScenarioParams:
         for name in ("tail_margin_m", "route_end_margin_m", "hdv_length_m"):
             if not getattr(self, name) >= 0:
                 raise ValueError(f"ScenarioParams.{name} must be >= 0")
+        bad = sorted(set(self.vehicle_id_prefix) & set(SUMO_ID_FORBIDDEN))
+        if bad:
+            raise ValueError(
+                f"--vehicle-id-prefix {self.vehicle_id_prefix!r} has a character SUMO does not "
+                f"allow in ids: {' '.join(repr(c) for c in bad)}"
+            )
+        if self.traci_address:
+            host, colon, port = self.traci_address.rpartition(":")
+            if not (host and colon and port.isdigit() and 0 < int(port) < 65536):
+                raise ValueError(
+                    f"--traci must be HOST:PORT (e.g. localhost:8813), got {self.traci_address!r}"
+                )
+            if self.gui:
+                raise ValueError(
+                    "--gui starts its own sumo-gui: it cannot be combined with --traci"
+                )
+        if isinstance(self.traci_order, bool) or not isinstance(self.traci_order, int):
+            raise ValueError(f"--traci-order must be an integer, got {self.traci_order!r}")
 
     def initial_positions_m(self, truck_length_m: float, desired_gap_m: float) -> list[float]:
         """Front-bumper route positions at insertion, HDV first, every vehicle at rest."""

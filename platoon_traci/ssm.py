@@ -45,7 +45,8 @@ import gzip
 import math
 import os
 import xml.etree.ElementTree as ElementTree
-from dataclasses import dataclass
+from collections.abc import Callable
+from dataclasses import dataclass, replace
 from xml.sax.saxutils import quoteattr
 
 MEASURES = ("TTC", "DRAC", "PET")
@@ -271,6 +272,26 @@ class SsmReport:
     conflicts: tuple[SsmConflict, ...]
     """Every conflict, in the file's order: each vehicle's by begin time, vehicles interleaved
     as SUMO flushed them (at the close, one vehicle after the other)."""
+
+    def renamed(self, name: Callable[[str], str]) -> SsmReport:
+        """The same conflicts with every vehicle id (ego, foes) replaced by ``name(id)``: SUMO's
+        ids to the names of the records (``SumoWorld.internal_name``)."""
+
+        def extremum(value: SsmExtremum | None) -> SsmExtremum | None:
+            return None if value is None else replace(value, foe=name(value.foe))
+
+        conflicts = tuple(
+            replace(
+                c,
+                ego=name(c.ego),
+                foe=name(c.foe),
+                min_ttc=extremum(c.min_ttc),
+                max_drac=extremum(c.max_drac),
+                pet=extremum(c.pet),
+            )
+            for c in self.conflicts
+        )
+        return replace(self, conflicts=conflicts)
 
 
 def read_ssm_output(path: str | os.PathLike[str], params: SsmParams | None = None) -> SsmReport:

@@ -1,4 +1,5 @@
-"""The SUMO world: the only module that calls libsumo (or TraCI, for sumo-gui).
+"""The SUMO world: the only module that calls libsumo (or TraCI, for sumo-gui and for a SUMO that
+someone else started).
 
 SUMO owns the network, the positions and the background traffic. The HDV drives the cycle speed
 with SUMO's own checks on (it yields to traffic) and changes lanes where the platoon's lane plan
@@ -10,6 +11,23 @@ acceleration and deceleration are off (the truck plant owns those). Their lane c
 from the platoon's lane coordinator.
 
 Per-step state is read with one variable subscription per platoon vehicle.
+
+Vehicle ids. The platoon's vehicles are ``hdv``, ``truck0``, ... in every record, event and
+output; SUMO knows them as ``SumoSetup.vehicle_id_prefix`` + that name (``platoon.truck0`` by
+default), so that they do not collide with a vehicle of the user's demand
+(:func:`check_vehicle_ids` refuses a prefix that does). The world translates every id it reads
+from SUMO (leaders, neighbours, collisions, teleports; the SSM device's output with
+:meth:`SumoWorld.internal_name`); a vehicle of the demand whose SUMO id is one of the
+platoon's names is reported as ``demand:<its id>``.
+
+Three ways to run SUMO. ``libsumo`` (the default: SUMO inside this process), ``sumo-gui`` through
+TraCI (``SumoSetup.gui``), or attached as a TraCI client to a SUMO that a user or a co-simulator
+started (``SumoSetup.traci_address``). That SUMO must have been started with the options and the
+platoon's route file of :func:`sumo_arguments` (``SumoLaunch.arguments``), plus
+``--remote-port``; the world checks what must agree (step length, begin time, the route's edges,
+the platoon's vehicles) and refuses a mismatch. Closing an attached world closes only its TraCI
+connection: SUMO ends when its last client has closed (SUMO's rule), so a co-simulator that is
+still connected keeps its simulation.
 """
 
 from __future__ import annotations
@@ -20,9 +38,11 @@ import os
 import shutil
 import sys
 import tempfile
-from collections.abc import Sequence
+import xml.etree.ElementTree as ElementTree
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from xml.sax.saxutils import quoteattr
 
 from platoon_traci import sumo_messages
 from platoon_traci.cycle import InputError
@@ -69,7 +89,38 @@ LANE_CHANGE_DURATION_S = 1.0
 """How long a lane-change request stays active [s]."""
 
 
-def _sumo_binary(gui: bool) -> str:
+FOREIGN_MARK = "demand:"
+"""Put before the id of a demand vehicle whose SUMO id is one of the platoon's internal names."""
+DEMAND_ELEMENTS = ("vehicle", "trip", "person", "container")
+"""Demand elements whose ``id`` is the id of one simulated object."""
+FLOW_ELEMENTS = ("flow", "personFlow", "containerFlow")
+"""Demand elements whose objects SUMO names ``<flow id>.<n>``."""
+ATTACH_RETRIES = 10
+"""Connection attempts to a running SUMO, one second apart (it may still be loading)."""
+INSERTION_TOLERANCE_M = 2e-3
+"""How far an attached SUMO may have inserted a platoon vehicle from its position [m]."""
+BEGIN_TOLERANCE_S = 5e-4
+"""Half of SUMO's time resolution (1 ms): times closer than this are equal [s]."""
+
+
+def sumo_api_errors() -> tuple[type[Exception], ...]:
+    """The exceptions libsumo and TraCI raise for what SUMO refuses (a bad file, an unknown id,
+    a lost connection): libsumo's and traci's ``TraCIException`` and ``FatalTraCIError``."""
+    import libsumo
+    import traci.exceptions
+
+    return tuple(
+        {
+            libsumo.TraCIException,
+            libsumo.FatalTraCIError,
+            traci.exceptions.TraCIException,
+            traci.exceptions.FatalTraCIError,
+        }
+    )
+
+
+def sumo_binary(gui: bool = False) -> str:
+    """The ``sumo`` (or ``sumo-gui``) binary of the eclipse-sumo wheel, else the one on PATH."""
     import sumo  # the eclipse-sumo wheel: binaries without a system install
 
     name = "sumo-gui" if gui else "sumo"
@@ -82,6 +133,7 @@ class PlatoonVehicle:
     """How one platoon vehicle enters the simulation."""
 
     vehicle_id: str
+    """Its name in the records (``hdv``, ``truck0``, ...); SUMO's id adds the setup's prefix."""
     length_m: float
     route_position_m: float
     """Front-bumper route position at insertion [m]."""
@@ -128,6 +180,258 @@ class SumoSetup:
     """The controlled trucks' controllers and safety layer stop them at red lights
     (``SafetyParams.stop_for_signals``): SUMO's own red-light check is off for them (speed mode
     ``SPEED_MODE_OWN_SIGNALS``), so that one owner decides."""
+    vehicle_id_prefix: str = ""
+    """Put before the platoon's names (``hdv``, ``truck0``, ...) to make the ids SUMO knows them
+    by (``ScenarioParams.vehicle_id_prefix``, checked with :func:`check_vehicle_ids`)."""
+    traci_address: str = ""
+    """``HOST:PORT`` of a running SUMO to attach to as a TraCI client (started with
+    :func:`sumo_arguments`); "": start SUMO here (libsumo, or sumo-gui through TraCI)."""
+    traci_order: int = 1
+    """This client's TraCI order (``setOrder``) when attached: with several clients, SUMO runs
+    a step once every client has asked for it, their commands in this order."""
+
+    def sumo_id(self, name: str) -> str:
+        """The SUMO id of the platoon vehicle called ``name`` in the records."""
+        return f"{self.vehicle_id_prefix}{name}"
+
+
+# --- the demand's ids --------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class DemandIds:
+    """The ids of what a route or additional file makes SUMO simulate."""
+
+    objects: dict[str, str]
+    """Vehicles, trips, persons and containers: id -> where (``file: <element>``)."""
+    flows: dict[str, str]
+    """Flows (of vehicles, persons, containers), whose objects are ``<flow id>.<n>``: flow id ->
+    where."""
+
+    def clash(self, sumo_id: str) -> str:
+        """Where the demand has an object of id ``sumo_id``; "" when it has none."""
+        if sumo_id in self.objects:
+            return self.objects[sumo_id]
+        flow, dot, number = sumo_id.rpartition(".")
+        if dot and number.isdigit() and flow in self.flows:
+            return self.flows[flow]
+        return ""
+
+
+def read_demand_ids(paths: Iterable[str]) -> DemandIds:
+    """The ids of the vehicles, trips, persons, containers and flows in route or additional files.
+
+    A file that cannot be read or parsed contributes the ids before the fault: SUMO refuses it
+    when it loads it, with a message naming the file and the position (``sumo_messages``).
+    """
+    import sumolib
+
+    objects: dict[str, str] = {}
+    flows: dict[str, str] = {}
+    names = DEMAND_ELEMENTS + FLOW_ELEMENTS
+    for path in paths:
+        # Left to SUMO: not readable, not XML, not UTF-8, a cut-short gzip.
+        with contextlib.suppress(OSError, ElementTree.ParseError, UnicodeDecodeError, EOFError):
+            for element in sumolib.xml.parse(path, names, {name: ["id"] for name in names}):
+                if element.id is not None:
+                    found = flows if element.name in FLOW_ELEMENTS else objects
+                    found.setdefault(element.id, f"{path}: <{element.name}>")
+    return DemandIds(objects, flows)
+
+
+def check_vehicle_ids(prefix: str, names: Sequence[str], demand: DemandIds) -> None:
+    """Refuse a prefix under which a platoon vehicle's SUMO id is already in the demand (SUMO
+    would refuse the second vehicle of that id).
+
+    Parameters
+    ----------
+    prefix
+        ``ScenarioParams.vehicle_id_prefix``.
+    names
+        The platoon's names (``hdv``, ``truck0``, ...).
+    demand
+        The ids of the demand SUMO loads besides the platoon (:func:`read_demand_ids`).
+
+    Raises
+    ------
+    InputError
+        One line naming the id, where the demand has it, and what to do.
+    """
+    for name in names:
+        where = demand.clash(prefix + name)
+        if where:
+            raise InputError(
+                f"the platoon's vehicle id {prefix + name!r} is already in the demand "
+                f"({where}): choose another --vehicle-id-prefix than {prefix!r}"
+            )
+
+
+# --- SUMO's command line ---------------------------------------------------------------------
+
+
+def _edge_at(plan: RoutePlan, route_position_m: float) -> tuple[int, float]:
+    """Index of the route edge holding ``route_position_m`` and the lane position there."""
+    for k in range(len(plan.edges) - 1, -1, -1):
+        start = plan.edge_start_m[plan.edges[k]]
+        if route_position_m >= start:
+            length = plan.edge_lanes[plan.edges[k]][0].length_m
+            return k, min(route_position_m - start, length)
+    return 0, route_position_m
+
+
+def platoon_routes(setup: SumoSetup, plan: RoutePlan, vehicles: Sequence[PlatoonVehicle]) -> str:
+    """A route file with the platoon's vehicle types and vehicles.
+
+    Loading the platoon from a file lets it be inserted exactly where it is asked to be
+    (``insertionChecks="none"`` on these vehicles only), while every other vehicle keeps
+    SUMO's insertion checks. The types spell out SUMO's default type (``DEFAULT_VEHTYPE``)
+    where nothing else is asked: a vClass alone would bring its own defaults.
+    """
+    common = 'sigma="0.5" speedFactor="1" speedDev="0"'
+    truck_length = vehicles[1].length_m if len(vehicles) > 1 else 16.5
+    if setup.controlled:
+        # What SUMO's checks assume about a controlled truck: it brakes as hard as its
+        # brakes allow, and it reacts within one step (its safety layer runs every step),
+        # or within the safe-gap model's reaction time toward traffic (the road model).
+        # Its acceleration is the plant's: SUMO's cap (applied with the safe-speed check
+        # on) is lifted above anything the plant commands.
+        b = setup.truck_decel_mps2
+        tau = setup.step_length_s if setup.truck_reaction_s is None else setup.truck_reaction_s
+        truck_dynamics = (
+            f'accel="{CONTROLLED_TRUCK_ACCEL_CAP_MPS2:g}" decel="{b:g}" '
+            f'emergencyDecel="{b:g}" apparentDecel="{b:g}" tau="{tau:g}" '
+            'carFollowModel="Krauss"'
+        )
+    else:
+        model = setup.truck_model or SumoCarFollowing("Krauss", 1.0)
+        extra = "".join(f' {name}="{value:g}"' for name, value in model.parameters)
+        truck_dynamics = (
+            f'accel="2.6" decel="4.5" emergencyDecel="9" tau="{model.tau_s:g}" '
+            f'carFollowModel="{model.model}"{extra}'
+        )
+    lines = [
+        "<routes>",
+        f'  <vType id="{HDV_TYPE}" vClass="passenger" length="{vehicles[0].length_m:g}" '
+        f'minGap="{HDV_MIN_GAP_M:g}" accel="5" decel="{HDV_DECEL_MPS2:g}" '
+        'carFollowModel="Krauss" '
+        f'emergencyDecel="9" tau="1" maxSpeed="60" color="{ROLE_COLORS["hdv"]}" {common}/>',
+        f'  <vType id="{TRUCK_TYPE}" vClass="truck" guiShape="truck/semitrailer" '
+        f'length="{truck_length:g}" minGap="{setup.truck_min_gap_m:g}" width="2.55" '
+        f'maxSpeed="40" color="{ROLE_COLORS["follower"]}" {truck_dynamics} {common}'
+        + (
+            f">\n{ssm_param_elements(setup.ssm_file, setup.ssm, indent='    ')}  </vType>"
+            if setup.ssm_file
+            else "/>"
+        ),
+    ]
+    routes: dict[int, str] = {}
+    for i, vehicle in enumerate(vehicles):
+        edge_index, lane_position = _edge_at(plan, vehicle.route_position_m)
+        if edge_index not in routes:
+            routes[edge_index] = f"{ROUTE_PREFIX}_{edge_index}"
+            edges = " ".join(plan.edges[edge_index:])
+            lines.append(f'  <route id="{routes[edge_index]}" edges="{edges}"/>')
+        edge_id = plan.edges[edge_index]
+        lane = vehicle.lane_index
+        if lane is None:
+            lane = plan.target_index(edge_id, lane_position, setup.lookahead_m)
+        lanes = plan.edge_lanes[edge_id]
+        if lane is None or not 0 <= lane < len(lanes) or not lanes[lane].usable:
+            raise InputError(f"edge {edge_id!r} has no lane {lane} for the platoon (choose --lane)")
+        color = f' color="{ROLE_COLORS["leader"]}"' if i == 1 else ""
+        lines.append(
+            f"  <vehicle id={quoteattr(setup.sumo_id(vehicle.vehicle_id))}"
+            f' type="{HDV_TYPE if i == 0 else TRUCK_TYPE}"'
+            f' route="{routes[edge_index]}" depart="{setup.begin_s:g}" departLane="{lane}"'
+            f' departPos="{lane_position:.3f}" departSpeed="0" insertionChecks="none"{color}/>'
+        )
+    lines.append("</routes>")
+    return "\n".join(lines) + "\n"
+
+
+def sumo_arguments(
+    setup: SumoSetup,
+    plan: RoutePlan,
+    vehicles: Sequence[PlatoonVehicle],
+    platoon_file: str | os.PathLike[str],
+    log_path: str | os.PathLike[str] | None = None,
+) -> list[str]:
+    """SUMO's command-line options for this world (without the binary), and the platoon's route
+    file written to ``platoon_file``.
+
+    The world starts SUMO with exactly these (plus sumo-gui's window options). To attach to a
+    SUMO of one's own (``SumoSetup.traci_address``), start ``sumo`` with them and
+    ``--remote-port PORT`` (``--num-clients N`` for several clients); a co-simulator's SUMO needs
+    the same options and the platoon's route file first among its route files.
+    """
+    arguments = [
+        "--net-file",
+        setup.network_path,
+        "--step-length",
+        f"{setup.step_length_s:g}",
+        "--begin",
+        f"{setup.begin_s:g}",
+        "--step-method.ballistic",
+        "true",
+        "--seed",
+        str(setup.seed),
+        "--collision.action",
+        "warn",
+        "--collision.mingap-factor",
+        "0",
+        "--time-to-teleport",
+        "-1",
+        # US rules: lane 0 may pass slower traffic on the left (SUMO's default forbids
+        # it above 60 km/h, which would slow the HDV and SUMO-driven trucks).
+        "--lanechange.overtake-right",
+        "true",
+        # Insert each vehicle that fits, not only until the first one on an edge does not.
+        "--eager-insert",
+        "true",
+        "--no-step-log",
+        "true",
+        "--duration-log.disable",
+        "true",
+        "--no-warnings",
+        "true",
+    ]
+    Path(platoon_file).write_text(platoon_routes(setup, plan, vehicles))
+    # The platoon's file first: its vehicles are inserted before any other at the start.
+    arguments += ["--route-files", ",".join([str(platoon_file), *setup.route_paths])]
+    if setup.additional_paths:
+        arguments += ["--additional-files", ",".join(setup.additional_paths)]
+    if log_path is not None:
+        arguments += ["--log", str(log_path)]
+    return arguments
+
+
+@dataclass(frozen=True)
+class SumoLaunch:
+    """What a SUMO world is made of, before SUMO runs (``run.make_world(..., connect=False)``)."""
+
+    setup: SumoSetup
+    plan: RoutePlan
+    vehicles: tuple[PlatoonVehicle, ...]
+
+    def arguments(self, platoon_file: str | os.PathLike[str]) -> list[str]:
+        """:func:`sumo_arguments`: SUMO's options, the platoon's route file written."""
+        return sumo_arguments(self.setup, self.plan, self.vehicles, platoon_file)
+
+    def command(self, platoon_file: str | os.PathLike[str]) -> list[str]:
+        """The ``sumo`` binary and :meth:`arguments`."""
+        return [sumo_binary(False), *self.arguments(platoon_file)]
+
+    def start(self) -> SumoWorld:
+        """The world: SUMO started (or attached to)."""
+        return SumoWorld(self.setup, self.plan, self.vehicles)
+
+
+def parse_traci_address(address: str) -> tuple[str, int]:
+    """``HOST:PORT`` as (host, port); ``InputError`` naming the address otherwise."""
+    host, colon, port = address.strip().rpartition(":")
+    if not colon or not host or not port.isdigit() or not 0 < int(port) < 65536:
+        raise InputError(f"TraCI address {address!r} is not HOST:PORT (e.g. localhost:8813)")
+    return host.strip("[]"), int(port)
 
 
 class SumoWorld:
@@ -140,23 +444,28 @@ class SumoWorld:
         vehicles: Sequence[PlatoonVehicle],
         log_path: Path | None = None,
     ) -> None:
+        attached = bool(setup.traci_address)
+        if setup.gui and attached:
+            raise InputError("--gui starts its own sumo-gui: it cannot attach to a running SUMO")
         if setup.gui and not os.environ.get("DISPLAY"):
             raise InputError("--gui needs a display (DISPLAY is not set)")
-        if setup.gui:
-            import traci as api
-        else:
-            import libsumo as api
         import traci.constants as tc
 
-        self.api, self._tc = api, tc
+        self._tc = tc
         self.setup = setup
         self.plan = plan
         self.road = plan.road
         self.route_length_m = plan.length_m
         self.step_length_s = setup.step_length_s
         self.vehicle_ids = [v.vehicle_id for v in vehicles]
+        """The platoon's names in the records (``hdv``, ``truck0``, ...)."""
         self._members = set(self.vehicle_ids)
+        self._sumo_ids = [setup.sumo_id(v) for v in self.vehicle_ids]
+        """The same vehicles' ids in SUMO."""
+        self._names = dict(zip(self._sumo_ids, self.vehicle_ids, strict=True))
+        self._sumo_members = set(self._sumo_ids)
         self._lengths = [v.length_m for v in vehicles]
+        self._insertion_m = [v.route_position_m for v in vehicles]
         self._min_gaps = [HDV_MIN_GAP_M] + [setup.truck_min_gap_m] * (len(vehicles) - 1)
         self._decel_cache: dict[str, float] = {}
         self._length_cache: dict[str, float] = {}
@@ -167,50 +476,42 @@ class SumoWorld:
         self._teleports = 0
         self._incidents: list[tuple[str, str, str]] = []
         self._start_time = 0.0
-        command = [
-            _sumo_binary(setup.gui),
-            "--net-file",
-            setup.network_path,
-            "--step-length",
-            f"{setup.step_length_s:g}",
-            "--begin",
-            f"{setup.begin_s:g}",
-            "--step-method.ballistic",
-            "true",
-            "--seed",
-            str(setup.seed),
-            "--collision.action",
-            "warn",
-            "--collision.mingap-factor",
-            "0",
-            "--time-to-teleport",
-            "-1",
-            # US rules: lane 0 may pass slower traffic on the left (SUMO's default forbids
-            # it above 60 km/h, which would slow the HDV and SUMO-driven trucks).
-            "--lanechange.overtake-right",
-            "true",
-            # Insert each vehicle that fits, not only until the first one on an edge does not.
-            "--eager-insert",
-            "true",
-            "--no-step-log",
-            "true",
-            "--duration-log.disable",
-            "true",
-            "--no-warnings",
-            "true",
-        ]
+        self._platoon_file: Path | None = None
+        self._view = None
+        self._typed_parameters = True
+        """TraCI encodes a subscription's parameter with its type; libsumo takes the value."""
+        if attached:
+            self.api = self._attach()
+        else:
+            self.api = self._start(vehicles, log_path)
+        try:
+            self._insert_platoon()
+        except BaseException:
+            self.close()
+            raise
+
+    # --- set-up ---------------------------------------------------------------------------
+
+    def _start(self, vehicles: Sequence[PlatoonVehicle], log_path: Path | None):
+        """SUMO started here: libsumo, or sumo-gui through TraCI."""
+        setup = self.setup
+        if setup.gui:
+            import traci as api
+        else:
+            import libsumo as api
+
+            self._typed_parameters = False
         platoon_file = tempfile.NamedTemporaryFile(
             "w", prefix="platoon-", suffix=".rou.xml", delete=False
         )
-        with platoon_file:
-            platoon_file.write(self._platoon_routes(vehicles))
+        platoon_file.close()
         self._platoon_file = Path(platoon_file.name)
-        # The platoon's file first: its vehicles are inserted before any other at the start.
-        command += ["--route-files", ",".join([str(self._platoon_file), *setup.route_paths])]
-        if setup.additional_paths:
-            command += ["--additional-files", ",".join(setup.additional_paths)]
-        if log_path is not None:
-            command += ["--log", str(log_path)]
+        try:
+            command = [sumo_binary(setup.gui)]
+            command += sumo_arguments(setup, self.plan, vehicles, self._platoon_file, log_path)
+        except BaseException:
+            self._platoon_file.unlink(missing_ok=True)
+            raise
         if setup.gui:
             view = setup.gui_view
             delay = 1000.0 * setup.step_length_s if view.delay_ms is None else view.delay_ms
@@ -231,95 +532,77 @@ class SumoWorld:
         try:
             with capture as sumo_stderr:
                 api.start(command)
-        except Exception as exc:  # libsumo raises a bare TraCIException / FatalTraCIError
+        except (*sumo_api_errors(), OSError) as exc:  # SUMO refused the files; no sumo-gui
             self._platoon_file.unlink(missing_ok=True)
             message = sumo_messages.one_line(exc, sumo_stderr.text)
             raise InputError(f"SUMO could not load the scenario: {message}") from None
+        except BaseException:
+            self._platoon_file.unlink(missing_ok=True)
+            raise
         if sumo_stderr.text:  # what SUMO says on a successful start still reaches the user
             sys.stderr.write(sumo_stderr.text)
+        return api
+
+    def _attach(self):
+        """A TraCI connection to the SUMO at ``traci_address``, checked against the setup."""
+        import traci
+
+        setup = self.setup
+        host, port = parse_traci_address(setup.traci_address)
+        where = f"SUMO at {setup.traci_address}"
         try:
-            self._insert_platoon()
+            connection = traci.connect(port, numRetries=ATTACH_RETRIES, host=host)
+        except sumo_api_errors() as exc:
+            raise InputError(f"cannot attach to {where}: {exc}") from None
+        try:
+            connection.setOrder(setup.traci_order)
+            self._check_attached(connection, where)
         except BaseException:
-            self.close()
+            with contextlib.suppress(*sumo_api_errors(), OSError):
+                connection.close()
             raise
+        return connection
 
-    # --- set-up ---------------------------------------------------------------------------
-
-    def _platoon_routes(self, vehicles: Sequence[PlatoonVehicle]) -> str:
-        """A route file with the platoon's vehicle types and vehicles.
-
-        Loading the platoon from a file lets it be inserted exactly where it is asked to be
-        (``insertionChecks="none"`` on these vehicles only), while every other vehicle keeps
-        SUMO's insertion checks. The types spell out SUMO's default type (``DEFAULT_VEHTYPE``)
-        where nothing else is asked: a vClass alone would bring its own defaults.
-        """
-        setup, plan = self.setup, self.plan
-        common = 'sigma="0.5" speedFactor="1" speedDev="0"'
-        truck_length = vehicles[1].length_m if len(vehicles) > 1 else 16.5
-        if setup.controlled:
-            # What SUMO's checks assume about a controlled truck: it brakes as hard as its
-            # brakes allow, and it reacts within one step (its safety layer runs every step),
-            # or within the safe-gap model's reaction time toward traffic (the road model).
-            # Its acceleration is the plant's: SUMO's cap (applied with the safe-speed check
-            # on) is lifted above anything the plant commands.
-            b = setup.truck_decel_mps2
-            tau = setup.step_length_s if setup.truck_reaction_s is None else setup.truck_reaction_s
-            truck_dynamics = (
-                f'accel="{CONTROLLED_TRUCK_ACCEL_CAP_MPS2:g}" decel="{b:g}" '
-                f'emergencyDecel="{b:g}" apparentDecel="{b:g}" tau="{tau:g}" '
-                'carFollowModel="Krauss"'
+    def _check_attached(self, api, where: str) -> None:
+        """What a SUMO someone else started must agree on: ``InputError`` naming a mismatch."""
+        setup = self.setup
+        hint = "start SUMO with the options of platoon_traci.sumo_world.sumo_arguments"
+        try:
+            step_s = api.simulation.getDeltaT()
+            time_s = api.simulation.getTime()
+            edges = set(api.edge.getIDList())
+            types = set(api.vehicletype.getIDList())
+            loaded = set(api.simulation.getLoadedIDList()) | set(api.vehicle.getIDList())
+            loaded |= set(api.simulation.getPendingVehicles())
+        except sumo_api_errors() as exc:
+            raise InputError(f"{where} does not answer: {exc}") from None
+        if abs(step_s - setup.step_length_s) > BEGIN_TOLERANCE_S:
+            raise InputError(
+                f"{where} runs steps of {step_s:g} s, the scenario {setup.step_length_s:g} s "
+                f"(--step-length): {hint}"
             )
-        else:
-            model = setup.truck_model or SumoCarFollowing("Krauss", 1.0)
-            extra = "".join(f' {name}="{value:g}"' for name, value in model.parameters)
-            truck_dynamics = (
-                f'accel="2.6" decel="4.5" emergencyDecel="9" tau="{model.tau_s:g}" '
-                f'carFollowModel="{model.model}"{extra}'
+        if abs(time_s - setup.begin_s) > BEGIN_TOLERANCE_S:
+            raise InputError(
+                f"{where} is at time {time_s:g} s, the scenario begins at {setup.begin_s:g} s "
+                f"(attach before its first step, started with --begin {setup.begin_s:g})"
             )
-        lines = [
-            "<routes>",
-            f'  <vType id="{HDV_TYPE}" vClass="passenger" length="{vehicles[0].length_m:g}" '
-            f'minGap="{HDV_MIN_GAP_M:g}" accel="5" decel="{HDV_DECEL_MPS2:g}" '
-            'carFollowModel="Krauss" '
-            f'emergencyDecel="9" tau="1" maxSpeed="60" color="{ROLE_COLORS["hdv"]}" {common}/>',
-            f'  <vType id="{TRUCK_TYPE}" vClass="truck" guiShape="truck/semitrailer" '
-            f'length="{truck_length:g}" minGap="{setup.truck_min_gap_m:g}" width="2.55" '
-            f'maxSpeed="40" color="{ROLE_COLORS["follower"]}" {truck_dynamics} {common}'
-            + (
-                f">\n{ssm_param_elements(setup.ssm_file, setup.ssm, indent='    ')}  </vType>"
-                if setup.ssm_file
-                else "/>"
-            ),
-        ]
-        routes: dict[int, str] = {}
-        for i, vehicle in enumerate(vehicles):
-            edge_index, lane_position = self._edge_at(vehicle.route_position_m)
-            if edge_index not in routes:
-                routes[edge_index] = f"{ROUTE_PREFIX}_{edge_index}"
-                edges = " ".join(plan.edges[edge_index:])
-                lines.append(f'  <route id="{routes[edge_index]}" edges="{edges}"/>')
-            edge_id = plan.edges[edge_index]
-            lane = vehicle.lane_index
-            if lane is None:
-                lane = plan.target_index(edge_id, lane_position, setup.lookahead_m)
-            lanes = plan.edge_lanes[edge_id]
-            if lane is None or not 0 <= lane < len(lanes) or not lanes[lane].usable:
-                raise InputError(
-                    f"edge {edge_id!r} has no lane {lane} for the platoon (choose --lane)"
-                )
-            color = f' color="{ROLE_COLORS["leader"]}"' if i == 1 else ""
-            lines.append(
-                f'  <vehicle id="{vehicle.vehicle_id}" type="{HDV_TYPE if i == 0 else TRUCK_TYPE}"'
-                f' route="{routes[edge_index]}" depart="{setup.begin_s:g}" departLane="{lane}"'
-                f' departPos="{lane_position:.3f}" departSpeed="0" insertionChecks="none"{color}/>'
+        missing = [e for e in self.plan.edges if e not in edges]
+        if missing:
+            raise InputError(
+                f"{where} has another network: no edge {missing[0]!r} of the route "
+                f"(the scenario's network is {setup.network_path})"
             )
-        lines.append("</routes>")
-        return "\n".join(lines) + "\n"
+        absent = [t for t in (HDV_TYPE, TRUCK_TYPE) if t not in types]
+        absent += [v for v in self._sumo_ids if v not in loaded]
+        if absent:
+            raise InputError(
+                f"{where} has not loaded the platoon's route file (no {absent[0]!r}): {hint}"
+            )
 
     def _configure_platoon(self) -> None:
         """Speed and lane-change modes of the platoon's vehicles, once SUMO has them."""
         api = self.api
-        for i, vid in enumerate(self.vehicle_ids):
+        for i, vid in enumerate(self._sumo_ids):
             # speedFactor 1: the HDV drives the cycle speed exactly where the limit allows.
             api.vehicle.setSpeedFactor(vid, 1.0)
             if i > 0 and self.setup.controlled:
@@ -328,7 +611,7 @@ class SumoWorld:
                 api.vehicle.setSpeedMode(vid, mode)
                 api.vehicle.setLaneChangeMode(vid, LANE_CHANGE_MODE_COORDINATED)
                 self._lane_change_modes[vid] = LANE_CHANGE_MODE_COORDINATED
-                others = " ".join(v for v in self.vehicle_ids if v != vid)
+                others = " ".join(v for v in self._sumo_ids if v != vid)
                 api.vehicle.setParameter(vid, "carFollowModel.ignoreIDs", others)
             elif i > 0:
                 api.vehicle.setLaneChangeMode(vid, LANE_CHANGE_MODE_SUMO_DRIVEN)
@@ -340,7 +623,7 @@ class SumoWorld:
         api.simulationStep()
         self._start_time = api.simulation.getTime()
         present = set(api.vehicle.getIDList())
-        missing = [v for v in self.vehicle_ids if v not in present]
+        missing = [self._names[v] for v in self._sumo_ids if v not in present]
         if missing:
             raise InputError(
                 f"SUMO did not insert {', '.join(missing)} at the requested positions "
@@ -358,25 +641,43 @@ class SumoWorld:
             tc.VAR_POSITION,
             tc.VAR_LEADER,
         ]
-        lookahead = (
-            ("d", LEADER_LOOKAHEAD_M) if self.setup.gui else LEADER_LOOKAHEAD_M
-        )  # TraCI encodes the parameter with its type
-        for vid in self.vehicle_ids:
+        lookahead = ("d", LEADER_LOOKAHEAD_M) if self._typed_parameters else LEADER_LOOKAHEAD_M
+        for vid in self._sumo_ids:
             api.vehicle.subscribe(vid, variables, parameters={tc.VAR_LEADER: lookahead})
-        self._results = api.vehicle.getAllSubscriptionResults()
-        self._view = PlatoonView(api, self.setup, self.vehicle_ids) if self.setup.gui else None
+        self._results = self._by_name(api.vehicle.getAllSubscriptionResults())
+        if self.setup.traci_address:
+            self._check_insertion()
+        if self.setup.gui:
+            self._view = PlatoonView(api, self.setup, self.vehicle_ids, self._sumo_ids)
 
-    def _edge_at(self, route_position_m: float) -> tuple[int, float]:
-        """Index of the route edge holding ``route_position_m`` and the lane position there."""
-        plan = self.plan
-        for k in range(len(plan.edges) - 1, -1, -1):
-            start = plan.edge_start_m[plan.edges[k]]
-            if route_position_m >= start:
-                length = plan.edge_lanes[plan.edges[k]][0].length_m
-                return k, min(route_position_m - start, length)
-        return 0, route_position_m
+    def _by_name(self, results: dict) -> dict:
+        """Subscription results keyed by the platoon's names (another client's are left out)."""
+        return {name: results[vid] for vid, name in self._names.items() if vid in results}
+
+    def _check_insertion(self) -> None:
+        """An attached SUMO loaded the platoon's route file of this scenario: its vehicles
+        stand where this scenario puts them (the file rounds positions to the millimetre)."""
+        tc = self._tc
+        for name, expected in zip(self.vehicle_ids, self._insertion_m, strict=True):
+            r = self._results[name]
+            here = self.plan.position_m(r[tc.VAR_ROAD_ID], r[tc.VAR_LANEPOSITION])
+            if not abs(here - expected) <= INSERTION_TOLERANCE_M:
+                raise InputError(
+                    f"SUMO at {self.setup.traci_address} inserted {name} at {here:.3f} m of the "
+                    f"route, this scenario at {expected:.3f} m: start SUMO with the platoon's "
+                    "route file of this scenario (sumo_arguments)"
+                )
 
     # --- reading --------------------------------------------------------------------------
+
+    def internal_name(self, sumo_id: str) -> str:
+        """The name in the records of the vehicle SUMO calls ``sumo_id``: a platoon vehicle's
+        (``hdv``, ``truck0``, ...), a demand vehicle's own id, or ``demand:<id>`` where that id
+        is one of the platoon's names."""
+        name = self._names.get(sumo_id)
+        if name is not None:
+            return name
+        return f"{FOREIGN_MARK}{sumo_id}" if sumo_id in self._members else sumo_id
 
     def time_s(self) -> float:
         return self.api.simulation.getTime() - self._start_time
@@ -402,8 +703,8 @@ class SumoWorld:
         tc, plan, results = self._tc, self.plan, self._results
         lookahead = self.setup.lookahead_m
         out = []
-        for i, vid in enumerate(self.vehicle_ids):
-            r = results[vid]
+        for i, (name, vid) in enumerate(zip(self.vehicle_ids, self._sumo_ids, strict=True)):
+            r = results[name]
             edge, lane_id, lane_position = (
                 r[tc.VAR_ROAD_ID],
                 r[tc.VAR_LANE_ID],
@@ -414,21 +715,22 @@ class SumoWorld:
             leader_id, leader_gap = "", math.nan
             leader_speed = leader_decel = leader_length = math.nan
             if leader and leader[0]:
-                leader_id = leader[0]
+                sumo_leader = leader[0]
+                leader_id = self.internal_name(sumo_leader)
                 # getLeader's gap excludes the follower's minGap.
                 leader_gap = leader[1] + self._min_gaps[i]
-                if leader_id in self._members:
+                if sumo_leader in self._sumo_members:
                     leader_speed = results[leader_id][tc.VAR_SPEED]
                     leader_decel = (
                         HDV_DECEL_MPS2
-                        if leader_id == self.vehicle_ids[0]
+                        if sumo_leader == self._sumo_ids[0]
                         else self.setup.truck_decel_mps2
                     )
-                    leader_length = self._lengths[self.vehicle_ids.index(leader_id)]
+                    leader_length = self._lengths[self._sumo_ids.index(sumo_leader)]
                 else:
-                    leader_speed = self.api.vehicle.getSpeed(leader_id)
-                    leader_decel = self._decel(leader_id)
-                    leader_length = self._length(leader_id)
+                    leader_speed = self.api.vehicle.getSpeed(sumo_leader)
+                    leader_decel = self._decel(sumo_leader)
+                    leader_length = self._length(sumo_leader)
             x, y = r[tc.VAR_POSITION][:2]
             signal_id, signal_m, signal_state = "", math.inf, ""
             if self.setup.read_signals:
@@ -465,8 +767,8 @@ class SumoWorld:
         """The closest vehicles ahead and behind in the lane one step to the left (+1) or
         right (-1) of platoon vehicle ``index``."""
         api, tc = self.api, self._tc
-        vid = self.vehicle_ids[index]
-        r = self._results[vid]
+        vid = self._sumo_ids[index]
+        r = self._results[self.vehicle_ids[index]]
         lanes = self.plan.edge_lanes.get(r[tc.VAR_ROAD_ID], ())
         target = r[tc.VAR_LANE_INDEX] + direction
         if not 0 <= target < len(lanes) or not lanes[target].usable:
@@ -478,7 +780,7 @@ class SumoWorld:
         if leaders:
             other, dist = leaders[0]
             leader = Neighbor(
-                other,
+                self.internal_name(other),
                 dist + self._min_gaps[index],
                 api.vehicle.getSpeed(other),
                 self._decel(other),
@@ -488,7 +790,7 @@ class SumoWorld:
             speed = api.vehicle.getSpeed(other)
             own_speed = r[tc.VAR_SPEED]
             follower = Neighbor(
-                other,
+                self.internal_name(other),
                 dist + api.vehicle.getMinGap(other),
                 speed,
                 self._decel(other),
@@ -501,7 +803,7 @@ class SumoWorld:
     # --- acting ---------------------------------------------------------------------------
 
     def change_lane(self, index: int, direction: int, sumo_checks_gaps: bool) -> None:
-        vid = self.vehicle_ids[index]
+        vid = self._sumo_ids[index]
         if index > 0 and self.setup.controlled:
             mode = (
                 LANE_CHANGE_MODE_SUMO_CHECKED if sumo_checks_gaps else LANE_CHANGE_MODE_COORDINATED
@@ -513,9 +815,9 @@ class SumoWorld:
 
     def command(self, hdv_speed_mps: float, truck_speeds_mps: Sequence[float] | None) -> None:
         vehicle = self.api.vehicle
-        vehicle.setSpeed(self.vehicle_ids[0], hdv_speed_mps)
+        vehicle.setSpeed(self._sumo_ids[0], hdv_speed_mps)
         if truck_speeds_mps is not None:
-            for vid, speed in zip(self.vehicle_ids[1:], truck_speeds_mps, strict=True):
+            for vid, speed in zip(self._sumo_ids[1:], truck_speeds_mps, strict=True):
                 vehicle.setSpeed(vid, speed)
 
     def advance(self) -> None:
@@ -526,15 +828,18 @@ class SumoWorld:
             if pair not in self._collision_pairs:
                 self._collision_pairs.add(pair)
                 self._collisions += 1
-                involved = next((v for v in pair if v in self._members), pair[0])
+                involved = next((v for v in pair if v in self._sumo_members), pair[0])
+                collider, victim = (self.internal_name(v) for v in pair)
                 self._incidents.append(
-                    (involved, "collision", f"{collision.collider} hit {collision.victim}")
+                    (self.internal_name(involved), "collision", f"{collider} hit {victim}")
                 )
         teleports = api.simulation.getStartingTeleportIDList()
         self._teleports += len(teleports)
         for vid in teleports:
-            self._incidents.append((vid, "teleport", "SUMO teleported the vehicle"))
-        self._results = api.vehicle.getAllSubscriptionResults()
+            self._incidents.append(
+                (self.internal_name(vid), "teleport", "SUMO teleported the vehicle")
+            )
+        self._results = self._by_name(api.vehicle.getAllSubscriptionResults())
         gone = [v for v in self.vehicle_ids if v not in self._results]
         if gone:
             raise RuntimeError(f"{', '.join(gone)} left the simulation before the run ended")
@@ -554,11 +859,14 @@ class SumoWorld:
         return self._teleports
 
     def close(self) -> None:
-        try:
+        """End the simulation (libsumo, sumo-gui), or, attached, close this client's connection
+        only: SUMO ends once its last client has closed, so a co-simulator still connected
+        keeps its simulation (and SUMO finishes its outputs, the SSM file too, when it ends)."""
+        # Already closed, or SUMO died (the connection is lost): nothing left to release.
+        with contextlib.suppress(*sumo_api_errors(), OSError):
             self.api.close()
-        except Exception:  # already closed, or SUMO died: nothing left to release
-            pass
-        self._platoon_file.unlink(missing_ok=True)
+        if self._platoon_file is not None:
+            self._platoon_file.unlink(missing_ok=True)
 
 
 ROLE_COLORS = {"hdv": "40,200,60", "leader": "240,120,20", "follower": "30,120,220"}
@@ -574,9 +882,11 @@ class PlatoonView:
     """sumo-gui follows the leader, zoomed so that the HDV and every truck are in view (wider
     as they spread), and takes screenshots at a fixed interval of simulated time."""
 
-    def __init__(self, api, setup: SumoSetup, vehicle_ids: Sequence[str]) -> None:
+    def __init__(
+        self, api, setup: SumoSetup, vehicle_ids: Sequence[str], sumo_ids: Sequence[str]
+    ) -> None:
         self.api, self.view, self.ids = api, setup.gui_view, list(vehicle_ids)
-        leader = self.ids[1] if len(self.ids) > 1 else self.ids[0]
+        leader = sumo_ids[1] if len(sumo_ids) > 1 else sumo_ids[0]
         api.gui.trackVehicle(VIEW_ID, leader)
         # The visible width at a reference zoom: the width scales with 1 / zoom.
         api.gui.setZoom(VIEW_ID, 100.0)

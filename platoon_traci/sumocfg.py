@@ -1,9 +1,10 @@
 """Reading a user's SUMO configuration (``.sumocfg``): the files and clocks a run takes from it.
 
 Only these keys are used: ``net-file``, ``route-files``, ``additional-files`` (paths relative to
-the configuration's folder, as SUMO reads them), ``begin`` and ``step-length``. Everything else
-in the file is ignored: the platoon's own SUMO options (ballistic update, collision handling,
-seed, ...) are set by ``platoon_traci.sumo_world``.
+the configuration's folder, as SUMO reads them), ``begin`` and ``step-length``. Every other key
+is ignored, and said so: ``SumoConfig.ignored`` lists them, ``SumoConfig.warnings`` gives one
+line per key for the user (the platoon's own SUMO options, ballistic update, collision handling,
+seed, ..., are set by ``platoon_traci.sumo_world``).
 """
 
 from __future__ import annotations
@@ -26,6 +27,34 @@ class SumoConfig:
     additional_paths: tuple[str, ...]
     begin_s: float | None
     step_length_s: float | None
+    ignored: tuple[str, ...] = ()
+    """The file's other keys, in its order: the run does not use them."""
+
+    @property
+    def warnings(self) -> tuple[str, ...]:
+        """One line per ignored key: ``warning: <file>: <key> is ignored (<why>)``."""
+        return tuple(
+            f"warning: {self.path}: {key} is ignored ({IGNORED_BECAUSE.get(key, IGNORED_OTHER)})"
+            for key in self.ignored
+        )
+
+
+USED_KEYS = ("net-file", "route-files", "additional-files", "begin", "step-length")
+"""The keys a run takes from a configuration."""
+IGNORED_OTHER = "the platoon sets its own SUMO options"
+"""Why a key without its own reason in ``IGNORED_BECAUSE`` is ignored."""
+IGNORED_BECAUSE = {
+    "end": "the run lasts the drive cycle or --duration",
+    "seed": "the run's --seed is SUMO's seed",
+    "random": "the run's --seed is SUMO's seed",
+    "step-method.ballistic": "the platoon always uses the ballistic update",
+    "collision.action": "the platoon counts collisions itself (SUMO warns)",
+    "time-to-teleport": "the platoon switches teleports off",
+    "remote-port": "--traci attaches to a running SUMO",
+    "num-clients": "--traci attaches to a running SUMO",
+    "gui-settings-file": "--gui sets sumo-gui's view",
+}
+"""Why some ignored keys are ignored, by key."""
 
 
 def _value(root: ElementTree.Element, key: str) -> str | None:
@@ -42,6 +71,18 @@ def _paths(root: ElementTree.Element, key: str, folder: Path) -> tuple[str, ...]
         return ()
     names = [n.strip() for n in value.replace(" ", ",").split(",") if n.strip()]
     return tuple(str((folder / name).resolve()) for name in names)
+
+
+def _keys(root: ElementTree.Element) -> list[str]:
+    """The option keys of a configuration, in order: the elements with a ``value``, directly
+    under ``<configuration>`` or in its sections (``<input>``, ``<time>``, ...)."""
+    keys: list[str] = []
+    for child in root:
+        for element in (child, *child):
+            if isinstance(element.tag, str) and element.get("value") is not None:
+                if element.tag not in keys:
+                    keys.append(element.tag)
+    return keys
 
 
 def _seconds(root: ElementTree.Element, key: str, path: Path) -> float | None:
@@ -80,6 +121,7 @@ def read_sumocfg(path: str | Path) -> SumoConfig:
         _paths(root, "additional-files", folder),
         _seconds(root, "begin", cfg),
         step,
+        tuple(key for key in _keys(root) if key not in USED_KEYS),
     )
     for file in (config.network_path, *config.route_paths, *config.additional_paths):
         if not Path(file).is_file():

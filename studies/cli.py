@@ -1,4 +1,4 @@
-"""The `platoon` command: `run` and `sweep` (``platoon_traci.cli``), the paper's studies
+"""The `platoon` command: `run` and `sweep` (``studies.simulation_cli``), the paper's studies
 (`compare`, `sweep-gap`, `sensitivity`, `reproduce`) and `report`, which need ``analysis``.
 
 The studies and ``analysis`` (matplotlib) are imported by the commands that use them, so that
@@ -21,20 +21,18 @@ from outputs.names import (
     SAVINGS_CSV,
     SENSITIVITY_CSV,
     SENSITIVITY_PNG,
-    STUDY_JSON,
-    SUMMARY,
     SWEEP_CSV,
 )
-from platoon_traci import cli as simulation_cli
-from platoon_traci.cases import make_case, options_of
-from platoon_traci.cli import (
+from platoon_sweep.cases import make_case, options_of
+from platoon_sweep.engine import Engine
+from platoon_traci.cycle import InputError
+from studies import simulation_cli
+from studies.simulation_cli import (
     add_engine_arguments,
     add_scenario_arguments,
     add_subcommand,
     output_folder,
 )
-from platoon_traci.cycle import InputError
-from platoon_traci.engine import Engine
 from studies.specs import (
     DEFAULT_GAPS_M,
     FAULT_HIGHWAY_SEEDS,
@@ -126,60 +124,6 @@ def cmd_sensitivity(args: argparse.Namespace) -> int:
     return 0
 
 
-def _candidates(folder: Path) -> list[Path]:
-    """The run folders a folder stands for: itself, or its sub-folders with a summary (the
-    output of `platoon compare`)."""
-    if (folder / SUMMARY).is_file():
-        return [folder]
-    return sorted(p.parent for p in folder.glob(f"*/{SUMMARY}"))
-
-
-def _is_strategy_comparison(folder: Path) -> bool:
-    """True when a folder is one run, or sub-folders of pairwise different strategies."""
-    from analysis.runs import RunFormatError, load_run
-
-    strategies = []
-    for candidate in _candidates(folder):
-        try:
-            strategies.append(load_run(candidate).strategy)
-        except RunFormatError:
-            return True  # let the paper report say what is wrong with it
-    return bool(strategies) and len(set(strategies)) == len(strategies)
-
-
-def _runs_by_strategy(folders: Sequence[str]) -> dict[str, Path]:
-    """Run folders keyed by the strategy their ``summary.json`` records (``_candidates``)."""
-    from analysis.runs import RunFormatError, load_run
-
-    found: dict[str, Path] = {}
-    for name in folders:
-        folder = Path(name)
-        if not folder.is_dir():
-            raise InputError(f"{folder} is not a run folder: no such directory")
-        candidates = _candidates(folder)
-        if not candidates:
-            raise InputError(
-                f"{folder} is not a run folder: no {SUMMARY} in it or in its sub-folders"
-            )
-        for candidate in candidates:
-            try:
-                run = load_run(candidate)
-            except RunFormatError as exc:
-                raise InputError(str(exc)) from None
-            if run.strategy is None:
-                raise InputError(
-                    f"{candidate / SUMMARY} records no strategy (config.scenario.strategy)"
-                )
-            if run.strategy in found:
-                raise InputError(
-                    f"two runs of strategy {run.strategy!r}: {found[run.strategy]} and {candidate}"
-                )
-            found[run.strategy] = candidate
-    from analysis.strategies import ordered
-
-    return {key: found[key] for key in ordered(sorted(found))}
-
-
 def _table_file(name: str | None, option: str, columns: Sequence[str]) -> Path | None:
     """A CSV given on the command line, checked to be readable and to have ``columns``."""
     import pandas as pd
@@ -208,52 +152,36 @@ def _report_out(args: argparse.Namespace) -> Path:
 
 
 def cmd_report(args: argparse.Namespace) -> int:
-    from analysis.figures import SENSITIVITY_COLUMNS, SWEEP_COLUMNS
-    from analysis.study_report import is_study, rebuild_study_report
-    from analysis.sweep_report import SUMMARY_CSV, build_sweep_report
-    from analysis.sweeps import SweepFormatError, is_sweep
-    from studies import run as study_runs
+    """A report of run folders, a study's or a sweep's folder: the kind of report is the one of
+    ``analysis.report_kinds.REPORT_KINDS`` that recognises the folders."""
+    import pandas as pd
 
-    folder = Path(args.run_dirs[0])
-    paper_inputs = args.sweep is not None or args.sensitivity is not None
-    if len(args.run_dirs) == 1 and is_study(folder) and not paper_inputs and not args.by:
-        out = _report_out(args)
-        try:
-            report = rebuild_study_report(folder, out)
-        except OSError as exc:
-            raise InputError(f"cannot write the report to {out}: {exc.strerror or exc}") from None
-        except ValueError as exc:
-            raise InputError(str(exc).splitlines()[0]) from None
-        print(f"wrote {report}, {out / STUDY_JSON} and {out / FIGURES_DIR}/")
-        return 0
-    if (
-        len(args.run_dirs) == 1
-        and is_sweep(folder)
-        and not paper_inputs
-        and (args.by or not _is_strategy_comparison(folder))
-    ):
-        out = _report_out(args)
-        try:
-            report = build_sweep_report(folder, out, args.by)
-        except SweepFormatError as exc:
-            raise InputError(str(exc)) from None
-        except OSError as exc:
-            raise InputError(f"cannot write the report to {out}: {exc.strerror or exc}") from None
-        print(f"wrote {report}, {out / SUMMARY_CSV} and {out / FIGURES_DIR}/")
-        return 0
-    if args.by:
-        raise InputError("--by needs one sweep folder (with results.parquet)")
+    from analysis.figures import SENSITIVITY_COLUMNS, SWEEP_COLUMNS
+    from analysis.report_kinds import ReportRequest, report_kind
+    from studies.publish import generated_stamp
+    from studies.specs import grid_notes
+
     sweep = _table_file(args.sweep, "--sweep", SWEEP_COLUMNS)
     sens = _table_file(args.sensitivity, "--sensitivity", (*SENSITIVITY_COLUMNS, "strategy"))
-    runs = _runs_by_strategy(args.run_dirs)
     out = _report_out(args)
+    notes = "\n" + grid_notes(pd.read_csv(sens)["parameter"].unique()) if sens else ""
+    request = ReportRequest(
+        tuple(Path(d) for d in args.run_dirs),
+        out,
+        tuple(args.by or ()),
+        sweep,
+        sens,
+        notes,
+        stamp=generated_stamp(_command(args)),
+    )
     try:
-        report = study_runs.write_report(runs, out, sweep, sens)
+        kind = report_kind(request)
+        report = kind.build(request)
     except OSError as exc:
         raise InputError(f"cannot write the report to {out}: {exc.strerror or exc}") from None
-    except ValueError as exc:  # a malformed run, sweep or sensitivity file
+    except ValueError as exc:
         raise InputError(str(exc).splitlines()[0]) from None
-    _print_report(report)
+    print(kind.wrote(report))
     return 0
 
 
@@ -356,6 +284,18 @@ def cmd_predictors(args: argparse.Namespace) -> int:
     from studies.predictors import STRATEGIES, predictors_study
 
     return _strategies_by_seeds_study(args, predictors_study, STRATEGIES, PREDICTOR_SEEDS)
+
+
+def cmd_robustness(args: argparse.Namespace) -> int:
+    from studies.robustness import STRATEGIES, robustness_study
+
+    base, out = _base(args), Path(args.out)
+    strategies = parse_strategies(args.strategies, args.world) if args.strategies else STRATEGIES
+    docs = Path(args.docs) if args.docs else None
+    with _engine(args) as engine:
+        written = robustness_study(base, out, engine, docs, _command(args), _echo(args), strategies)
+    print("wrote " + ", ".join(str(p) for p in written) + f" (runs under {out})")
+    return 0
 
 
 def add_seeds_argument(
@@ -523,6 +463,26 @@ def build_parser() -> argparse.ArgumentParser:
     add_seeds_argument(predictors, PREDICTOR_SEEDS)
     predictors.add_argument(
         "--docs", default=None, help="also publish DOCS/predictors.md and DOCS/figures/predictors/"
+    )
+
+    robustness = study_command(
+        "robustness",
+        "eco, eco-plus and dmpc on the matched plant and on plants apart from the controllers' "
+        "model (mass x0.8 and x1.2, drag x0.9 and x1.1, actuation lag 0.3 s and 0.8 s against the "
+        "model's 0.5 s: --param plant.*) on the command's scenario (default: the paper's "
+        "highway): OUT/<strategy>/<plant>/, OUT/robustness.md, OUT/robustness.csv, and "
+        "DOCS/robustness.md",
+        cmd_robustness,
+        "runs/robustness",
+    )
+    robustness.add_argument(
+        "--strategies",
+        default=None,
+        metavar="S1,S2,...",
+        help="strategies to compare (default: " + ",".join(SAFETY_STRATEGIES) + ")",
+    )
+    robustness.add_argument(
+        "--docs", default=None, help="also publish DOCS/robustness.md and DOCS/figures/robustness/"
     )
 
     report = add_subcommand(

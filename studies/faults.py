@@ -18,9 +18,9 @@ from typing import Any
 from analysis.faults import FAULTS_MD, FaultRun, build_faults_report
 from outputs.names import FIGURES_DIR
 from outputs.writing import write_text_atomic
-from platoon_traci.cases import Case, make_case
-from platoon_traci.cli import laboratory
-from platoon_traci.engine import Engine
+from platoon_sweep.cases import Case, make_case
+from platoon_sweep.engine import Engine
+from platoon_traci.options import laboratory
 from studies.publish import generated_stamp
 from studies.run import Echo, run_cases
 from studies.specs import (
@@ -51,7 +51,7 @@ def _check_base(base: Mapping[str, Any]) -> None:
 
 def faults_seeds(base: Mapping[str, Any], text: str | None) -> tuple[int, ...]:
     """The study's seeds: ``--seeds`` (``studies.specs.parse_seeds``), or without it
-    ``FAULT_HIGHWAY_SEEDS`` on the paper's highway (``platoon_traci.cli.laboratory``) and
+    ``FAULT_HIGHWAY_SEEDS`` on the paper's highway (``platoon_traci.options.laboratory``) and
     ``FAULT_TRAFFIC_SEEDS`` on any other scenario or network (``base`` gives ``scenario``,
     ``net`` or ``sumocfg``). ``base`` may not set ``seed``."""
     _check_base(base)

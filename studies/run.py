@@ -18,7 +18,8 @@ import pandas as pd
 
 from analysis.explanations import differences_notes
 from analysis.report import build_report
-from analysis.study_report import StudyReportSpec, build_study_report
+from analysis.study_report import build_study_report
+from analysis.study_spec import StudyReportSpec
 from outputs.names import (
     FIGURES_DIR,
     RESULTS_CSV,
@@ -28,9 +29,9 @@ from outputs.names import (
     SWEEP_CSV,
 )
 from outputs.writing import write_csv_atomic
-from platoon_traci.cases import Case
+from platoon_sweep.cases import Case
+from platoon_sweep.engine import CasesFailed, Engine, OnResult
 from platoon_traci.cycle import InputError
-from platoon_traci.engine import CasesFailed, Engine, OnResult
 from studies.publish import publish_report
 from studies.specs import (
     DEFAULT_GAPS_M,

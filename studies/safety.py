@@ -18,8 +18,8 @@ from pathlib import Path
 from typing import Any
 
 from analysis.safety_report import SafetyRun, build_safety_report
-from platoon_traci.cases import Case, make_case
-from platoon_traci.engine import Engine
+from platoon_sweep.cases import Case, make_case
+from platoon_sweep.engine import Engine
 from studies.publish import generated_stamp
 from studies.run import Echo, report_here_and_in_docs, run_cases
 from studies.specs import SAFETY_SEEDS, SAFETY_STRATEGIES, refuse_own_options, with_option

@@ -21,7 +21,7 @@ from typing import Any
 
 from analysis import paper
 from controllers.platoon import STRATEGIES, PlatoonParams
-from platoon_traci.cases import PARAM_DEST, Case, make_case, run_inputs
+from platoon_sweep.cases import PARAM_DEST, Case, make_case, run_inputs
 from platoon_traci.cycle import InputError
 from platoon_traci.scenario import SUMO_DRIVEN, SUMO_STRATEGY, ScenarioParams
 
@@ -323,7 +323,7 @@ class ScenarioStudy:
     grade_preview_variant: bool
     """Add Eco-DMPC without the grade preview beside Eco-DMPC."""
     sections: tuple[str, ...]
-    """Optional report sections (``analysis.study_report.SECTIONS``)."""
+    """Optional report sections (``analysis.study_spec.SECTIONS``)."""
     title: str
     """The report's heading."""
     about: str

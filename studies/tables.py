@@ -9,7 +9,7 @@ from typing import Any
 import pandas as pd
 
 from analysis.explanations import sensitivity_savings
-from platoon_traci.cases import Case
+from platoon_sweep.cases import Case
 from studies.specs import SensitivityCell
 
 

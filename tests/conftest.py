@@ -120,7 +120,7 @@ def _case_servers(cluster: Cluster) -> list[psutil.Process]:
     found = []
     for child in children:
         with contextlib.suppress(psutil.Error):
-            if "platoon_traci.case_process" in " ".join(child.cmdline()):
+            if "platoon_sweep.case_process" in " ".join(child.cmdline()):
                 found.append(child)
     return found
 

@@ -16,28 +16,10 @@ import pandas as pd
 import pytest
 
 from analysis import paper
+from outputs.schema import TRAJECTORY_COLUMN_NAMES
 
-COLUMNS = (
-    "time_s",
-    "vehicle_id",
-    "role",
-    "index",
-    "edge_id",
-    "lane_index",
-    "pos_m",
-    "x_m",
-    "y_m",
-    "speed_mps",
-    "accel_mps2",
-    "u_mps2",
-    "gap_m",
-    "spacing_error_m",
-    "drag_coeff",
-    "fuel_rate_lps",
-    "fuel_l",
-    "solve_time_ms",
-    "solver_status",
-)
+COLUMNS = TRAJECTORY_COLUMN_NAMES
+"""The fake trajectories' columns: the schema the recorder writes (``outputs.schema``)."""
 
 
 def write_fake_run(
@@ -74,8 +56,11 @@ def write_fake_run(
                 "pos_m": 1000.0 + 10 * k,
                 "x_m": 1000.0 + 10 * k,
                 "y_m": 0.0,
+                "grade": 0.0,
                 "speed_mps": hdv_speed,
                 "accel_mps2": 1.0 / dt,
+                "predecessor_id": "",
+                "follow_mode": "",
                 "solver_status": "",
             }
         )
@@ -99,10 +84,14 @@ def write_fake_run(
                     "pos_m": 900.0 - 25 * i + 10 * k,
                     "x_m": 900.0 - 25 * i + 10 * k,
                     "y_m": 0.0,
+                    "grade": 0.0,
                     "speed_mps": hdv_speed - 0.5 * (i + 1),
                     "accel_mps2": 0.1 * i,
                     "u_mps2": 0.1 * i,
+                    "predecessor_id": "hdv" if i == 0 else trucks[i - 1],
                     "gap_m": gap,
+                    "safe_gap_m": 2.0,
+                    "follow_mode": "platoon",
                     "spacing_error_m": error,
                     "drag_coeff": 0.57,
                     "fuel_rate_lps": 0.01,
@@ -113,6 +102,8 @@ def write_fake_run(
             )
         leader_row = rows[-len(trucks)]
         leader_row["gap_m"] = avg_gap_m * len(trucks) - sum(follower_gaps)
+    unknown = sorted({key for row in rows for key in row} - set(COLUMNS))
+    assert not unknown, f"fake trajectories with columns outside the schema: {unknown}"
     frame = pd.DataFrame(rows, columns=list(COLUMNS))
     folder.mkdir(parents=True, exist_ok=True)
     frame.to_csv(folder / "trajectories.csv", index=False)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pandas as pd
 import pytest
 
-from analysis import explanations, tables
+from analysis import explanations
 
 
 def test_notes_on_the_papers_own_numbers_keep_the_papers_ordering(paper_runs):
@@ -34,4 +34,5 @@ def test_sensitivity_savings_follow_table_iv():
     row = explanations.sensitivity_savings(long).iloc[0]
     assert row["eco_vs_dmpc_pct"] == pytest.approx(17.46, abs=0.01)
     assert row["eco_vs_idm_pct"] == pytest.approx(12.21, abs=0.01)
-    assert row["dmpc_vs_idm_pct"] == pytest.approx(tables.improvement_pct(48.80, 45.88, 48.80))
+    # DMPC burns more than IDM: (45.88 - 48.80) / 48.80 x 100 = -5.98 %.
+    assert row["dmpc_vs_idm_pct"] == pytest.approx(-5.98, abs=0.01)

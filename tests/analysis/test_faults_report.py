@@ -1,6 +1,6 @@
 """The fault study's report over seeds: paired fuel changes with their intervals, worst safety
 figures; with one seed the table of today. Results tables are built by the engine's own code
-(``platoon_traci.sweep_results``) from hand-written summaries."""
+(``platoon_sweep.results``) from hand-written summaries."""
 
 from __future__ import annotations
 
@@ -10,8 +10,8 @@ import pandas as pd
 import pytest
 
 from analysis.faults import CELLS_CSV, FAULTS_CSV, FAULTS_MD, FaultRun, build_faults_report
-from platoon_traci.cases import Case
-from platoon_traci.sweep_results import result_row, results_frame
+from platoon_sweep.cases import Case
+from platoon_sweep.results import result_row, results_frame
 
 DOCS = Path(__file__).resolve().parents[2] / "docs"
 FREE = {"v2v_delay": 0.0, "v2v_loss": 0.0, "gap_noise_std": 0.0, "speed_noise_std": 0.0}

@@ -11,18 +11,11 @@ import pandas as pd
 import pytest
 
 from analysis import figures, findings
-from analysis.study_report import (
-    INDEX_COLUMNS,
-    StudyReportSpec,
-    build_study_report,
-    is_study,
-    rebuild_study_report,
-    savings_frame,
-    savings_intervals,
-    study_checks,
-    study_table,
-    summary_table,
-)
+from analysis.study_aggregate import savings_frame, savings_intervals, summary_table
+from analysis.study_checks import study_checks
+from analysis.study_metrics import INDEX_COLUMNS, study_table
+from analysis.study_report import build_study_report, is_study, rebuild_study_report
+from analysis.study_spec import StudyReportSpec
 from outputs.names import (
     STUDY_CSV,
     STUDY_JSON,
@@ -260,29 +253,33 @@ def _one_truck_run(tmp_path, speeds, grade, limit_kw=343.0):
     return run
 
 
-def test_energy_and_power_beyond_the_limit_closed_form(tmp_path):
-    from analysis.study_report import run_metrics
-    from controllers.fuel import resistance_force_n
-    from controllers.params import FuelParams
+def _resistance_n(v: float, grade: float) -> float:
+    """Eq. 11's resistance by hand from Table I's numbers, at C_D 0.57 [N]: aerodynamic
+    1.2256 / 25.92 x 0.57 x 0.977 x 10.7 x (3.6 v)^2 = 3.65151 v^2, rolling 9.8066 x 29400 x
+    1.25e-3 x (0.0328 x 3.6 v + 4.575) = 42.5552 v + 1648.80, grade 288 314.04 x grade."""
+    return 3.6515055 * v**2 + 42.555152 * v + 1648.7959 + 288_314.04 * grade
 
-    fuel = FuelParams()
-    # 20 m/s held on a 2 % climb for 1 s (10 steps; the last row has no next step).
+
+def test_energy_and_power_beyond_the_limit_closed_form(tmp_path):
+    from analysis.study_metrics import run_metrics
+
+    # 20 m/s held on a 2 % climb for 1 s (10 steps; the last row has no next step):
+    # R = 1460.60 + 851.10 + 1648.80 + 5766.28 = 9726.78 N, P = R x 20 / 0.94 = 206.953 kW.
     metrics = run_metrics(_one_truck_run(tmp_path, [20.0] * 11, 0.02))
-    power_kw = resistance_force_n(20.0, 0.57, 0.02, fuel) * 20.0 / fuel.driveline_efficiency / 1e3
-    assert metrics["traction_energy_kwh"] == pytest.approx(power_kw * 1.0 / 3600)
-    assert metrics["peak_power_kw"] == pytest.approx(power_kw)
+    power_kw = 206.95281
+    assert _resistance_n(20.0, 0.02) * 20.0 / 0.94 / 1e3 == pytest.approx(power_kw)
+    assert metrics["peak_power_kw"] == pytest.approx(power_kw, rel=1e-6)
+    assert metrics["traction_energy_kwh"] == pytest.approx(power_kw * 1.0 / 3600, rel=1e-6)
     assert metrics["braking_energy_kwh"] == 0.0
     assert metrics["power_over_limit_s"] == 0.0
     assert metrics["power_limit_kw"] == 343.0
-    # Braking at 2 m/s² on the flat: the brakes take what the resistance does not.
+    # Braking at 2 m/s² on the flat: the brakes take what the resistance does not, the force
+    # R(v) - 1.04 x 29400 x 2 = R(v) - 61 152 N (negative) times v, over 0.1 s per step.
     speeds = [20.0 - 0.2 * k for k in range(11)]
     braking = run_metrics(_one_truck_run(tmp_path, speeds, 0.0))
-    force = [
-        resistance_force_n(v, 0.57, 0.0, fuel) - fuel.rotating_mass_factor * fuel.mass_kg * 2.0
-        for v in speeds[:-1]
-    ]
+    force = [_resistance_n(v, 0.0) - 61_152.0 for v in speeds[:-1]]
     expected = -sum(f * v for f, v in zip(force, speeds[:-1], strict=False)) * 0.1 / 3.6e6
-    assert braking["braking_energy_kwh"] == pytest.approx(expected)
+    assert braking["braking_energy_kwh"] == pytest.approx(expected, rel=1e-6)
     assert braking["traction_energy_kwh"] == 0.0
     # A limit below the climb's power: every step beyond it counts, 0.1 s each.
     over = run_metrics(_one_truck_run(tmp_path, [20.0] * 11, 0.02, limit_kw=power_kw - 10))
@@ -314,7 +311,7 @@ def _pairs_table(per_seed):
 
 
 def test_eco_plus_losing_seeds_are_named_with_the_cut_ins_behind_them():
-    from analysis.study_report import _beyond_eco_losses
+    from analysis.study_findings import _beyond_eco_losses
 
     table = _pairs_table(
         {42: ((30.0, 6, 20.0), (33.0, 15, 8.0)), 1: ((40.0, 10, 30.0), (30.0, 10, 9.0))}
@@ -345,7 +342,7 @@ def test_eco_plus_losing_seeds_are_named_with_the_cut_ins_behind_them():
 
 
 def test_strategies_beating_eco_are_said_so_with_the_braking_or_power_behind_it():
-    from analysis.study_report import _energy_findings
+    from analysis.study_findings import _energy_findings
 
     # variant: (L/100 km, traction kWh, braking kWh, truck-s beyond the power limit)
     runs = {
@@ -394,7 +391,7 @@ def test_strategies_beating_eco_are_said_so_with_the_braking_or_power_behind_it(
 
 
 def test_linf_along_the_platoon_findings_and_checks():
-    from analysis.study_report import _linf_findings
+    from analysis.study_findings import _linf_findings
 
     rows = [
         {

@@ -105,22 +105,32 @@ class IndependentPrediction:
 # --- eq. 16 ----------------------------------------------------------------------------------
 
 
+def dare_residual(P, Ad, Bd, Q, W) -> float:
+    """Relative residual of P = Q + A'PA - A'PB (W + B'PB)^-1 B'PA (eq. 16, R = W)."""
+    gain_term = Ad.T @ P @ Bd @ np.linalg.solve(W + Bd.T @ P @ Bd, Bd.T @ P @ Ad)
+    return float(np.linalg.norm(Q + Ad.T @ P @ Ad - gain_term - P) / np.linalg.norm(P))
+
+
 def test_terminal_weight_solves_the_dare(discrete_paper_model):
     Ad, Bd, _ = discrete_paper_model("follower", TAU, TS)
     Q, W = np.eye(3), 2.0
     P = terminal_weight(discretize_zoh(follower_model(TAU), TS), Q, W)
     # The standard DARE with R = W (eq. 16 with its printed Q_P in the inverse corrected to W).
-    gain_term = Ad.T @ P @ Bd @ np.linalg.solve(W + Bd.T @ P @ Bd, Bd.T @ P @ Ad)
-    residual = Q + Ad.T @ P @ Ad - gain_term - P
-    assert np.linalg.norm(residual) / np.linalg.norm(P) < 1e-8
+    assert dare_residual(P, Ad, Bd, Q, W) < 1e-8
     np.testing.assert_allclose(P, P.T, atol=1e-10)
     assert np.linalg.eigvalsh(P).min() > 0
 
 
-def test_follower_uses_the_dare_weight():
-    follower = DmpcFollower()
-    expected = terminal_weight(follower.model, np.eye(3), 2.0)
-    np.testing.assert_allclose(follower.terminal_Q, expected, rtol=1e-12)
+def test_follower_uses_the_dare_weight(discrete_paper_model):
+    """The default follower's Q_P is the DARE solution of the paper's follower model (eq. 8
+    discretised by expm, tau = 0.5 s, Ts = 1 s) with Q = I and W = 2, the defaults typed in."""
+    Ad, Bd, _ = discrete_paper_model("follower", 0.5, 1.0)
+    P = DmpcFollower().terminal_Q
+    assert dare_residual(P, Ad, Bd, np.eye(3), 2.0) < 1e-8
+    # The residual would also vanish for the DARE's other, non-stabilising solutions.
+    closed_loop = Ad - Bd @ np.linalg.solve(2.0 + Bd.T @ P @ Bd, Bd.T @ P @ Ad)
+    assert np.abs(np.linalg.eigvals(closed_loop)).max() < 1.0
+    assert np.linalg.eigvalsh(0.5 * (P + P.T)).min() > 0
 
 
 # --- unconstrained: the DMPC is a finite-horizon LQR -------------------------------------------

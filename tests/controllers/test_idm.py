@@ -84,13 +84,17 @@ def test_driver_step_returns_the_idm_input_and_a_one_step_plan():
     driver = IdmDriver()
     obs = Observation(40.0, 20.0, 0.2, 19.0)
     command = driver.step(obs)
-    u = idm_acceleration(20.0, 40.0, 19.0)
-    assert command.u_mps2 == u
+    # Eq. 21 by hand: s* = 13.6 + 2 * 20 + 20 * 1 / (2 sqrt(1.14 * 2.29)) = 59.789 m, and
+    # u = 1.14 (1 - (20 / 35.897312)^4 - (59.789 / 40)^2) = -1.5168 m/s^2.
+    desired = S0 + T_HW * 20.0 + 20.0 * 1.0 / (2.0 * math.sqrt(A_MAX * B))
+    u = A_MAX * (1.0 - (20.0 / V_S) ** DELTA - (desired / 40.0) ** 2)
+    assert u == pytest.approx(-1.5168, abs=1e-4)
+    assert command.u_mps2 == pytest.approx(u, rel=1e-12)
     assert command.status == STATUS_OK
     plan = command.plan
-    np.testing.assert_array_equal(plan.u_mps2, [u])
-    np.testing.assert_allclose(plan.speed_mps, [20.0, max(0.0, 20.0 + u)], rtol=1e-14)
-    np.testing.assert_allclose(plan.accel_mps2, [0.2, u], rtol=1e-14)
+    np.testing.assert_allclose(plan.u_mps2, [u], rtol=1e-12)
+    np.testing.assert_allclose(plan.speed_mps, [20.0, max(0.0, 20.0 + u)], rtol=1e-12)
+    np.testing.assert_allclose(plan.accel_mps2, [0.2, u], rtol=1e-12)
     assert plan.gap_m[0] == 40.0
     assert plan.gap_m[1] == pytest.approx(40.0 + 19.0 - 0.5 * (20.0 + plan.speed_mps[1]), rel=1e-14)
     assert driver.sample_time_s == 1.0

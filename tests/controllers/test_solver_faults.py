@@ -109,7 +109,10 @@ def test_build_platoon_gives_every_solver_its_own_stream(strategy):
         [[c.status == STATUS_FALLBACK for c in cs] for cs in _step_platoon(platoon, 40)]
     )
     for index in range(4):
-        expected = draws(FaultInjector(params.solver_faults, (index, 0)), 40)
+        # The stream FaultInjector documents, drawn here without it: seed 5, spawn key
+        # (truck index, 0), one uniform draw per solve, a failure below the rate.
+        stream = np.random.default_rng(np.random.SeedSequence(5, spawn_key=(index, 0)))
+        expected = (stream.random(40) < 0.5).tolist()
         assert failed[:, index].tolist() == expected, f"truck {index}"
     assert len({tuple(column) for column in failed.T}) == 4  # no two trucks fail together
 

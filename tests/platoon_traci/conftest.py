@@ -8,8 +8,8 @@ import pandas as pd
 import pytest
 
 from controllers.platoon import PlatoonParams
-from platoon_traci.run import run_scenario
 from platoon_traci.scenario import ScenarioParams
+from platoon_traci.simulation import run_scenario
 
 SHORT_RUN_S = 120.0
 

@@ -18,8 +18,8 @@ import pandas as pd
 
 from controllers.platoon import PlatoonParams
 from outputs.writing import write_csv_atomic
-from platoon_traci.run import run_scenario
 from platoon_traci.scenario import ScenarioParams
+from platoon_traci.simulation import run_scenario
 
 REFERENCE = Path(__file__).with_name("references") / "short_runs.csv"
 LOCK = Path(__file__).resolve().parents[2] / "requirements-lock.txt"

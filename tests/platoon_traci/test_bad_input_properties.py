@@ -19,9 +19,9 @@ import pytest
 from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 
-from platoon_traci.cli import main
+from platoon_sweep.spec import load_spec
 from platoon_traci.cycle import InputError
-from platoon_traci.sweep_spec import load_spec
+from studies.cli import main
 from sumo_scenarios import paths
 
 pytestmark = [pytest.mark.sumo, pytest.mark.slow]

@@ -10,7 +10,7 @@ import threading
 import pytest
 
 from outputs.names import RUN_LOG, SUMMARY
-from platoon_traci.case_process import CaseServer, code_fingerprint
+from platoon_sweep.case_process import CaseServer, code_fingerprint
 
 pytestmark = pytest.mark.usefixtures("watchdog")
 
@@ -26,7 +26,8 @@ def server():
 
 def _request(run_dir, *argv):
     return {
-        "argv": [*argv, f"--out={run_dir}", "--quiet"],
+        "argv": list(argv),
+        "run_dir": str(run_dir),
         "cwd": os.getcwd(),
         "log": str(run_dir / RUN_LOG),
     }

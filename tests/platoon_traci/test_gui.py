@@ -1,8 +1,13 @@
-"""--gui never changes the numbers; screenshots of the tracked view (under a virtual display)."""
+"""--gui never changes the numbers; screenshots of the tracked view.
+
+sumo-gui draws on the display it is given or, without one, on a virtual display of its own
+(``xvfb-run``; README's test command installs xvfb); with neither the GUI test is skipped.
+"""
 
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import subprocess
 import sys
@@ -11,25 +16,23 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-pytestmark = [
-    pytest.mark.sumo,
-    pytest.mark.skipif(
-        shutil.which("xvfb-run") is None,
-        reason="needs a virtual display: xvfb-run (Debian package xvfb) is not installed",
-    ),
-]
+pytestmark = pytest.mark.sumo
+DISPLAY = os.environ.get("DISPLAY", "")
+needs_a_display = pytest.mark.skipif(
+    not DISPLAY and shutil.which("xvfb-run") is None,
+    reason="needs a display: DISPLAY is not set and xvfb-run (Debian package xvfb) is missing",
+)
 PLATOON = str(Path(sys.executable).with_name("platoon"))
 RUN = ["run", "--quiet", "--duration", "40", "--strategy", "eco"]
 
 
+@needs_a_display
 def test_gui_and_headless_runs_give_the_same_trajectories(tmp_path):
     shots = tmp_path / "shots"
+    display = [] if DISPLAY else ["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24"]
     gui = subprocess.run(
         [
-            "xvfb-run",
-            "-a",
-            "-s",
-            "-screen 0 1600x1000x24",
+            *display,
             PLATOON,
             *RUN,
             "--gui",
@@ -64,7 +67,7 @@ def test_gui_and_headless_runs_give_the_same_trajectories(tmp_path):
 
 
 def test_screenshots_need_the_gui(tmp_path):
-    from platoon_traci.cli import main
+    from studies.cli import main
 
     code = main([*RUN, "--screenshot-every", "5", str(tmp_path), "--out", str(tmp_path / "o")])
     assert code == 2

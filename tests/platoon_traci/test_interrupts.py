@@ -18,8 +18,8 @@ from platoon_traci import interrupts
 from platoon_traci.cycle import DriveCycle
 from platoon_traci.loop import run_loop
 from platoon_traci.records import COLUMNS
-from platoon_traci.run import EVENTS, OUTPUTS, SUMMARY, TRAJECTORIES, make_world
 from platoon_traci.scenario import ScenarioParams
+from platoon_traci.simulation import EVENTS, OUTPUTS, SUMMARY, TRAJECTORIES, make_world
 
 EXIT_CODES = {signal.SIGINT: 130, signal.SIGTERM: 143}
 

@@ -9,7 +9,7 @@ import json
 import pandas as pd
 import pytest
 
-from platoon_traci.cli import main
+from studies.cli import main
 
 
 def run(tmp_path, name: str, *options: str) -> tuple[dict, pd.DataFrame, pd.DataFrame]:

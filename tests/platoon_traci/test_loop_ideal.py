@@ -7,8 +7,8 @@ import pytest
 from controllers.params import EcoNmpcParams, EcoPlusParams, VehicleParams
 from controllers.platoon import PlatoonParams
 from platoon_traci.records import COLUMNS
-from platoon_traci.run import run_scenario
 from platoon_traci.scenario import ScenarioParams
+from platoon_traci.simulation import run_scenario
 
 
 @pytest.fixture(scope="module", params=["eco", "eco-plus", "dmpc", "idm"])
@@ -31,12 +31,30 @@ def test_columns_and_row_count(ideal_run):
     assert summary["duration_s"] == pytest.approx(60.0)
 
 
-def test_fuel_is_the_integral_of_the_rate(ideal_run):
+IDLE_LPS = 1.56e-3
+"""psi_0 of Table I [L/s], typed in: eq. 10 at P <= 0, and P = 0 at standstill (eq. 11)."""
+
+
+def test_fuel_is_idle_fuel_by_hand_at_rest_and_at_least_idle_fuel_moving(ideal_run):
+    """``fuel_l`` is the fuel burnt by the end of each 0.1 s step: at rest from t = 0 that is
+    (t + 0.1) s of psi_0 (1.56e-3 L after the row at t = 0.9 s); every step adds at least
+    psi_0 x 0.1 s = 1.56e-4 L (eq. 10 is smallest at P <= 0), exactly that while stopped."""
     summary, frame = ideal_run
     for vid, truck in frame[frame["index"] >= 0].groupby("vehicle_id"):
-        integral = np.cumsum(truck["fuel_rate_lps"].to_numpy() * 0.1)
-        np.testing.assert_allclose(truck["fuel_l"], integral, rtol=1e-6)
-        assert summary["fuel_l"][vid] == pytest.approx(integral[-1], rel=1e-6)
+        t, v, fuel = (truck[c].to_numpy() for c in ("time_s", "speed_mps", "fuel_l"))
+        at_rest = np.cumprod(v == 0.0).astype(bool)  # from the start until it first moves
+        assert at_rest[0], vid  # every truck starts at rest
+        np.testing.assert_allclose(fuel[at_rest], (t[at_rest] + 0.1) * IDLE_LPS, rtol=1e-8)
+        np.testing.assert_array_equal(truck["fuel_rate_lps"].to_numpy()[v == 0.0], IDLE_LPS)
+        burnt = np.diff(fuel)  # the CSV keeps 9 significant digits: 1e-8 L at 10 L
+        assert burnt.min() >= 0.1 * IDLE_LPS - 1e-8, vid
+        np.testing.assert_allclose(burnt[v[1:] == 0.0], 0.1 * IDLE_LPS, atol=1e-8)
+        assert burnt.max() > 5 * 0.1 * IDLE_LPS  # it also drove: more than five times idle
+        assert summary["fuel_l"][vid] == pytest.approx(fuel[-1], rel=1e-8)
+    trucks = [k for k in summary["fuel_l"] if k != "total"]
+    assert len(trucks) == 4
+    total = sum(summary["fuel_l"][k] for k in trucks)
+    assert summary["fuel_l"]["total"] == pytest.approx(total, rel=1e-12)
 
 
 def test_control_instants_every_second(ideal_run):

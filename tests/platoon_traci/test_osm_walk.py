@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from platoon_traci.cli import main
+from studies.cli import main
 from sumo_scenarios import osm
 
 pytestmark = pytest.mark.sumo

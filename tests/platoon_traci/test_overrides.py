@@ -8,10 +8,10 @@ from dataclasses import fields, is_dataclass
 import pytest
 
 from controllers.platoon import PlatoonParams
-from platoon_traci.cases import format_value
-from platoon_traci.cli import main
+from platoon_sweep.cases import format_value
 from platoon_traci.cycle import InputError
 from platoon_traci.overrides import NOT_INPUTS, apply_assignments, parse_assignment
+from studies.cli import main
 
 
 def _leaf_paths(obj: object, prefix: str = "") -> list[str]:

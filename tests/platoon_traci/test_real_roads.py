@@ -15,11 +15,11 @@ import pytest
 from controllers.interface import Command, Observation, Plan
 from controllers.platoon import PlatoonController, PlatoonParams
 from platoon_traci import sumo_world
-from platoon_traci.cli import main
 from platoon_traci.cycle import DriveCycle
 from platoon_traci.loop import run_loop
-from platoon_traci.run import make_world, run_scenario
 from platoon_traci.scenario import ScenarioParams
+from platoon_traci.simulation import make_world, run_scenario
+from studies.cli import main
 from sumo_scenarios import paths
 
 pytestmark = pytest.mark.sumo

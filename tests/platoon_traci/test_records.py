@@ -13,11 +13,11 @@ import pytest
 from controllers.platoon import PlatoonParams
 from outputs.writing import write_csv_atomic, write_json_atomic
 from platoon_traci import records
-from platoon_traci.cli import main
 from platoon_traci.cycle import InputError
 from platoon_traci.records import RECORD_BYTES_PER_VEHICLE_STEP, check_records_fit, records_bytes
-from platoon_traci.run import SUMMARY, TRAJECTORIES, run_scenario
 from platoon_traci.scenario import ScenarioParams
+from platoon_traci.simulation import SUMMARY, TRAJECTORIES, run_scenario
+from studies.cli import main
 
 
 @pytest.fixture

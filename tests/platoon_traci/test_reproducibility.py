@@ -11,8 +11,8 @@ import pytest
 
 from controllers.params import SolverFaultParams
 from controllers.platoon import PlatoonParams
-from platoon_traci.run import SUMMARY, TRAJECTORIES, run_scenario
 from platoon_traci.scenario import ScenarioParams
+from platoon_traci.simulation import SUMMARY, TRAJECTORIES, run_scenario
 
 WALL_CLOCK_COLUMNS = ["solve_time_ms"]
 WALL_CLOCK_KEYS = ("wall_time_s", "loop_wall_time_s")

@@ -12,9 +12,9 @@ import pytest
 from controllers.params import SAFETY_MODELS
 from controllers.platoon import PlatoonParams
 from platoon_traci.overrides import apply_assignments
-from platoon_traci.run import run_scenario
 from platoon_traci.safety_measures import episodes, safety_measures, ssm_measures
 from platoon_traci.scenario import ScenarioParams
+from platoon_traci.simulation import run_scenario
 from platoon_traci.ssm import SsmConflict, SsmExtremum, SsmParams, SsmReport
 
 DT = 0.1

@@ -10,7 +10,7 @@ import pytest
 import sumolib
 from networks import build_network
 
-from platoon_traci.cli import main
+from studies.cli import main
 
 pytestmark = pytest.mark.sumo
 

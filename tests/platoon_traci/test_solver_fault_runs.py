@@ -13,11 +13,12 @@ import pytest
 from controllers.interface import STATUS_FALLBACK
 from controllers.params import DmpcParams, SolverFaultParams
 from controllers.platoon import PlatoonParams, build_platoon
-from platoon_traci.cli import build_parser, controllers_from_args, main
 from platoon_traci.cycle import DriveCycle
 from platoon_traci.loop import run_loop
-from platoon_traci.run import make_world, run_scenario
+from platoon_traci.options import RunOptions, controllers_of
 from platoon_traci.scenario import ScenarioParams
+from platoon_traci.simulation import make_world, run_scenario
+from studies.cli import main
 
 
 def faulty_run(out: Path, strategy: str, rate: float, world: str, duration_s: float, seed=42):
@@ -121,8 +122,8 @@ def test_frequent_solver_failures_cause_no_collision_in_sumo(tmp_path):
 
 
 def test_the_option_reaches_the_controllers(tmp_path, capsys):
-    args = build_parser().parse_args(["run", "--solver-fault-rate", "0.25"])
-    assert controllers_from_args(args).solver_faults.failure_rate == 0.25
+    options = RunOptions(solver_fault_rate=0.25)
+    assert controllers_of(options).solver_faults.failure_rate == 0.25
     code = main(
         [
             "run",
@@ -153,7 +154,7 @@ def test_a_faulty_channel_or_noisy_sensors_cause_no_collision_and_are_counted(tm
     and the controllers keep every truck clear; the summary counts the channel's messages."""
     import json
 
-    from platoon_traci.cli import main
+    from studies.cli import main
 
     out = tmp_path / "run"
     assert main(["run", "--quiet", "--world", "ideal", "--out", str(out), *options]) == 0

@@ -7,16 +7,16 @@ import pytest
 
 from controllers.params import SAFETY_MODELS, SafetyParams, UnconnectedFollowingParams
 from controllers.platoon import PlatoonParams
-from platoon_traci.cases import parse_run_args
-from platoon_traci.cli import controllers_from_args
+from platoon_sweep.cases import parse_run_args
 from platoon_traci.cycle import InputError
+from platoon_traci.options import RunOptions, controllers_of
 from sumo_scenarios import paths
 
 MERGE_NET = str(paths.scenario_dir("merge_3km") / "merge.net.xml")
 
 
 def params_of(*argv: str) -> PlatoonParams:
-    return controllers_from_args(parse_run_args(list(argv)))
+    return controllers_of(RunOptions.from_namespace(parse_run_args(list(argv))))
 
 
 def test_the_papers_highway_keeps_the_papers_spacing_and_laboratory():
@@ -88,8 +88,8 @@ def test_contradicting_spacing_options_are_refused_with_a_reason(argv, message):
 def test_sumo_checks_take_the_road_model_only_for_the_trucks_we_control(strategy, min_gap_m):
     """The road model's standstill gap and reaction time become SUMO's minGap and tau of the
     trucks our controllers drive; the trucks SUMO drives keep their baseline's vType."""
-    from platoon_traci.run import make_world
     from platoon_traci.scenario import ScenarioParams
+    from platoon_traci.simulation import make_world
 
     params = params_of("--scenario", "motorway")
     scenario = ScenarioParams(

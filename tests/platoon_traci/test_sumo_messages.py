@@ -7,8 +7,8 @@ import re
 
 import pytest
 
-from platoon_traci.cli import main
 from platoon_traci.sumo_messages import capturing_stderr, messages, one_line
+from studies.cli import main
 
 ADDITIONAL_STDERR = (
     "Error: The lane nope_0 to use within the busStop 'x' is not known.\n"

@@ -8,8 +8,8 @@ from controllers.params import VehicleParams
 from controllers.platoon import PlatoonParams
 from platoon_traci.cycle import DriveCycle
 from platoon_traci.records import COLUMNS
-from platoon_traci.run import run_scenario
 from platoon_traci.scenario import ScenarioParams
+from platoon_traci.simulation import run_scenario
 from sumo_scenarios import paths
 
 pytestmark = pytest.mark.sumo
@@ -42,17 +42,26 @@ def test_no_collisions_or_teleports(sumo_runs, strategy):
     assert summary["gap_cross_check_mismatches"] == 0
 
 
+IDLE_LPS = 1.56e-3
+"""psi_0 of Table I [L/s], typed in: eq. 10 at P <= 0, and P = 0 at standstill (eq. 11)."""
+
+
 @pytest.mark.parametrize("strategy", STRATEGIES)
-def test_fuel_is_the_integral_of_the_rate(sumo_runs, strategy):
+def test_fuel_is_idle_fuel_by_hand_at_rest_and_at_least_idle_fuel_moving(sumo_runs, strategy):
+    """At rest from t = 0 a truck has burnt (t + 0.1) s of psi_0 by the end of the row at t;
+    every 0.1 s step adds at least psi_0 x 0.1 s (eq. 10 is smallest at P <= 0)."""
     summary, frame = sumo_runs[strategy]
-    step = 0.1
     for vid, truck in frame[frame["index"] >= 0].groupby("vehicle_id"):
-        integral = np.cumsum(truck["fuel_rate_lps"].to_numpy()) * step
-        np.testing.assert_allclose(truck["fuel_l"], integral, rtol=1e-6)
-        assert summary["fuel_l"][vid] == pytest.approx(integral[-1], rel=1e-6)
-    assert summary["fuel_l"]["total"] == pytest.approx(
-        sum(v for k, v in summary["fuel_l"].items() if k != "total")
-    )
+        t, v, fuel = (truck[c].to_numpy() for c in ("time_s", "speed_mps", "fuel_l"))
+        at_rest = np.cumprod(v == 0.0).astype(bool)  # from the start until it first moves
+        assert at_rest[0], vid
+        np.testing.assert_allclose(fuel[at_rest], (t[at_rest] + 0.1) * IDLE_LPS, rtol=1e-8)
+        burnt = np.diff(fuel)  # the CSV keeps 9 significant digits: 1e-8 L at 10 L
+        assert burnt.min() >= 0.1 * IDLE_LPS - 1e-8, vid
+        np.testing.assert_allclose(burnt[v[1:] == 0.0], 0.1 * IDLE_LPS, atol=1e-8)
+        assert summary["fuel_l"][vid] == pytest.approx(fuel[-1], rel=1e-8)
+    total = sum(v for k, v in summary["fuel_l"].items() if k != "total")
+    assert summary["fuel_l"]["total"] == pytest.approx(total, rel=1e-12)
 
 
 @pytest.mark.parametrize("strategy", STRATEGIES)

@@ -20,9 +20,11 @@ import pandas as pd
 import pytest
 
 from outputs.names import CASES_DIR, RESULTS_CSV, RESULTS_PARQUET, RUN_LOG, SPEC_COPY, SUMMARY
-from platoon_traci import engine
-from platoon_traci.engine import Engine
-from platoon_traci.sweep_results import STATUSES
+from platoon_sweep import cases as sweep_cases
+from platoon_sweep import engine
+from platoon_sweep.engine import Engine
+from platoon_sweep.results import STATUSES
+from platoon_traci.provenance import code_fingerprint
 from studies.cli import main
 
 pytestmark = pytest.mark.usefixtures("watchdog")
@@ -126,6 +128,34 @@ def test_rerun_resumes_without_running_anything(local_sweep, tmp_path, monkeypat
     frame = pd.read_parquet(out / RESULTS_PARQUET)
     original = pd.read_parquet(local_sweep / RESULTS_PARQUET)
     pd.testing.assert_frame_equal(frame, original)
+
+
+def test_a_resume_after_the_code_changed_reruns_every_case_and_relabels_none(
+    local_sweep, tmp_path, dask_scheduler, monkeypatch, capsys
+):
+    """Another code fingerprint (or a changed default: the resolved run is in the id too) is
+    another case: nothing of the old table is reused under the new ids. Here only the sweep's
+    process sees the other code, so each case's own process finds that it would compute
+    another case than the sweep asked for, and refuses."""
+    out = tmp_path / "out"
+    shutil.copytree(local_sweep, out)
+    old = set(pd.read_parquet(out / RESULTS_PARQUET)["case_id"])
+    monkeypatch.setattr(sweep_cases, "code_fingerprint", lambda: "other-code")
+    args = ["sweep", str(out / SPEC_COPY), "--out", str(out), "--quiet"]
+    assert main([*args, "--scheduler", dask_scheduler]) == 1  # the broken case fails again
+    assert "(5 run now, 0 from before)" in capsys.readouterr().out
+    frame = pd.read_parquet(out / RESULTS_PARQUET)
+    assert len(frame) == 5 and not set(frame["case_id"]) & old
+    assert list(frame["status"]) == ["failed"] * 5
+    stale = frame[frame["world"] == "ideal"]
+    assert len(stale) == 4
+    assert stale["error"].str.contains("the code or an input file changed").all()
+    for row in stale.to_dict("records"):
+        assert not (out / row["run_dir"] / SUMMARY).exists()
+    # The old cases' folders keep what that code computed, with its fingerprint.
+    summary = json.loads(next(out.glob(f"{CASES_DIR}/*/{SUMMARY}")).read_text())
+    assert summary["code"]["fingerprint"] == code_fingerprint()
+    assert summary["case_id"] in old
 
 
 def test_retry_failed_reruns_only_the_failed_case(local_sweep, tmp_path, dask_scheduler, capsys):

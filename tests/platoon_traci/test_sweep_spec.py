@@ -9,10 +9,11 @@ from pathlib import Path
 
 import pytest
 
-from platoon_traci.cases import case_id, make_case, options_of, parse_run_args
-from platoon_traci.cli import main
+from platoon_sweep import cases as cases_module
+from platoon_sweep.cases import make_case, options_of, parse_run_args
+from platoon_sweep.spec import cases_from_tables, load_spec
 from platoon_traci.cycle import InputError
-from platoon_traci.sweep_spec import cases_from_tables, load_spec
+from studies.cli import main
 
 IDEAL = {"world": "ideal", "duration": 10}
 EXAMPLE = Path(__file__).resolve().parents[2] / "docs" / "sweep_example.toml"
@@ -56,9 +57,11 @@ def test_ids_ignore_key_order_spelling_number_form_and_defaults():
 
 
 def test_infinite_values_have_an_id():
-    """JSON has no inf: the id is still defined (an infinite upper bound is a valid value);
-    the controllers then refuse the fields where inf has no meaning."""
-    assert len(case_id({**IDEAL, "param": {"eco.gap_max_m": float("inf")}})) == 12
+    """JSON has no inf: the id is still defined (the default engine power is unlimited), and
+    differs from a finite value's; the controllers refuse inf where it has no meaning."""
+    unlimited = make_case(IDEAL)
+    assert unlimited.case_id != make_case({**IDEAL, "max_power": 1e5}).case_id
+    assert len(unlimited.case_id) == 12
     with pytest.raises(InputError, match="gap_max_m must be a finite number"):
         make_case({**IDEAL, "param": {"eco.gap_max_m": "inf"}})
 
@@ -68,13 +71,13 @@ def test_duplicates_collapse_to_one_case():
     assert len(cases) == 1
 
 
-def test_ids_are_pinned_and_independent_of_the_process():
-    """The id of a fixed case is a constant: the same on every run and machine (no hash
-    randomisation, no dict order, no floating-point formatting dependence)."""
+def test_ids_are_independent_of_the_process():
+    """The id of a fixed case is the same in another process (no hash randomisation, no dict
+    order, no floating-point formatting dependence)."""
     options = {"strategy": "idm", "duration": 120.0, "param": {"fuel.rolling_lambda0": 1.0}}
-    assert case_id(options) == "ef91a4157125"
+    expected = make_case(options).case_id
     code = (
-        "from platoon_traci.cases import make_case; "
+        "from platoon_sweep.cases import make_case; "
         "print(make_case({'param': {'fuel.rolling_lambda0': 1}, 'duration': 120, "
         "'strategy': 'idm'}).case_id)"
     )
@@ -86,7 +89,37 @@ def test_ids_are_pinned_and_independent_of_the_process():
         env={"PYTHONHASHSEED": "1", "PATH": ""},  # another string hashing than this process's
         check=True,
     ).stdout.strip()
-    assert out == "ef91a4157125"
+    assert out == expected
+
+
+def test_ids_change_with_the_code_the_resolved_parameters_and_the_input_files(
+    monkeypatch, tmp_path
+):
+    """A case is its resolved run and the code: another fingerprint, another default or an
+    edited input file is another case (a resumed sweep runs it again, never relabels)."""
+    base = make_case(IDEAL).case_id
+    monkeypatch.setattr(cases_module, "code_fingerprint", lambda: "another-code")
+    assert make_case(IDEAL).case_id != base
+    monkeypatch.undo()
+    assert make_case(IDEAL).case_id == base
+    # Every resolved parameter counts, defaults too: a changed default is another case.
+    identity = cases_module.resolved_identity(
+        cases_module.check_run_args(parse_run_args(make_case(IDEAL).argv))
+    )
+    assert identity["controllers"]["dmpc"]["horizon_steps"] == 10
+    assert identity["scenario"]["cycle_path"] != str(EXAMPLE)  # a digest, not a path
+    cycle = tmp_path / "cycle.csv"
+    cycle.write_text("time_s,speed_mps\n0,0\n20,10\n")
+    first = make_case({**IDEAL, "cycle": str(cycle)}).case_id
+    cycle.write_text("time_s,speed_mps\n0,0\n20,11\n")
+    assert make_case({**IDEAL, "cycle": str(cycle)}).case_id != first
+    # The same content under another name is the same run.
+    copy = tmp_path / "copy.csv"
+    copy.write_text(cycle.read_text())
+    assert (
+        make_case({**IDEAL, "cycle": str(copy)}).case_id
+        == make_case({**IDEAL, "cycle": str(cycle)}).case_id
+    )
 
 
 def test_argv_round_trips_through_the_run_parser():
@@ -118,6 +151,7 @@ def test_dotted_keys_are_controller_parameters():
         ({"base": {"gapp": 5}}, "[base] unknown key 'gapp'"),
         ({"grid": {"gap": 5}}, "[grid] gap: must be a non-empty list"),
         ({"grid": {"gap": []}}, "[grid] gap: must be a non-empty list"),
+        ({"grid": {"fuel": {"mass_kg": [3e4]}}}, "[grid.fuel] is a sub-table"),
         ({"grid": {"gap": [5, "x"]}}, "[grid] gap = 'x': argument --gap: invalid float"),
         ({"base": {"world": "mars"}}, "[base] world = 'mars': argument --world: invalid choice"),
         ({"base": {"no_traffic": 1}}, "[base] no_traffic: a switch, give true or false"),

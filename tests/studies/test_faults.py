@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 
 from analysis.faults import FAULTS_CSV, FAULTS_MD, HEATMAP_PNG
-from platoon_traci.cases import run_inputs
+from platoon_sweep.cases import run_inputs
 from platoon_traci.cycle import InputError
 from studies.cli import build_parser, main
 from studies.faults import DELAYS_S, LOSSES, NOISE_LEVELS, fault_cases, faults_seeds

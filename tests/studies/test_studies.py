@@ -25,8 +25,8 @@ from outputs.names import (
     STUDY_SUMMARY_CSV,
     SWEEP_CSV,
 )
+from platoon_sweep.engine import Engine
 from platoon_traci.cycle import InputError
-from platoon_traci.engine import Engine
 from studies import run as study_runs
 from studies.cli import build_parser, main
 from studies.publish import code_version, publish_report

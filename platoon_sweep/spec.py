@@ -31,7 +31,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from platoon_traci.cases import (
+from platoon_sweep.cases import (
     ENGINE_DESTS,
     PARAM_DEST,
     Case,
@@ -141,6 +141,11 @@ def cases_from_tables(spec: Mapping[str, Any]) -> list[Case]:
 
     axes: list[tuple[str, list[Any]]] = []
     for key, values in _table(spec, "grid").items():
+        if isinstance(values, Mapping):
+            raise InputError(
+                f"[grid.{key}] is a sub-table; give each parameter as its own quoted key of "
+                f'[grid], e.g. "fuel.rolling_lambda0" = [1.0, 1.25]'
+            )
         if not isinstance(values, list) or not values:
             raise InputError(f"[grid] {key}: must be a non-empty list of values")
         if _entry(key) in {_entry(k) for k in _table(spec, "base")}:

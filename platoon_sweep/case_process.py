@@ -1,19 +1,20 @@
 """Every sweep case in a fresh process, forked from a preloaded server on its worker.
 
 libsumo allows one simulation per process, so a case never runs in a Dask worker itself. A new
-Python process per case would pay 2-4 s of imports (NumPy, pandas, SciPy, CasADi, OSQP and the
-controllers) before each run; a worker thread instead starts one server
-(``python -m platoon_traci.case_process``) that imports all of that, libsumo's library included,
-and forks one child per case (about 25 ms, ``benchmarks/sweep_benchmark.py``). The server never
+Python process per case would pay 1.4 s of imports (NumPy, pandas, SciPy, CasADi, OSQP and the
+controllers; README's Performance table, ``benchmarks/run_benchmarks.py --only sweep``) before
+each run; a worker thread instead starts one server (``python -m platoon_sweep.case_process``)
+that imports all of that, libsumo's library included, and forks one child per case. The server never
 starts a simulation, so each child starts the one simulation libsumo allows in a process that
 has had none, as a new process would. The child changes to the client's working folder, sends
-its console output to ``run.log`` in the run folder and runs `platoon run`
-(``platoon_traci.cli.main``), so a case is exactly a `platoon run`.
+its console output to ``run.log`` in the run folder and runs the case as `platoon run` runs
+its options (``run_here``).
 
 Protocol, one JSON object per line: the server says ``{"ready": true}``; the client sends
-``{"argv": [...], "cwd": ..., "log": ...}``; the server answers ``{"pid": N}`` when the child
-started, then ``{"exit": code, "error": line or null, "run_time_s": t}``. When its stdin closes
-(the worker died or stopped it) the server kills a running child and exits.
+``{"argv": [...], "run_dir": ..., "cwd": ..., "log": ...}``; the server answers
+``{"pid": N}`` when the child started, then ``{"exit": code, "error": line or null,
+"run_time_s": t}``. When its stdin closes (the worker died or stopped it) the server kills a
+running child and exits.
 """
 
 from __future__ import annotations
@@ -125,13 +126,9 @@ def _child(request: dict[str, Any]) -> tuple[int, str | None, float]:
     os.close(fd)
     stderr = _LastLine(sys.stderr)
     sys.stderr = stderr
-    from platoon_traci.cli import main
-
     started = time.perf_counter()
     try:
-        code = main(["run", *request["argv"]])
-    except SystemExit as exc:  # argparse on arguments the client did not check
-        code = exc.code if isinstance(exc.code, int) else 1
+        code = run_here(request["argv"], Path(request["run_dir"]), request.get("case_id"))
     except BaseException:
         traceback.print_exc()
         code = 1
@@ -142,6 +139,42 @@ def _child(request: dict[str, Any]) -> tuple[int, str | None, float]:
     if error and error.startswith("platoon: error: "):
         error = error.removeprefix("platoon: error: ")
     return code, error or (f"exit code {code}" if code else None), seconds
+
+
+def run_here(argv: list[str], out_dir: Path, expected_id: str | None = None) -> int:
+    """One case, as `platoon run` runs it: its outputs in ``out_dir`` with its ``case_id``
+    in summary.json, the summary lines on stdout; bad input is one line on stderr and exit
+    code 2. A case whose id here is not ``expected_id`` (the code or an input file changed
+    since the sweep made its cases) is refused: its results would not be the case's."""
+    from platoon_sweep.cases import check_run_args, parse_run_args, resolved_id
+    from platoon_traci import interrupts
+    from platoon_traci.cycle import InputError
+    from platoon_traci.simulation import run_to_folder, summary_lines
+
+    try:
+        with interrupts.handling_signals():
+            resolved = check_run_args(parse_run_args(argv))
+            for line in resolved.warnings:
+                print(line, file=sys.stderr)
+            provenance = {"case_id": resolved_id(resolved)}
+            if expected_id is not None and provenance["case_id"] != expected_id:
+                raise InputError(
+                    f"the case resolves to id {provenance['case_id']} here, not "
+                    f"{expected_id}: the code or an input file changed since the sweep made "
+                    "its cases; run the sweep again"
+                )
+            result = run_to_folder(resolved, out_dir, quiet=True, provenance=provenance)
+    except InputError as exc:
+        print(f"platoon: error: {exc}", file=sys.stderr)
+        return 2
+    except interrupts.Interrupted as exc:
+        print(f"platoon: {exc}", file=sys.stderr)
+        return exc.exit_code
+    notices, lines = summary_lines(result.summary, out_dir)
+    for line in notices:
+        print(line, file=sys.stderr)
+    print("\n".join(lines))
+    return 0
 
 
 def _fork_case(request: dict[str, Any]) -> tuple[int, int]:
@@ -203,13 +236,13 @@ def preload() -> None:
     its own, the one libsumo allows per process."""
     import libsumo  # noqa: F401
 
-    import platoon_traci.cli  # noqa: F401
-    import platoon_traci.engine  # noqa: F401  (`platoon run`'s error handling imports it)
+    import platoon_sweep.cases  # noqa: F401
+    import platoon_traci.simulation  # noqa: F401
     import platoon_traci.sumo_world  # noqa: F401
 
 
 def serve() -> None:
-    """The server loop (``python -m platoon_traci.case_process``)."""
+    """The server loop (``python -m platoon_sweep.case_process``)."""
     replies = os.fdopen(os.dup(1), "w", buffering=1)
     os.dup2(2, 1)  # a stray print must not corrupt the protocol
     _protocol_fds.append(replies.fileno())
@@ -234,24 +267,13 @@ def serve() -> None:
 # --- the client, in a Dask worker thread ------------------------------------------------------
 
 
-CODE_PACKAGES = ("controllers", "platoon_traci", "outputs", "sumo_scenarios")
-"""The packages a case's process imports from this project."""
-
-
 def code_fingerprint() -> str:
-    """A hash of the project's source files as this worker sees them (paths, sizes, mtimes): a
-    server is reused only while it is the same, so an edit is picked up by the next case."""
-    import hashlib
-    import importlib.util
+    """The interpreter and the project's code as this worker sees them
+    (``platoon_traci.provenance.code_fingerprint``): a server is reused only while they are the
+    same, so an edit is picked up by the next case."""
+    from platoon_traci.provenance import code_fingerprint as project_code
 
-    digest = hashlib.sha256(sys.executable.encode())
-    for package in CODE_PACKAGES:
-        spec = importlib.util.find_spec(package)
-        for folder in (spec.submodule_search_locations or []) if spec else []:
-            for path in sorted(Path(folder).rglob("*.py")):
-                stat = path.stat()
-                digest.update(f"{path}:{stat.st_size}:{stat.st_mtime_ns};".encode())
-    return digest.hexdigest()
+    return f"{sys.executable}:{project_code()}"
 
 
 class CaseServer:
@@ -261,7 +283,7 @@ class CaseServer:
         self.fingerprint = fingerprint
         self._stderr = tempfile.TemporaryFile()
         self.process = subprocess.Popen(
-            [sys.executable, "-m", "platoon_traci.case_process"],
+            [sys.executable, "-m", "platoon_sweep.case_process"],
             stdin=subprocess.PIPE,
             stdout=subprocess.PIPE,
             stderr=self._stderr,
@@ -395,7 +417,7 @@ def run_case(request: dict[str, Any]) -> dict[str, Any]:
     Parameters
     ----------
     request
-        ``argv`` (`platoon run` arguments, ``--out`` and ``--quiet`` included), ``cwd`` (the
+        ``argv`` (the case's `platoon run` arguments), ``cwd`` (the
         client's working folder), ``run_dir`` (absolute), and ``stop_event`` (name of the Dask
         event set when the sweep is interrupted, or None).
 

@@ -3,7 +3,7 @@
 By default a ``LocalCluster`` (processes, one thread each, as many workers as cores or
 ``workers``); with ``scheduler`` an existing cluster (`dask scheduler` and `dask worker`, whose
 workers must see the output folder). Each case runs in a fresh process
-(``platoon_traci.case_process``). A failed case never stops the others. With ``resume`` a case
+(``platoon_sweep.case_process``). A failed case never stops the others. With ``resume`` a case
 that finished in an earlier run of the same folder is not run again (nor a failed one unless
 ``retry_failed``). SIGINT or SIGTERM stops the sweep within seconds: running cases are
 terminated, every unfinished case is marked ``interrupted`` in the table, which is written, and
@@ -33,10 +33,10 @@ from tqdm import tqdm
 
 from outputs.names import RESULTS_CSV, RESULTS_PARQUET, SPEC_COPY, SUMMARY
 from outputs.writing import write_text_atomic
-from platoon_traci.cases import Case, parameter_columns, parameter_values
+from platoon_sweep.cases import Case, parameter_columns, parameter_values
+from platoon_sweep.results import read_results, result_row, results_frame, write_results
 from platoon_traci.cycle import InputError
-from platoon_traci.run import prepare_out_dir
-from platoon_traci.sweep_results import read_results, result_row, results_frame, write_results
+from platoon_traci.simulation import prepare_out_dir
 
 DEFAULT_WORKERS = os.cpu_count() or 1
 """Workers of the local cluster: one per core."""
@@ -290,7 +290,8 @@ class Engine:
             run_dir = (out_dir / case.folder).resolve()
             requests.append(
                 {
-                    "argv": [*case.argv, f"--out={run_dir}", "--quiet"],
+                    "argv": list(case.argv),
+                    "case_id": case.case_id,
                     "cwd": cwd,
                     "run_dir": str(run_dir),
                     "stop_event": self._stop_event.name,
@@ -337,7 +338,7 @@ class Engine:
                 write_results(table(), out_dir)
                 last_write = time.monotonic()
 
-        from platoon_traci.case_process import run_case
+        from platoon_sweep.case_process import run_case
 
         futures: list[Any] = []
         try:

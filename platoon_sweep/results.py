@@ -16,7 +16,7 @@ import pandas as pd
 
 from outputs.names import RESULTS_CSV, RESULTS_PARQUET
 from outputs.writing import number, write_csv_atomic, write_parquet_atomic
-from platoon_traci.cases import Case, parameter_values
+from platoon_sweep.cases import Case, parameter_values
 from platoon_traci.cycle import InputError
 
 STATUSES = ("ok", "failed", "interrupted")
@@ -53,10 +53,11 @@ def flatten_summary(summary: Mapping[str, Any]) -> dict[str, Any]:
     """The summary's numbers as columns: scalars as they are, dicts of scalars as
     ``<stem>_<key><unit suffix>``, and the sections of dicts (``safety``, ``ssm``) one level
     deeper (``safety: {"min_time_gap_s": {"truck0": ...}}`` becomes
-    ``safety_min_time_gap_truck0_s``); ``config`` and deeper values are left out."""
+    ``safety_min_time_gap_truck0_s``); ``config``, ``case_id`` (the row's own, checked by the
+    case's process) and deeper values are left out."""
     columns: dict[str, Any] = {}
     for key, value in summary.items():
-        if key != "config":
+        if key not in ("config", "case_id"):
             _flatten("", key, value, columns, depth=2)
     return columns
 

@@ -1,32 +1,40 @@
-"""Cases of a sweep: `platoon run` options, checked, with a content-addressed id.
+"""Cases of a sweep: `platoon run` options, checked, with an id from what they resolve to.
 
-A case is the set of `platoon run` options whose values differ from the defaults, keyed by their
-argparse ``dest`` (``step_length``, ``leader_gap``) and with ``--param`` assignments as a dict
-(``{"fuel.rolling_lambda0": 1.0}``). It is parsed by the very parser of `platoon run` and built
-with the same functions (``scenario_from_args``, ``controllers_from_args``), so any `run` option,
-present or future, is a sweep parameter, and a bad value is found before anything runs.
+A case is the set of run options (``platoon_traci.options.RunOptions`` fields) whose values
+differ from the defaults, keyed by field name (``step_length``, ``leader_gap``) and with
+``--param`` assignments as a dict (``{"fuel.rolling_lambda0": 1.0}``). It is parsed by the
+parser generated from ``RunOptions`` and resolved by ``options.resolve``, as `platoon run`
+resolves its options, so any `run` option, present or future, is a sweep parameter, and a bad
+value is found before anything runs.
 
-The case id hashes the canonical JSON of those options (keys sorted, values as parsed), so it is
-the same on every machine and run, whatever the order or the spelling (``step-length`` or
-``step_length``, ``5`` or ``5.0``) of the spec, and an option set to its default (a ``--param``
-that changes nothing) does not count.
+The case id hashes the fully resolved run (the scenario, the controllers' parameters, the
+world; every input file by its content, not its path) together with the code's fingerprint
+(``code_fingerprint``). So a case is the same on every machine and whatever the spelling of the
+spec; and after a changed default, a changed input file or changed code, a resumed sweep finds
+no finished case of that id and runs it again: old results are never relabelled.
 """
 
 from __future__ import annotations
 
 import argparse
-import functools
 import hashlib
 import json
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, fields, is_dataclass
 from typing import Any
 
 from controllers.platoon import PlatoonParams
 from outputs.names import CASES_DIR
 from outputs.writing import jsonable
-from platoon_traci.cycle import DriveCycle, InputError
-from platoon_traci.loop import steps_per_control
+from platoon_traci.cycle import InputError
+from platoon_traci.options import (
+    Resolved,
+    RunOptions,
+    controllers_of,
+    resolve,
+    run_argument_parser,
+)
+from platoon_traci.provenance import code_fingerprint, file_digest
 from platoon_traci.scenario import ScenarioParams
 
 PARAM_DEST = "param"
@@ -49,7 +57,7 @@ class Case:
     options: dict[str, Any]
     """Canonical options: dest -> parsed value, only those that differ from the defaults."""
     case_id: str
-    """Content-addressed id: a hash of ``options``."""
+    """A hash of the resolved run and the code's fingerprint (``resolved_id``)."""
     argv: tuple[str, ...]
     """`platoon run` arguments, without ``--out`` and ``--quiet`` (the engine adds them)."""
     folder: str
@@ -58,11 +66,8 @@ class Case:
     """Short description for progress lines and errors, e.g. ``strategy=idm, gap=10``."""
 
 
-@functools.cache
 def _parser() -> argparse.ArgumentParser:
-    from platoon_traci.cli import run_parser  # the cli builds cases for `platoon sweep`
-
-    return run_parser()
+    return run_argument_parser()
 
 
 def run_actions() -> dict[str, argparse.Action]:
@@ -100,9 +105,7 @@ def options_of(args: argparse.Namespace) -> dict[str, Any]:
             options[dest] = _canonical(value)
     assignments = dict(getattr(args, PARAM_DEST, None) or ())
     if assignments:
-        from platoon_traci.cli import controllers_from_args
-
-        without = controllers_from_args(argparse.Namespace(**{**vars(args), PARAM_DEST: None}))
+        without = controllers_of(RunOptions.from_mapping({**vars(args), PARAM_DEST: None}))
         changed = {p: _canonical(v) for p, v in assignments.items() if _field(without, p) != v}
         if changed:
             options[PARAM_DEST] = dict(sorted(changed.items()))
@@ -115,9 +118,39 @@ def _field(obj: Any, path: str) -> Any:
     return obj
 
 
-def case_id(options: Mapping[str, Any]) -> str:
-    """Hash of the canonical JSON of ``options`` (see the module docstring)."""
-    text = json.dumps(jsonable(options), sort_keys=True, separators=(",", ":"), allow_nan=False)
+PATH_FIELDS = ("cycle_path", "network_path", "traffic_paths", "additional_paths", "sumocfg_path")
+"""``ScenarioParams`` fields that name input files: identified by their content."""
+
+
+def _identity(value: Any) -> Any:
+    """A dataclass tree as plain data, for hashing."""
+    if is_dataclass(value):
+        return {f.name: _identity(getattr(value, f.name)) for f in fields(value)}
+    if isinstance(value, (list, tuple)):
+        return [_identity(v) for v in value]
+    return value
+
+
+def resolved_identity(resolved: Resolved) -> dict[str, Any]:
+    """What a run computes from, as plain data: the resolved scenario (input files by their
+    content), the controllers' parameters, the world and the code's fingerprint."""
+    scenario = _identity(resolved.scenario)
+    for name in PATH_FIELDS:
+        value = scenario[name]
+        scenario[name] = (
+            [file_digest(v) for v in value] if isinstance(value, list) else file_digest(value)
+        )
+    return {
+        "scenario": scenario,
+        "controllers": _identity(resolved.controllers),
+        "world": resolved.world,
+        "code": code_fingerprint(),
+    }
+
+
+def resolved_id(resolved: Resolved) -> str:
+    """The case id: a hash of ``resolved_identity`` (see the module docstring)."""
+    text = json.dumps(jsonable(resolved_identity(resolved)), sort_keys=True, separators=(",", ":"))
     return hashlib.sha256(text.encode()).hexdigest()[:ID_LENGTH]
 
 
@@ -155,33 +188,20 @@ def argv_of(options: Mapping[str, Any]) -> list[str]:
     return argv
 
 
-@functools.cache
-def _cycle(path: str) -> DriveCycle:
-    return DriveCycle.from_csv(path)
-
-
-def check_run_args(args: argparse.Namespace) -> tuple[ScenarioParams, PlatoonParams]:
-    """The scenario and the controllers' parameters, built as `platoon run` builds them, after
-    the checks that need no simulation; ``InputError`` otherwise."""
-    from platoon_traci.cli import controllers_from_args, scenario_from_args
-
+def check_run_args(args: argparse.Namespace) -> Resolved:
+    """The run, resolved as `platoon run` resolves it, after the checks that need no
+    simulation; ``InputError`` otherwise."""
     for dest, why in ENGINE_DESTS.items():
         action = run_actions().get(dest)
         if action is not None and getattr(args, dest, action.default) != action.default:
             raise InputError(f"{option_name(dest)}: {why}")
-    scenario = scenario_from_args(args, args.strategy)
-    params = controllers_from_args(args)
-    _cycle(scenario.cycle_path)
-    try:
-        steps_per_control(params.dmpc.sample_time_s, scenario.step_length_s)
-    except ValueError as exc:
-        raise InputError(str(exc)) from None
-    return scenario, params
+    return resolve(RunOptions.from_namespace(args))
 
 
 def run_inputs(case: Case) -> tuple[ScenarioParams, PlatoonParams]:
     """The scenario and the controllers' parameters a case runs with."""
-    return check_run_args(parse_run_args(case.argv))
+    resolved = check_run_args(parse_run_args(case.argv))
+    return resolved.scenario, resolved.controllers
 
 
 def make_case(options: Mapping[str, Any], folder: str | None = None, label: str = "") -> Case:
@@ -205,9 +225,9 @@ def make_case(options: Mapping[str, Any], folder: str | None = None, label: str 
     if unknown:
         raise InputError(f"unknown run option {unknown[0]!r}")
     args = parse_run_args(argv_of(options))
-    check_run_args(args)
+    resolved = check_run_args(args)
     canonical = options_of(args)
-    identifier = case_id(canonical)
+    identifier = resolved_id(resolved)
     return Case(
         canonical,
         identifier,
