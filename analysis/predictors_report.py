@@ -28,7 +28,7 @@ from analysis.confidence import (
     paired_saving_pct,
     t_interval,
 )
-from analysis.runs import RunFormatError, safety_metrics
+from analysis.runs import grid_place, safety_metrics
 from analysis.sweeps import read_results
 from analysis.tables import markdown_table
 from controllers.predictors import PREDICTORS
@@ -67,12 +67,7 @@ class PredictorRun:
         RunFormatError
             When the folder is not of that form.
         """
-        parts = folder.split("/")
-        if len(parts) != 4 or not parts[1].startswith("seed") or not parts[1][4:].isdigit():
-            raise RunFormatError(
-                f"run folder {folder!r} is not <scenario>/seed<seed>/<strategy>/<predictor>"
-            )
-        return cls(parts[0], int(parts[1][4:]), parts[2], parts[3], folder)
+        return cls(*grid_place(folder, "predictor"), folder)
 
 
 def run_row(run: PredictorRun, folder: Path) -> dict[str, Any]:

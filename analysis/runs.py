@@ -309,3 +309,14 @@ def plant_power_limit_kw(config: Mapping[str, Any]) -> float:
         return float(number(limit)) if limit is not None else math.nan
     except (TypeError, ValueError):
         return math.nan
+
+
+def grid_place(folder: str, last: str) -> tuple[str, int, str, str]:
+    """The parts of a study's run folder ``<scenario>/seed<seed>/<strategy>/<last>``: (scenario,
+    seed, strategy, its ``last`` part); ``RunFormatError`` when the folder is not of that form."""
+    parts = folder.split("/")
+    if len(parts) != 4 or not parts[1].startswith("seed") or not parts[1][4:].isdigit():
+        raise RunFormatError(
+            f"run folder {folder!r} is not <scenario>/seed<seed>/<strategy>/<{last}>"
+        )
+    return parts[0], int(parts[1][4:]), parts[2], parts[3]

@@ -27,7 +27,7 @@ from analysis.confidence import (
     paired_difference,
     paired_saving_pct,
 )
-from analysis.runs import RunFormatError, safety_metrics, scored_fuel_params
+from analysis.runs import grid_place, safety_metrics, scored_fuel_params
 from analysis.sweeps import read_results
 from controllers.fuel import tractive_power_kw
 from outputs.names import EVENTS, FIGURES_DIR, RESULTS_PARQUET, SUMMARY, TRAJECTORIES
@@ -63,12 +63,7 @@ class SafetyRun:
         RunFormatError
             When the folder is not of that form.
         """
-        parts = folder.split("/")
-        if len(parts) != 4 or not parts[1].startswith("seed") or not parts[1][4:].isdigit():
-            raise RunFormatError(
-                f"run folder {folder!r} is not <scenario>/seed<seed>/<strategy>/<model>"
-            )
-        return cls(parts[0], int(parts[1][4:]), parts[2], parts[3], folder)
+        return cls(*grid_place(folder, "model"), folder)
 
 
 @dataclass(frozen=True)
