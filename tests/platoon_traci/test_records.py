@@ -74,7 +74,8 @@ def test_run_outputs_get_the_users_umask(tmp_path, umask):
 
 def test_records_that_do_not_fit_are_refused_before_the_run(monkeypatch):
     """The estimate is linear in vehicles and steps; above the available memory: one line."""
-    assert records_bytes(5, 6000) == 5 * 6000 * RECORD_BYTES_PER_VEHICLE_STEP
+    assert RECORD_BYTES_PER_VEHICLE_STEP == 1024  # 1 KiB, as docs/inputs.md says
+    assert records_bytes(5, 6000) == 30_720_000  # 5 vehicles x 6000 steps x 1 KiB
     available = records_bytes(5, 1000)
     memory = type("Memory", (), {"available": available})
     monkeypatch.setattr(records.psutil, "virtual_memory", lambda: memory)

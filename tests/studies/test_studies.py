@@ -368,6 +368,41 @@ STUDY_BAD_INPUTS = (
 """Bad input of the strategy and scenario-study options: (command, what, arguments)."""
 
 
+EXPECTED_ERRORS = {
+    "report: unknown run folder": "nope is not a run folder: no such directory",
+    "report: folder without a run": "empty is not a run folder: no summary.json in it",
+    "report: broken summary": "broken/summary.json is not valid JSON",
+    "report: missing sweep": "--sweep: no such file",
+    "report: sweep without its columns": "lacks column(s) desired_gap_m, total_fuel_l",
+    "report: sensitivity without its columns": "lacks column(s) parameter, value, total_fuel_l",
+    "sweep-gap: not a number": "--gaps: 'x' is not a number (in '3,x')",
+    "sweep-gap: negative gap": "--gaps: every desired gap must be a finite number >= 0 m, got -5",
+    "sweep-gap: empty item": "--gaps must be a comma-separated list of gaps in m",
+    "compare: zero jobs": "argument --workers/--jobs: must be >= 1, got 0",
+    "compare: gui": "--gui is only for `platoon run`",
+    "compare: missing cycle": "cycle file not found:",
+    "faults: a bad option the study then varies itself": "--v2v-loss: V2VParams.loss must be in",
+    "compare: zero gap": "--gap: dmpc.desired_gap_m = 0 m is below",
+    "compare: a scheduler address without a port": "expected [tcp://]HOST:PORT, got 'nonsense'",
+    "compare: empty out": "argument --out: is empty",
+    "sensitivity: negative tau": "--tau: VehicleParams.tau_s must be > 0 s, got -1.0",
+    "compare: unknown strategy": "--strategies: unknown strategy 'warp'",
+    "compare: SUMO-driven strategy on the ideal road": "'acc' is driven by SUMO",
+    "compare: repeated strategy": "--strategies: a strategy is repeated in eco, eco",
+    "reproduce: empty strategy list": "--strategies: unknown strategy ''",
+    "hills: seeds not integers": "--seeds: not an integer in '1,x'",
+    "hills: repeated seed": "--seeds: a seed is repeated in '1,1'",
+    "motorway: a count of no seeds": "--seeds: a count of seeds must be at least 1, got 0",
+    "hills: a count that is not an integer": "--seeds must be a count of seeds",
+    "hills: empty cycle list": "--cycles must be a comma-separated list of cycles; got ''",
+    "hills: --cycle instead of --cycles": "`platoon hills` takes --cycles, not --cycle",
+    "hills: its own preview variant switched off": "drop --no-grade-preview",
+    "motorway: --seed instead of --seeds": "`platoon motorway` takes --seeds, not --seed",
+    "motorway: missing cycle": "cycle file not found: /nonexistent/cycle.csv",
+}
+"""The words each bad input's one line must have: the option or the file, and the value."""
+
+
 @pytest.mark.parametrize("case", list(_bad_inputs(Path("unused"), make=False)))
 def test_bad_input_one_line_nonzero_exit_nothing_run(tmp_path, capsys, case):
     args = _bad_inputs(tmp_path)[case]
@@ -376,8 +411,9 @@ def test_bad_input_one_line_nonzero_exit_nothing_run(tmp_path, capsys, case):
     except SystemExit as exc:  # argparse's own usage errors
         code = exc.code
     err = capsys.readouterr().err.strip().splitlines()
-    assert code != 0
-    assert len(err) == 1 and "error" in err[0] and "Traceback" not in err[0], err
+    assert code == 2
+    assert len(err) == 1 and ": error: " in err[0] and "Traceback" not in err[0], err
+    assert EXPECTED_ERRORS[case] in err[0], err
     if "sweep" in case and "report" in case:
         assert "--sweep" in err[0]
     if "sensitivity without" in case:
