@@ -16,7 +16,14 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from analysis import faults, predictors_report, safety_report, study_report, sweep_report
+from analysis import (
+    faults,
+    predictors_report,
+    robustness_report,
+    safety_report,
+    study_report,
+    sweep_report,
+)
 from analysis.explanations import differences_notes
 from analysis.report import build_report
 from analysis.runs import RunFormatError, load_run, run_folders, runs_by_strategy
@@ -159,6 +166,13 @@ REPORT_KINDS: tuple[ReportKind, ...] = (
         _single(faults.is_faults_study),
         lambda r: faults.rebuild_faults_report(r.folders[0], r.out, r.stamp),
         (faults.FAULTS_CSV, faults.CELLS_CSV, FIGURES),
+    ),
+    ReportKind(
+        "robustness",
+        f"a robustness study's {robustness_report.ROBUSTNESS_CSV} and results.parquet",
+        _single(robustness_report.is_robustness_study),
+        lambda r: robustness_report.rebuild_robustness_report(r.folders[0], r.out, r.stamp),
+        (FIGURES,),
     ),
     ReportKind(
         "sweep",

@@ -24,8 +24,10 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from analysis import strategies as names
+from analysis.sweeps import read_results
 from analysis.tables import markdown_table
-from outputs.names import SUMMARY, TRAJECTORIES
+from controllers.params import PlantParams
+from outputs.names import FIGURES_DIR, RESULTS_PARQUET, SUMMARY, TRAJECTORIES
 from outputs.writing import write_csv_atomic, write_text_atomic
 
 ROBUSTNESS_MD = "robustness.md"
@@ -377,3 +379,44 @@ plant's saving is in percentage points. One run per case: {_where(table)}.
     path = report_dir / ROBUSTNESS_MD
     write_text_atomic(text, path)
     return path
+
+
+def is_robustness_study(folder: str | Path) -> bool:
+    """True when a folder holds a robustness study: its ``robustness.csv`` and
+    ``results.parquet``."""
+    folder = Path(folder)
+    return (folder / ROBUSTNESS_CSV).is_file() and (folder / RESULTS_PARQUET).is_file()
+
+
+def rebuild_robustness_report(folder: str | Path, out_dir: str | Path, stamp: str = "") -> Path:
+    """``build_robustness_report`` again from a robustness study's folder, without simulating:
+    the runs in the order of its ``results.parquet`` (folders ``<strategy>/<mismatch>``), each
+    plant as its summary.json records it, the plants' names from the study's
+    ``robustness.csv``; the report and its figure into ``out_dir``.
+
+    Raises
+    ------
+    ValueError
+        When a run folder is not of the grid's form or not in ``robustness.csv``.
+    """
+    folder = Path(folder)
+    labels = {
+        (row["strategy"], row["mismatch"]): row["plant"]
+        for row in pd.read_csv(folder / ROBUSTNESS_CSV).to_dict("records")
+    }
+    matched = PlantParams()
+    runs = []
+    for run_dir in read_results(folder)["run_dir"]:
+        strategy, _, mismatch = str(run_dir).partition("/")
+        if (strategy, mismatch) not in labels:
+            raise ValueError(f"run folder {run_dir!r} is not <strategy>/<mismatch> of the study")
+        recorded = json.loads((folder / run_dir / SUMMARY).read_text())["config"]["controllers"]
+        plant = {
+            f"plant.{name}": value
+            for name, value in (recorded.get("plant") or {}).items()
+            if value != getattr(matched, name)
+        }
+        runs.append(
+            RobustnessRun(strategy, mismatch, labels[strategy, mismatch], plant, str(run_dir))
+        )
+    return build_robustness_report(runs, folder, Path(out_dir), FIGURES_DIR, stamp)

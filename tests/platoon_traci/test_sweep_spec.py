@@ -122,6 +122,20 @@ def test_ids_change_with_the_code_the_resolved_parameters_and_the_input_files(
     )
 
 
+def test_a_changed_default_is_another_case(monkeypatch):
+    """The same spec after a default changed (here the roads' predictor) resolves to another
+    run, so it is another case: a resumed sweep runs it (test_sweep.py) instead of reusing the
+    old default's row under the same options."""
+    from platoon_traci import options as options_module
+
+    spec = {"scenario": "motorway", "world": "ideal", "duration": 10}
+    before = make_case(spec)
+    monkeypatch.setattr(options_module, "ROAD_PREDICTOR", "constant-speed")
+    after = make_case(spec)
+    assert after.options == before.options  # the same options as given
+    assert after.case_id != before.case_id
+
+
 def test_argv_round_trips_through_the_run_parser():
     case = make_case(
         {
