@@ -560,7 +560,5 @@ def run_scenario(
 ) -> RunResult:
     """``run_to_folder`` with the controllers' parameters completed as ``resolve`` does (the
     IDM's v_s from the cycle, the random streams from the scenario's seed)."""
-    if world_kind not in WORLDS:
-        raise InputError(f"unknown world {world_kind!r}; choose one of {', '.join(WORLDS)}")
     resolved = Resolved(scenario, derived_from_run(params, scenario), world_kind)
     return run_to_folder(resolved, Path(out_dir), quiet)
