@@ -364,15 +364,9 @@ def loop_steps(
                 measurements = _measurements(followed, snaps, accel)
             view = StepView(t, step, tuple(snaps), tuple(measurements), tuple(held_u))
         overrides = yield view
-        if overrides:
-            if not controlled:
-                raise ValueError("the trucks of a strategy SUMO drives take no inputs")
+        if overrides:  # checked by the caller (Simulation.step)
             for k, u_mps2 in overrides.items():
-                if not 0 <= k < n_trucks:
-                    raise ValueError(f"no truck {k}: the platoon has trucks 0 to {n_trucks - 1}")
-                if not math.isfinite(u_mps2):
-                    raise ValueError(f"truck {k}: the input must be finite, got {u_mps2}")
-                held_u[k] = float(u_mps2)
+                held_u[k] = u_mps2
 
         # The HDV announces its next speed (its cycle, which the leader's preview also trusts)
         # as long as it drives the cycle; once traffic holds it back, nothing is assumed.

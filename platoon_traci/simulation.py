@@ -4,6 +4,7 @@ as `platoon run` does."""
 
 from __future__ import annotations
 
+import math
 import tempfile
 import time
 from collections.abc import Callable, Mapping
@@ -355,17 +356,26 @@ class Simulation:
         controller's (overrides of the safety layer are events)."""
         if self.done:
             return False
-        by_index = None
-        if inputs:
-            index = {vid: k for k, vid in enumerate(self.truck_ids)}
-            by_index = {}
-            for key, u in inputs.items():
-                if isinstance(key, str) and key not in index:
-                    raise KeyError(f"no truck {key!r}; trucks: {', '.join(self.truck_ids)}")
-                by_index[index[key] if isinstance(key, str) else int(key)] = float(u)
+        by_index = self._checked_inputs(inputs) if inputs else None
         with interrupts.deferred():
             self._advance(by_index)
         return not self.done
+
+    def _checked_inputs(self, inputs: Mapping[str | int, float]) -> dict[int, float]:
+        """``inputs`` by truck index, each checked (``ValueError`` before anything moves)."""
+        if self.platoon is None:
+            raise ValueError("the trucks of a strategy SUMO drives take no inputs")
+        index = {vid: k for k, vid in enumerate(self.truck_ids)}
+        checked = {}
+        for key, u_mps2 in inputs.items():
+            k = index.get(key) if isinstance(key, str) else key
+            if not isinstance(k, int) or not 0 <= k < len(index):
+                raise ValueError(f"no truck {key!r}; the trucks: {', '.join(self.truck_ids)}")
+            value = float(u_mps2)
+            if not math.isfinite(value):
+                raise ValueError(f"{self.truck_ids[k]}: the input must be finite, got {u_mps2}")
+            checked[k] = value
+        return checked
 
     def _advance(self, inputs: dict[int, float] | None, first: bool = False) -> None:
         try:
@@ -387,7 +397,6 @@ class Simulation:
         """The run's result: the trip so far ends here if it had not (``interrupted``)."""
         if self._result is None:
             if self._loop is None:
-                self._steps.close()
                 raise RuntimeError("the trip has not ended: step() until done, or run()")
             self._result = self._finish(self._loop)
         return self._result
