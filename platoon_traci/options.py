@@ -369,9 +369,7 @@ class RunOptions:
         ignored (a parser has --out, --quiet, ...)."""
         known = {f.name for f in fields(cls)}
         given = {k: v for k, v in values.items() if k in known}
-        if isinstance(given.get("param"), Mapping):
-            given["param"] = tuple(given["param"].items())
-        if given.get("param") is None:
+        if given.get("param") is None:  # argparse's default of a repeatable option
             given.pop("param", None)
         return cls(**given)
 
