@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from analysis import (
+    corridor_report,
     faults,
     predictors_report,
     robustness_report,
@@ -28,7 +29,7 @@ from analysis.explanations import differences_notes
 from analysis.report import build_report
 from analysis.runs import RunFormatError, load_run, run_folders, runs_by_strategy
 from analysis.sweeps import is_sweep
-from outputs.names import COMPARISON, FIGURES_DIR, STUDY_JSON
+from outputs.names import COMPARISON, CORRIDOR_CSV, FIGURES_DIR, STUDY_JSON
 
 
 @dataclass(frozen=True)
@@ -172,6 +173,13 @@ REPORT_KINDS: tuple[ReportKind, ...] = (
         f"a robustness study's {robustness_report.ROBUSTNESS_CSV} and results.parquet",
         _single(robustness_report.is_robustness_study),
         lambda r: robustness_report.rebuild_robustness_report(r.folders[0], r.out, r.stamp),
+        (FIGURES,),
+    ),
+    ReportKind(
+        "corridor",
+        f"a corridor study's {CORRIDOR_CSV} and results.parquet",
+        _single(corridor_report.is_corridor_study),
+        lambda r: corridor_report.rebuild_corridor_report(r.folders[0], r.out, r.stamp),
         (FIGURES,),
     ),
     ReportKind(

@@ -1,10 +1,12 @@
 """Benchmarks: controller timing, fuel against an IPOPT reference, SUMO overhead, long platoons,
-the sweep engine (``sweep_benchmark.py``).
+the sweep engine (``sweep_benchmark.py``), fleets of 10 to 200 trucks (``fleet_benchmark.py``).
 
     .venv/bin/python benchmarks/run_benchmarks.py [--quick] [--only NAME ...]
 
 ``--only solvers`` runs the leader-solver comparison of benchmarks/leader_solvers.py (several
 minutes: some of CasADi's QP solvers stall on these QPs) and writes its own JSON as well.
+``--only fleet`` runs the fleet scale benchmark of benchmarks/fleet_benchmark.py (about 7 minutes
+on a busy 2-core VM). Neither runs by default.
 
 Prints a table of figures and writes ``benchmarks/results.json``. Nothing here is asserted:
 tests check correctness, this script measures speed on the machine it runs on.
@@ -30,6 +32,7 @@ from unittest import mock
 
 import numpy as np
 import pandas as pd
+from fleet_benchmark import fleet_scale, print_fleet
 from sweep_benchmark import print_sweep, sweep_engine
 
 from controllers.params import EcoNmpcParams
@@ -665,6 +668,7 @@ def _print_table(results: dict) -> None:
     if r:
         line("default run peak RSS [MB]", f"{r['default_run_peak_rss_mb']:.0f}")
     print_sweep(results)
+    print_fleet(results)
 
 
 SECTIONS = (
@@ -677,10 +681,12 @@ SECTIONS = (
     "knowledge",
     "memory",
     "sweep",
+    "fleet",
     "solvers",
 )
-DEFAULT_SECTIONS = tuple(section for section in SECTIONS if section != "solvers")
-"""``solvers`` (the leader-solver comparison) runs only when asked for: it takes long."""
+DEFAULT_SECTIONS = tuple(section for section in SECTIONS if section not in ("solvers", "fleet"))
+"""``solvers`` (the leader-solver comparison) and ``fleet`` (10 to 200 trucks) run only when asked
+for: they take long."""
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -718,6 +724,8 @@ def main(argv: list[str] | None = None) -> int:
         memory(results)
     if "sweep" in args.only:
         sweep_engine(results)
+    if "fleet" in args.only:
+        fleet_scale(results)
     if "solvers" in args.only:
         import leader_solvers  # benchmarks/ is on sys.path when this script runs
 

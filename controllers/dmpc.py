@@ -215,6 +215,40 @@ class GapKeepingLaw:
         return np.minimum(np.maximum(u, self.limits.a_min_mps2), upper)
 
 
+_LAWS: dict[tuple, GapKeepingLaw] = {}
+"""Gap-keeping laws built so far, by everything they are built from (a fleet builds the same
+law for every truck: its DARE and its condensed matrices once)."""
+
+
+def gap_keeping_law(
+    model: LinearModel,
+    state_weights: tuple[float, float, float],
+    input_weight: float,
+    horizon_steps: int,
+    limits: ActuationLimits,
+) -> GapKeepingLaw:
+    """``GapKeepingLaw(...)``, shared: the same arguments give the same object, whose arrays
+    are read-only (a controller that builds on them copies)."""
+    key = (
+        model.A.tobytes(),
+        model.B.tobytes(),
+        model.D.tobytes(),
+        model.sample_time_s,
+        tuple(state_weights),
+        input_weight,
+        horizon_steps,
+        limits,
+    )
+    law = _LAWS.get(key)
+    if law is None:
+        law = GapKeepingLaw(model, state_weights, input_weight, horizon_steps, limits)
+        for value in vars(law).values():
+            if isinstance(value, np.ndarray):
+                value.setflags(write=False)
+        _LAWS[key] = law
+    return law
+
+
 class DmpcFollower:
     """Local MPC of one truck keeping a constant gap to its predecessor (eq. 15-18).
 
@@ -275,7 +309,7 @@ class DmpcFollower:
             follower_model(self.vehicle.tau_s, p.time_headway_s), p.sample_time_s
         )
         # The QP's cost, and the fallback law when a solve fails.
-        self.law = GapKeepingLaw(self.model, p.state_weights, p.input_weight, N, p.limits)
+        self.law = gap_keeping_law(self.model, p.state_weights, p.input_weight, N, p.limits)
         self.Q = self.law.Q
         self.terminal_Q = self.law.terminal_Q
         self.prediction = self.law.prediction

@@ -16,7 +16,7 @@ from functools import cached_property
 import casadi as ca
 import numpy as np
 
-from controllers.dmpc import GapKeepingLaw
+from controllers.dmpc import GapKeepingLaw, gap_keeping_law
 from controllers.dynamics import (
     PredictionMatrices,
     discretize_zoh,
@@ -397,7 +397,7 @@ class EcoNmpcLeader:
         predecessor) with the spacing policy gap = d + h v."""
         p = self.params
         model = discretize_zoh(follower_model(self.vehicle.tau_s, time_gap_s), p.sample_time_s)
-        return GapKeepingLaw(
+        return gap_keeping_law(
             model,
             p.fallback_state_weights,
             p.fallback_input_weight,

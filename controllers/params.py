@@ -782,3 +782,62 @@ class IdmParams:
             "sample_time_s",
         )
         _require(self.jam_distance_m >= 0, "IdmParams.jam_distance_m must be >= 0")
+
+
+@dataclass(frozen=True)
+class FormationParams:
+    """How trucks of a fleet form and dissolve platoons (``controllers.formation``): the platoon
+    manager's policy, applied wherever trucks come from the user's demand (``--platoon-vtypes``).
+
+    Every distance is along the road, every time simulated time. OPEN CHOICE throughout: the
+    paper has one platoon that never forms nor splits; docs/choices.md "Platoons that form"."""
+
+    max_platoon_size: int = 6
+    """Most trucks in one platoon, its leader included [-]: a join or a merge that would exceed
+    it is not started (EU truck-platooning trials ran 2 to 7)."""
+    min_shared_route_m: float = 5000.0
+    """A truck joins the platoon ahead only when both will drive at least this far on the same
+    road from here [m]: a shorter platoon does not repay its catch-up."""
+    join_range_m: float = 400.0
+    """The truck ahead can be joined while the gap to it is at most this [m] (what V2V reaches
+    reliably on a motorway)."""
+    max_catch_up_s: float = 240.0
+    """A join is started only when it can close the gap within this time at the catch-up speed
+    margin, and it is given up after 1.5 times this [s]."""
+    catch_up_speed_margin_mps: float = 2.0
+    """A joiner closes the gap at most this much faster than the platoon ahead [m/s]."""
+    split_before_exit_m: float = 1500.0
+    """A member whose route leaves its predecessor's within this distance splits off here [m],
+    so that it has opened a safe gap before it changes lanes to exit."""
+    join_gap_tolerance_m: float = 1.5
+    """A joiner has joined once its gap is within this of the platoon's spacing policy [m]."""
+    cut_in_split_s: float = 30.0
+    """A member that has followed a vehicle of the traffic (a cut-in) instead of its
+    predecessor for this long splits off, and a joiner gives up [s]; a shorter cut-in is
+    ridden out as today."""
+    free_road_speed_mps: float = 25.0
+    """The speed a truck with nothing ahead cruises at, where the road's limit allows [m/s]: a
+    truck's governed 90 km/h."""
+    sensor_range_m: float = 250.0
+    """How far ahead a truck's radar sees the vehicle in its lane [m]; beyond, the road counts
+    as free."""
+
+    def __post_init__(self) -> None:
+        _require_finite(self)
+        _require(
+            isinstance(self.max_platoon_size, int) and self.max_platoon_size >= 1,
+            f"FormationParams.max_platoon_size must be an integer >= 1, got "
+            f"{self.max_platoon_size!r}",
+        )
+        _require_positive(
+            self,
+            "join_range_m",
+            "max_catch_up_s",
+            "catch_up_speed_margin_mps",
+            "join_gap_tolerance_m",
+            "free_road_speed_mps",
+            "sensor_range_m",
+        )
+        for name in ("min_shared_route_m", "split_before_exit_m", "cut_in_split_s"):
+            value = getattr(self, name)
+            _require(value >= 0, f"FormationParams.{name} must be >= 0, got {value!r}")

@@ -28,6 +28,7 @@ from controllers.params import (
     DmpcParams,
     EcoNmpcParams,
     EcoPlusParams,
+    FormationParams,
     FuelParams,
     IdmParams,
     PlantParams,
@@ -460,6 +461,9 @@ class PlatoonParams:
     the HDV by default)."""
     estimator: EstimatorParams = field(default_factory=EstimatorParams)
     """The state estimator between the sensors and the controllers (none by default)."""
+    formation: FormationParams = field(default_factory=FormationParams)
+    """How a fleet of trucks from the user's demand forms and dissolves platoons
+    (``controllers.formation``; unused by the one-platoon scenarios)."""
 
     def __post_init__(self) -> None:
         periods = {self.eco.sample_time_s, self.dmpc.sample_time_s, self.idm.sample_time_s}

@@ -11,6 +11,10 @@ SUMMARY = "summary.json"
 """The run's configuration and summary numbers."""
 OUTPUTS = (TRAJECTORIES, EVENTS, SUMMARY)
 """Files a run writes, in the order it writes them (the summary last)."""
+TRAJECTORIES_PARQUET = "trajectories.parquet"
+"""The same records as Parquet (``platoon run --format parquet``)."""
+FLEET_TRUCKS = "trucks.csv"
+"""A fleet run (``--platoon-vtypes``): one row per truck of the fleet, its trip and its fuel."""
 RUN_LOG = "run.log"
 """Console output of a run executed by the sweep engine."""
 
@@ -45,6 +49,16 @@ STUDY_SAVINGS_CI_CSV = "study_savings_ci.csv"
 confidence intervals, per cycle, strategy and baseline."""
 STUDY_JSON = "study.json"
 """A scenario study's tables, findings and checks, machine-readable."""
+CORRIDOR_CSV = "corridor.csv"
+"""The corridor study's runs (`platoon corridor`): one row per variant and seed, the numbers of
+its summary.json."""
+CORRIDOR_TRUCKS_CSV = "corridor_trucks.csv"
+"""The corridor study's per-truck pairs: each truck that arrived in the ``platoon`` and the
+``solo`` run of a seed, its fuel and travel time in both."""
+CORRIDOR_MD = "corridor.md"
+"""The corridor study's published report, ``docs/corridor.md``."""
+CORRIDOR_SPACE_TIME_PNG = "corridor_space_time_{variant}.png"
+"""The corridor study's space-time figure of a variant's run of the first seed."""
 
 # Reports.
 REPORT = "report.md"

@@ -35,12 +35,31 @@ from controllers.v2v import V2VParams
 from platoon_traci.cycle import DriveCycle, InputError
 from platoon_traci.loop import steps_per_control
 from platoon_traci.overrides import apply_assignments, parse_assignment
-from platoon_traci.scenario import SUMO_DRIVEN, GuiParams, ScenarioParams
+from platoon_traci.scenario import OUTPUT_FORMATS, SUMO_DRIVEN, GuiParams, ScenarioParams
 from platoon_traci.sumocfg import read_sumocfg
 from sumo_scenarios import paths
 from sumo_scenarios.catalog import DEFAULT_SCENARIO, SCENARIOS
 
-RUN_STRATEGIES = (*STRATEGIES, *SUMO_DRIVEN)
+FLEET_RUN_STRATEGIES = ("eco", "idm", "sumo", "simpla")
+"""A fleet's strategies: Eco-NMPC leaders and DMPC followers (eco), the IDM per truck (idm),
+SUMO's Krauss (sumo), SUMO's Krauss with SUMO's simpla forming platoons (simpla)."""
+RUN_STRATEGIES = (*STRATEGIES, *SUMO_DRIVEN, "simpla")
+ONE_PLATOON_OPTIONS = (
+    "trucks",
+    "cycle",
+    "leader_gap",
+    "lane",
+    "no_hdv_preview",
+    "v2v_delay",
+    "v2v_loss",
+    "gap_noise_std",
+    "speed_noise_std",
+    "estimator",
+    "solver_fault_rate",
+    "screenshot_every",
+)
+"""Options a fleet refuses: they set the HDV, its cycle, the one platoon's size and start, or
+what the fleet does not model (its V2V link is perfect, its sensors exact, docs/choices.md)."""
 WORLDS = ("sumo", "ideal")
 MAX_TRUCKS = 100
 """Most trucks in one platoon: each builds its own solver and the serial DMPC loop grows with
@@ -122,7 +141,8 @@ class RunOptions:
         "eco: Eco-NMPC leader + DMPC followers; eco-plus: the Eco-NMPC leader with a 30 s "
         "preview and its followers' fuel in its cost + DMPC followers; dmpc: DMPC for every "
         "truck; idm: IDM drivers; sumo, acc, cacc: SUMO drives the trucks with its Krauss, ACC "
-        "or CACC car-following model",
+        "or CACC car-following model; simpla (a fleet only): SUMO's Krauss with SUMO's simpla "
+        "forming platoons",
         choices=RUN_STRATEGIES,
         group="run",
     )
@@ -353,6 +373,35 @@ class RunOptions:
         "with --traci: this client's order among the SUMO's clients (TraCI setOrder)",
         parse=int,
         metavar="N",
+    )
+    platoon_vtypes: str | None = option(
+        None,
+        "a fleet: every vehicle of these vTypes (comma-separated) in the route files is a "
+        "controlled truck on its own route, and the trucks form platoons (no HDV; strategies "
+        f"{', '.join(FLEET_RUN_STRATEGIES)}); default: the scenario's (corridor: fleet_truck)",
+        metavar="A,B",
+    )
+    no_platooning: bool = option(
+        False,
+        "with a fleet: every truck drives solo with the same controllers (the baseline)",
+        kind="flag",
+    )
+    format: str = option(
+        ScenarioParams().output_format,
+        "file format of a fleet's trajectories: csv, or parquet (smaller, faster)",
+        choices=OUTPUT_FORMATS,
+    )
+    record_every: float = option(
+        ScenarioParams().record_every_s,
+        "with a fleet: record a row per truck this often (the fuel is integrated every step)",
+        unit="s",
+        parse=float,
+        metavar="S",
+    )
+    gui_track: str | None = option(
+        None,
+        "with --gui and a fleet: the truck the view follows (default: the first to depart)",
+        metavar="ID",
     )
 
     def __post_init__(self) -> None:
@@ -634,7 +683,7 @@ def _scenario_and_warnings(
                 step = cfg.step_length_s
         else:
             network = o.net
-        if not (has_edges or has_ends):
+        if not (has_edges or has_ends) and o.platoon_vtypes is None:
             raise InputError(
                 "a custom network needs the platoon's route: --route-edges or --from/--to"
             )
@@ -644,6 +693,9 @@ def _scenario_and_warnings(
             raise InputError("--route-edges is empty")
     elif has_ends:
         edges = ()
+    vtypes = _fleet_of(o, shipped.platoon_vtypes if not custom else ())
+    if vtypes and (has_edges or has_ends):
+        raise InputError("a fleet's trucks drive their own routes: no --route-edges or --from/--to")
     if o.step_length is not None:
         step = o.step_length
     if o.no_traffic:
@@ -677,8 +729,55 @@ def _scenario_and_warnings(
         vehicle_id_prefix=o.vehicle_id_prefix,
         traci_address=o.traci or "",
         traci_order=o.traci_order,
+        platoon_vtypes=vtypes,
+        platooning=not o.no_platooning,
+        output_format=o.format,
+        gui_track=o.gui_track or "",
+        record_every_s=o.record_every,
     )
     return scenario, tuple(warnings)
+
+
+def _fleet_of(options: RunOptions, shipped_vtypes: tuple[str, ...]) -> tuple[str, ...]:
+    """The fleet's vTypes (``--platoon-vtypes``, else the shipped scenario's), checked against
+    the options that only a fleet, or only the one platoon, has."""
+    o = options
+    vtypes = shipped_vtypes
+    if o.platoon_vtypes is not None:
+        vtypes = tuple(t.strip() for t in o.platoon_vtypes.split(","))
+        if not all(vtypes):
+            raise InputError(
+                f"--platoon-vtypes: {o.platoon_vtypes!r} is not a comma-separated list of vTypes"
+            )
+    if vtypes:
+        if o.strategy not in FLEET_RUN_STRATEGIES:
+            raise InputError(
+                f"--strategy {o.strategy}: a fleet (--platoon-vtypes) runs "
+                f"{', '.join(FLEET_RUN_STRATEGIES)}"
+            )
+        if o.no_platooning and o.strategy != "eco":
+            raise InputError("--no-platooning is for --strategy eco (idm and sumo never platoon)")
+        if o.world != "sumo" or o.traci:
+            raise InputError("a fleet (--platoon-vtypes) needs the SUMO world started here")
+        defaults = RunOptions()
+        for name in ONE_PLATOON_OPTIONS:
+            if getattr(o, name) != getattr(defaults, name):
+                flag = "--" + name.replace("_", "-")
+                raise InputError(f"{flag} is an option of the one platoon, not of a fleet")
+        return vtypes
+    if o.strategy == "simpla":
+        raise InputError(
+            "--strategy simpla needs a fleet (--platoon-vtypes or --scenario corridor)"
+        )
+    for flag, given in (
+        ("--no-platooning", o.no_platooning),
+        ("--format", o.format != ScenarioParams().output_format),
+        ("--record-every", o.record_every != ScenarioParams().record_every_s),
+        ("--gui-track", o.gui_track is not None),
+    ):
+        if given:
+            raise InputError(f"{flag} needs a fleet (--platoon-vtypes or --scenario corridor)")
+    return ()
 
 
 def _gui_view(options: RunOptions) -> GuiParams:

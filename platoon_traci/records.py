@@ -55,6 +55,13 @@ EVENT_KINDS = (
     "v2v_restored",
     "collision",
     "teleport",
+    # A fleet's platoon manager (controllers.formation.FORMATION_EVENTS); "split" is above.
+    "catch_up",
+    "join",
+    "merge",
+    "join_aborted",
+    "join_refused",
+    "leader_handover",
 )
 """Kinds of ``events.csv`` rows, documented in docs/outputs.md."""
 

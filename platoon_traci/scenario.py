@@ -107,6 +107,10 @@ class GuiParams:
                 raise ValueError("--screenshot-every needs a folder for the pictures")
 
 
+OUTPUT_FORMATS = ("csv", "parquet")
+"""File formats of trajectories (``--format``)."""
+
+
 @dataclass(frozen=True)
 class ScenarioParams:
     """One simulated trip."""
@@ -175,6 +179,23 @@ class ScenarioParams:
     traci_order: int = 1
     """This client's TraCI order (``setOrder``) when attached: every client of a SUMO needs its
     own; with several, SUMO runs their commands of a step in this order."""
+    platoon_vtypes: tuple[str, ...] = ()
+    """The vTypes of the demand whose vehicles are a fleet of controlled trucks, each on its own
+    route (``platoon_traci.fleet_loop``); empty: the one platoon behind the HDV."""
+    platooning: bool = True
+    """A fleet's trucks form platoons (False: every truck drives solo, ``--no-platooning``)."""
+    output_format: str = "csv"
+    """The trajectories' file format: ``csv`` or ``parquet``."""
+    gui_track: str = ""
+    """The vehicle sumo-gui follows in a fleet run ("": the first truck to depart)."""
+    record_every_s: float = 1.0
+    """A fleet's trajectories are recorded this often [s] (the fuel is integrated at every
+    step)."""
+
+    @property
+    def fleet(self) -> bool:
+        """A fleet of trucks from the demand, not the one platoon behind the HDV."""
+        return bool(self.platoon_vtypes)
 
     def __post_init__(self) -> None:
         if self.n_trucks < 1:
@@ -207,8 +228,20 @@ class ScenarioParams:
                 f"--leader-gap must be in [0, {MAX_LEADER_GAP_M:g}] m, "
                 f"got {self.leader_initial_gap_m:g}"
             )
-        if not self.route_edges and not (self.route_from and self.route_to):
+        if not self.fleet and not self.route_edges and not (self.route_from and self.route_to):
             raise ValueError("the route needs its edges, or a first and a last edge")
+        if self.output_format not in OUTPUT_FORMATS:
+            raise ValueError(
+                f"--format must be one of {', '.join(OUTPUT_FORMATS)}, got {self.output_format!r}"
+            )
+        steps = self.record_every_s / self.step_length_s
+        if not (self.record_every_s > 0 and abs(steps - round(steps)) < 1e-6):
+            raise ValueError(
+                f"--record-every must be a whole number of steps (--step-length "
+                f"{self.step_length_s:g} s), got {self.record_every_s:g}"
+            )
+        if self.gui_track and not self.gui:
+            raise ValueError("--gui-track needs --gui")
         if self.platoon_lane is not None and self.platoon_lane < 0:
             raise ValueError(f"--lane must be >= 0, got {self.platoon_lane}")
         if not (self.begin_s >= 0 and math.isfinite(self.begin_s)):

@@ -15,7 +15,6 @@ import pandas as pd
 from tqdm import tqdm
 
 from controllers.platoon import PlatoonParams, build_platoon
-from controllers.safety import VEHICLE, SafeGapModel
 from outputs.names import EVENTS, OUTPUTS, SUMMARY, TRAJECTORIES
 from outputs.writing import write_csv_atomic, write_json_atomic
 from platoon_traci import interrupts
@@ -31,6 +30,7 @@ from platoon_traci.loop import (
 from platoon_traci.options import WORLDS, Resolved, RunOptions, derived_from_run, resolve
 from platoon_traci.provenance import code_summary
 from platoon_traci.records import EventLog, check_records_fit, run_safety_measures, summarize
+from platoon_traci.run_common import prepare_out_dir, sumo_checks
 from platoon_traci.safety_measures import ssm_measures
 from platoon_traci.scenario import SUMO_DRIVEN, ScenarioParams
 from platoon_traci.ssm import SsmParams, read_ssm_output
@@ -41,21 +41,6 @@ SSM = SsmParams()
 with a TTC below 1.5 s are ``ttc`` events."""
 STEEP_GRADE = 0.15
 """A route grade steeper than this (uphill or down) is probably broken elevation data."""
-
-
-def prepare_out_dir(out_dir: Path) -> None:
-    """Create ``out_dir`` and prove it writable; remove this tool's stale outputs there."""
-    try:
-        out_dir.mkdir(parents=True, exist_ok=True)
-        probe = out_dir / ".write-test"
-        probe.write_text("")
-        probe.unlink()
-    except OSError as exc:
-        raise InputError(
-            f"cannot write to output folder {out_dir}: {exc.strerror or exc}"
-        ) from None
-    for name in OUTPUTS:
-        (out_dir / name).unlink(missing_ok=True)
 
 
 def make_world(
@@ -137,7 +122,7 @@ def make_world(
         vehicle_id_prefix=scenario.vehicle_id_prefix,
         traci_address=scenario.traci_address,
         traci_order=scenario.traci_order,
-        **_sumo_checks(params, scenario.step_length_s, scenario.strategy),
+        **sumo_checks(params, scenario.step_length_s, scenario.strategy),
     )
     vehicles = tuple(
         PlatoonVehicle(vid, length, pos, scenario.platoon_lane)
@@ -145,21 +130,6 @@ def make_world(
     )
     launch = SumoLaunch(setup, plan, vehicles)
     return launch.start() if connect else launch
-
-
-def _sumo_checks(params: PlatoonParams, step_s: float, strategy: str) -> dict[str, Any]:
-    """What SUMO's own checks assume about the controlled trucks: on real roads (the plans
-    keep the safe gap) the safe-gap model's reaction time toward traffic and its standstill
-    gap, so that the lane changes SUMO executes for a truck leave it the gaps the model needs;
-    SUMO's defaults of the laboratory otherwise (one step, 1 m). Trucks SUMO drives keep
-    their baseline's vType whatever the safety model: the model is ours, not theirs."""
-    if not params.safety.in_plans or strategy in SUMO_DRIVEN:
-        return {}
-    model = SafeGapModel(params.safety, params.vehicle, step_s, params.v2v.delay_s)
-    return {
-        "truck_reaction_s": model.toward(VEHICLE).delay_s,
-        "truck_min_gap_m": params.safety.min_gap_m,
-    }
 
 
 def v2v_summary(platoon, events: EventLog) -> dict[str, Any]:
@@ -263,6 +233,10 @@ class Simulation:
     ) -> None:
         if not isinstance(resolved, Resolved):
             resolved = resolve(resolved)
+        if resolved.scenario.fleet:
+            raise InputError(
+                "a fleet (--platoon-vtypes) runs to its end: use run(), not Simulation"
+            )
         scenario, params, world_kind = resolved.scenario, resolved.controllers, resolved.world
         if world_kind not in WORLDS:
             raise InputError(f"unknown world {world_kind!r}; choose one of {', '.join(WORLDS)}")
@@ -495,6 +469,10 @@ class Simulation:
 def summary_lines(summary: Mapping[str, Any], out_dir: Path) -> tuple[list[str], list[str]]:
     """What `platoon run` prints after a run: (warnings and notices for stderr, the summary for
     stdout)."""
+    if summary.get("mode") == "fleet":
+        from platoon_traci.fleet_run import fleet_summary_lines
+
+        return [], fleet_summary_lines(summary, out_dir)
     notices = []
     if summary["truncated"]:
         notices.append(
@@ -527,6 +505,10 @@ def summary_lines(summary: Mapping[str, Any], out_dir: Path) -> tuple[list[str],
 def run(options: RunOptions | Resolved, *, quiet: bool = True) -> RunResult:
     """One run to the end, in memory (``RunResult.write(folder)`` puts it on disk)."""
     resolved = options if isinstance(options, Resolved) else resolve(options)
+    if resolved.scenario.fleet:
+        from platoon_traci.fleet_run import run_fleet_to_folder
+
+        return run_fleet_to_folder(resolved, None, quiet)
     with Simulation(resolved, quiet=quiet, observing=False) as simulation:
         return simulation.run()
 
@@ -541,7 +523,12 @@ def run_to_folder(
     run cannot start. ``provenance``: entries added to summary.json (a sweep's ``case_id``).
 
     Within ``interrupts.handling_signals()``, SIGINT or SIGTERM ends the trip at the next step;
-    the steps so far are written (``"interrupted": true``), then ``Interrupted`` is raised."""
+    the steps so far are written (``"interrupted": true``), then ``Interrupted`` is raised.
+    A fleet (``ScenarioParams.fleet``) runs ``fleet_run.run_fleet_to_folder``."""
+    if resolved.scenario.fleet:
+        from platoon_traci.fleet_run import run_fleet_to_folder
+
+        return run_fleet_to_folder(resolved, out_dir, quiet, provenance)
     simulation = Simulation(
         resolved, quiet=quiet, observing=False, before_loop=lambda: prepare_out_dir(out_dir)
     )

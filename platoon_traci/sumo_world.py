@@ -364,17 +364,33 @@ def sumo_arguments(
     ``--remote-port PORT`` (``--num-clients N`` for several clients); a co-simulator's SUMO needs
     the same options and the platoon's route file first among its route files.
     """
-    arguments = [
+    arguments = common_sumo_options(
+        setup.network_path, setup.step_length_s, setup.begin_s, setup.seed
+    )
+    Path(platoon_file).write_text(platoon_routes(setup, plan, vehicles))
+    # The platoon's file first: its vehicles are inserted before any other at the start.
+    arguments += ["--route-files", ",".join([str(platoon_file), *setup.route_paths])]
+    if setup.additional_paths:
+        arguments += ["--additional-files", ",".join(setup.additional_paths)]
+    if log_path is not None:
+        arguments += ["--log", str(log_path)]
+    return arguments
+
+
+def common_sumo_options(network_path: str, step_length_s: float, begin_s: float, seed: int):
+    """The options every SUMO of this project starts with (without route files): ballistic
+    steps, collisions reported and never resolved by teleports, eager insertion, quiet logs."""
+    return [
         "--net-file",
-        setup.network_path,
+        network_path,
         "--step-length",
-        f"{setup.step_length_s:g}",
+        f"{step_length_s:g}",
         "--begin",
-        f"{setup.begin_s:g}",
+        f"{begin_s:g}",
         "--step-method.ballistic",
         "true",
         "--seed",
-        str(setup.seed),
+        str(seed),
         "--collision.action",
         "warn",
         "--collision.mingap-factor",
@@ -395,14 +411,6 @@ def sumo_arguments(
         "--no-warnings",
         "true",
     ]
-    Path(platoon_file).write_text(platoon_routes(setup, plan, vehicles))
-    # The platoon's file first: its vehicles are inserted before any other at the start.
-    arguments += ["--route-files", ",".join([str(platoon_file), *setup.route_paths])]
-    if setup.additional_paths:
-        arguments += ["--additional-files", ",".join(setup.additional_paths)]
-    if log_path is not None:
-        arguments += ["--log", str(log_path)]
-    return arguments
 
 
 @dataclass(frozen=True)

@@ -27,6 +27,9 @@ from platoon_sweep.cases import make_case, options_of
 from platoon_sweep.engine import Engine
 from platoon_traci.cycle import InputError
 from studies import simulation_cli
+from studies.corridor import DURATION_S as CORRIDOR_DURATION_S
+from studies.corridor import SEEDS as CORRIDOR_SEEDS
+from studies.corridor import corridor_study
 from studies.simulation_cli import (
     add_engine_arguments,
     add_scenario_arguments,
@@ -49,8 +52,10 @@ from studies.specs import (
 )
 
 
-def _base(args: argparse.Namespace) -> dict[str, Any]:
-    """The study's `run` options (those that differ from the defaults)."""
+def _base(args: argparse.Namespace, checked: bool = True) -> dict[str, Any]:
+    """The study's `run` options (those that differ from the defaults). ``checked=False``: a
+    study whose every case sets its own scenario (`corridor`'s fleet options need it) leaves
+    the check to its cases, which it makes before anything runs."""
     if args.gui:
         raise InputError(
             "--gui is only for `platoon run` (experiments run several simulations at once)"
@@ -58,7 +63,8 @@ def _base(args: argparse.Namespace) -> dict[str, Any]:
     options = options_of(args)
     # Every option is checked as `platoon run` would, also those a study then varies itself
     # (`faults --v2v-loss 2` must not start a study).
-    make_case(options)
+    if checked:
+        make_case(options)
     return options
 
 
@@ -298,6 +304,16 @@ def cmd_robustness(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_corridor(args: argparse.Namespace) -> int:
+    base, out = _base(args, checked=False), Path(args.out)
+    seeds = parse_seeds(args.seeds, CORRIDOR_SEEDS[0])
+    docs = Path(args.docs) if args.docs else None
+    with _engine(args) as engine:
+        written = corridor_study(base, out, engine, docs, _command(args), _echo(args), seeds)
+    print("wrote " + ", ".join(str(p) for p in written) + f" (runs under {out})")
+    return 0
+
+
 def add_seeds_argument(
     parser: argparse.ArgumentParser, defaults: Sequence[int], resolved: str | None = None
 ) -> None:
@@ -483,6 +499,22 @@ def build_parser() -> argparse.ArgumentParser:
     )
     robustness.add_argument(
         "--docs", default=None, help="also publish DOCS/robustness.md and DOCS/figures/robustness/"
+    )
+
+    corridor = study_command(
+        "corridor",
+        "a fleet of trucks on their own routes through the shipped corridor (--scenario "
+        "corridor), for each seed: platoon (eco, platoons form), solo (eco --no-platooning), "
+        "idm, sumo (SUMO's Krauss) and simpla (Krauss, platoons by SUMO's simpla), into "
+        "OUT/seed<seed>/<variant>/; OUT/report.md (paired by seed, with confidence "
+        "intervals), OUT/corridor.csv, OUT/corridor_trucks.csv, OUT/figures/, and DOCS/corridor.md",
+        cmd_corridor,
+        "runs/corridor",
+    )
+    corridor.set_defaults(duration=CORRIDOR_DURATION_S)
+    add_seeds_argument(corridor, CORRIDOR_SEEDS)
+    corridor.add_argument(
+        "--docs", default=None, help="also publish DOCS/corridor.md and DOCS/figures/corridor/"
     )
 
     report = add_subcommand(

@@ -68,6 +68,14 @@ def progress_lines(out_dir: Path, echo: Echo | None) -> OnResult:
         if row["status"] != "ok":
             echo(f"[{done}/{total}] {case.label}: {row['status']}: {row['error']}")
             return
+        if row.get("mode") == "fleet":
+            echo(
+                f"[{done}/{total}] {case.label}: {row['fleet_fuel_l_per_100km']:.2f} L/100 km, "
+                f"{100 * row['platoons_platooned_share']:.1f} % platooned, "
+                f"{row['duration_s']:.0f} s simulated in {row['wall_time_s']:.1f} s -> "
+                f"{out_dir / case.folder}"
+            )
+            return
         echo(
             f"[{done}/{total}] {case.label}: fuel {row['fuel_total_l']:.2f} L, "
             f"average gap {row['avg_gap_m']:.2f} m, {row['duration_s']:.0f} s simulated in "

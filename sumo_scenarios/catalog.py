@@ -27,6 +27,9 @@ class ShippedScenario:
     """The paper's scenario: the paper's constant spacing d_s and its laboratory safe-gap model
     (``SAFETY_PRESETS["paper"]``). Every other scenario, and a user's own network, defaults to
     the time-gap policy and the real roads' safe-gap model."""
+    platoon_vtypes: tuple[str, ...] = ()
+    """A fleet scenario: the vTypes of its demand whose vehicles are the controlled trucks
+    (``--platoon-vtypes``); empty: the one platoon behind the HDV on ``route_edges``."""
 
 
 def _scenario_file(folder: str, name: str) -> str:
@@ -74,6 +77,20 @@ SCENARIOS: dict[str, ShippedScenario] = {
         _scenario_file("arterial", "arterial.net.xml"),
         tuple(f"a{i}" for i in range(12)),
         (_scenario_file("arterial", "demand.rou.xml"),),
+    ),
+    "corridor": ShippedScenario(
+        "corridor",
+        "64 km motorway corridor with five on- and five off-ramps and grades up to 3 %, cars and "
+        "lorries in every lane, about 180 controlled trucks an hour on their own routes that "
+        "form platoons (a fleet: --platoon-vtypes fleet_truck; trucks limited to 343 kW)",
+        _scenario_file("corridor", "corridor.net.xml"),
+        (),
+        (
+            _scenario_file("corridor", "demand.rou.xml"),
+            _scenario_file("corridor", "trucks.rou.xml"),
+        ),
+        vehicle_overrides={"max_power_kw": 343.0},
+        platoon_vtypes=("fleet_truck",),
     ),
 }
 """Shipped scenarios by name; ``highway`` is the default."""

@@ -1,0 +1,260 @@
+"""The controllers of a fleet whose platoons form and dissolve (``controllers.formation``).
+
+Each truck owns its controllers for the whole trip, built once when it enters (solvers set up):
+
+* a leader or a solo truck eco-drives with the Eco-NMPC behind whatever is ahead of it, a vehicle
+  it knows only by its sensors (the unconnected time-gap band of eq. 14, the forecast of its
+  predictor, never an oracle); with nothing in sensor range it follows a free road, a vehicle
+  at ``FormationParams.free_road_speed_mps`` in the middle of that band;
+* a follower runs the DMPC behind its platoon predecessor's plan (eq. 15-18: the first follower's
+  bound at position 1, the string bound behind), received the same instant;
+* a joiner runs the first follower's DMPC behind the plan of the last truck of the platoon it
+  catches up with, its spacing error counting a part of the gap (``gap_offset_m``) that shrinks at
+  ``catch_up_speed_margin_mps``: it closes the gap no faster than that, and its plan keeps the
+  safe gap to the target all the way;
+* a follower or a joiner with a vehicle of the traffic between it and its V2V predecessor (a
+  cut-in) eco-drives behind that vehicle, as a solo truck would, until it is gone.
+
+``strategy="idm"`` gives every truck the IDM (eq. 21-22) behind whatever is ahead instead, and
+never platoons. The V2V link of a fleet is perfect (plans arrive the instant they are made).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import replace
+
+import numpy as np
+
+from controllers.dmpc import DmpcFollower, SpacingBound
+from controllers.eco_nmpc import EcoNmpcLeader
+from controllers.formation import FOLLOWER, JOINER, OPENING, Role, catch_up_offset_m, v2v_order
+from controllers.fuel import drag_coefficient
+from controllers.idm import IdmDriver
+from controllers.interface import Command, Controller, Observation, Plan
+from controllers.platoon import PlatoonParams, TruckMeasurement
+from controllers.predictors import AheadState, Predictor
+from controllers.road import RoadProfile
+from controllers.safety import PLATOON_TRUCK, VEHICLE, SafeGapModel
+
+FLEET_STRATEGIES = ("eco", "idm")
+"""Strategies whose trucks the fleet's controllers drive (``sumo`` and ``simpla`` are SUMO's)."""
+
+
+class FleetTruckControl:
+    """The controllers of one truck of a fleet, built once (module docstring)."""
+
+    def __init__(
+        self,
+        params: PlatoonParams,
+        road: RoadProfile | None,
+        safe_gap: SafeGapModel | None,
+        strategy: str = "eco",
+    ) -> None:
+        if strategy not in FLEET_STRATEGIES:
+            raise ValueError(f"unknown fleet strategy {strategy!r}; choose {FLEET_STRATEGIES}")
+        self.params = params
+        self.road = road
+        self.safe_gap = safe_gap
+        self.strategy = strategy
+        self.sample_time_s = params.dmpc.sample_time_s
+        self.horizon_steps = params.preview_steps
+        if strategy == "idm":
+            free = params.formation.free_road_speed_mps
+            self._free: Controller = IdmDriver(replace(params.idm, desired_speed_mps=free))
+        else:
+            self._free = EcoNmpcLeader(
+                params.eco_leader(),
+                params.vehicle,
+                params.fuel,
+                road=road,
+                unconnected=params.unconnected,
+                solver_faults=params.solver_faults,
+                time_gap_s=params.hdv_time_gap_s,
+                safe_gap_rows=safe_gap is not None,
+            )
+        self._followers: dict[SpacingBound, DmpcFollower] = {}
+        self.predictor = Predictor(params.predictor, self.sample_time_s)
+        self._active: Controller | None = None
+        self.plan: Plan | None = None
+        """The plan of its latest command (what its V2V follower receives)."""
+        self.spacing_error_m = math.nan
+        """Its spacing error behind its V2V predecessor at the latest instant [m]."""
+        self.gap_offset_m = 0.0
+        self._offset_target: tuple[str, bool] = ("", False)
+        self._offset_time = math.nan
+
+    def _follower(self, bound: SpacingBound) -> DmpcFollower:
+        """The DMPC of this bound, built the first time the truck follows that way."""
+        controller = self._followers.get(bound)
+        if controller is None:
+            p = self.params
+            position = 1 if bound is SpacingBound.FIRST_FOLLOWER else 2
+            controller = DmpcFollower(
+                p.connected_dmpc(),
+                spacing_bound=bound,
+                drag_coeff=float(drag_coefficient(position, p.drafting_gap_m, p.fuel)),
+                vehicle=p.vehicle,
+                road=self.road,
+                fuel=p.fuel,
+                min_gap_m=p.safety.min_gap_m,
+                safe_gap_rows=p.safety.in_plans,
+                solver_faults=p.solver_faults,
+            )
+            self._followers[bound] = controller
+        return controller
+
+    def _switch(self, controller: Controller, spacing_error_m: float = math.nan) -> Controller:
+        if controller is not self._active:
+            controller.forget_plan()
+            if isinstance(controller, DmpcFollower) and math.isfinite(spacing_error_m):
+                controller.relax_string_bound(spacing_error_m)
+            self._active = controller
+        return controller
+
+    def _desired_gap_m(self, speed_mps: float) -> float:
+        return self.params.platoon_gap_m + self.params.platoon_time_gap_s * speed_mps
+
+    def step(
+        self,
+        time_s: float,
+        m: TruckMeasurement,
+        role: Role,
+        predecessor_plan: Plan | None,
+        predecessor_error_m: float,
+    ) -> Command:
+        """One control instant. ``m.connected``: the vehicle directly ahead is the truck's V2V
+        predecessor (``role.v2v_predecessor``), whose plan of this instant is
+        ``predecessor_plan``."""
+        ahead = AheadState(time_s, m.predecessor_speed_mps, key=m.ahead_id)
+        follows = (
+            self.strategy == "eco"
+            and role.role in (FOLLOWER, JOINER, OPENING)
+            and m.connected
+            and predecessor_plan is not None
+        )
+        if follows:
+            self.predictor.observe(ahead)
+            offset = self._offset(time_s, m, role)
+            error = m.gap_m - self._desired_gap_m(m.speed_mps) - offset
+            bound = SpacingBound.STRING if role.position >= 2 else SpacingBound.FIRST_FOLLOWER
+            controller = self._switch(self._follower(bound), error)
+            observation = Observation(
+                gap_m=m.gap_m,
+                speed_mps=m.speed_mps,
+                accel_mps2=m.accel_mps2,
+                predecessor_speed_mps=m.predecessor_speed_mps,
+                predecessor_plan=predecessor_plan,
+                predecessor_spacing_error_m=predecessor_error_m,
+                route_position_m=m.route_position_m,
+                gap_offset_m=offset,
+                safe_gap=None if self.safe_gap is None else self.safe_gap.for_plans(PLATOON_TRUCK),
+            )
+            self.spacing_error_m = error
+        else:
+            self._offset_target = ("", False)
+            self.gap_offset_m = 0.0
+            self.spacing_error_m = math.nan
+            controller = self._switch(self._free)
+            observation = self._free_observation(time_s, m, ahead)
+        command = controller.step(observation)
+        self.plan = command.plan
+        return command
+
+    def _offset(self, time_s: float, m: TruckMeasurement, role: Role) -> float:
+        """The joiner's gap offset (``catch_up_offset_m``); a follower's ramps out the same way."""
+        target = (role.v2v_predecessor or "", role.role == OPENING)
+        p = self.params
+        if target != self._offset_target:
+            self._offset_target = target
+            offset = m.gap_m - self._desired_gap_m(m.speed_mps)
+            self.gap_offset_m = offset if role.role in (JOINER, OPENING) else 0.0
+        elif role.role == OPENING:
+            # Opens to the free policy's gap no faster than the margin.
+            elapsed = time_s - self._offset_time
+            free = p.unconnected.standstill_gap_m + p.unconnected.time_gap_s * m.speed_mps
+            most = free - self._desired_gap_m(m.speed_mps)
+            step = p.formation.catch_up_speed_margin_mps * elapsed
+            self.gap_offset_m = min(most, self.gap_offset_m + step)
+        else:
+            # No faster than the margin, nor than the road and the truck allow behind the target.
+            elapsed = time_s - self._offset_time
+            margin = p.formation.catch_up_speed_margin_mps
+            if self.road is not None and math.isfinite(m.route_position_m):
+                limit = float(self.road.speed_limit_at(m.route_position_m))
+                margin = min(margin, max(0.1 * margin, limit - m.predecessor_speed_mps))
+            self.gap_offset_m = catch_up_offset_m(self.gap_offset_m, elapsed, margin)
+        self._offset_time = time_s
+        return self.gap_offset_m
+
+    def _free_observation(self, time_s: float, m: TruckMeasurement, ahead: AheadState):
+        """Behind a vehicle known by the sensors, or a free road (module docstring)."""
+        p = self.params
+        safe = None if self.safe_gap is None else self.safe_gap.for_plans(VEHICLE)
+        if m.ahead_id:
+            gap, speed = m.gap_m, m.predecessor_speed_mps
+            forecast = self.predictor.forecast(ahead, self.horizon_steps)
+        else:
+            limit = math.inf
+            if self.road is not None and math.isfinite(m.route_position_m):
+                limit = float(self.road.speed_limit_at(m.route_position_m))
+            speed = min(p.formation.free_road_speed_mps, limit)
+            if self.strategy == "idm":
+                gap = p.formation.sensor_range_m
+            else:
+                eco = p.eco_leader()
+                band = eco.gap_max_m - eco.gap_min_m
+                gap = p.unconnected.standstill_gap_m + p.unconnected.time_gap_s * m.speed_mps
+                gap += 0.5 * band
+            forecast = np.full(self.horizon_steps + 1, speed)
+            safe = None  # nothing to keep a gap to
+        return Observation(
+            gap_m=gap,
+            speed_mps=m.speed_mps,
+            accel_mps2=m.accel_mps2,
+            predecessor_speed_mps=speed,
+            preview_speed_mps=forecast,
+            connected=False,
+            route_position_m=m.route_position_m,
+            safe_gap=safe,
+        )
+
+
+class FleetController:
+    """Every truck's controllers, stepped at one control instant in V2V order (each truck after
+    the truck whose plan it follows)."""
+
+    def __init__(self, params: PlatoonParams, safe_gap: SafeGapModel | None, strategy: str):
+        self.params = params
+        self.safe_gap = safe_gap
+        self.strategy = strategy
+        self.trucks: dict[str, FleetTruckControl] = {}
+        self.sample_time_s = params.dmpc.sample_time_s
+
+    def add(self, truck_id: str, road: RoadProfile | None) -> None:
+        self.trucks[truck_id] = FleetTruckControl(self.params, road, self.safe_gap, self.strategy)
+
+    def remove(self, truck_id: str) -> None:
+        self.trucks.pop(truck_id, None)
+
+    def step(
+        self,
+        time_s: float,
+        measurements: Mapping[str, TruckMeasurement],
+        roles: Mapping[str, Role],
+    ) -> dict[str, Command]:
+        commands: dict[str, Command] = {}
+        for truck in v2v_order(roles):
+            if truck not in measurements:
+                continue
+            role = roles[truck]
+            ahead = role.v2v_predecessor
+            plan, error = None, math.nan
+            if ahead is not None and ahead in commands:
+                plan = commands[ahead].plan
+                error = self.trucks[ahead].spacing_error_m
+            commands[truck] = self.trucks[truck].step(
+                time_s, measurements[truck], role, plan, error
+            )
+        return commands

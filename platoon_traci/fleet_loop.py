@@ -1,0 +1,486 @@
+"""The step loop of a fleet: world -> platoon manager -> controllers (every control period) ->
+plant -> safety layer -> world, for every truck of the demand's platoon vTypes.
+
+Every simulation step:
+
+1. trucks that departed get their controllers (built once, on their own route's road profile);
+   trucks that arrived are done;
+2. at control instants the platoon manager (``controllers.formation``) updates the platoons and
+   every truck's controllers get what it measures (and its V2V predecessor's plan);
+3. each truck's plant (eq. 4, the engine's power limit) turns its held input into its next
+   speed, its governor holds the road's limit, and the safety layer caps it so that it can stop
+   behind what is actually ahead (its V2V predecessor by that truck's decided next speed),
+   trucks taken in V2V order;
+4. the fuel of every truck is integrated (eq. 10-13, the plant's fuel model; a truck drafts
+   behind another truck of the fleet at its actual gap, whatever drives them), and every
+   ``record_every_steps`` step a row per truck is recorded.
+
+With ``strategy`` ``sumo`` or ``simpla`` SUMO's car-following drives the trucks (for simpla, its
+platoon manager switches their vTypes); the loop then only records, integrates the fuel the same
+way and reads simpla's platoons.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from controllers.fleet import FLEET_STRATEGIES, FleetController
+from controllers.formation import (
+    FOLLOWER,
+    JOINER,
+    LEADER,
+    OPENING,
+    FleetTruck,
+    PlatoonManager,
+    Role,
+    v2v_order,
+)
+from controllers.fuel import accel_at_power_mps2, drag_coefficient, fuel_rate
+from controllers.interface import STATUS_FALLBACK
+from controllers.plant import TruckPlant
+from controllers.platoon import PlatoonParams, TruckMeasurement, plant_fuel, plant_vehicle
+from controllers.safety import PLATOON_TRUCK, VEHICLE, SafeGapModel
+from platoon_traci.fleet_world import FleetWorld
+from platoon_traci.records import EventLog
+
+OVERRIDE_TOL_MPS = 1e-6
+"""A speed lowered by less than this is not an override [m/s]."""
+TIME_GAP_MIN_SPEED_MPS = 5.0
+"""Time gaps and TTCs are counted above this speed [m/s] (in queues they mean nothing)."""
+
+FLEET_COLUMNS = {
+    "time_s": "simulation time since the run's start [s]",
+    "truck_id": "the truck (its SUMO id)",
+    "platoon_id": "its platoon (a solo truck's own id) [-]; -1 where SUMO drives and no simpla",
+    "role": "solo, leader, follower or joiner",
+    "position": "its place in its platoon, 0 at the front [-]",
+    "platoon_size": "trucks in its platoon [-]",
+    "edge_id": "SUMO edge",
+    "lane_index": "SUMO lane index (0 = rightmost)",
+    "x_m": "SUMO x coordinate [m] (the corridor's position along the main line)",
+    "y_m": "SUMO y coordinate [m]",
+    "route_pos_m": "front bumper along its own route [m]",
+    "speed_mps": "speed [m/s]",
+    "accel_mps2": "acceleration [m/s^2]",
+    "u_mps2": "held controller input [m/s^2] (NaN where SUMO drives)",
+    "leader_id": "the vehicle directly ahead in its lane (empty: none within 500 m)",
+    "gap_m": "bumper-to-bumper gap to it [m]",
+    "grade": "road grade under the truck [-]",
+    "drag_coeff": "drag coefficient, eq. 12-13 at the actual gap behind a fleet truck [-]",
+    "fuel_rate_lps": "fuel rate, eq. 10-11 [L/s]",
+    "fuel_l": "fuel burnt since its departure [L]",
+}
+"""The columns of a fleet run's trajectories, in order (docs/outputs.md)."""
+
+TRUCK_COLUMNS = {
+    "truck_id": "the truck",
+    "depart_s": "when it departed [s]",
+    "arrive_s": "when it arrived (NaN: still driving at the end)",
+    "travel_time_s": "arrive - depart [s] (NaN: still driving)",
+    "distance_m": "distance driven [m]",
+    "fuel_l": "fuel burnt [L]",
+    "fuel_l_per_100km": "fuel per 100 km driven [L/100 km]",
+    "platooned_m": "distance driven in a platoon of two or more, leading or following [m]",
+    "following_m": "distance driven as a platoon follower [m]",
+    "catch_up_s": "time spent catching up with a platoon ahead [s]",
+    "joins": "joins and merges it made as the front of its group [-]",
+    "min_time_gap_s": f"smallest gap / speed above {TIME_GAP_MIN_SPEED_MPS:g} m/s, behind "
+    "anything (a vehicle of the traffic that cut in too) [s]",
+    "min_time_gap_platoon_s": "the same behind its V2V predecessor (as a follower, joiner or "
+    "opening truck) [s]",
+    "min_ttc_s": "smallest time to collision with what is ahead (closing only) [s]",
+    "safety_override_steps": "steps at which the safety layer lowered its speed [-]",
+    "sumo_override_steps": "steps at which SUMO's own checks lowered its commanded speed [-]",
+    "route": "its first and last edge",
+}
+"""The columns of trucks.csv, in order (docs/outputs.md)."""
+
+
+@dataclass
+class _Truck:
+    """What the loop keeps of one truck between steps."""
+
+    depart_s: float
+    start_pos_m: float
+    road: Any
+    """Its route's road profile, capped at its top speed."""
+    route: tuple[str, ...]
+    held_u: float = 0.0
+    plant_accel: float = 0.0
+    commanded: float | None = None
+    previous_speed: float = 0.0
+    pos_m: float = 0.0
+    arrive_s: float = math.nan
+    fuel_l: float = 0.0
+    platooned_m: float = 0.0
+    following_m: float = 0.0
+    catch_up_s: float = 0.0
+    joins: int = 0
+    min_time_gap_s: float = math.inf
+    min_time_gap_platoon_s: float = math.inf
+    min_ttc_s: float = math.inf
+    safety_steps: int = 0
+    sumo_steps: int = 0
+    overridden: bool = False
+
+
+@dataclass
+class FleetResult:
+    trajectories: pd.DataFrame
+    trucks: pd.DataFrame
+    events: EventLog
+    steps: int
+    wall_time_s: float
+    summary: dict[str, Any] = field(default_factory=dict)
+    interrupted: bool = False
+
+
+class _Columns:
+    """Rows appended column by column (a fleet's records grow as trucks come and go)."""
+
+    def __init__(self, names) -> None:
+        self.data: dict[str, list] = {name: [] for name in names}
+
+    def frame(self) -> pd.DataFrame:
+        return pd.DataFrame(self.data)
+
+
+def run_fleet(
+    world: FleetWorld,
+    params: PlatoonParams,
+    strategy: str,
+    n_steps: int,
+    *,
+    platooning: bool = True,
+    record_every_steps: int = 10,
+    simpla: Any = None,
+    on_step: Callable[[int], None] | None = None,
+    should_stop: Callable[[], bool] | None = None,
+) -> FleetResult:
+    """Drive ``world`` for ``n_steps`` (module docstring); ``simpla``: a started
+    ``fleet_run.SimplaRoles`` whose platoons are read at every decision instant."""
+    started = time.perf_counter()
+    dt = world.step_length_s
+    controlled = strategy in FLEET_STRATEGIES
+    formation = params.formation
+    period = max(1, int(round(params.dmpc.sample_time_s / dt)))
+    real_vehicle, real_fuel = plant_vehicle(params), plant_fuel(params)
+    plant = TruckPlant(real_vehicle, dt)
+    power_limited = math.isfinite(real_vehicle.max_power_kw)
+    safety = params.safety
+    safe_gaps = SafeGapModel(safety, params.vehicle, dt, params.v2v.delay_s)
+    brake_floor = params.vehicle.max_brake_decel_mps2 * dt if safety.brake_limited else None
+    manager = PlatoonManager(
+        formation,
+        params.platoon_gap_m,
+        params.platoon_time_gap_s,
+        enabled=platooning and strategy == "eco",
+        free_gap_m=params.unconnected.standstill_gap_m,
+        free_time_gap_s=params.unconnected.time_gap_s,
+    )
+    fleet = None
+    if controlled:
+        plans = SafeGapModel(safety, params.vehicle, dt, params.v2v.delay_s)
+        fleet = FleetController(params, plans if safety.in_plans else None, strategy)
+    events = EventLog()
+    records = _Columns(FLEET_COLUMNS)
+    rows = records.data
+    state: dict[str, _Truck] = {}
+    done: list[tuple[str, _Truck]] = []
+    roles: dict[str, Role] = {}
+    order: list[str] = []
+    solve_ms: dict[str, list[float]] = {"leader": [], "follower": []}
+    fallbacks = safety_steps = sumo_steps = brake_limited = vehicles_max = 0
+    step = 0
+    interrupted = False
+    no_role = Role("solo", -1, 0, 1, None)
+    for step in range(n_steps):
+        if should_stop is not None and should_stop():
+            interrupted = True
+            break
+        t = world.time_s()
+        for vid, kind, detail in world.take_incidents():
+            events.add(t, vid, kind, detail)
+        for vid in world.left:
+            truck = state.pop(vid, None)
+            if truck is not None:
+                truck.arrive_s = t
+                done.append((vid, truck))
+            if fleet is not None:
+                fleet.remove(vid)
+        snaps = world.snapshot()
+        for vid in world.entered:
+            road = world.road_of(vid)
+            snap = snaps[vid]
+            state[vid] = _Truck(
+                t, snap.route_pos_m, road, world.routes[vid], pos_m=snap.route_pos_m
+            )
+            if fleet is not None:
+                fleet.add(vid, road)
+        present = world.present
+        scheduled = step % period == 0
+        if scheduled or world.entered or world.left:
+            if controlled:
+                views = {
+                    vid: _manager_view(s, state[vid], formation.sensor_range_m)
+                    for vid, s in snaps.items()
+                }
+                manager.update(t, views, world.shared_route_m)
+                for when, vid, kind, detail in manager.take_events():
+                    events.add(when, vid, kind, detail)
+                    if kind in ("join", "merge") and vid in state:
+                        state[vid].joins += 1
+                roles = manager.roles()
+            elif simpla is not None:
+                roles = simpla.roles(present, t)
+                for when, vid, kind, detail in simpla.take_events():
+                    events.add(when, vid, kind, detail)
+            else:
+                roles = {vid: no_role for vid in present}
+            order = v2v_order(roles) if controlled else list(present)
+            for vid in present:
+                role = roles.get(vid, no_role)
+                if controlled:
+                    member = role.role in (FOLLOWER, JOINER, OPENING)
+                    world.lane_change_mode(vid, member)
+                    world.ignore(vid, role.v2v_predecessor or "")
+                world.color(vid, role.platoon_id if role.size > 1 or role.role == JOINER else None)
+        if controlled and scheduled:
+            measurements = {
+                vid: _measurement(snaps[vid], state[vid], roles[vid], formation.sensor_range_m)
+                for vid in present
+            }
+            commands = fleet.step(t, measurements, roles)
+            for vid, command in commands.items():
+                state[vid].held_u = command.u_mps2
+                kind = "follower" if roles[vid].role in (FOLLOWER, JOINER, OPENING) else "leader"
+                solve_ms[kind].append(1e3 * command.solve_time_s)
+                fallbacks += command.status == STATUS_FALLBACK
+
+        # Plant, governor and safety layer, each truck after its V2V predecessor.
+        next_speed: dict[str, float] = {}
+        accels: dict[str, float] = {}
+        for vid in order if controlled else present:
+            s, truck = snaps[vid], state[vid]
+            if not controlled:
+                accels[vid] = s.accel_mps2
+                continue
+            if truck.commanded is not None and s.speed_mps < truck.commanded - OVERRIDE_TOL_MPS:
+                truck.plant_accel = (s.speed_mps - truck.previous_speed) / dt
+                truck.sumo_steps += 1
+                sumo_steps += 1
+            road = truck.road
+            pos = s.route_pos_m
+            engine_limit = math.inf
+            if power_limited:
+                drag = _drag(s, snaps, real_fuel)
+                engine_limit = accel_at_power_mps2(
+                    real_vehicle.max_power_kw, s.speed_mps, drag, road.grade_at(pos), real_fuel
+                )
+            new = plant.step(s.speed_mps, truck.plant_accel, truck.held_u, engine_limit)
+            speed, truck.plant_accel = new.speed_mps, new.accel_mps2
+            limit = float(road.speed_limit_at(pos))
+            if speed > limit:
+                speed = max(limit, min(s.speed_mps, speed))
+                truck.plant_accel = (speed - s.speed_mps) / dt
+            overridden = False
+            if s.leader_id:
+                role = roles.get(vid, no_role)
+                v2v = role.v2v_predecessor == s.leader_id
+                kind = PLATOON_TRUCK if v2v else VEHICLE
+                known = next_speed.get(s.leader_id) if v2v and safe_gaps.knows_next_speeds else None
+                bound = safe_gaps.toward(kind, s.leader_decel_mps2).speed_bound_mps(
+                    s.leader_gap_m, s.speed_mps, s.leader_speed_mps, dt, known
+                )
+                if speed > bound + OVERRIDE_TOL_MPS:
+                    if brake_floor is not None and bound < s.speed_mps - brake_floor:
+                        bound = max(0.0, s.speed_mps - brake_floor)
+                        brake_limited += 1
+                    truck.plant_accel = (bound - s.speed_mps) / dt
+                    if not truck.overridden:
+                        what = f"{s.leader_id} ahead at {s.leader_gap_m:.1f} m"
+                        events.add(t, vid, "safety_override", what)
+                    overridden = True
+                    speed = bound
+                    truck.safety_steps += 1
+                    safety_steps += 1
+            truck.overridden = overridden
+            next_speed[vid] = speed
+            truck.previous_speed = s.speed_mps
+            truck.commanded = speed
+            accels[vid] = truck.plant_accel
+
+        # Fuel of every truck at this step, and the trip's counters.
+        rates = _fuel_rates(present, snaps, state, accels, real_fuel)
+        record = step % record_every_steps == 0
+        for k, vid in enumerate(present):
+            s, truck = snaps[vid], state[vid]
+            truck.fuel_l += rates[0][k] * dt
+            truck.pos_m = s.route_pos_m
+            role = roles.get(vid, no_role)
+            travelled = s.speed_mps * dt
+            if role.size > 1 and role.role in (LEADER, FOLLOWER):
+                truck.platooned_m += travelled
+                if role.role == FOLLOWER:
+                    truck.following_m += travelled
+            elif role.role == JOINER:
+                truck.catch_up_s += dt
+            if s.leader_id and s.speed_mps > TIME_GAP_MIN_SPEED_MPS:
+                time_gap = s.leader_gap_m / s.speed_mps
+                truck.min_time_gap_s = min(truck.min_time_gap_s, time_gap)
+                if role.v2v_predecessor == s.leader_id:
+                    truck.min_time_gap_platoon_s = min(truck.min_time_gap_platoon_s, time_gap)
+                closing = s.speed_mps - s.leader_speed_mps
+                if closing > 0:
+                    truck.min_ttc_s = min(truck.min_ttc_s, s.leader_gap_m / closing)
+            if record:
+                rows["time_s"].append(t)
+                rows["truck_id"].append(vid)
+                rows["platoon_id"].append(role.platoon_id)
+                rows["role"].append(role.role)
+                rows["position"].append(role.position)
+                rows["platoon_size"].append(role.size)
+                rows["edge_id"].append(s.edge_id)
+                rows["lane_index"].append(s.lane_index)
+                rows["x_m"].append(s.x_m)
+                rows["y_m"].append(s.y_m)
+                rows["route_pos_m"].append(s.route_pos_m)
+                rows["speed_mps"].append(s.speed_mps)
+                rows["accel_mps2"].append(accels[vid])
+                rows["u_mps2"].append(truck.held_u if controlled else math.nan)
+                rows["leader_id"].append(s.leader_id)
+                rows["gap_m"].append(s.leader_gap_m)
+                rows["grade"].append(rates[2][k])
+                rows["drag_coeff"].append(rates[1][k])
+                rows["fuel_rate_lps"].append(rates[0][k])
+                rows["fuel_l"].append(truck.fuel_l)
+
+        if controlled:
+            world.command(next_speed)
+        if record:
+            vehicles_max = max(vehicles_max, world.vehicle_count())
+        world.advance()
+        if on_step is not None:
+            on_step(step)
+    else:
+        step = n_steps
+    for vid, kind, detail in world.take_incidents():
+        events.add(world.time_s(), vid, kind, detail)
+    trucks = [*done, *state.items()]
+    trucks_frame = _truck_table(trucks)
+    wall = time.perf_counter() - started
+    result = FleetResult(records.frame(), trucks_frame, events, step, wall, interrupted=interrupted)
+    result.summary = {
+        "fallbacks": fallbacks,
+        "safety_override_steps": safety_steps,
+        "sumo_override_steps": sumo_steps,
+        "brake_limited_steps": brake_limited,
+        "leader_solve_ms_median": _median(solve_ms["leader"]),
+        "follower_step_us_median": 1e3 * _median(solve_ms["follower"]),
+        "vehicles_max": vehicles_max,
+    }
+    return result
+
+
+def _median(values: list[float]) -> float:
+    return float(np.median(values)) if values else math.nan
+
+
+def _manager_view(snap, truck: _Truck, sensor_range_m: float) -> FleetTruck:
+    in_range = bool(snap.leader_id) and snap.leader_gap_m <= sensor_range_m
+    limit = float(truck.road.speed_limit_at(snap.route_pos_m))
+    return FleetTruck(
+        snap.truck_id,
+        snap.speed_mps,
+        snap.leader_id if in_range else "",
+        snap.leader_gap_m if in_range else math.nan,
+        limit,
+    )
+
+
+def _measurement(snap, truck: _Truck, role: Role, sensor_range_m: float) -> TruckMeasurement:
+    in_range = bool(snap.leader_id) and snap.leader_gap_m <= sensor_range_m
+    connected = in_range and role.v2v_predecessor == snap.leader_id
+    return TruckMeasurement(
+        snap.leader_gap_m if in_range else math.nan,
+        snap.speed_mps,
+        truck.plant_accel,
+        snap.leader_speed_mps if in_range else math.nan,
+        connected=connected,
+        route_position_m=snap.route_pos_m,
+        ahead_id=snap.leader_id if in_range else "",
+    )
+
+
+def _draft_position(snap, snaps) -> int:
+    """0: no fleet truck directly ahead; 1: behind one that itself has none; 2: further back."""
+    ahead = snaps.get(snap.leader_id) if snap.leader_id else None
+    if ahead is None:
+        return 0
+    return 2 if ahead.leader_id in snaps else 1
+
+
+def _drag(snap, snaps, fuel) -> float:
+    position = _draft_position(snap, snaps)
+    return float(drag_coefficient(position, snap.leader_gap_m if position else math.inf, fuel))
+
+
+def _fuel_rates(present, snaps, state, accels, fuel):
+    """Fuel rate, drag coefficient and grade of every present truck at this step (eq. 10-13)."""
+    if not present:
+        return np.zeros(0), np.zeros(0), np.zeros(0)
+    n = len(present)
+    speed, accel, gap = np.empty(n), np.empty(n), np.full(n, np.inf)
+    grade, position = np.empty(n), np.zeros(n, dtype=int)
+    for k, vid in enumerate(present):
+        s = snaps[vid]
+        speed[k], accel[k] = s.speed_mps, accels[vid]
+        grade[k] = state[vid].road.grade_at(s.route_pos_m)
+        position[k] = _draft_position(s, snaps)
+        if position[k]:
+            gap[k] = s.leader_gap_m
+    drag = np.where(
+        position == 0,
+        fuel.nominal_drag_coeff,
+        np.where(position == 1, drag_coefficient(1, gap, fuel), drag_coefficient(2, gap, fuel)),
+    )
+    return fuel_rate(speed, accel, drag, grade, fuel), drag, grade
+
+
+def _finite(value: float) -> float:
+    return value if math.isfinite(value) else math.nan
+
+
+def _truck_table(trucks) -> pd.DataFrame:
+    rows = []
+    for vid, t in trucks:
+        distance = t.pos_m - t.start_pos_m
+        rows.append(
+            {
+                "truck_id": vid,
+                "depart_s": t.depart_s,
+                "arrive_s": t.arrive_s,
+                "travel_time_s": t.arrive_s - t.depart_s,
+                "distance_m": distance,
+                "fuel_l": t.fuel_l,
+                "fuel_l_per_100km": 1e5 * t.fuel_l / distance if distance > 0 else math.nan,
+                "platooned_m": t.platooned_m,
+                "following_m": t.following_m,
+                "catch_up_s": t.catch_up_s,
+                "joins": t.joins,
+                "min_time_gap_s": _finite(t.min_time_gap_s),
+                "min_time_gap_platoon_s": _finite(t.min_time_gap_platoon_s),
+                "min_ttc_s": _finite(t.min_ttc_s),
+                "safety_override_steps": t.safety_steps,
+                "sumo_override_steps": t.sumo_steps,
+                "route": f"{t.route[0]}..{t.route[-1]}",
+            }
+        )
+    return pd.DataFrame(rows, columns=list(TRUCK_COLUMNS))

@@ -1,0 +1,317 @@
+"""One fleet run (``--platoon-vtypes``, ``--scenario corridor``): the world, the loop, the result
+and its files (trajectories, trucks.csv, events.csv, summary.json; docs/outputs.md)."""
+
+from __future__ import annotations
+
+import math
+import tempfile
+from collections.abc import Mapping
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+from tqdm import tqdm
+
+from controllers.formation import FOLLOWER, JOINER, LEADER, SOLO, Role
+from outputs.names import EVENTS, FLEET_TRUCKS, SUMMARY, TRAJECTORIES, TRAJECTORIES_PARQUET
+from outputs.writing import (
+    jsonable,
+    write_csv_atomic,
+    write_json_atomic,
+    write_parquet_atomic,
+)
+from platoon_traci import interrupts
+from platoon_traci.fleet_loop import FleetResult, run_fleet
+from platoon_traci.fleet_world import FleetSetup, FleetWorld
+from platoon_traci.options import Resolved
+from platoon_traci.provenance import code_summary
+from platoon_traci.run_common import prepare_out_dir, sumo_checks
+
+FLEET_DEFAULT_DURATION_S = 3600.0
+"""A fleet run's simulated time when ``--duration`` is not given [s]: the corridor's hour."""
+SIMPLA_ROLES = {"leader": LEADER, "follower": FOLLOWER, "catchup": JOINER, "solo": SOLO}
+
+
+class FleetRunResult:
+    """What one fleet run produced, in memory; ``write(folder)`` puts it on disk."""
+
+    def __init__(self, summary: dict[str, Any], result: FleetResult) -> None:
+        self.summary = summary
+        self.trajectories = result.trajectories
+        """A row per truck every ``record_every_s`` (``fleet_loop.FLEET_COLUMNS``)."""
+        self.trucks = result.trucks
+        """A row per truck (``fleet_loop.TRUCK_COLUMNS``)."""
+        rows = result.events.rows
+        self.events = pd.DataFrame(rows, columns=["time_s", "vehicle_id", "kind", "detail"])
+        self.out_dir: Path | None = None
+
+    @property
+    def fuel_l(self) -> dict[str, float]:
+        """Fuel burnt per truck and in total [L]."""
+        fuel = dict(zip(self.trucks["truck_id"], self.trucks["fuel_l"].astype(float), strict=True))
+        return {**fuel, "total": float(sum(fuel.values()))}
+
+    def files(self) -> tuple[str, ...]:
+        fmt = self.summary["scenario"]["output_format"]
+        return (
+            TRAJECTORIES_PARQUET if fmt == "parquet" else TRAJECTORIES,
+            FLEET_TRUCKS,
+            EVENTS,
+            SUMMARY,
+        )
+
+    def write(self, folder: str | Path) -> Path:
+        folder = Path(folder)
+        prepare_out_dir(folder)
+        self._write(folder)
+        return folder
+
+    def _write(self, folder: Path) -> None:
+        self.out_dir = folder
+        trajectories = self.files()[0]
+        with interrupts.deferred():
+            if trajectories == TRAJECTORIES_PARQUET:
+                write_parquet_atomic(self.trajectories, folder / trajectories)
+            else:
+                write_csv_atomic(self.trajectories, folder / trajectories)
+            write_csv_atomic(self.trucks, folder / FLEET_TRUCKS)
+            write_csv_atomic(self.events, folder / EVENTS)
+            write_json_atomic(self.summary, folder / SUMMARY)
+
+
+class SimplaRoles:
+    """simpla's platoons as the fleet's roles, read at each decision instant; a truck entering a
+    platoon of two or more is a ``join``, one leaving it a ``split`` (events)."""
+
+    def __init__(self, platoons) -> None:
+        self.platoons = platoons
+        self._previous: dict[str, int] = {}
+        self.events: list[tuple[float, str, str, str]] = []
+
+    def roles(self, present, time_s: float) -> dict[str, Role]:
+        membership = self.platoons.membership()
+        sizes: dict[int, int] = {}
+        for pid, _, _ in membership.values():
+            sizes[pid] = sizes.get(pid, 0) + 1
+        roles = {}
+        for vid in present:
+            pid, role, position = membership.get(vid, (-1, "solo", 0))
+            size = sizes.get(pid, 1)
+            roles[vid] = Role(SIMPLA_ROLES[role], pid, position, size, None)
+            grouped = pid if size > 1 else -1
+            before = self._previous.get(vid, -1)
+            if grouped != before:
+                if grouped >= 0 and position > 0:
+                    self.events.append((time_s, vid, "join", f"simpla platoon {pid}: {size}"))
+                elif before >= 0:
+                    self.events.append((time_s, vid, "split", f"left simpla platoon {before}"))
+            self._previous[vid] = grouped
+        return roles
+
+    def take_events(self):
+        events, self.events = self.events, []
+        return events
+
+
+def run_fleet_to_folder(
+    resolved: Resolved,
+    out_dir: Path | None,
+    quiet: bool = False,
+    provenance: Mapping[str, Any] | None = None,
+) -> FleetRunResult:
+    """One fleet run; written into ``out_dir`` (None: kept in memory), nothing written when it
+    cannot start."""
+    scenario, params = resolved.scenario, resolved.controllers
+    duration = scenario.duration_s or FLEET_DEFAULT_DURATION_S
+    n_steps = int(round(duration / scenario.step_length_s))
+    strategy = scenario.strategy
+    with tempfile.TemporaryDirectory(prefix="platoon-fleet-") as scratch:
+        routes = tuple(scenario.traffic_paths)
+        simpla_config = None
+        if strategy == "simpla":
+            from platoon_traci import simpla_baseline as sb
+
+            attributes = {
+                vtype: sb.read_vtype_attributes(routes, vtype) for vtype in scenario.platoon_vtypes
+            }
+            # Followers stop no farther back than the demand's own trucks (simpla's check).
+            gaps = [float(a.get("minGap", sb.SUMO_DEFAULT_MIN_GAP_M)) for a in attributes.values()]
+            defaults = sb.SimplaParams()
+            simpla_params = replace(
+                defaults, follower_min_gap_m=min(defaults.follower_min_gap_m, *gaps)
+            )
+            simpla_config, types = sb.write_simpla_files(
+                scratch, scenario.platoon_vtypes, simpla_params, attributes
+            )
+            routes = (*routes, str(types))
+        setup = FleetSetup(
+            scenario.network_path,
+            routes,
+            tuple(scenario.additional_paths),
+            scenario.step_length_s,
+            scenario.begin_s,
+            scenario.seed,
+            tuple(scenario.platoon_vtypes),
+            controlled=strategy in ("eco", "idm"),
+            gui=scenario.gui,
+            gui_view=scenario.gui_view,
+            gui_track=scenario.gui_track,
+            truck_decel_mps2=params.vehicle.max_brake_decel_mps2,
+            **sumo_checks(params, scenario.step_length_s, strategy),
+        )
+        world = FleetWorld(setup)
+        platoons = None
+        try:
+            if simpla_config is not None:
+                from platoon_traci.simpla_baseline import SimplaPlatoons
+
+                platoons = SimplaPlatoons()
+                platoons.start(world.api, simpla_config)
+            if out_dir is not None:
+                prepare_out_dir(out_dir)
+            bar = tqdm(
+                total=n_steps,
+                unit="step",
+                desc=f"fleet {strategy}",
+                leave=False,
+                disable=True if quiet else None,
+                mininterval=0.5,
+            )
+            every = int(round(scenario.record_every_s / scenario.step_length_s))
+            result = run_fleet(
+                world,
+                params,
+                strategy,
+                n_steps,
+                platooning=scenario.platooning,
+                record_every_steps=every,
+                simpla=None if platoons is None else SimplaRoles(platoons),
+                on_step=lambda _: bar.update(),
+                should_stop=interrupts.requested,
+            )
+            bar.close()
+            vehicles_max = result.summary.pop("vehicles_max", None)
+        finally:
+            if platoons is not None:
+                platoons.close()
+            world.close()
+    summary = fleet_summary(resolved, result, world, duration)
+    summary["sumo_vehicles_max"] = vehicles_max
+    summary.update(provenance or {})
+    run = FleetRunResult(summary, result)
+    if out_dir is not None:
+        run._write(out_dir)
+        written = ", ".join(run.files())
+        interrupts.raise_if_requested(
+            f"at {result.steps * scenario.step_length_s:.1f} s simulated; wrote the steps so far "
+            f"to {out_dir} ({written})"
+            if result.interrupted
+            else f"after the run finished; wrote {out_dir} ({written})"
+        )
+    return run
+
+
+def fleet_summary(
+    resolved: Resolved, result: FleetResult, world: FleetWorld, duration_s: float
+) -> dict[str, Any]:
+    """summary.json of a fleet run (docs/outputs.md)."""
+    scenario = resolved.scenario
+    trucks = result.trucks
+    distance = float(trucks["distance_m"].sum())
+    fuel = float(trucks["fuel_l"].sum())
+    arrived = trucks[np.isfinite(trucks["arrive_s"].astype(float))]
+    events = result.events
+    traj = result.trajectories
+    size_share: dict[str, float] = {}
+    if len(traj):
+        counts = traj["platoon_size"].value_counts(normalize=True).sort_index()
+        size_share = {str(int(k)): float(v) for k, v in counts.items()}
+
+    def share(column: str) -> float:
+        return float(trucks[column].sum()) / distance if distance > 0 else math.nan
+
+    def finite_min(column: str) -> float | None:
+        values = trucks[column].astype(float)
+        return float(np.nanmin(values)) if values.notna().any() else None
+
+    loop = result.summary
+    return jsonable(
+        {
+            "mode": "fleet",
+            "strategy": scenario.strategy,
+            "platooning": scenario.platooning and scenario.strategy in ("eco", "simpla"),
+            "seed": scenario.seed,
+            "duration_s": result.steps * scenario.step_length_s,
+            "requested_duration_s": duration_s,
+            "scenario": {
+                "name": scenario.name,
+                "network_path": scenario.network_path,
+                "route_paths": list(scenario.traffic_paths),
+                "platoon_vtypes": list(scenario.platoon_vtypes),
+                "step_length_s": scenario.step_length_s,
+                "record_every_s": scenario.record_every_s,
+                "output_format": scenario.output_format,
+            },
+            "steps": result.steps,
+            "interrupted": result.interrupted,
+            "wall_time_s": result.wall_time_s,
+            "fleet": {
+                "trucks": int(len(trucks)),
+                "arrived": int(len(arrived)),
+                "truck_km": distance / 1e3,
+                "fuel_l": fuel,
+                "fuel_l_per_100km": 1e5 * fuel / distance if distance > 0 else math.nan,
+                "travel_time_s_mean": float(arrived["travel_time_s"].mean())
+                if len(arrived)
+                else math.nan,
+            },
+            "platoons": {
+                "platooned_share": share("platooned_m"),
+                "following_share": share("following_m"),
+                "joins": events.count("join"),
+                "merges": events.count("merge"),
+                "splits": events.count("split"),
+                "leader_handovers": events.count("leader_handover"),
+                "catch_ups": events.count("catch_up"),
+                "joins_aborted": events.count("join_aborted"),
+                "catch_up_time_s": float(trucks["catch_up_s"].sum()),
+                "size_share": size_share,
+                "max_size": int(traj["platoon_size"].max()) if len(traj) else 0,
+            },
+            "safety": {
+                "collisions": world.collisions,
+                "teleports": world.teleports,
+                "min_time_gap_s": finite_min("min_time_gap_s"),
+                "min_time_gap_platoon_s": finite_min("min_time_gap_platoon_s"),
+                "min_ttc_s": finite_min("min_ttc_s"),
+                "safety_override_steps": loop["safety_override_steps"],
+                "sumo_override_steps": loop["sumo_override_steps"],
+                "brake_limited_steps": loop["brake_limited_steps"],
+            },
+            "solver": {
+                "fallbacks": loop["fallbacks"],
+                "leader_solve_ms_median": loop["leader_solve_ms_median"],
+                "follower_step_us_median": loop["follower_step_us_median"],
+            },
+            "code": code_summary(),
+        }
+    )
+
+
+def fleet_summary_lines(summary: Mapping[str, Any], out_dir: Path) -> list[str]:
+    """What `platoon run` prints after a fleet run."""
+    fleet, platoons, safety = summary["fleet"], summary["platoons"], summary["safety"]
+    return [
+        f"fleet {summary['strategy']}{'' if summary['platooning'] else ' (no platooning)'}: "
+        f"{fleet['trucks']} trucks ({fleet['arrived']} arrived), {fleet['truck_km']:.1f} truck-km "
+        f"in {summary['duration_s']:.0f} s",
+        f"fuel: {fleet['fuel_l']:.2f} L, {fleet['fuel_l_per_100km']:.2f} L/100 km",
+        f"platooned share: {100 * platoons['platooned_share']:.1f} % of truck-km; joins "
+        f"{platoons['joins']}, merges {platoons['merges']}, splits {platoons['splits']}, leader "
+        f"handovers {platoons['leader_handovers']}",
+        f"collisions: {safety['collisions']}, teleports: {safety['teleports']}, safety overrides: "
+        f"{safety['safety_override_steps']} steps",
+        f"wall time: {summary['wall_time_s']:.1f} s; outputs in {out_dir}",
+    ]

@@ -1,0 +1,43 @@
+"""What the one platoon's run and a fleet's run share before they start: the output folder, and
+what SUMO's own checks assume of a controlled truck."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from controllers.platoon import PlatoonParams
+from controllers.safety import VEHICLE, SafeGapModel
+from outputs.names import FLEET_TRUCKS, OUTPUTS, TRAJECTORIES_PARQUET
+from platoon_traci.cycle import InputError
+from platoon_traci.scenario import SUMO_DRIVEN
+
+
+def prepare_out_dir(out_dir: Path) -> None:
+    """Create ``out_dir`` and prove it writable; remove this tool's stale outputs there."""
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+        probe = out_dir / ".write-test"
+        probe.write_text("")
+        probe.unlink()
+    except OSError as exc:
+        raise InputError(
+            f"cannot write to output folder {out_dir}: {exc.strerror or exc}"
+        ) from None
+    for name in (*OUTPUTS, TRAJECTORIES_PARQUET, FLEET_TRUCKS):
+        (out_dir / name).unlink(missing_ok=True)
+
+
+def sumo_checks(params: PlatoonParams, step_s: float, strategy: str) -> dict[str, Any]:
+    """What SUMO's own checks assume about the controlled trucks: on real roads (the plans
+    keep the safe gap) the safe-gap model's reaction time toward traffic and its standstill
+    gap, so that the lane changes SUMO executes for a truck leave it the gaps the model needs;
+    SUMO's defaults of the laboratory otherwise (one step, 1 m). Trucks SUMO drives keep
+    their baseline's vType whatever the safety model: the model is ours, not theirs."""
+    if not params.safety.in_plans or strategy in SUMO_DRIVEN:
+        return {}
+    model = SafeGapModel(params.safety, params.vehicle, step_s, params.v2v.delay_s)
+    return {
+        "truck_reaction_s": model.toward(VEHICLE).delay_s,
+        "truck_min_gap_m": params.safety.min_gap_m,
+    }

@@ -1,0 +1,261 @@
+"""Fleet runs in SUMO on a small hand-made road: trucks of the demand's vType form platoons,
+merge, hand the lead over before the leader's exit; the counters count; bad input is refused.
+
+The road: 13 km of two-lane motorway (edges e0..e11, 30 m/s), an off-ramp ``x`` at 8 km. Three
+trucks depart at once on e0: ``lead`` at 900 m (a truck limited to 22 m/s; it exits), ``mid``
+at 450 m and ``tail`` at 400 m (both to the end). ``tail`` joins ``mid``; once ``lead`` is
+within the join range the two catch up with it (a merge); 1.5 km before the exit ``lead``
+leaves and ``mid`` leads on.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from platoon_traci.options import RunOptions, resolve
+from platoon_traci.simulation import run
+from tests.platoon_traci.networks import build_network, edge, line_nodes
+
+pytestmark = pytest.mark.sumo
+TRUCK_TYPE = "".join(
+    f'<vType id="{name}" vClass="truck" length="16.5" minGap="1" accel="1" decel="5" '
+    f'maxSpeed="{top}" sigma="0"/>'
+    for name, top in (("fleet_truck", 25), ("slow_truck", 22))
+)
+LONG = " ".join(f"e{i}" for i in range(12))
+EXIT = " ".join(f"e{i}" for i in range(8)) + " x"
+
+
+@pytest.fixture(scope="module")
+def road(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("fleet_road")
+    edges = "".join(edge(f"e{i}", f"n{i}", f"n{i + 1}", 2) for i in range(12))
+    edges += edge("x", "n8", "x8", 1)
+    net = build_network(folder, "line", line_nodes(13, {"x8": 8500}), edges)
+    return folder, net
+
+
+def demand(folder, name, trucks):
+    """A route file with the fleet's vTypes and ``trucks``: (id, route, depart position[,
+    vType])."""
+    rows = "".join(
+        f'<vehicle id="{vid}" type="{kind[0] if kind else "fleet_truck"}" route="{route}" '
+        f'depart="0" departPos="{pos}" departSpeed="20" departLane="0"/>'
+        for vid, route, pos, *kind in trucks
+    )
+    path = folder / f"{name}.rou.xml"
+    path.write_text(
+        f'<routes>{TRUCK_TYPE}<route id="long" edges="{LONG}"/><route id="exit" edges="{EXIT}"/>'
+        f"{rows}</routes>"
+    )
+    return path
+
+
+THREE = (("lead", "exit", 900, "slow_truck"), ("mid", "long", 450), ("tail", "long", 400))
+
+
+def fleet_run(net, routes, *param, **options):
+    params = (("formation.min_shared_route_m", 3000.0), *param)
+    return run(
+        RunOptions(
+            net=str(net),
+            traffic=(str(routes),),
+            platoon_vtypes="fleet_truck,slow_truck",
+            duration=options.pop("duration", 420.0),
+            param=params,
+            **options,
+        )
+    )
+
+
+@pytest.fixture(scope="module")
+def three(road):
+    folder, net = road
+    return fleet_run(net, demand(folder, "three", THREE))
+
+
+def events_of(result, kind):
+    return result.events[result.events["kind"] == kind]
+
+
+def test_a_truck_joins_then_its_platoon_merges_with_the_platoon_ahead(three):
+    joins, merges = events_of(three, "join"), events_of(three, "merge")
+    assert list(joins["vehicle_id"]) == ["tail"]
+    assert list(merges["vehicle_id"]) == ["mid"]
+    assert merges["detail"].iloc[0].startswith("2 trucks behind lead")
+    assert joins["time_s"].iloc[0] < merges["time_s"].iloc[0]
+    # After the merge the three drive as one platoon, in order.
+    t = merges["time_s"].iloc[0] + 5.0
+    rows = three.trajectories[three.trajectories["time_s"].between(t, t + 0.5)]
+    rows = rows.set_index("truck_id")
+    assert rows.loc[["lead", "mid", "tail"], "position"].tolist() == [0, 1, 2]
+    assert rows["platoon_id"].nunique() == 1
+
+
+def test_the_leader_hands_over_before_its_exit_and_leaves(three):
+    (handover,) = events_of(three, "leader_handover").itertuples()
+    assert handover.vehicle_id == "mid"
+    assert "lead leaves" in handover.detail
+    # 1.5 km before the exit (8 km): where lead was then.
+    rows = three.trajectories
+    at = rows[(rows["truck_id"] == "lead") & (rows["time_s"] <= handover.time_s)].iloc[-1]
+    assert 8000.0 - 1500.0 - 50.0 < at["route_pos_m"] < 8000.0 - 1500.0 + 50.0
+    trucks = three.trucks.set_index("truck_id")
+    assert trucks.loc["lead", "route"] == "e0..x" and math.isfinite(trucks.loc["lead", "arrive_s"])
+    later = rows[(rows["truck_id"] == "tail") & (rows["time_s"] > handover.time_s + 5)]
+    assert (later["role"] == "follower").all() and (later["platoon_size"] == 2).all()
+
+
+def test_the_summary_counts_what_the_events_say(three):
+    platoons = three.summary["platoons"]
+    assert (platoons["joins"], platoons["merges"], platoons["leader_handovers"]) == (1, 1, 1)
+    assert platoons["catch_ups"] == len(events_of(three, "catch_up"))
+    assert platoons["max_size"] == 3
+    assert 0.3 < platoons["platooned_share"] <= 1.0
+    trucks = three.trucks
+    assert trucks["catch_up_s"].sum() == pytest.approx(platoons["catch_up_time_s"])
+    assert three.summary["safety"]["collisions"] == 0
+
+
+def test_followers_keep_the_spacing_policy_and_the_safe_gap(three):
+    rows = three.trajectories
+    followers = rows[(rows["role"] == "follower") & (rows["speed_mps"] > 15.0)]
+    assert len(followers) > 100
+    desired = 3.0 + 0.6 * followers["speed_mps"]
+    # Behind their predecessor within 2 m of d0 + h v once joined, never below 0.5 s.
+    assert (followers["gap_m"] - desired).abs().median() < 0.5
+    assert (followers["gap_m"] / followers["speed_mps"]).min() > 0.5
+    assert three.summary["safety"]["safety_override_steps"] == 0
+
+
+def test_no_more_trucks_than_the_maximum(road):
+    folder, net = road
+    result = fleet_run(
+        net, demand(folder, "max2", THREE), ("formation.max_platoon_size", 2), duration=250.0
+    )
+    refused = events_of(result, "join_refused")
+    assert any("3 trucks > the maximum of 2" in d for d in refused["detail"])
+    assert result.trajectories["platoon_size"].max() == 2
+    assert len(events_of(result, "merge")) == 0
+
+
+def test_no_join_when_the_routes_part_soon(road):
+    folder, net = road
+    trucks = (("ahead", "long", 700, "slow_truck"), ("exiting", "exit", 450))
+    result = fleet_run(
+        net, demand(folder, "part", trucks), ("formation.min_shared_route_m", 9000.0), duration=30.0
+    )
+    (refused,) = events_of(result, "join_refused").itertuples()
+    assert refused.vehicle_id == "exiting" and "routes share" in refused.detail
+    assert result.summary["platoons"]["platooned_share"] == 0.0
+
+
+def test_no_platooning_drives_the_same_trucks_solo(road):
+    folder, net = road
+    result = fleet_run(net, demand(folder, "solo", THREE), duration=250.0, no_platooning=True)
+    assert result.summary["platoons"]["platooned_share"] == 0.0
+    assert set(result.trajectories["role"]) == {"solo"}
+    assert set(result.trucks["truck_id"]) == {"lead", "mid", "tail"}
+
+
+def test_sumo_and_simpla_drive_the_same_trucks(road):
+    folder, net = road
+    routes = demand(folder, "sumo", THREE)
+    sumo = fleet_run(net, routes, duration=200.0, strategy="sumo")
+    assert set(sumo.trajectories["role"]) == {"solo"} and math.isnan(
+        sumo.trajectories["u_mps2"].iloc[0]
+    )
+    simpla = fleet_run(net, routes, duration=200.0, strategy="simpla")
+    assert set(simpla.trucks["truck_id"]) == {"lead", "mid", "tail"}
+    assert simpla.summary["fleet"]["fuel_l"] > 0
+
+
+def test_parquet_trajectories(road, tmp_path):
+    folder, net = road
+    result = fleet_run(net, demand(folder, "pq", THREE), duration=20.0, format="parquet")
+    result.write(tmp_path / "out")
+    frame = pd.read_parquet(tmp_path / "out" / "trajectories.parquet")
+    assert len(frame) == len(result.trajectories)
+    assert json.loads((tmp_path / "out" / "summary.json").read_text())["mode"] == "fleet"
+    assert (tmp_path / "out" / "trucks.csv").exists()
+
+
+@pytest.mark.parametrize(
+    ("arguments", "words"),
+    [
+        (["--platoon-vtypes", "nope"], "the demand defines no vType 'nope'"),
+        (["--platoon-vtypes", "fleet_truck", "--strategy", "dmpc"], "--strategy dmpc: a fleet"),
+        (["--no-platooning"], "--no-platooning needs a fleet"),
+        (["--strategy", "simpla"], "--strategy simpla needs a fleet"),
+        (["--format", "parquet"], "--format needs a fleet"),
+        (["--platoon-vtypes", "a,,b"], "not a comma-separated list"),
+    ],
+)
+def test_bad_fleet_input_is_refused_in_one_line(road, tmp_path, arguments, words):
+    folder, net = road
+    routes = demand(folder, "bad", THREE)
+    out = tmp_path / "out"
+    base = ["--net", str(net), "--traffic", str(routes), "--duration", "5"]
+    if "--platoon-vtypes" not in arguments:
+        base += ["--route-edges", LONG]
+    done = subprocess.run(
+        [sys.executable, "-m", "studies.cli", "run", *base, *arguments, "--out", str(out)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert done.returncode == 2, done.stderr
+    lines = done.stderr.strip().splitlines()
+    assert len(lines) == 1 and words in lines[0], done.stderr
+    assert not out.exists()
+
+
+def test_resolve_knows_a_fleet_from_the_corridor():
+    scenario = resolve(RunOptions(scenario="corridor")).scenario
+    assert scenario.fleet and scenario.platoon_vtypes == ("fleet_truck",)
+
+
+@pytest.mark.skipif(
+    not os.environ.get("DISPLAY") and shutil.which("xvfb-run") is None,
+    reason="needs a display: DISPLAY is not set and xvfb-run (Debian package xvfb) is missing",
+)
+def test_the_gui_follows_a_chosen_truck_and_changes_no_number(road, tmp_path):
+    folder, net = road
+    routes = demand(folder, "gui", THREE)
+    platoon = str(Path(sys.executable).with_name("platoon"))
+    display = [] if os.environ.get("DISPLAY") else ["xvfb-run", "-a", "-s", "-screen 0 1280x800x24"]
+    common = ["run", "--net", str(net), "--traffic", str(routes), "--duration", "40", "--quiet"]
+    common += ["--platoon-vtypes", "fleet_truck,slow_truck"]
+    for name, extra in (("gui", ["--gui", "--gui-delay", "0", "--gui-track", "tail"]), ("cli", [])):
+        done = subprocess.run(
+            [*(display if extra else []), platoon, *common, *extra, "--out", str(tmp_path / name)],
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
+        assert done.returncode == 0, done.stderr
+    gui = pd.read_csv(tmp_path / "gui" / "trucks.csv")
+    cli = pd.read_csv(tmp_path / "cli" / "trucks.csv")
+    pd.testing.assert_frame_equal(gui, cli)
+
+
+def test_gui_track_needs_the_gui(road):
+    folder, net = road
+    with pytest.raises(Exception, match="--gui-track needs --gui"):
+        resolve(
+            RunOptions(
+                net=str(net),
+                traffic=(str(demand(folder, "track", THREE)),),
+                platoon_vtypes="fleet_truck",
+                gui_track="tail",
+            )
+        )
