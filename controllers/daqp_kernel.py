@@ -60,6 +60,7 @@ class DaqpKernel:
         self._upper = np.zeros(constraint.shape[0])
         self._lower = np.zeros(constraint.shape[0])
         self._model: daqp.Model | None = None
+        self._positions: dict[bytes, np.ndarray] = {}
 
     def reset(self) -> None:
         """Forget the active set: the next solve starts cold."""
@@ -68,7 +69,11 @@ class DaqpKernel:
     def update_rows(self, rows: np.ndarray, values: np.ndarray) -> None:
         """Replace general rows ``rows`` (the caller's numbering) of C with ``values``; the next
         solve keeps its active set."""
-        positions = [self._general_position[int(row)] for row in rows]
+        key = rows.tobytes()
+        positions = self._positions.get(key)
+        if positions is None:  # the same rows every time: looked up once
+            positions = np.array([self._general_position[int(row)] for row in rows])
+            self._positions[key] = positions
         self._rows[positions] = values
         self._rows_changed = True
 

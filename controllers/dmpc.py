@@ -391,6 +391,7 @@ class DmpcFollower:
         self._lower[5 * N :] = -inf
         self._safe_rows = np.arange(5 * N, self._n_rows)
         self._safe_slopes = np.zeros(N)
+        self._safe_block = np.hstack([np.zeros((N, N)), np.eye(N)])
         self._previous_u: np.ndarray | None = None
         self._previous_speeds: np.ndarray | None = None
         self._predecessor_error_peak_m = 0.0
@@ -492,8 +493,11 @@ class DmpcFollower:
             slope, bound = self.safe_gap_tangent(safe, speeds_mps, predecessor_speeds_mps)
             bound = bound - (error_free + slope * speed_error_free)
         if not np.array_equal(slope, self._safe_slopes):
-            rows = self._select_error + slope[:, None] * self._select_speed_error
-            self._qp.update_rows(self._safe_rows, np.hstack([rows, np.eye(N)]))
+            # [error + slope x speed error | I], the slack's identity block written once.
+            block = self._safe_block
+            np.multiply(slope[:, None], self._select_speed_error, out=block[:, :N])
+            block[:, :N] += self._select_error
+            self._qp.update_rows(self._safe_rows, block)
             self._safe_slopes = slope
         self._lower[5 * N :] = bound
 

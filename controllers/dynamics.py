@@ -67,18 +67,31 @@ def vehicle_model(tau_s: float) -> LinearModel:
     return LinearModel(A, B, D)
 
 
+_DISCRETE: dict[tuple, LinearModel] = {}
+"""Discretisations made so far, by model and sample time (a fleet discretises the same few
+models for every truck it builds)."""
+
+
 def discretize_zoh(model: LinearModel, sample_time_s: float) -> LinearModel:
-    """Exact zero-order-hold discretisation (eq. 6 and 9): u and w held over each sample."""
+    """Exact zero-order-hold discretisation (eq. 6 and 9): u and w held over each sample. The
+    same model and sample time give the same object, its arrays read-only."""
     if model.sample_time_s is not None:
         raise ValueError("model is already discrete")
     if not sample_time_s > 0:
         raise ValueError(f"sample time must be > 0, got {sample_time_s!r}")
-    inputs = np.hstack([model.B, model.D])
-    n = model.A.shape[0]
-    Ad, Bd_all, *_ = cont2discrete(
-        (model.A, inputs, np.eye(n), np.zeros((n, 2))), sample_time_s, method="zoh"
-    )
-    return LinearModel(Ad, Bd_all[:, :1], Bd_all[:, 1:], sample_time_s)
+    key = (model.A.tobytes(), model.B.tobytes(), model.D.tobytes(), model.A.shape, sample_time_s)
+    discrete = _DISCRETE.get(key)
+    if discrete is None:
+        inputs = np.hstack([model.B, model.D])
+        n = model.A.shape[0]
+        Ad, Bd_all, *_ = cont2discrete(
+            (model.A, inputs, np.eye(n), np.zeros((n, 2))), sample_time_s, method="zoh"
+        )
+        discrete = LinearModel(Ad, Bd_all[:, :1], Bd_all[:, 1:], sample_time_s)
+        for array in (discrete.A, discrete.B, discrete.D):
+            array.setflags(write=False)
+        _DISCRETE[key] = discrete
+    return discrete
 
 
 @dataclass(frozen=True)
