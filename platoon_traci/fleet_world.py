@@ -19,23 +19,21 @@ from __future__ import annotations
 import contextlib
 import math
 import os
-import sys
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from controllers.road import RoadProfile
-from platoon_traci import sumo_messages
 from platoon_traci.cycle import InputError
 from platoon_traci.network import RoutePlan, plan_route, read_network
 from platoon_traci.scenario import GuiParams
-from platoon_traci.sumo_messages import Captured, capturing_stderr
 from platoon_traci.sumo_world import (
     CONTROLLED_TRUCK_ACCEL_CAP_MPS2,
     SPEED_MODE_CONTROLLED,
     VIEW_ID,
     common_sumo_options,
+    start_sumo,
     sumo_api_errors,
     sumo_binary,
 )
@@ -171,21 +169,7 @@ class FleetWorld:
             command += ["--route-files", ",".join(setup.route_paths)]
         if setup.additional_paths:
             command += ["--additional-files", ",".join(setup.additional_paths)]
-        if setup.gui:
-            view = setup.gui_view
-            delay = 1000.0 * setup.step_length_s if view.delay_ms is None else view.delay_ms
-            width, height = view.window_size
-            command += ["--start", "true", "--quit-on-end", "true", "--delay", f"{delay:g}"]
-            command += ["--window-size", f"{width},{height}"]
-        capture = contextlib.nullcontext(Captured()) if setup.gui else capturing_stderr()
-        try:
-            with capture as sumo_stderr:
-                api.start(command)
-        except (*sumo_api_errors(), OSError) as exc:
-            message = sumo_messages.one_line(exc, sumo_stderr.text)
-            raise InputError(f"SUMO could not load the scenario: {message}") from None
-        if sumo_stderr.text:
-            sys.stderr.write(sumo_stderr.text)
+        start_sumo(api, command, setup.gui, setup.gui_view, setup.step_length_s)
         loaded = set(api.vehicletype.getIDList())
         missing = [t for t in setup.platoon_vtypes if t not in loaded]
         if missing:

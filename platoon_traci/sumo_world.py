@@ -413,6 +413,28 @@ def common_sumo_options(network_path: str, step_length_s: float, begin_s: float,
     ]
 
 
+def start_sumo(api, command: list[str], gui: bool, view: GuiParams, step_length_s: float) -> None:
+    """Start ``command`` (the binary and its options) with ``api`` (libsumo, or traci for
+    sumo-gui, whose window options are added here); ``InputError`` in one line when SUMO
+    refuses the files. What SUMO says on a successful start still reaches stderr."""
+    if gui:
+        delay = 1000.0 * step_length_s if view.delay_ms is None else view.delay_ms
+        width, height = view.window_size
+        command = [*command, "--start", "true", "--quit-on-end", "true", "--delay", f"{delay:g}"]
+        command += ["--window-size", f"{width},{height}"]
+    # libsumo writes its load errors to stderr as well: one line from both (sumo-gui, a
+    # process of its own that outlives the start, keeps the terminal's stderr).
+    capture = contextlib.nullcontext(Captured()) if gui else capturing_stderr()
+    try:
+        with capture as sumo_stderr:
+            api.start(command)
+    except (*sumo_api_errors(), OSError) as exc:  # SUMO refused the files; no sumo-gui
+        message = sumo_messages.one_line(exc, sumo_stderr.text)
+        raise InputError(f"SUMO could not load the scenario: {message}") from None
+    if sumo_stderr.text:
+        sys.stderr.write(sumo_stderr.text)
+
+
 @dataclass(frozen=True)
 class SumoLaunch:
     """What a SUMO world is made of, before SUMO runs (``run.make_world(..., connect=False)``)."""
@@ -520,35 +542,11 @@ class SumoWorld:
         except BaseException:
             self._platoon_file.unlink(missing_ok=True)
             raise
-        if setup.gui:
-            view = setup.gui_view
-            delay = 1000.0 * setup.step_length_s if view.delay_ms is None else view.delay_ms
-            width, height = view.window_size
-            command += [
-                "--start",
-                "true",
-                "--quit-on-end",
-                "true",
-                "--delay",
-                f"{delay:g}",
-                "--window-size",
-                f"{width},{height}",
-            ]
-        # libsumo writes its load errors to stderr as well: one line from both (sumo-gui, a
-        # process of its own that outlives the start, keeps the terminal's stderr).
-        capture = contextlib.nullcontext(Captured()) if setup.gui else capturing_stderr()
         try:
-            with capture as sumo_stderr:
-                api.start(command)
-        except (*sumo_api_errors(), OSError) as exc:  # SUMO refused the files; no sumo-gui
-            self._platoon_file.unlink(missing_ok=True)
-            message = sumo_messages.one_line(exc, sumo_stderr.text)
-            raise InputError(f"SUMO could not load the scenario: {message}") from None
+            start_sumo(api, command, setup.gui, setup.gui_view, setup.step_length_s)
         except BaseException:
             self._platoon_file.unlink(missing_ok=True)
             raise
-        if sumo_stderr.text:  # what SUMO says on a successful start still reaches the user
-            sys.stderr.write(sumo_stderr.text)
         return api
 
     def _attach(self):
