@@ -11,7 +11,6 @@ and differences paired by seed (``analysis.confidence``).
 
 from __future__ import annotations
 
-import json
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -34,7 +33,7 @@ from analysis.confidence import (
     t_interval,
 )
 from analysis.figures import DPI
-from analysis.runs import RunFormatError
+from analysis.runs import RunFormatError, read_summary_json
 from analysis.sweeps import read_results
 from analysis.tables import markdown_table
 from outputs.names import (
@@ -142,13 +141,8 @@ def read_fleet_summary(folder: Path, variant: CorridorVariant | None = None) -> 
         When it is missing, not JSON, not a fleet run's or not the variant's.
     """
     path = folder / SUMMARY
-    if not path.is_file():
-        raise RunFormatError(f"{folder} is not a run folder: no {SUMMARY} in it")
-    try:
-        summary = json.loads(path.read_text())
-    except json.JSONDecodeError as exc:
-        raise RunFormatError(f"{path} is not valid JSON: {exc}") from None
-    if not isinstance(summary, dict) or summary.get("mode") != "fleet":
+    summary = read_summary_json(folder)
+    if summary.get("mode") != "fleet":
         raise RunFormatError(f'{path} is not a fleet run\'s summary (no "mode": "fleet")')
     missing = [
         k for k in ("strategy", "platooning", "fleet", "platoons", "safety") if k not in summary

@@ -182,6 +182,21 @@ def _truck_order(key: str) -> tuple[int, str]:
     return (int(digits) if digits else 10**9, key)
 
 
+def read_summary_json(folder: Path) -> dict[str, Any]:
+    """``folder/summary.json`` as a dict; ``RunFormatError`` when it is missing, not JSON or
+    not an object."""
+    summary_path = folder / SUMMARY
+    if not summary_path.is_file():
+        raise RunFormatError(f"{folder} is not a run folder: no {SUMMARY} in it")
+    try:
+        summary = json.loads(summary_path.read_text())
+    except json.JSONDecodeError as exc:
+        raise RunFormatError(f"{summary_path} is not valid JSON: {exc}") from None
+    if not isinstance(summary, dict):
+        raise RunFormatError(f"{summary_path} must hold a JSON object")
+    return summary
+
+
 def load_run(path: str | PathLike[str]) -> Run:
     """Read ``path/summary.json`` and check that it has the keys the tables need.
 
@@ -194,14 +209,7 @@ def load_run(path: str | PathLike[str]) -> Run:
     """
     folder = Path(path)
     summary_path = folder / SUMMARY
-    if not summary_path.is_file():
-        raise RunFormatError(f"{folder} is not a run folder: no {SUMMARY} in it")
-    try:
-        summary = json.loads(summary_path.read_text())
-    except json.JSONDecodeError as exc:
-        raise RunFormatError(f"{summary_path} is not valid JSON: {exc}") from None
-    if not isinstance(summary, dict):
-        raise RunFormatError(f"{summary_path} must hold a JSON object")
+    summary = read_summary_json(folder)
     missing = [k for k in REQUIRED_SUMMARY_KEYS if k not in summary]
     if missing:
         raise RunFormatError(f"{summary_path} lacks {', '.join(missing)} (see docs/outputs.md)")

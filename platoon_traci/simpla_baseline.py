@@ -45,7 +45,6 @@ independent and reproducible (platoon ids count from 0 again).
 from __future__ import annotations
 
 import gzip
-import math
 import os
 import xml.etree.ElementTree as ElementTree
 from collections.abc import Iterable, Mapping, Sequence
@@ -66,6 +65,8 @@ import simpla._utils
 import traci
 import traci.exceptions
 from simpla._platoonmode import PlatoonMode
+
+from platoon_traci.ssm import require_number
 
 MODES = ("leader", "follower", "catchup", "catchupFollower")
 """simpla's platoon modes as its configuration names them (``vTypeMap``, ``lcMode``,
@@ -189,9 +190,9 @@ class SimplaParams:
             "follower_tau_s",
         )
         for name in positive:
-            _require_number(name, getattr(self, name), may_be_zero=False)
+            require_number(f"SimplaParams.{name}", getattr(self, name), may_be_zero=False)
         for name in ("platoon_split_time_s", "switch_impatience_factor", "follower_min_gap_m"):
-            _require_number(name, getattr(self, name), may_be_zero=True)
+            require_number(f"SimplaParams.{name}", getattr(self, name), may_be_zero=True)
         _require_int("max_vehicles", self.max_vehicles, 2, None)
         _require_int("edge_look_ahead", self.edge_look_ahead, 1, None)
         _require_int("verbosity", self.verbosity, 0, 4)
@@ -224,18 +225,6 @@ class SimplaParams:
                 f"max_platoon_headway_s ({self.max_platoon_headway_s!r} s): followers at their "
                 "own time gap would split off"
             )
-
-
-def _require_number(name: str, value: Any, may_be_zero: bool) -> None:
-    ok = (
-        isinstance(value, int | float)
-        and not isinstance(value, bool)
-        and math.isfinite(value)
-        and (value >= 0 if may_be_zero else value > 0)
-    )
-    if not ok:
-        bound = ">= 0" if may_be_zero else "> 0"
-        raise ValueError(f"SimplaParams.{name} must be a finite number {bound}, got {value!r}")
 
 
 def _require_int(name: str, value: Any, low: int, high: int | None) -> None:

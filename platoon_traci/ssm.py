@@ -123,10 +123,10 @@ class SsmParams:
 
     def __post_init__(self) -> None:
         for name in ("ttc_threshold_s", "drac_threshold_mps2", "pet_threshold_s", "range_m"):
-            _require_number(f"SsmParams.{name}", getattr(self, name), may_be_zero=False)
-        _require_number("SsmParams.extra_time_s", self.extra_time_s, may_be_zero=True)
+            require_number(f"SsmParams.{name}", getattr(self, name), may_be_zero=False)
+        require_number("SsmParams.extra_time_s", self.extra_time_s, may_be_zero=True)
         episode = self.episode_ttc_s
-        _require_number("SsmParams.episode_ttc_s", episode, may_be_zero=False)
+        require_number("SsmParams.episode_ttc_s", episode, may_be_zero=False)
         if episode > self.ttc_threshold_s:
             raise ValueError(
                 f"SsmParams.episode_ttc_s ({episode!r} s) must be <= ttc_threshold_s "
@@ -347,7 +347,7 @@ def read_ssm_output(path: str | os.PathLike[str], params: SsmParams | None = Non
 # --- helpers -------------------------------------------------------------------------------
 
 
-def _require_number(name: str, value: object, may_be_zero: bool) -> None:
+def require_number(name: str, value: object, may_be_zero: bool) -> None:
     """``ValueError`` naming ``name`` unless ``value`` is a finite number > 0 (or >= 0)."""
     ok = (
         isinstance(value, int | float)
