@@ -49,3 +49,4 @@ def test_every_example_runs_and_prints_what_the_page_says(tmp_path, monkeypatch)
     fuel, overrides, collisions = printed[6].split()
     assert float(fuel) > 0 and int(collisions) == 0
     assert int(overrides) >= 0
+    assert printed[7].split() == ["True", "True", "3"]  # a fleet's result
