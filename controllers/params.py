@@ -821,6 +821,11 @@ class FormationParams:
     sensor_range_m: float = 250.0
     """How far ahead a truck's radar sees the vehicle in its lane [m]; beyond, the road counts
     as free."""
+    sumo_lane_change_m: float = 300.0
+    """A truck whose lane ends within this distance (an on-ramp's acceleration lane, a lane
+    that turns off its route) is driven by SUMO until it has changed lanes [m]: SUMO's
+    lane-change model adapts the speed to the gap it merges into, which a commanded speed
+    would override."""
 
     def __post_init__(self) -> None:
         _require_finite(self)
@@ -838,6 +843,11 @@ class FormationParams:
             "free_road_speed_mps",
             "sensor_range_m",
         )
-        for name in ("min_shared_route_m", "split_before_exit_m", "cut_in_split_s"):
+        for name in (
+            "min_shared_route_m",
+            "split_before_exit_m",
+            "cut_in_split_s",
+            "sumo_lane_change_m",
+        ):
             value = getattr(self, name)
             _require(value >= 0, f"FormationParams.{name} must be >= 0, got {value!r}")

@@ -98,6 +98,8 @@ TRUCK_COLUMNS = {
     "min_ttc_s": "smallest time to collision with what is ahead (closing only) [s]",
     "safety_override_steps": "steps at which the safety layer lowered its speed [-]",
     "sumo_override_steps": "steps at which SUMO's own checks lowered its commanded speed [-]",
+    "sumo_lane_change_steps": "steps SUMO drove it to leave a lane that ends (an on-ramp's "
+    "acceleration lane) [-]",
     "route": "its first and last edge",
 }
 """The columns of trucks.csv, in order (docs/outputs.md)."""
@@ -129,6 +131,9 @@ class _Truck:
     safety_steps: int = 0
     sumo_steps: int = 0
     overridden: bool = False
+    sumo_driven: bool = False
+    """SUMO drives it until it has left a lane that ends (``sumo_lane_change_m``)."""
+    sumo_lane_change_steps: int = 0
 
 
 @dataclass
@@ -250,12 +255,30 @@ def run_fleet(
                 if controlled:
                     member = role.role in (FOLLOWER, JOINER, OPENING)
                     world.lane_change_mode(vid, member)
-                    world.ignore(vid, role.v2v_predecessor or "")
+                    # SUMO's check ignores the V2V predecessor only while the loop drives.
+                    driven = state[vid].sumo_driven
+                    world.ignore(vid, "" if driven else (role.v2v_predecessor or ""))
                 world.color(vid, role.platoon_id if role.size > 1 or role.role == JOINER else None)
+        if controlled:
+            # A lane that ends soon: SUMO merges the truck (it adapts the speed to the gap).
+            for vid in present:
+                truck, s = state[vid], snaps[vid]
+                merging = s.lane_end_m <= formation.sumo_lane_change_m
+                if merging and not truck.sumo_driven:
+                    world.release(vid)
+                    world.ignore(vid, "")
+                    truck.commanded = None
+                    events.add(t, vid, "sumo_lane_change", f"lane ends in {s.lane_end_m:.0f} m")
+                elif truck.sumo_driven and not merging:
+                    world.take_over(vid)
+                    world.ignore(vid, roles.get(vid, no_role).v2v_predecessor or "")
+                    truck.plant_accel, truck.commanded = s.accel_mps2, None
+                truck.sumo_driven = merging
         if controlled and scheduled:
             measurements = {
                 vid: _measurement(snaps[vid], state[vid], roles[vid], formation.sensor_range_m)
                 for vid in present
+                if not state[vid].sumo_driven
             }
             commands = fleet.step(t, measurements, roles)
             for vid, command in commands.items():
@@ -269,8 +292,9 @@ def run_fleet(
         accels: dict[str, float] = {}
         for vid in order if controlled else present:
             s, truck = snaps[vid], state[vid]
-            if not controlled:
+            if not controlled or truck.sumo_driven:
                 accels[vid] = s.accel_mps2
+                truck.sumo_lane_change_steps += truck.sumo_driven
                 continue
             if truck.commanded is not None and s.speed_mps < truck.commanded - OVERRIDE_TOL_MPS:
                 truck.plant_accel = (s.speed_mps - truck.previous_speed) / dt
@@ -354,7 +378,9 @@ def run_fleet(
                 rows["route_pos_m"].append(s.route_pos_m)
                 rows["speed_mps"].append(s.speed_mps)
                 rows["accel_mps2"].append(accels[vid])
-                rows["u_mps2"].append(truck.held_u if controlled else math.nan)
+                rows["u_mps2"].append(
+                    truck.held_u if controlled and not truck.sumo_driven else math.nan
+                )
                 rows["leader_id"].append(s.leader_id)
                 rows["gap_m"].append(s.leader_gap_m)
                 rows["grade"].append(rates[2][k])
@@ -480,6 +506,7 @@ def _truck_table(trucks) -> pd.DataFrame:
                 "min_ttc_s": _finite(t.min_ttc_s),
                 "safety_override_steps": t.safety_steps,
                 "sumo_override_steps": t.sumo_steps,
+                "sumo_lane_change_steps": t.sumo_lane_change_steps,
                 "route": f"{t.route[0]}..{t.route[-1]}",
             }
         )

@@ -115,6 +115,9 @@ class FleetSnapshot:
     """How hard it may brake (its vType's decel) [m/s^2]."""
     route_index: int
     """Index of its current edge in its route (-1 on a junction's internal edge)."""
+    lane_end_m: float = math.inf
+    """Distance to where it must have left its lane to stay on its route [m] (an acceleration
+    lane's end, a lane that turns off): inf when the lane continues."""
 
 
 class FleetWorld:
@@ -144,6 +147,7 @@ class FleetWorld:
         self._colors: dict[str, tuple[int, int, int]] = {}
         self._last_pos: dict[str, float] = {}
         self._top_speed: dict[str, float] = {}
+        self._accel: dict[str, float] = {}
         self._roads: dict[tuple[tuple[str, ...], float], RoadProfile] = {}
         self._collision_pairs: set[tuple[str, str]] = set()
         self._incidents: list[tuple[str, str, str]] = []
@@ -220,6 +224,7 @@ class FleetWorld:
         self._decel[vid] = api.vehicle.getDecel(vid)
         self._min_gap[vid] = api.vehicle.getMinGap(vid)
         self._top_speed[vid] = api.vehicle.getMaxSpeed(vid)
+        self._accel[vid] = api.vehicle.getAccel(vid)
         variables = [
             tc.VAR_ROAD_ID,
             tc.VAR_LANE_INDEX,
@@ -229,6 +234,7 @@ class FleetWorld:
             tc.VAR_POSITION,
             tc.VAR_LEADER,
             tc.VAR_ROUTE_INDEX,
+            tc.VAR_LANE_ID,
         ]
         lookahead = ("d", FLEET_LOOKAHEAD_M) if self.setup.gui else FLEET_LOOKAHEAD_M
         api.vehicle.subscribe(vid, variables, parameters={tc.VAR_LEADER: lookahead})
@@ -251,7 +257,7 @@ class FleetWorld:
     def _leave(self, vid: str) -> None:
         self.present.remove(vid)
         tables = (self.routes, self._lc_mode, self._ignored, self._colors, self._last_pos)
-        for table in (*tables, self._top_speed):
+        for table in (*tables, self._top_speed, self._accel):
             table.pop(vid, None)
 
     # --- reading --------------------------------------------------------------------------
@@ -298,6 +304,7 @@ class FleetWorld:
                 speed,
                 decel,
                 r[tc.VAR_ROUTE_INDEX],
+                plan.lane_end_m(r[tc.VAR_LANE_ID], pos),
             )
         return out
 
@@ -346,6 +353,16 @@ class FleetWorld:
         if self._colors.get(vid) != rgb:
             self.api.vehicle.setColor(vid, (*rgb, 255))
             self._colors[vid] = rgb
+
+    def release(self, vid: str) -> None:
+        """SUMO drives the truck from the next step (its lane ends: SUMO's lane-change model
+        adapts the speed to the gap it merges into), with its vType's acceleration."""
+        self.api.vehicle.setSpeed(vid, -1.0)
+        self.api.vehicle.setAccel(vid, self._accel[vid])
+
+    def take_over(self, vid: str) -> None:
+        """The step loop drives the truck again (after ``release``)."""
+        self.api.vehicle.setAccel(vid, CONTROLLED_TRUCK_ACCEL_CAP_MPS2)
 
     def command(self, speeds_mps: Mapping[str, float]) -> None:
         set_speed = self.api.vehicle.setSpeed

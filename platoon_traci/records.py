@@ -62,6 +62,7 @@ EVENT_KINDS = (
     "join_aborted",
     "join_refused",
     "leader_handover",
+    "sumo_lane_change",
 )
 """Kinds of ``events.csv`` rows, documented in docs/outputs.md."""
 

@@ -259,3 +259,52 @@ def test_gui_track_needs_the_gui(road):
                 gui_track="tail",
             )
         )
+
+
+def test_a_truck_from_an_on_ramp_is_merged_by_sumo_and_taken_over_again(tmp_path):
+    """An on-ramp ``r`` joins as the acceleration lane ``m2_0`` of a 300 m edge (its end at
+    2.3 km), a car on the main line's right lane beside it: SUMO merges the truck, adapting its
+    speed to a gap, and the loop drives it again once it is on the main line."""
+    nodes = line_nodes(6, {"R": 1500}) + '<node id="m" x="2300" y="0"/>'
+    edges = edge("m0", "n0", "n1", 2) + edge("m1", "n1", "n2", 2) + edge("r", "R", "n2", 1)
+    edges += edge("m2", "n2", "m", 3) + edge("m3", "m", "n4", 2) + edge("m4", "n4", "n5", 2)
+    connections = (
+        '<connection from="m1" to="m2" fromLane="0" toLane="1"/>'
+        '<connection from="m1" to="m2" fromLane="1" toLane="2"/>'
+        '<connection from="r" to="m2" fromLane="0" toLane="0"/>'
+        '<connection from="m2" to="m3" fromLane="1" toLane="0"/>'
+        '<connection from="m2" to="m3" fromLane="2" toLane="1"/>'
+        '<connection from="m3" to="m4" fromLane="0" toLane="0"/>'
+        '<connection from="m3" to="m4" fromLane="1" toLane="1"/>'
+    )
+    net = build_network(tmp_path, "ramp", nodes, edges, connections)
+    routes = tmp_path / "ramp.rou.xml"
+    routes.write_text(
+        f"<routes>{TRUCK_TYPE}"
+        '<vType id="car" vClass="passenger" sigma="0"/>'
+        '<route id="main" edges="m0 m1 m2 m3 m4"/><route id="ramp" edges="r m2 m3 m4"/>'
+        '<vehicle id="car" type="car" route="main" depart="0" departSpeed="25" departPos="100"'
+        ' departLane="0"/>'
+        '<vehicle id="truck" type="fleet_truck" route="ramp" depart="0" departSpeed="15"'
+        ' departPos="50"/>'
+        "</routes>"
+    )
+    result = run(
+        RunOptions(
+            net=str(net),
+            traffic=(str(routes),),
+            platoon_vtypes="fleet_truck",
+            duration=120.0,
+            param=((("formation.sumo_lane_change_m", float(os.environ.get("LC_M", "300"))),)),
+        )
+    )
+    (handover,) = events_of(result, "sumo_lane_change").itertuples()
+    assert handover.vehicle_id == "truck"
+    rows = result.trajectories
+    on_ramp = rows[rows["edge_id"].isin(["r", "m2"]) & (rows["lane_index"] == 0)]
+    assert on_ramp["speed_mps"].min() > 10.0  # merged on the move, not at the lane's end
+    later = rows[rows["edge_id"] == "m4"]
+    assert len(later) > 10 and later["u_mps2"].notna().all()  # driven by the loop again
+    trucks = result.trucks.set_index("truck_id")
+    assert trucks.loc["truck", "sumo_lane_change_steps"] > 0
+    assert result.summary["safety"]["collisions"] == 0
