@@ -219,8 +219,68 @@ def run_row(run: CorridorRun, folder: Path) -> dict[str, Any]:
     row["catch_up_s_per_truck"] = row["catch_up_time_s"] / trucks if trucks > 0 else math.nan
     for size, share in (summary["platoons"].get("size_share") or {}).items():
         row[f"{SIZE_PREFIX}{int(size)}"] = number(share)
+    row.update(fuel_decomposition(folder))
     row["folder"] = run.folder
     return row
+
+
+DECOMPOSITION_TRAJECTORY_COLUMNS = (
+    "speed_mps",
+    "accel_mps2",
+    "gap_m",
+    "fuel_rate_lps",
+    "drag_coeff",
+)
+"""What the decomposition of the fuel reads of the trajectories."""
+SENSOR_RANGE_M = 250.0
+"""A truck is "behind a vehicle" with one within this gap (``FormationParams.sensor_range_m``)."""
+DRAFTING_RATIO = 0.995
+"""A truck drafts where its drag coefficient is below this share of the run's nominal one."""
+
+
+def fuel_decomposition(folder: Path) -> dict[str, float]:
+    """Where a run's fuel goes, from its trajectories (every sample the same period, so sums
+    over samples weigh by time, speeds by distance): the share of truck-km behind a vehicle
+    within ``SENSOR_RANGE_M``; fuel per 100 km and the mean positive acceleration [m/s^2] on a
+    free road and behind a vehicle; the share of truck-km drafting and the km-weighted mean
+    drag coefficient over the nominal (the run's largest). NaN without the columns."""
+    keys = (
+        "behind_share",
+        "fuel_free_l_per_100km",
+        "fuel_behind_l_per_100km",
+        "accel_free_mps2",
+        "accel_behind_mps2",
+        "drafting_share",
+        "drag_ratio",
+    )
+    try:
+        t = read_trajectories(folder, DECOMPOSITION_TRAJECTORY_COLUMNS)
+    except RunFormatError:
+        return dict.fromkeys(keys, math.nan)
+    speed = t["speed_mps"].to_numpy(float)
+    rate = t["fuel_rate_lps"].to_numpy(float)
+    accel = np.clip(t["accel_mps2"].to_numpy(float), 0.0, None)
+    drag = t["drag_coeff"].to_numpy(float)
+    behind = t["gap_m"].to_numpy(float) <= SENSOR_RANGE_M  # NaN (nothing ahead) is free
+    km = speed.sum()
+
+    def per_100km(mask):
+        return 1e5 * rate[mask].sum() / speed[mask].sum() if speed[mask].sum() > 0 else math.nan
+
+    def mean(values, mask):
+        return float(values[mask].mean()) if mask.any() else math.nan
+
+    nominal = float(np.nanmax(drag)) if len(drag) else math.nan
+    drafting = drag < DRAFTING_RATIO * nominal
+    return {
+        "behind_share": speed[behind].sum() / km if km > 0 else math.nan,
+        "fuel_free_l_per_100km": per_100km(~behind),
+        "fuel_behind_l_per_100km": per_100km(behind),
+        "accel_free_mps2": mean(accel, ~behind),
+        "accel_behind_mps2": mean(accel, behind),
+        "drafting_share": speed[drafting].sum() / km if km > 0 else math.nan,
+        "drag_ratio": float((drag * speed).sum() / km / nominal) if km > 0 else math.nan,
+    }
 
 
 def size_columns(table: pd.DataFrame) -> list[str]:
@@ -484,6 +544,16 @@ SAFETY_COLUMNS = (
     ("sumo_override_steps", "SUMO-override steps", "{:.0f}", 1.0),
     ("brake_limited_steps", "brake-limited steps", "{:.0f}", 1.0),
 )
+DECOMPOSITION_COLUMNS = (
+    ("behind_share", "behind a vehicle [% of truck-km]", "{:.0f}", 100.0),
+    ("fuel_free_l_per_100km", "fuel, free road [L/100 km]", "{:.2f}", 1.0),
+    ("fuel_behind_l_per_100km", "fuel, behind a vehicle [L/100 km]", "{:.2f}", 1.0),
+    ("accel_free_mps2", "mean accel. > 0, free [m/s^2]", "{:.4f}", 1.0),
+    ("accel_behind_mps2", "mean accel. > 0, behind [m/s^2]", "{:.4f}", 1.0),
+    ("drafting_share", "drafting [% of truck-km]", "{:.1f}", 100.0),
+    ("drag_ratio", "mean drag / nominal", "{:.3f}", 1.0),
+)
+"""Columns of the decomposition of the fuel (``fuel_decomposition``)."""
 FORMATION_COLUMNS = (
     ("joins", "joins", "{:.1f}", 1.0),
     ("merges", "merges", "{:.1f}", 1.0),
@@ -687,6 +757,16 @@ Fuel per 100 truck-km of each variant minus that of the one it is against, seed 
 ## Per truck: `{candidate}` against `{baseline}`
 
 {_pairs_text(pairs, candidate, baseline)}
+## Where the fuel goes
+
+The same runs, split by what is ahead of a truck (trajectories, one sample a second): a free
+road (nothing within {SENSOR_RANGE_M:.0f} m, the trucks' sensor range) or a vehicle; with the
+mean positive acceleration there, and how much of the distance a truck drafts (its drag
+coefficient below the nominal one: behind another fleet truck, at any gap eq. 12 counts) and
+its mean drag coefficient over the nominal. It separates the two things the fuel per 100 km
+mixes: how a truck drives (free road, behind traffic) and how much it drafts.
+
+{markdown_table(variant_means(table, DECOMPOSITION_COLUMNS, variants))}
 ## Platoons
 
 Share of truck-time by the size of the platoon a truck is in (1: solo).

@@ -19,6 +19,7 @@ from analysis.corridor_report import (
     CorridorRun,
     build_corridor_report,
     corridor_table,
+    fuel_decomposition,
     fuel_pairs,
     is_corridor_study,
     pair_quartiles,
@@ -376,3 +377,29 @@ def test_platoon_report_rebuilds_a_corridor_study_from_its_folder(study, tmp_pat
     assert text.split("\n", 3)[3] == body
     assert (rebuilt / FIGURES_DIR / CORRIDOR_SPACE_TIME_PNG.format(variant="platoon")).is_file()
     assert np.isfinite(pd.read_csv(root / CORRIDOR_CSV)["fuel_l_per_100km"]).all()
+
+
+def test_the_fuel_is_split_by_what_is_ahead_worked_by_hand(tmp_path):
+    # Four samples: two free (20 and 30 m/s), two behind a vehicle 100 m ahead (10 m/s each),
+    # one of them drafting (drag 0.5 of the nominal 1.0).
+    pd.DataFrame(
+        {
+            "speed_mps": [20.0, 30.0, 10.0, 10.0],
+            "accel_mps2": [0.2, -0.1, 0.4, 0.0],
+            "gap_m": [float("nan"), 300.0, 100.0, 100.0],
+            "fuel_rate_lps": [0.010, 0.020, 0.004, 0.002],
+            "drag_coeff": [1.0, 1.0, 1.0, 0.5],
+        }
+    ).to_csv(tmp_path / TRAJECTORIES, index=False)
+    split = fuel_decomposition(tmp_path)
+    assert split["behind_share"] == pytest.approx(20.0 / 70.0)
+    assert split["fuel_free_l_per_100km"] == pytest.approx(1e5 * 0.030 / 50.0)  # 60 L/100 km
+    assert split["fuel_behind_l_per_100km"] == pytest.approx(1e5 * 0.006 / 20.0)  # 30
+    assert split["accel_free_mps2"] == pytest.approx(0.1)  # (0.2 + 0) / 2
+    assert split["accel_behind_mps2"] == pytest.approx(0.2)
+    assert split["drafting_share"] == pytest.approx(10.0 / 70.0)
+    assert split["drag_ratio"] == pytest.approx((20 + 30 + 10 + 5) / 70.0)
+
+
+def test_no_trajectories_no_split(tmp_path):
+    assert all(math.isnan(v) for v in fuel_decomposition(tmp_path).values())
