@@ -83,7 +83,10 @@ def main(argv: list[str] | None = None) -> int:
     wall = time.perf_counter() - started
     ts.close()
     print(f"seed {a.seed}, {a.duration:g} s simulated")
-    print(f"vehicles inserted {inserted}, arrived {arrived}, on the road at the end {inserted - arrived}")
+    print(
+        f"vehicles inserted {inserted}, arrived {arrived}, "
+        f"on the road at the end {inserted - arrived}"
+    )
     print(f"fleet trucks inserted {fleet_inserted}, arrived {fleet_arrived}")
     print(f"teleports {teleports}, collisions {collisions}")
     print(f"max vehicles at once {most}, max fleet trucks at once {most_fleet}")

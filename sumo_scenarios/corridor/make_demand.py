@@ -136,7 +136,9 @@ def background(
     for (o, d), vph in rates.items():
         rid = routes(route(o, d))
         for vtype, share in TYPE_MIX:
-            flows.append(_flow(f"bg_{o}_{d}_{vtype}", vtype, rid, vph * share, begin, end, "random"))
+            flows.append(
+                _flow(f"bg_{o}_{d}_{vtype}", vtype, rid, vph * share, begin, end, "random")
+            )
     comment = (
         f"Background: {main_vph:g} veh/h at the start, {ramp_vph:g} veh/h per on-ramp, "
         f"exit share {exit_share:.4f}, {sum(rates.values()):.1f} veh/h in all."
@@ -159,7 +161,9 @@ def main() -> int:
     parser.add_argument("--main-vph", type=float, default=1600.0, help="background at the start")
     parser.add_argument("--ramp-vph", type=float, default=300.0, help="background per on-ramp")
     parser.add_argument(
-        "--exit-share", type=float, help="share leaving at each off-ramp (default: ramp/(main+ramp))"
+        "--exit-share",
+        type=float,
+        help="share leaving at each off-ramp (default: ramp/(main+ramp))",
     )
     parser.add_argument("--truck-vph", type=float, default=180.0, help="fleet trucks per hour")
     parser.add_argument("--through-share", type=float, default=0.40, help="fleet start to end")

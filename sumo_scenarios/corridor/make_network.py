@@ -115,7 +115,8 @@ def main_nodes() -> list[MainNode]:
             assert at not in points, f"{ramp}: a node at x = {at} already"
             points[at] = (kind, ramp)
     return [
-        MainNode(f"C{i}", x, kind, ramp) for i, (x, (kind, ramp)) in enumerate(sorted(points.items()))
+        MainNode(f"C{i}", x, kind, ramp)
+        for i, (x, (kind, ramp)) in enumerate(sorted(points.items()))
     ]
 
 
@@ -200,7 +201,9 @@ def edges_xml() -> str:
     # three-lane edge in a straight line.
     inner = -MAIN_LANES * LANE_WIDTH_M
     ramp = f'numLanes="1" speed="{RAMP_SPEED_MPS:g}" priority="2"'
-    lines.append("    <!-- on-ramps r1..r5: from R<k> to the junction where the acceleration lane begins -->")
+    lines.append(
+        "    <!-- on-ramps r1..r5: from R<k> to the junction where the acceleration lane begins -->"
+    )
     by_ramp = {(n.kind, n.ramp): n for n in nodes.values()}
     for r, x in ON_RAMPS.items():
         to = by_ramp[("merge", r)].node
@@ -220,7 +223,10 @@ def connections_xml() -> str:
     for (e_in, _, node, lanes_in), (e_out, _, _, lanes_out) in zip(edges, edges[1:], strict=False):
         pairs: list[tuple[str, str, int, int]]
         if node.kind == "merge":
-            lines.append(f"    <!-- {node.node}: on-ramp {node.ramp} becomes the acceleration lane {e_out}_0 -->")
+            lines.append(
+                f"    <!-- {node.node}: on-ramp {node.ramp} becomes the acceleration lane "
+                f"{e_out}_0 -->"
+            )
             pairs = [(e_in, e_out, i, i + 1) for i in range(lanes_in)] + [(node.ramp, e_out, 0, 0)]
         elif node.kind == "accel_end":
             lines.append(f"    <!-- {node.node}: the acceleration lane {e_in}_0 ends -->")
@@ -229,7 +235,9 @@ def connections_xml() -> str:
             lines.append(f"    <!-- {node.node}: the exit lane {e_out}_0 of {node.ramp} begins -->")
             pairs = [(e_in, e_out, 0, 0)] + [(e_in, e_out, i, i + 1) for i in range(lanes_in)]
         elif node.kind == "diverge":
-            lines.append(f"    <!-- {node.node}: the exit lane {e_in}_0 becomes off-ramp {node.ramp} -->")
+            lines.append(
+                f"    <!-- {node.node}: the exit lane {e_in}_0 becomes off-ramp {node.ramp} -->"
+            )
             pairs = [(e_in, node.ramp, 0, 0)] + [(e_in, e_out, i + 1, i) for i in range(lanes_out)]
         else:
             assert lanes_in == lanes_out
