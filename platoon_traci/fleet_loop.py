@@ -192,8 +192,7 @@ def run_fleet(
     )
     fleet = None
     if controlled:
-        plans = SafeGapModel(safety, params.vehicle, dt, params.v2v.delay_s)
-        fleet = FleetController(params, plans if safety.in_plans else None, strategy)
+        fleet = FleetController(params, safe_gaps if safety.in_plans else None, strategy)
     events = EventLog()
     records = _Columns(FLEET_COLUMNS)
     rows = records.data
