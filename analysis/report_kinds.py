@@ -24,6 +24,7 @@ from analysis import (
     safety_report,
     study_report,
     sweep_report,
+    traffic_report,
 )
 from analysis.explanations import differences_notes
 from analysis.report import build_report
@@ -159,6 +160,13 @@ REPORT_KINDS: tuple[ReportKind, ...] = (
         f"a predictor study's {predictors_report.PREDICTORS_CSV} and results.parquet",
         _single(predictors_report.is_predictors_study),
         lambda r: predictors_report.rebuild_predictors_report(r.folders[0], r.out, r.stamp),
+        (FIGURES,),
+    ),
+    ReportKind(
+        "traffic",
+        f"a traffic study's {traffic_report.TRAFFIC_CSV} and results.parquet",
+        _single(traffic_report.is_traffic_study),
+        lambda r: traffic_report.rebuild_traffic_report(r.folders[0], r.out, r.stamp),
         (FIGURES,),
     ),
     ReportKind(

@@ -184,7 +184,7 @@ def _fmt(value: Any, digits: int = 2) -> str:
     return f"{value:.{digits}f}"
 
 
-def _worst(group: pd.DataFrame, column: str) -> Any:
+def worst_over_seeds(group: pd.DataFrame, column: str) -> Any:
     """A group's worst value of a goal's column: the least of a minimum, the most otherwise."""
     if column not in group:
         return None
@@ -204,10 +204,10 @@ def goals_table(table: pd.DataFrame) -> pd.DataFrame:
         if "collisions" in group:
             row["collisions"] = int(group["collisions"].sum())
         for goal in GOALS[1:]:
-            row[goal.column] = _worst(group, goal.column)
+            row[goal.column] = worst_over_seeds(group, goal.column)
         row["goals_met"] = sum(bool(goal.met(row[goal.column])) for goal in GOALS)
         for column, _ in INFO_COLUMNS:
-            row[column] = _worst(group, column)
+            row[column] = worst_over_seeds(group, column)
         rows.append(row)
     return pd.DataFrame(rows)
 
@@ -476,7 +476,7 @@ def worst_cases(table: pd.DataFrame, runs: Sequence[SafetyRun], runs_dir: Path) 
         ):
             continue
         for (scenario, strategy), group in after.groupby(["scenario", "strategy"], sort=False):
-            worst = _worst(group, goal.column)
+            worst = worst_over_seeds(group, goal.column)
             if goal.met(worst):
                 continue
             row = group.loc[group[goal.column].astype(float).sub(float(worst)).abs().idxmin()]

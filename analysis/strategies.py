@@ -12,6 +12,10 @@ from analysis import paper
 
 LABELS_BEYOND_PAPER = {
     "eco-plus": "Eco-DMPC+",
+    "eco-traffic": "Eco-traffic",
+    "eco-traffic-narrow": "Eco-traffic, eq. 14's band",
+    "eco-traffic-no-gap-charge": "Eco-traffic, no gap charge",
+    "eco-traffic-no-ramp": "Eco-traffic, no cut-in ramp",
     "acc": "ACC (SUMO)",
     "cacc": "CACC (SUMO)",
     "sumo": "Krauss (SUMO)",
@@ -27,6 +31,10 @@ COLORS = {
     "dmpc": "tab:blue",
     "idm": "tab:red",
     "eco-plus": "tab:olive",
+    "eco-traffic": "darkgreen",
+    "eco-traffic-narrow": "mediumseagreen",
+    "eco-traffic-no-gap-charge": "yellowgreen",
+    "eco-traffic-no-ramp": "olivedrab",
     "acc": "tab:purple",
     "cacc": "tab:orange",
     "sumo": "tab:gray",

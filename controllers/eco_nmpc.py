@@ -124,7 +124,16 @@ def leader_nlp(
         parameters += [delay, half_inverse_decel, leader_stop]
         safe_gap = (delay, half_inverse_decel, layout.at_stages(leader_stop))
     constraints = path_rows(
-        power_slack, power, gap, speed, accel, time_gap, gap_slack, speed_slack, safe_gap
+        power_slack,
+        power,
+        gap,
+        speed,
+        accel,
+        time_gap,
+        gap_slack,
+        speed_slack,
+        safe_gap,
+        params.band_time_gap_s,
     )
     return {
         "x": ca.vertcat(u, power_slack, gap_slack, speed_slack),
@@ -455,8 +464,9 @@ class EcoNmpcLeader:
         gap, speed = states[0::3], states[1::3]
         power = tractive_power_kw(speed, states[2::3], self._drag_coeff, grade, self.fuel)
         policy_gap = gap - time_gap * speed
+        upper_gap = policy_gap - self.params.band_time_gap_s * speed
         gap_slack = np.maximum(
-            0.0, np.maximum(lbg[N : 2 * N] - policy_gap, policy_gap - ubg[2 * N : 3 * N])
+            0.0, np.maximum(lbg[N : 2 * N] - policy_gap, upper_gap - ubg[2 * N : 3 * N])
         )
         if self.safe_gap_rows:
             base = self._n_base_parameters

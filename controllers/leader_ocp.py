@@ -28,7 +28,8 @@ N_STATES = 3
 N_STAGE = 4
 """Stage variables: u, the epigraph variable s, the gap slack and the speed slack."""
 N_ROWS = 6
-"""Path rows per stage, as ``leader_nlp``'s blocks: s - P, gap - h v + eps_d, gap - h v - eps_d,
+"""Path rows per stage, as ``leader_nlp``'s blocks: s - P, gap - h v + eps_d, gap - (h + h_b) v -
+eps_d,
 v + eps_v, v - eps_v, a; a seventh, the safe gap, where the plans keep it (``SAFE_GAP_ROW``)."""
 SAFE_GAP_ROW = N_ROWS
 """Index of the safe-gap row block: gap - rho v - v^2 / (2 b_f) + v_l^2 / (2 b_l) + eps_d,
@@ -36,17 +37,28 @@ at least the standstill gap (``controllers.safety``)."""
 
 
 def path_rows(
-    power_slack, power, gap, speed, accel, time_gap, gap_slack, speed_slack, safe_gap=None
+    power_slack,
+    power,
+    gap,
+    speed,
+    accel,
+    time_gap,
+    gap_slack,
+    speed_slack,
+    safe_gap=None,
+    band_time_gap=0.0,
 ):
     """The path rows, in their order, for one stage (scalars) or all stages at once (vectors,
     each row a block): the one definition both forms of the problem use. ``safe_gap`` is
     ``(rho, 1 / (2 b_f), v_l^2 / (2 b_l))`` of the safe-gap row (None: no such row); the gap's
-    slack softens it as it softens the band's lower bound."""
+    slack softens it as it softens the band's lower bound. ``band_time_gap`` [s] widens the
+    band's upper bound with the speed (``EcoNmpcParams.band_time_gap_s``)."""
     policy_gap = gap - time_gap * speed
+    upper_gap = policy_gap - band_time_gap * speed if band_time_gap else policy_gap
     rows = [
         power_slack - power,
         policy_gap + gap_slack,
-        policy_gap - gap_slack,
+        upper_gap - gap_slack,
         speed + speed_slack,
         speed - speed_slack,
         accel,
@@ -90,7 +102,20 @@ def leader_ocp(
             rows.append(x - x0)
             equality += [True] * N_STATES
         safe = (p[4 + 2 * N], p[5 + 2 * N], p[6 + 2 * N + k]) if safe_rows else None
-        rows.append(path_rows(s, power, gap, speed, accel, time_gap, gap_slack, speed_slack, safe))
+        rows.append(
+            path_rows(
+                s,
+                power,
+                gap,
+                speed,
+                accel,
+                time_gap,
+                gap_slack,
+                speed_slack,
+                safe,
+                params.band_time_gap_s,
+            )
+        )
         equality += [False] * n_rows
     decision.append(states[N])
     u = ca.vertcat(*[w[0] for w in stages])

@@ -557,6 +557,11 @@ class EcoNmpcParams:
     the reduced Hessian positive definite on its working set) instead of an eigenvalue-clipped
     one; a step whose result is no KKT point falls back and restarts qpOASES cold. False: the
     clipping (CasADi's eigen-decomposition stalls on longer horizons)."""
+    band_time_gap_s: float = 0.0
+    """Eco-traffic: the gap band's upper bound grows with the leader's speed by this time gap
+    [s]: gap - h v <= upper + band_time_gap_s v, so that at speed the gap can absorb the speed
+    changes ahead while at a standstill the band stays as narrow as at low speed (a wide band
+    there would let the leader wait while the vehicle ahead drives off). 0 is eq. 14."""
 
     @property
     def stage_count(self) -> int:
@@ -598,6 +603,7 @@ class EcoNmpcParams:
             self.hdv_preview_steps is None or self.hdv_preview_steps >= 1,
             "EcoNmpcParams.hdv_preview_steps must be None or >= 1",
         )
+        _require(self.band_time_gap_s >= 0, "EcoNmpcParams.band_time_gap_s must be >= 0")
         _require_ordered(self, "gap_min_m", "gap_max_m")
         _require_ordered(self, "speed_min_mps", "speed_max_mps")
         _require(self.gap_min_m >= 0, "EcoNmpcParams.gap_min_m must be >= 0")
@@ -654,6 +660,59 @@ class EcoPlusParams:
         _require(
             self.terminal_kinetic_weight >= 0 and self.terminal_gap_weight >= 0,
             "EcoPlusParams: terminal_kinetic_weight and terminal_gap_weight must be >= 0",
+        )
+
+
+@dataclass(frozen=True)
+class EcoTrafficParams:
+    """The eco-traffic leader: eco's Eco-NMPC (eq. 14's bounds, limits, Ts and solver) for real
+    traffic, with the additions of ``EcoNmpcParams`` docs/choices.md (Eco-traffic) kept on
+    evidence. ``EcoTrafficParams.off()`` switches every addition off: the leader is eco's."""
+
+    band_time_gap_s: float = 8.0
+    """``EcoNmpcParams.band_time_gap_s`` [s]: the gap band's upper bound grows by 8 s of the
+    leader's speed (200 m at 25 m/s above eq. 14's 40 m), so that the gap absorbs the speed
+    changes ahead; at a standstill the band is eq. 14's."""
+    terminal_gap_weight: float = 1.0
+    """``EcoNmpcParams.terminal_gap_weight`` [-]: the gap left at the horizon's end is charged
+    the fuel of driving it at the speed ahead, so that a wide band is no licence to fall
+    behind."""
+    terminal_kinetic_weight: float = 0.0
+    """``EcoNmpcParams.terminal_kinetic_weight`` [-]."""
+    tail_stages: int = 0
+    """``EcoNmpcParams.tail_stages`` after eq. 14's 10 steps [-]."""
+    tail_stage_steps: int = 5
+    """``EcoNmpcParams.tail_stage_steps`` [-]."""
+    follower_fuel: bool = False
+    """Add the followers' fuel at the leader's plan, each with its C_d at the platoon gap."""
+    cut_in_ramp: bool = True
+    """A follower that a vehicle of the traffic cut in ahead of keeps the gap it has and opens
+    it to the time gap of ``unconnected`` at ``V2VParams.gap_ramp_mps``, and closes it to the
+    platoon gap at that rate after the vehicle left, as at a V2V degradation (the DMPC keeps
+    the safe gap on the whole gap all the while); False: it aims at the new policy's gap at
+    once, braking or accelerating at its limits."""
+
+    def __post_init__(self) -> None:
+        _require_finite(self)
+        _require(self.band_time_gap_s >= 0, "EcoTrafficParams.band_time_gap_s must be >= 0")
+        _require(
+            self.terminal_kinetic_weight >= 0 and self.terminal_gap_weight >= 0,
+            "EcoTrafficParams: terminal_kinetic_weight and terminal_gap_weight must be >= 0",
+        )
+        _require(self.tail_stages >= 0, "EcoTrafficParams.tail_stages must be >= 0")
+        _require(self.tail_stage_steps >= 1, "EcoTrafficParams.tail_stage_steps must be >= 1")
+        _require_at_most(self, MAX_STAGES, "tail_stages", "tail_stage_steps")
+
+    @classmethod
+    def off(cls) -> EcoTrafficParams:
+        """Every addition off: the eco-traffic leader is eco's Eco-NMPC."""
+        return cls(
+            band_time_gap_s=0.0,
+            terminal_gap_weight=0.0,
+            terminal_kinetic_weight=0.0,
+            tail_stages=0,
+            follower_fuel=False,
+            cut_in_ramp=False,
         )
 
 

@@ -28,6 +28,7 @@ from controllers.params import (
     DmpcParams,
     EcoNmpcParams,
     EcoPlusParams,
+    EcoTrafficParams,
     FormationParams,
     FuelParams,
     IdmParams,
@@ -119,9 +120,14 @@ class PlatoonController:
         predictor: PredictorParams | None = None,
         estimator: EstimatorParams | None = None,
         step_s: float = 0.1,
+        ramp_cut_ins: bool = False,
     ) -> None:
         if not trucks:
             raise ValueError("a platoon needs at least one truck")
+        self.ramp_cut_ins = ramp_cut_ins
+        """Followers ramp their gap at a cut-in and a cut-out as at a V2V degradation
+        (``EcoTrafficParams.cut_in_ramp``); False: a follower aims at the new policy's gap at
+        once."""
         self.trucks = [t if isinstance(t, TruckControl) else TruckControl(t, t) for t in trucks]
         periods = {c.sample_time_s for t in self.trucks for c in (t.connected, t.unconnected)}
         if len(periods) != 1:
@@ -161,7 +167,7 @@ class PlatoonController:
         self.gap_offsets = [0.0] * n
         """Per truck: the part of its gap its spacing policy does not count yet [m]
         (``Observation.gap_offset_m``), ramping to 0 after its link degraded or recovered."""
-        self._link_mode: list[bool | None] = [None] * n
+        self._link_mode: list[object] = [None] * n
         self._fused = [math.nan] * n  # when the newest message fused was made [s]
         self._offset_time = [math.nan] * n
         self.channel_events: list[tuple[float, int, str, str]] = []
@@ -236,13 +242,17 @@ class PlatoonController:
         """Truck ``index``'s gap offset at ``time_s`` (``gap_offsets``): on a switch between its
         platoon gap and the degraded link's the gap it has minus the new policy's, then
         ramping to 0 at ``V2VParams.gap_ramp_mps``; 0 outside these two modes (``degraded``
-        None: it follows something else)."""
-        previous, self._link_mode[index] = self._link_mode[index], degraded
+        None: it follows something else). With ``ramp_cut_ins`` a follower behind a vehicle
+        of the traffic is in a third mode, one per vehicle: a cut-in and a cut-out ramp too."""
+        mode: object = degraded
+        if degraded is None and self.ramp_cut_ins and index > 0 and not m.stop_point:
+            mode = ("foreign", m.ahead_id)
+        previous, self._link_mode[index] = self._link_mode[index], mode
         offset = self.gap_offsets[index]
-        if degraded is None:
+        if mode is None:
             offset = 0.0
-        elif previous is not None and previous != degraded:
-            if degraded:
+        elif previous is not None and previous != mode:
+            if mode is not False:
                 wanted = (
                     self.unconnected.standstill_gap_m + self.unconnected.time_gap_s * m.speed_mps
                 )
@@ -454,6 +464,8 @@ class PlatoonParams:
     noise: SensorNoiseParams = field(default_factory=SensorNoiseParams)
     """Noise on what the controllers measure (none by default)."""
     eco_plus: EcoPlusParams = field(default_factory=EcoPlusParams)
+    eco_traffic: EcoTrafficParams = field(default_factory=EcoTrafficParams)
+    """The eco-traffic leader's additions to eco's Eco-NMPC (``eco_traffic_leader``)."""
     spacing: SpacingParams = field(default_factory=SpacingParams)
     """The spacing policy (the paper's constant d_s by default)."""
     predictor: PredictorParams = field(default_factory=PredictorParams)
@@ -509,6 +521,7 @@ class PlatoonParams:
         return max(
             self.eco.prediction_steps,
             self.eco_plus_leader(0).prediction_steps,
+            self.eco_traffic_leader(0).prediction_steps,
             self.dmpc.horizon_steps,
         )
 
@@ -589,6 +602,24 @@ class PlatoonParams:
             solver=plus.solver,
         )
 
+    def eco_traffic_leader(self, n_followers: int) -> EcoNmpcParams:
+        """The eco-traffic leader's design: eco's (``eco_leader``), with the additions of
+        ``eco_traffic``; with ``EcoTrafficParams.off()`` it is eco's itself."""
+        extra = self.eco_traffic
+        drags = tuple(
+            float(drag_coefficient(i, self.drafting_gap_m, self.fuel))
+            for i in range(1, n_followers + 1)
+        )
+        return replace(
+            self.eco_leader(),
+            band_time_gap_s=extra.band_time_gap_s,
+            follower_drag_coeffs=drags if extra.follower_fuel else (),
+            terminal_kinetic_weight=extra.terminal_kinetic_weight,
+            terminal_gap_weight=extra.terminal_gap_weight,
+            tail_stages=extra.tail_stages,
+            tail_stage_steps=extra.tail_stage_steps if extra.tail_stages else 1,
+        )
+
     def unconnected_dmpc(self) -> DmpcParams:
         """The DMPC behind a predecessor without V2V: time-headway spacing."""
         return replace(
@@ -655,7 +686,11 @@ def _dmpc_followers(
 
 
 def _platoon(
-    params: PlatoonParams, trucks: Sequence[TruckControl | Controller], safe_gap, step_s: float
+    params: PlatoonParams,
+    trucks: Sequence[TruckControl | Controller],
+    safe_gap,
+    step_s: float,
+    ramp_cut_ins: bool = False,
 ) -> PlatoonController:
     return PlatoonController(
         trucks,
@@ -668,6 +703,7 @@ def _platoon(
         predictor=params.predictor,
         estimator=params.estimator,
         step_s=step_s,
+        ramp_cut_ins=ramp_cut_ins,
     )
 
 
@@ -697,6 +733,17 @@ def _eco_plus(params: PlatoonParams, n_trucks: int, road, safe_gap, step_s) -> P
     return _platoon(params, [TruckControl(leader, leader), *followers], safe_gap, step_s)
 
 
+ECO_TRAFFIC = "eco-traffic"
+"""The strategy name of the eco-traffic leader (eco's Eco-NMPC for real traffic)."""
+
+
+def _eco_traffic(params: PlatoonParams, n_trucks: int, road, safe_gap, step_s) -> PlatoonController:
+    leader = _eco_leader(params, params.eco_traffic_leader(n_trucks - 1), road, safe_gap)
+    followers = _dmpc_followers(params, n_trucks - 1, road)
+    trucks = [TruckControl(leader, leader), *followers]
+    return _platoon(params, trucks, safe_gap, step_s, params.eco_traffic.cut_in_ramp)
+
+
 def _dmpc(params: PlatoonParams, n_trucks: int, road, safe_gap, step_s) -> PlatoonController:
     # The baseline leader is a DMPC "follower" of the HDV with the follower-1 bounds.
     leader = _dmpc_truck(params, 0, SpacingBound.FIRST_FOLLOWER, road, params.leader_dmpc())
@@ -716,11 +763,12 @@ Builder = Callable[
 STRATEGIES: dict[str, Builder] = {
     "eco": _eco,
     "eco-plus": _eco_plus,
+    ECO_TRAFFIC: _eco_traffic,
     "dmpc": _dmpc,
     "idm": _idm,
 }
 """Controller strategies by name: Eco-NMPC leader + DMPC followers, the eco-plus leader + DMPC
-followers, DMPC for every truck, IDM."""
+followers, the eco-traffic leader + DMPC followers, DMPC for every truck, IDM."""
 
 
 def build_platoon(

@@ -139,7 +139,9 @@ class RunOptions:
     strategy: str = option(
         "eco",
         "eco: Eco-NMPC leader + DMPC followers; eco-plus: the Eco-NMPC leader with a 30 s "
-        "preview and its followers' fuel in its cost + DMPC followers; dmpc: DMPC for every "
+        "preview and its followers' fuel in its cost + DMPC followers; eco-traffic: the Eco-NMPC "
+        "leader for traffic (a gap band widening with the speed, the gap left charged) + DMPC "
+        "followers that ramp their gap at cut-ins; dmpc: DMPC for every "
         "truck; idm: IDM drivers; sumo, acc, cacc: SUMO drives the trucks with its Krauss, ACC "
         "or CACC car-following model; simpla (a fleet only): SUMO's Krauss with SUMO's simpla "
         "forming platoons",

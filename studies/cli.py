@@ -44,6 +44,8 @@ from studies.specs import (
     SAFETY_SEEDS,
     SAFETY_STRATEGIES,
     SCENARIO_STUDIES,
+    TRAFFIC_SEEDS,
+    TRAFFIC_STRATEGIES,
     default_strategies,
     parse_cycles,
     parse_gaps,
@@ -314,6 +316,32 @@ def cmd_corridor(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_traffic(args: argparse.Namespace) -> int:
+    from studies.traffic import STRATEGIES, parse_scenarios, require_candidate, traffic_study
+
+    base, out = _base(args), Path(args.out)
+    strategies = parse_strategies(args.strategies, args.world) if args.strategies else STRATEGIES
+    require_candidate(strategies)
+    seeds = parse_seeds(args.seeds, TRAFFIC_SEEDS[0])
+    scenarios = parse_scenarios(args.scenarios)
+    docs = Path(args.docs) if args.docs else None
+    with _engine(args) as engine:
+        written = traffic_study(
+            base,
+            out,
+            engine,
+            docs,
+            _command(args),
+            _echo(args),
+            strategies,
+            seeds,
+            scenarios,
+            args.ablations,
+        )
+    print("wrote " + ", ".join(str(p) for p in written) + f" (runs under {out})")
+    return 0
+
+
 def add_seeds_argument(
     parser: argparse.ArgumentParser, defaults: Sequence[int], resolved: str | None = None
 ) -> None:
@@ -515,6 +543,41 @@ def build_parser() -> argparse.ArgumentParser:
     add_seeds_argument(corridor, CORRIDOR_SEEDS)
     corridor.add_argument(
         "--docs", default=None, help="also publish DOCS/corridor.md and DOCS/figures/corridor/"
+    )
+
+    traffic = study_command(
+        "traffic",
+        "eco-traffic against idm, dmpc, acc, cacc, eco and eco-plus on the shipped motorway "
+        "(US06), the arterial (UDDS) and the hilly road in traffic (US06), for each seed: "
+        "OUT/<scenario>/seed<seed>/<strategy>/, OUT/traffic.md (paired by seed, with confidence "
+        "intervals, the safety goals and the platoon's cohesion), OUT/traffic.csv, and "
+        "DOCS/traffic.md",
+        cmd_traffic,
+        "runs/traffic",
+    )
+    traffic.add_argument(
+        "--strategies",
+        default=None,
+        metavar="S1,S2,...",
+        help="strategies to compare, eco-traffic among them (default: "
+        + ",".join(TRAFFIC_STRATEGIES)
+        + ")",
+    )
+    traffic.add_argument(
+        "--scenarios",
+        default=None,
+        metavar="R1,R2,...",
+        help="roads to run (default: motorway,arterial,hilly)",
+    )
+    traffic.add_argument(
+        "--ablations",
+        action="store_true",
+        help="also run eco-traffic with each of its additions off (the evidence that each is "
+        "kept): OUT/<scenario>/seed<seed>/eco-traffic-<ablation>/",
+    )
+    add_seeds_argument(traffic, TRAFFIC_SEEDS)
+    traffic.add_argument(
+        "--docs", default=None, help="also publish DOCS/traffic.md and DOCS/figures/traffic/"
     )
 
     report = add_subcommand(

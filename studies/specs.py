@@ -479,6 +479,11 @@ def scenario_study_cases(
     return out
 
 
+TRAFFIC_STRATEGIES = ("eco-traffic", "idm", "dmpc", "acc", "cacc", "eco", "eco-plus")
+"""`platoon traffic`'s default strategies: eco-traffic first, then every baseline the issue
+names."""
+TRAFFIC_SEEDS = seed_range(TRAFFIC_SEED_COUNT)
+"""`platoon traffic`'s default SUMO seeds."""
 SAFETY_STRATEGIES = ("eco", "eco-plus", "dmpc")
 """What `platoon safety` compares: the strategies whose leader and followers are the project's
 controllers."""

@@ -74,7 +74,7 @@ def measurements(n: int, leader_gap: float = 25.0, gap: float = 5.0, speed: floa
 
 
 def test_registry_names():
-    assert set(STRATEGIES) == {"eco", "eco-plus", "dmpc", "idm"}
+    assert set(STRATEGIES) == {"eco", "eco-plus", "eco-traffic", "dmpc", "idm"}
 
 
 @pytest.mark.parametrize("n_trucks", [1, 2, 4])
@@ -140,7 +140,7 @@ def test_eco_plus_plan_is_longer_and_feeds_the_followers():
     assert all(c.status == STATUS_OK for c in commands)
 
 
-@pytest.mark.parametrize("strategy", ["eco", "eco-plus", "dmpc", "idm"])
+@pytest.mark.parametrize("strategy", ["eco", "eco-plus", "eco-traffic", "dmpc", "idm"])
 @pytest.mark.parametrize("n_trucks", [1, 2, 4])
 def test_built_platoons_step_at_equilibrium(strategy, n_trucks):
     platoon = build_platoon(strategy, n_trucks)
@@ -166,7 +166,8 @@ def test_params_reach_the_controllers():
 
 
 def test_unknown_strategy_names_the_choices():
-    with pytest.raises(ValueError, match=r"unknown strategy 'ecoo'.*eco, eco-plus, dmpc, idm"):
+    choices = r"eco, eco-plus, eco-traffic, dmpc, idm"
+    with pytest.raises(ValueError, match=r"unknown strategy 'ecoo'.*" + choices):
         build_platoon("ecoo", 2)
 
 
