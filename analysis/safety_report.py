@@ -463,6 +463,49 @@ def _worst_moment(folder: Path, column: str) -> tuple[str, float, float] | None:
     return str(rows.loc[best, "vehicle_id"]), float(rows.loc[best, "time_s"]), float(values[best])
 
 
+MOMENT_GOALS = ("min_time_gap_platoon_s", "min_standstill_gap_m", "min_ttc_outside_cut_ins_s")
+"""The goals whose worst moment a run's files locate (``worst_moment_row``)."""
+
+
+def worst_moment_row(goal: Goal, folder: Path, run_name: str) -> dict[str, Any] | None:
+    """Where a run (its ``folder``, named ``run_name``) has its worst value of ``goal``: the
+    truck, the time and the value, and the events of the truck and of its V2V partner ahead in
+    the ``CONTEXT_S`` before it; None where the files do not locate it."""
+    moment = _worst_moment(folder, goal.column)
+    if moment is None:
+        return None
+    truck, time_s, value = moment
+    events = pd.read_csv(folder / EVENTS)
+    ahead = "hdv" if truck == "truck0" else f"truck{int(truck[5:]) - 1}"
+    before = events[
+        events["vehicle_id"].isin((truck, ahead))
+        & (events["time_s"] > time_s - CONTEXT_S)
+        & (events["time_s"] <= time_s + 0.05)
+        & events["kind"].isin(EVENT_CONTEXT_KINDS)
+    ]
+    context = "; ".join(
+        f"{t:.1f} s {vid} {kind} ({detail})"
+        for t, vid, kind, detail in zip(
+            before["time_s"],
+            before["vehicle_id"],
+            before["kind"],
+            before["detail"],
+            strict=True,
+        )
+    )
+    return {
+        "goal": f"{goal.label} ({goal.target})",
+        "run": run_name,
+        "truck": truck,
+        "time_s": time_s,
+        "value": value,
+        "before": context or "none",
+    }
+
+
+WORST_CASE_COLUMNS = ["goal", "run", "truck", "time_s", "value", "before"]
+
+
 def worst_cases(table: pd.DataFrame, runs: Sequence[SafetyRun], runs_dir: Path) -> pd.DataFrame:
     """For every goal the road model misses on a scenario and strategy: the run, truck and time
     of the worst value, and the events of the truck and of its V2V partner ahead in the
@@ -471,9 +514,7 @@ def worst_cases(table: pd.DataFrame, runs: Sequence[SafetyRun], runs_dir: Path) 
     after = table[table["model"] == "after"]
     out = []
     for goal in GOALS:
-        if goal.column not in ("min_time_gap_platoon_s", "min_standstill_gap_m") and (
-            goal.column != "min_ttc_outside_cut_ins_s"
-        ):
+        if goal.column not in MOMENT_GOALS:
             continue
         for (scenario, strategy), group in after.groupby(["scenario", "strategy"], sort=False):
             worst = worst_over_seeds(group, goal.column)
@@ -481,40 +522,10 @@ def worst_cases(table: pd.DataFrame, runs: Sequence[SafetyRun], runs_dir: Path) 
                 continue
             row = group.loc[group[goal.column].astype(float).sub(float(worst)).abs().idxmin()]
             run = by_key[(scenario, int(row["seed"]), strategy, "after")]
-            folder = runs_dir / run.folder
-            moment = _worst_moment(folder, goal.column)
-            if moment is None:
-                continue
-            truck, time_s, value = moment
-            events = pd.read_csv(folder / EVENTS)
-            ahead = "hdv" if truck == "truck0" else f"truck{int(truck[5:]) - 1}"
-            before = events[
-                events["vehicle_id"].isin((truck, ahead))
-                & (events["time_s"] > time_s - CONTEXT_S)
-                & (events["time_s"] <= time_s + 0.05)
-                & events["kind"].isin(EVENT_CONTEXT_KINDS)
-            ]
-            context = "; ".join(
-                f"{t:.1f} s {vid} {kind} ({detail})"
-                for t, vid, kind, detail in zip(
-                    before["time_s"],
-                    before["vehicle_id"],
-                    before["kind"],
-                    before["detail"],
-                    strict=True,
-                )
-            )
-            out.append(
-                {
-                    "goal": f"{goal.label} ({goal.target})",
-                    "run": f"{run.folder}",
-                    "truck": truck,
-                    "time_s": time_s,
-                    "value": value,
-                    "before": context or "none",
-                }
-            )
-    return pd.DataFrame(out, columns=["goal", "run", "truck", "time_s", "value", "before"])
+            found = worst_moment_row(goal, runs_dir / run.folder, run.folder)
+            if found is not None:
+                out.append(found)
+    return pd.DataFrame(out, columns=WORST_CASE_COLUMNS)
 
 
 WORST_COLUMNS = [

@@ -29,7 +29,14 @@ from analysis.confidence import (
     t_interval,
 )
 from analysis.runs import RunFormatError, read_summary_json, safety_metrics, scored_fuel_params
-from analysis.safety_report import GOALS, worst_over_seeds
+from analysis.safety_report import (
+    GOALS,
+    INFO_COLUMNS,
+    MOMENT_GOALS,
+    WORST_CASE_COLUMNS,
+    worst_moment_row,
+    worst_over_seeds,
+)
 from analysis.sweeps import read_results
 from analysis.tables import markdown_table
 from controllers.fuel import tractive_power_kw
@@ -68,11 +75,25 @@ class TrafficRun:
         return cls(parts[0], int(parts[1][4:]), parts[2], folder)
 
 
+BUCKETS = ("leader", "follower_platoon", "follower_foreign", "follower_other")
+"""Where a truck's fuel is split: the leader, and the followers by what they follow: their V2V
+predecessor (``platoon``), a vehicle of the traffic that cut in (``foreign``), anything else (a
+lane end, a red light, the predecessor over a degraded link)."""
+
+
+def _buckets(trucks: pd.DataFrame) -> pd.Series:
+    follower = trucks["follow_mode"].map(
+        lambda mode: f"follower_{mode}" if mode in (PLATOON_MODE, "foreign") else "follower_other"
+    )
+    return follower.where(trucks["index"] >= 1, "leader")
+
+
 def _trajectory_numbers(folder: Path, summary: dict[str, Any]) -> dict[str, float]:
     """The followers' share of time in platoon mode, the trucks' traction and braking energy
-    per 100 km (eq. 11's P at each step's speed and acceleration) and their mean speed."""
+    per 100 km (eq. 11's P at each step's speed and acceleration), their mean speed, and the
+    fuel per 100 km and share of the distance of each of ``BUCKETS``."""
     columns = ["index", "follow_mode", "speed_mps", "accel_mps2", "drag_coeff", "grade"]
-    frame = pd.read_csv(folder / TRAJECTORIES, usecols=columns)
+    frame = pd.read_csv(folder / TRAJECTORIES, usecols=[*columns, "vehicle_id", "fuel_l"])
     trucks = frame[frame["index"] >= 0]
     followers = trucks[trucks["index"] >= 1]
     share = float((followers["follow_mode"] == PLATOON_MODE).mean()) if len(followers) else 1.0
@@ -86,11 +107,31 @@ def _trajectory_numbers(folder: Path, summary: dict[str, Any]) -> dict[str, floa
     step_s = summary["duration_s"] / max(summary["steps"], 1)
     travelled_km = float(sum(summary["distance_m"].values())) / 1000.0
     per_100km = 100.0 * step_s / 3600.0 / travelled_km if travelled_km else math.nan
+    split = (
+        pd.DataFrame(
+            {
+                "bucket": _buckets(trucks),
+                # What each step burnt: the step's rise of the truck's cumulative fuel.
+                "fuel_l": trucks.groupby("vehicle_id")["fuel_l"].diff().fillna(trucks["fuel_l"]),
+                "km": trucks["speed_mps"] * step_s / 1000.0,
+            }
+        )
+        .groupby("bucket")[["fuel_l", "km"]]
+        .sum()
+    )
+    total_km = float(split["km"].sum())
+    by_bucket: dict[str, float] = {}
+    for bucket in BUCKETS:
+        km = float(split["km"].get(bucket, 0.0))
+        fuel = float(split["fuel_l"].get(bucket, 0.0))
+        by_bucket[f"fuel_l_per_100km_{bucket}"] = 100.0 * fuel / km if km > 0 else math.nan
+        by_bucket[f"distance_share_{bucket}"] = km / total_km if total_km > 0 else math.nan
     return {
         "platoon_share": share,
         "traction_kwh_per_100km": float(np.maximum(power, 0.0).sum()) * per_100km,
         "braking_kwh_per_100km": float(np.maximum(-power, 0.0).sum()) * per_100km,
         "mean_speed_mps": float(trucks["speed_mps"].mean()),
+        **by_bucket,
     }
 
 
@@ -137,12 +178,19 @@ def strategies_table(table: pd.DataFrame) -> pd.DataFrame:
             "platoon_share": float(group["platoon_share"].mean()),
             "traction_kwh_per_100km": float(group["traction_kwh_per_100km"].mean()),
             "braking_kwh_per_100km": float(group["braking_kwh_per_100km"].mean()),
+            **{
+                column: float(group[column].mean()) if column in group else math.nan
+                for bucket in BUCKETS
+                for column in (f"fuel_l_per_100km_{bucket}", f"distance_share_{bucket}")
+            },
             "collisions": int(group["collisions"].sum()),
             "teleports": int(group["teleports"].sum()),
         }
         for goal in GOALS[1:]:
             row[goal.column] = worst_over_seeds(group, goal.column)
         row["goals_met"] = sum(bool(goal.met(row[goal.column])) for goal in GOALS)
+        for column, _ in INFO_COLUMNS:
+            row[column] = worst_over_seeds(group, column)
         rows.append(row)
     return pd.DataFrame(rows)
 
@@ -206,9 +254,77 @@ def _strategies_markdown(strategies: pd.DataFrame, scenario: str) -> str:
             },
             "collisions": [_fmt(v) for v in rows["collisions"]],
             f"safety goals met (of {len(GOALS)})": [_fmt(v) for v in rows["goals_met"]],
+            **{label: [_fmt(v) for v in rows[column]] for column, label in INFO_COLUMNS},
         }
     )
     return markdown_table(shown)
+
+
+BUCKET_LABELS = {
+    "leader": "leader",
+    "follower_platoon": "followers behind their V2V predecessor",
+    "follower_foreign": "followers behind a vehicle that cut in",
+    "follower_other": "followers behind anything else (lane end, red light, degraded link)",
+}
+
+
+def _buckets_markdown(strategies: pd.DataFrame, scenario: str) -> str:
+    rows = strategies[strategies["scenario"] == scenario]
+    shown = pd.DataFrame(
+        {
+            "strategy": [names.label(v) for v in rows["variant"]],
+            **{
+                f"{label} [L/100 km (share of the distance)]": [
+                    "-" if math.isnan(fuel) else f"{fuel:.1f} ({100 * share:.0f} %)"
+                    for fuel, share in zip(
+                        rows[f"fuel_l_per_100km_{bucket}"],
+                        rows[f"distance_share_{bucket}"],
+                        strict=True,
+                    )
+                ]
+                for bucket, label in BUCKET_LABELS.items()
+            },
+        }
+    )
+    return markdown_table(shown)
+
+
+def safety_misses(
+    table: pd.DataFrame, runs: Sequence[TrafficRun], runs_dir: Path, candidate: str = CANDIDATE
+) -> pd.DataFrame:
+    """For every safety goal the candidate misses on a road: its worst run's truck, time and
+    value, and the events before (``analysis.safety_report.worst_moment_row``)."""
+    by_key = {(r.scenario, r.seed, r.variant): r for r in runs}
+    out = []
+    for scenario, group in table[table["variant"] == candidate].groupby("scenario", sort=False):
+        for goal in GOALS:
+            if goal.column not in MOMENT_GOALS:
+                continue
+            worst = worst_over_seeds(group, goal.column)
+            if goal.met(worst):
+                continue
+            row = group.loc[group[goal.column].astype(float).sub(float(worst)).abs().idxmin()]
+            run = by_key[(scenario, int(row["seed"]), candidate)]
+            found = worst_moment_row(goal, runs_dir / run.folder, run.folder)
+            if found is not None:
+                out.append(found)
+    return pd.DataFrame(out, columns=WORST_CASE_COLUMNS)
+
+
+def _misses_markdown(misses: pd.DataFrame) -> str:
+    if misses.empty:
+        return "Eco-traffic meets every safety goal whose moment a run's files locate.\n"
+    shown = misses.assign(
+        time_s=[f"{t:.1f}" for t in misses["time_s"]],
+        value=[f"{v:.2f}" for v in misses["value"]],
+    )
+    return markdown_table(
+        shown,
+        headers={
+            "time_s": "time [s]",
+            "before": "its and its V2V partner's events in the 10 s before",
+        },
+    )
 
 
 def _versus_markdown(versus: pd.DataFrame, scenario: str) -> str:
@@ -356,9 +472,13 @@ def build_traffic_report(
             f"## {scenario} ({len(seeds)} seeds, {seeds[0]}-{seeds[-1]})\n\n"
             f"{_strategies_markdown(strategies, scenario)}\n"
             f"{names.label(CANDIDATE)} against each, paired by seed:\n\n"
-            f"{_versus_markdown(versus, scenario)}"
+            f"{_versus_markdown(versus, scenario)}\n"
+            "Where the fuel goes: the trucks' fuel per 100 km split by what each truck follows "
+            "(means over the seeds; in brackets the share of the trucks' distance):\n\n"
+            f"{_buckets_markdown(strategies, scenario)}"
         )
     accepted = acceptance(strategies, versus) if len(versus) else pd.DataFrame()
+    misses = safety_misses(table, runs, runs_dir)
     text = f"""# Winning in real traffic: eco-traffic against every baseline
 
 {stamp}
@@ -373,6 +493,11 @@ followers' recorded steps with `follow_mode` = platoon (behind their V2V predece
 ## Acceptance
 
 {_acceptance_markdown(accepted) if len(accepted) else "No eco-traffic runs."}
+## Where eco-traffic misses a safety goal
+
+Each safety goal eco-traffic misses on a road, at its worst moment over the seeds:
+
+{_misses_markdown(misses)}
 ## Findings
 
 {_findings(strategies, versus)}

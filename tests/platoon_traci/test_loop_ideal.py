@@ -1,5 +1,7 @@
 """The step loop on the SUMO-free ideal road: bookkeeping checks that need no SUMO."""
 
+import json
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -102,3 +104,22 @@ def test_spacing_errors_do_not_grow_along_the_platoon(ideal_run):
     linf = list(summary["linf_spacing_error_m"].values())
     assert summary["collisions"] == 0
     assert np.all(np.diff(linf) <= 1e-9), linf
+
+
+def test_on_the_papers_road_eco_traffic_burns_no_more_than_eco_plus(tmp_path):
+    """US06 on the ideal road (the paper's laboratory): the wide band lets the leader absorb the
+    HDV's speed changes that eco-plus follows within its 40 m; over the whole cycle eco-traffic's
+    platoon burns less, drives as far (within 0.5 %) and keeps its followers' L-inf spacing
+    errors decreasing."""
+    frames = {}
+    for strategy in ("eco-traffic", "eco-plus"):
+        out = tmp_path / strategy
+        run_scenario(ScenarioParams(strategy=strategy), PlatoonParams(), out, "ideal", quiet=True)
+        frames[strategy] = json.loads((out / "summary.json").read_text())
+    traffic, plus = frames["eco-traffic"], frames["eco-plus"]
+    assert traffic["fuel_l"]["total"] < plus["fuel_l"]["total"]
+    distance = sum(traffic["distance_m"].values()) / sum(plus["distance_m"].values())
+    assert distance == pytest.approx(1.0, abs=0.005)
+    linf = list(traffic["linf_spacing_error_m"].values())
+    assert np.all(np.diff(linf) <= 1e-9), linf
+    assert traffic["collisions"] == 0

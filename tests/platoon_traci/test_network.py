@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 
 import pytest
 from networks import build_network, edge, line_nodes
@@ -243,3 +244,27 @@ def _vehicle_ids(routes_xml: str) -> list[str]:
     import re
 
     return re.findall(r'<(?:vehicle|flow) id="([^"]+)"', routes_xml)
+
+
+def test_the_hilly_traffic_is_its_generators_and_knows_the_network():
+    """traffic.rou.xml is what make_demand.py writes with its defaults; its edge lengths are the
+    network's, and no vehicle stands where the platoon is inserted."""
+    import importlib.util
+
+    from sumo_scenarios import paths
+    from sumo_scenarios.catalog import SCENARIOS
+
+    folder = paths.scenario_dir("hilly")
+    spec = importlib.util.spec_from_file_location("hilly_demand", folder / "make_demand.py")
+    generator = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(generator)
+    text = generator.demand(7, 6.0, 1200.0, 3600.0)
+    assert text == (folder / "traffic.rou.xml").read_text()
+    plan = plan_of(folder / "hilly.net.xml", SCENARIOS["hilly"].route_edges)
+    for edge_id, length in zip(generator.EDGES, generator.EDGE_LENGTHS_M, strict=True):
+        assert plan.edge_lanes[edge_id][0].length_m == pytest.approx(length, abs=0.01)
+        assert len(plan.edge_lanes[edge_id]) == generator.LANES
+    ids = _vehicle_ids(text)
+    assert ids and not any(v == "hdv" or v.startswith("truck") for v in ids)
+    starts = [float(p) for p in re.findall(r'route="bg_route_0"[^>]*departPos="([\d.]+)"', text)]
+    assert starts and min(starts) >= generator.PLATOON_CLEAR_M
