@@ -18,9 +18,11 @@ import numpy as np
 import pandas as pd
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from scipy import stats
 
 from analysis import strategies as names
 from analysis.confidence import (
+    CONFIDENCE,
     CONFIDENCE_LABEL,
     PairedInterval,
     format_interval,
@@ -211,17 +213,31 @@ def versus_table(table: pd.DataFrame, candidate: str = CANDIDATE) -> pd.DataFram
                 continue
             theirs = _per_seed(table, scenario, other, "fuel_l_per_100km")
             difference = paired_difference(theirs, mine)
+            per_seed = (mine - theirs).dropna()
             rows.append(
                 {
                     "scenario": scenario,
                     "against": other,
                     "difference": difference,
+                    "spread": float(per_seed.std(ddof=1)) if len(per_seed) > 1 else math.nan,
                     "saving": paired_saving_pct(theirs, mine),
                     "beats": difference.n >= 2 and difference.high < 0.0,
                     "less_in_seeds": int(((mine - theirs).dropna() < 0).sum()),
                 }
             )
     return pd.DataFrame(rows)
+
+
+def seeds_to_show(mean: float, spread: float, confidence: float = CONFIDENCE) -> int | None:
+    """Seeds a paired interval needs to lie on one side of zero when the per-seed differences
+    have this mean and standard deviation: the least n with t_{(1 + c) / 2, n - 1} s / sqrt(n)
+    < |mean| (None for a mean of zero or the wrong sign: no number of seeds shows a saving)."""
+    if not mean < 0.0 or not math.isfinite(spread):
+        return None
+    for n in range(2, 100_000):
+        if stats.t.ppf(0.5 + confidence / 2.0, n - 1) * spread / math.sqrt(n) < -mean:
+            return n
+    return None
 
 
 def _fmt(value: Any, digits: int = 2) -> str:
@@ -445,6 +461,22 @@ def _findings(strategies: pd.DataFrame, versus: pd.DataFrame) -> str:
                 f"{', '.join(beaten) or 'none'}"
             )
             text += f"; not shown against: {', '.join(open_)}." if open_ else "."
+            for v, i, spread in zip(
+                against["against"], against["difference"], against["spread"], strict=True
+            ):
+                if v.startswith(CANDIDATE) or i.n < 2 or i.high < 0.0:
+                    continue
+                needed = seeds_to_show(i.mean, spread)
+                text += (
+                    f" Against {names.label(v)} the per-seed differences spread by "
+                    f"{spread:.1f} L/100 km (standard deviation over {i.n} seeds): "
+                    + (
+                        f"at the mean difference of {i.mean:+.2f} L/100 km an interval below zero "
+                        f"would take about {needed} seeds."
+                        if needed
+                        else "eco-traffic does not burn less on average."
+                    )
+                )
         lines.append(text)
     return "\n\n".join(lines) + "\n"
 

@@ -17,6 +17,7 @@ from analysis.traffic_report import (
     TRAFFIC_PNG,
     TrafficRun,
     acceptance,
+    seeds_to_show,
     strategies_table,
     versus_table,
 )
@@ -173,3 +174,12 @@ def test_the_study_needs_eco_traffic(tmp_path, capsys):
     assert main(["traffic", "--strategies", "idm,eco", "--out", str(tmp_path / "o")]) == 2
     assert "include it" in capsys.readouterr().err
     assert not (tmp_path / "o").exists()
+
+
+def test_the_seeds_an_interval_below_zero_would_take():
+    """n = 2: t(0.975, 1) = 12.706 and 12.706 x 1 / sqrt(2) = 8.98 < 10; a mean of -4 with a
+    spread of 14 needs the n with t(0.975, n - 1) x 14 / sqrt(n) < 4: 50 (2.0096 x 14 / 7.07 =
+    3.98), not 49 (4.02)."""
+    assert seeds_to_show(-10.0, 1.0) == 2
+    assert seeds_to_show(-4.0, 14.0) == 50
+    assert seeds_to_show(1.0, 3.0) is None and seeds_to_show(0.0, 3.0) is None
