@@ -95,7 +95,7 @@ POWER_TOLERANCE_KW = 0.5
 [kW] (float rounding of the plant's exact limit)."""
 
 
-def _step_power_kw(trucks: pd.DataFrame, fuel: FuelParams) -> np.ndarray:
+def step_power_kw(trucks: pd.DataFrame, fuel: FuelParams) -> np.ndarray:
     """Tractive power of eq. 11 over each truck-step [kW]: at the step's start speed, drag and
     grade, with the step's mean acceleration (the speed change to the next row over the step),
     as the plant limits it; NaN on each truck's last step."""
@@ -109,6 +109,15 @@ def _step_power_kw(trucks: pd.DataFrame, fuel: FuelParams) -> np.ndarray:
     return np.asarray(
         tractive_power_kw(speed, accel, ordered["drag_coeff"].to_numpy(float), grade, fuel)
     )
+
+
+def traction_and_braking_kwh(power_kw: np.ndarray, step_s: float, fuel: FuelParams) -> tuple:
+    """The traction energy, sum of max(P, 0), and what is braked away, sum of max(-P, 0) x the
+    driveline efficiency, over the truck-steps of ``power_kw`` (``step_power_kw``) [kWh]."""
+    step_h = step_s / 3600.0 if np.isfinite(step_s) else math.nan
+    traction = float(np.nansum(np.clip(power_kw, 0.0, None)) * step_h)
+    braking = float(np.nansum(np.clip(-power_kw, 0.0, None)) * fuel.driveline_efficiency * step_h)
+    return traction, braking
 
 
 def gap_band_max_m(run: Run) -> float:
@@ -147,10 +156,10 @@ def run_metrics(run: Run) -> dict[str, Any]:
     vehicle = (run.config.get("controllers") or {}).get("vehicle") or {}
     limit = plant_power_limit_kw(run.config)
     fuel = scored_fuel_params(run.config)
-    power = _step_power_kw(trucks, fuel)
+    power = step_power_kw(trucks, fuel)
     over = power > finite_or_nan(limit) + POWER_TOLERANCE_KW
     dt = signals.step_length_s(frame)
-    step_h = dt / 3600.0 if np.isfinite(dt) else math.nan
+    traction_kwh, braking_kwh = traction_and_braking_kwh(power, dt, fuel)
     accel = trucks["accel_mps2"].to_numpy(float)
     ahead_m = _leader_ahead_of_hdv_max_m(frame)
     row: dict[str, Any] = {
@@ -172,10 +181,8 @@ def run_metrics(run: Run) -> dict[str, Any]:
         "peak_power_kw": float(np.nanmax(power)) if np.isfinite(power).any() else math.nan,
         "power_limit_kw": finite_or_nan(limit),
         "power_over_limit_s": float(over.sum() * dt) if np.isfinite(dt) else math.nan,
-        "traction_energy_kwh": float(np.nansum(np.clip(power, 0.0, None)) * step_h),
-        "braking_energy_kwh": float(
-            np.nansum(np.clip(-power, 0.0, None)) * fuel.driveline_efficiency * step_h
-        ),
+        "traction_energy_kwh": traction_kwh,
+        "braking_energy_kwh": braking_kwh,
         "accel_rms_mps2": float(np.sqrt(np.nanmean(accel**2))) if accel.size else math.nan,
         "sumo_driven": bool(len(trucks)) and bool(trucks["u_mps2"].isna().all()),
         "elevation_gain_m": finite_or_nan((s.get("road") or {}).get("elevation_gain_m")),

@@ -39,9 +39,9 @@ from analysis.safety_report import (
     worst_moment_row,
     worst_over_seeds,
 )
+from analysis.study_metrics import step_power_kw, traction_and_braking_kwh
 from analysis.sweeps import read_results
 from analysis.tables import markdown_table
-from controllers.fuel import tractive_power_kw
 from controllers.platoon import ECO_TRAFFIC
 from outputs.names import FIGURES_DIR, RESULTS_PARQUET, TRAJECTORIES
 from outputs.writing import write_csv_atomic, write_text_atomic
@@ -92,23 +92,19 @@ def _buckets(trucks: pd.DataFrame) -> pd.Series:
 
 def _trajectory_numbers(folder: Path, summary: dict[str, Any]) -> dict[str, float]:
     """The followers' share of time in platoon mode, the trucks' traction and braking energy
-    per 100 km (eq. 11's P at each step's speed and acceleration), their mean speed, and the
+    per 100 km (``analysis.study_metrics``: eq. 11's P at each step's start speed with the
+    step's mean acceleration), their mean speed, and the
     fuel per 100 km and share of the distance of each of ``BUCKETS``."""
-    columns = ["index", "follow_mode", "speed_mps", "accel_mps2", "drag_coeff", "grade"]
-    frame = pd.read_csv(folder / TRAJECTORIES, usecols=[*columns, "vehicle_id", "fuel_l"])
+    columns = ["time_s", "vehicle_id", "index", "follow_mode", "speed_mps", "drag_coeff"]
+    frame = pd.read_csv(folder / TRAJECTORIES, usecols=[*columns, "grade", "fuel_l"])
     trucks = frame[frame["index"] >= 0]
     followers = trucks[trucks["index"] >= 1]
     share = float((followers["follow_mode"] == PLATOON_MODE).mean()) if len(followers) else 1.0
-    power = tractive_power_kw(
-        trucks["speed_mps"].to_numpy(),
-        trucks["accel_mps2"].to_numpy(),
-        trucks["drag_coeff"].to_numpy(),
-        trucks["grade"].to_numpy(),
-        scored_fuel_params(summary["config"]),
-    )
+    fuel = scored_fuel_params(summary["config"])
     step_s = summary["duration_s"] / max(summary["steps"], 1)
+    traction_kwh, braking_kwh = traction_and_braking_kwh(step_power_kw(trucks, fuel), step_s, fuel)
     travelled_km = float(sum(summary["distance_m"].values())) / 1000.0
-    per_100km = 100.0 * step_s / 3600.0 / travelled_km if travelled_km else math.nan
+    per_100km = 100.0 / travelled_km if travelled_km else math.nan
     split = (
         pd.DataFrame(
             {
@@ -125,13 +121,13 @@ def _trajectory_numbers(folder: Path, summary: dict[str, Any]) -> dict[str, floa
     by_bucket: dict[str, float] = {}
     for bucket in BUCKETS:
         km = float(split["km"].get(bucket, 0.0))
-        fuel = float(split["fuel_l"].get(bucket, 0.0))
-        by_bucket[f"fuel_l_per_100km_{bucket}"] = 100.0 * fuel / km if km > 0 else math.nan
+        litres = float(split["fuel_l"].get(bucket, 0.0))
+        by_bucket[f"fuel_l_per_100km_{bucket}"] = 100.0 * litres / km if km > 0 else math.nan
         by_bucket[f"distance_share_{bucket}"] = km / total_km if total_km > 0 else math.nan
     return {
         "platoon_share": share,
-        "traction_kwh_per_100km": float(np.maximum(power, 0.0).sum()) * per_100km,
-        "braking_kwh_per_100km": float(np.maximum(-power, 0.0).sum()) * per_100km,
+        "traction_kwh_per_100km": traction_kwh * per_100km,
+        "braking_kwh_per_100km": braking_kwh * per_100km,
         "mean_speed_mps": float(trucks["speed_mps"].mean()),
         **by_bucket,
     }

@@ -15,6 +15,7 @@ import random
 from pathlib import Path
 
 from sumo_scenarios.demand_xml import RouteIds, routes_document, weighted_draw
+from sumo_scenarios.motorway.make_demand import TYPE_MIX, VTYPES
 
 HERE = Path(__file__).resolve().parent
 EDGES = [f"g{i}" for i in range(12)]
@@ -24,18 +25,6 @@ EDGE_LENGTHS_M += (1000.45, 1000.45, 4500.0)
 LANES = 2
 PLATOON_CLEAR_M = 400.0
 """No vehicle stands in the first 400 m of g0 at t = 0: the platoon is inserted there at rest."""
-
-VTYPES = """\
-    <vType id="car" vClass="passenger" length="4.5" minGap="2.5" accel="2.6" decel="4.5" \
-sigma="0.5" speedFactor="normc(1.00,0.10,0.80,1.20)" lcKeepRight="1.0" color="0.85,0.75,0.2"/>
-    <vType id="car_assertive" vClass="passenger" length="4.5" minGap="2.0" accel="3.0" \
-decel="4.5" sigma="0.5" speedFactor="normc(1.10,0.08,0.95,1.25)" lcAssertive="2.0" \
-lcSpeedGain="2.0" lcCooperative="0.3" color="0.9,0.35,0.2"/>
-    <vType id="truck" vClass="truck" length="16.5" minGap="2.5" accel="1.0" decel="4.0" \
-sigma="0.5" maxSpeed="25.0" speedFactor="normc(1.00,0.05,0.90,1.10)" lcKeepRight="2.0" \
-color="0.55,0.55,0.6"/>
-"""
-TYPE_MIX = (("car", 0.68), ("car_assertive", 0.12), ("truck", 0.20))
 
 
 def demand(seed: int, density_per_lane_km: float, inflow_vph: float, end_s: float) -> str:
