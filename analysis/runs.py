@@ -182,6 +182,17 @@ def _truck_order(key: str) -> tuple[int, str]:
     return (int(digits) if digits else 10**9, key)
 
 
+def fuel_numbers(summary: Mapping[str, Any]) -> dict[str, float]:
+    """A run's platoon fuel from its summary.json: the mean over the trucks of their fuel per
+    100 km [L/100 km], the litres of all trucks [L] and the trucks' mean distance [km]."""
+    distances = list(summary["distance_m"].values())
+    return {
+        "fuel_l_per_100km": summary["fuel_l_per_100km"]["mean"],
+        "fuel_l": summary["fuel_l"]["total"],
+        "distance_km": float(sum(distances) / len(distances)) / 1000.0,
+    }
+
+
 def read_summary_json(folder: Path) -> dict[str, Any]:
     """``folder/summary.json`` as a dict; ``RunFormatError`` when it is missing, not JSON or
     not an object."""

@@ -27,7 +27,7 @@ from analysis.confidence import (
     paired_difference,
     paired_saving_pct,
 )
-from analysis.runs import grid_place, safety_metrics, scored_fuel_params
+from analysis.runs import fuel_numbers, grid_place, safety_metrics, scored_fuel_params
 from analysis.sweeps import read_results
 from controllers.fuel import tractive_power_kw
 from outputs.names import EVENTS, FIGURES_DIR, RESULTS_PARQUET, SUMMARY, TRAJECTORIES
@@ -147,9 +147,7 @@ def run_row(run: SafetyRun, folder: Path) -> dict[str, Any]:
         "seed": run.seed,
         "strategy": run.strategy,
         "model": run.model,
-        "fuel_l_per_100km": summary["fuel_l_per_100km"]["mean"],
-        "fuel_l": summary["fuel_l"]["total"],
-        "distance_km": float(np.mean(list(summary["distance_m"].values()))) / 1000.0,
+        **fuel_numbers(summary),
         "collisions": summary["collisions"],
         **safety_metrics(summary),
         "safety_overrides": summary["safety_overrides"],

@@ -30,7 +30,13 @@ from analysis.confidence import (
     paired_saving_pct,
     t_interval,
 )
-from analysis.runs import RunFormatError, read_summary_json, safety_metrics, scored_fuel_params
+from analysis.runs import (
+    RunFormatError,
+    fuel_numbers,
+    read_summary_json,
+    safety_metrics,
+    scored_fuel_params,
+)
 from analysis.safety_report import (
     GOALS,
     INFO_COLUMNS,
@@ -140,9 +146,7 @@ def run_row(run: TrafficRun, folder: Path) -> dict[str, Any]:
         "scenario": run.scenario,
         "seed": run.seed,
         "variant": run.variant,
-        "fuel_l_per_100km": summary["fuel_l_per_100km"]["mean"],
-        "fuel_l": summary["fuel_l"]["total"],
-        "distance_km": float(np.mean(list(summary["distance_m"].values()))) / 1000.0,
+        **fuel_numbers(summary),
         "collisions": summary["collisions"],
         "teleports": summary["teleports"],
         "cut_ins": summary["cut_ins"],
