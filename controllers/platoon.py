@@ -581,15 +581,20 @@ class PlatoonParams:
             self.eco, gap_min_m=low, gap_max_m=low + self.eco.gap_max_m - self.eco.gap_min_m
         )
 
+    def follower_drags(self, n_followers: int) -> tuple[float, ...]:
+        """C_d of followers 1..n at the ``drafting_gap_m`` (eq. 12-13) [-]: the fuel a leader
+        counts for its followers."""
+        return tuple(
+            float(drag_coefficient(i, self.drafting_gap_m, self.fuel))
+            for i in range(1, n_followers + 1)
+        )
+
     def eco_plus_leader(self, n_followers: int) -> EcoNmpcParams:
         """The eco-plus leader's design: eco's, with the additions of ``eco_plus`` switched on
         and the drag coefficients of ``n_followers`` followers at d_s (eq. 12-13; at the
         ``drafting_gap_m`` of a time-gap policy)."""
         plus = self.eco_plus
-        drags = tuple(
-            float(drag_coefficient(i, self.drafting_gap_m, self.fuel))
-            for i in range(1, n_followers + 1)
-        )
+        drags = self.follower_drags(n_followers)
         return replace(
             self.eco_leader(),
             follower_drag_coeffs=drags if plus.follower_fuel else (),
@@ -606,10 +611,7 @@ class PlatoonParams:
         """The eco-traffic leader's design: eco's (``eco_leader``), with the additions of
         ``eco_traffic``; with ``EcoTrafficParams.off()`` it is eco's itself."""
         extra = self.eco_traffic
-        drags = tuple(
-            float(drag_coefficient(i, self.drafting_gap_m, self.fuel))
-            for i in range(1, n_followers + 1)
-        )
+        drags = self.follower_drags(n_followers)
         return replace(
             self.eco_leader(),
             band_time_gap_s=extra.band_time_gap_s,
