@@ -201,13 +201,30 @@ def goals_table(table: pd.DataFrame) -> pd.DataFrame:
         row: dict[str, Any] = {"scenario": scenario, "strategy": strategy, "model": model}
         if "collisions" in group:
             row["collisions"] = int(group["collisions"].sum())
-        for goal in GOALS[1:]:
-            row[goal.column] = worst_over_seeds(group, goal.column)
-        row["goals_met"] = sum(bool(goal.met(row[goal.column])) for goal in GOALS)
-        for column, _ in INFO_COLUMNS:
-            row[column] = worst_over_seeds(group, column)
+        row.update(goal_values(group, row.get("collisions")))
         rows.append(row)
     return pd.DataFrame(rows)
+
+
+def goal_values(group: pd.DataFrame, collisions: Any) -> dict[str, Any]:
+    """A group of runs' worst value over the seeds of each goal but collisions (given), the
+    goals met of ``GOALS``, and the worst of each of ``INFO_COLUMNS``."""
+    values = {goal.column: worst_over_seeds(group, goal.column) for goal in GOALS[1:]}
+    values["goals_met"] = sum(
+        bool(goal.met(collisions if goal.column == "collisions" else values[goal.column]))
+        for goal in GOALS
+    )
+    values.update({column: worst_over_seeds(group, column) for column, _ in INFO_COLUMNS})
+    return values
+
+
+def missed_worst_seed(group: pd.DataFrame, goal: Goal) -> int | None:
+    """The seed of a group's worst value of ``goal`` where that value misses it (None: met)."""
+    worst = worst_over_seeds(group, goal.column)
+    if goal.met(worst):
+        return None
+    row = group.loc[group[goal.column].astype(float).sub(float(worst)).abs().idxmin()]
+    return int(row["seed"])
 
 
 def fuel_table(table: pd.DataFrame) -> pd.DataFrame:
@@ -515,11 +532,10 @@ def worst_cases(table: pd.DataFrame, runs: Sequence[SafetyRun], runs_dir: Path) 
         if goal.column not in MOMENT_GOALS:
             continue
         for (scenario, strategy), group in after.groupby(["scenario", "strategy"], sort=False):
-            worst = worst_over_seeds(group, goal.column)
-            if goal.met(worst):
+            seed = missed_worst_seed(group, goal)
+            if seed is None:
                 continue
-            row = group.loc[group[goal.column].astype(float).sub(float(worst)).abs().idxmin()]
-            run = by_key[(scenario, int(row["seed"]), strategy, "after")]
+            run = by_key[(scenario, seed, strategy, "after")]
             found = worst_moment_row(goal, runs_dir / run.folder, run.folder)
             if found is not None:
                 out.append(found)

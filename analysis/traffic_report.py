@@ -42,8 +42,9 @@ from analysis.safety_report import (
     INFO_COLUMNS,
     MOMENT_GOALS,
     WORST_CASE_COLUMNS,
+    goal_values,
+    missed_worst_seed,
     worst_moment_row,
-    worst_over_seeds,
 )
 from analysis.study_metrics import step_power_kw, traction_and_braking_kwh
 from analysis.sweeps import read_results
@@ -188,11 +189,7 @@ def strategies_table(table: pd.DataFrame) -> pd.DataFrame:
             "collisions": int(group["collisions"].sum()),
             "teleports": int(group["teleports"].sum()),
         }
-        for goal in GOALS[1:]:
-            row[goal.column] = worst_over_seeds(group, goal.column)
-        row["goals_met"] = sum(bool(goal.met(row[goal.column])) for goal in GOALS)
-        for column, _ in INFO_COLUMNS:
-            row[column] = worst_over_seeds(group, column)
+        row.update(goal_values(group, row["collisions"]))
         rows.append(row)
     return pd.DataFrame(rows)
 
@@ -316,11 +313,10 @@ def safety_misses(
         for goal in GOALS:
             if goal.column not in MOMENT_GOALS:
                 continue
-            worst = worst_over_seeds(group, goal.column)
-            if goal.met(worst):
+            seed = missed_worst_seed(group, goal)
+            if seed is None:
                 continue
-            row = group.loc[group[goal.column].astype(float).sub(float(worst)).abs().idxmin()]
-            run = by_key[(scenario, int(row["seed"]), candidate)]
+            run = by_key[(scenario, seed, candidate)]
             found = worst_moment_row(goal, runs_dir / run.folder, run.folder)
             if found is not None:
                 out.append(found)
