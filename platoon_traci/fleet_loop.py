@@ -42,16 +42,14 @@ from controllers.formation import (
     Role,
     v2v_order,
 )
-from controllers.fuel import accel_at_power_mps2, drag_coefficient, fuel_rate
+from controllers.fuel import drag_coefficient, fuel_rate
 from controllers.interface import STATUS_FALLBACK
-from controllers.plant import TruckPlant
-from controllers.platoon import PlatoonParams, TruckMeasurement, plant_fuel, plant_vehicle
-from controllers.safety import PLATOON_TRUCK, VEHICLE, SafeGapModel
+from controllers.platoon import PlatoonParams, TruckMeasurement
+from controllers.safety import PLATOON_TRUCK, VEHICLE
+from platoon_traci.actuation import Actuation, Ahead, lowered_by_sumo
 from platoon_traci.fleet_world import FleetWorld
 from platoon_traci.records import EventLog
 
-OVERRIDE_TOL_MPS = 1e-6
-"""A speed lowered by less than this is not an override [m/s]."""
 TIME_GAP_MIN_SPEED_MPS = 5.0
 """Time gaps and TTCs are counted above this speed [m/s] (in queues they mean nothing)."""
 
@@ -176,12 +174,10 @@ def run_fleet(
     controlled = strategy in FLEET_STRATEGIES
     formation = params.formation
     period = max(1, int(round(params.dmpc.sample_time_s / dt)))
-    real_vehicle, real_fuel = plant_vehicle(params), plant_fuel(params)
-    plant = TruckPlant(real_vehicle, dt)
-    power_limited = math.isfinite(real_vehicle.max_power_kw)
+    actuation = Actuation(params, dt)
+    real_fuel = actuation.fuel
     safety = params.safety
-    safe_gaps = SafeGapModel(safety, params.vehicle, dt, params.v2v.delay_s)
-    brake_floor = params.vehicle.max_brake_decel_mps2 * dt if safety.brake_limited else None
+    safe_gaps = actuation.safe_gaps
     manager = PlatoonManager(
         formation,
         params.platoon_gap_m,
@@ -295,50 +291,40 @@ def run_fleet(
                 accels[vid] = s.accel_mps2
                 truck.sumo_lane_change_steps += truck.sumo_driven
                 continue
-            if truck.commanded is not None and s.speed_mps < truck.commanded - OVERRIDE_TOL_MPS:
+            if lowered_by_sumo(truck.commanded, s.speed_mps):
                 truck.plant_accel = (s.speed_mps - truck.previous_speed) / dt
                 truck.sumo_steps += 1
                 sumo_steps += 1
-            road = truck.road
-            pos = s.route_pos_m
-            engine_limit = math.inf
-            if power_limited:
-                drag = _drag(s, snaps, real_fuel)
-                engine_limit = accel_at_power_mps2(
-                    real_vehicle.max_power_kw, s.speed_mps, drag, road.grade_at(pos), real_fuel
-                )
-            new = plant.step(s.speed_mps, truck.plant_accel, truck.held_u, engine_limit)
-            speed, truck.plant_accel = new.speed_mps, new.accel_mps2
-            limit = float(road.speed_limit_at(pos))
-            if speed > limit:
-                speed = max(limit, min(s.speed_mps, speed))
-                truck.plant_accel = (speed - s.speed_mps) / dt
-            overridden = False
-            if s.leader_id:
-                role = roles.get(vid, no_role)
-                v2v = role.v2v_predecessor == s.leader_id
-                kind = PLATOON_TRUCK if v2v else VEHICLE
-                known = next_speed.get(s.leader_id) if v2v and safe_gaps.knows_next_speeds else None
-                bound = safe_gaps.toward(kind, s.leader_decel_mps2).speed_bound_mps(
-                    s.leader_gap_m, s.speed_mps, s.leader_speed_mps, dt, known
-                )
-                if speed > bound + OVERRIDE_TOL_MPS:
-                    if brake_floor is not None and bound < s.speed_mps - brake_floor:
-                        bound = max(0.0, s.speed_mps - brake_floor)
-                        brake_limited += 1
-                    truck.plant_accel = (bound - s.speed_mps) / dt
-                    if not truck.overridden:
-                        what = f"{s.leader_id} ahead at {s.leader_gap_m:.1f} m"
-                        events.add(t, vid, "safety_override", what)
-                    overridden = True
-                    speed = bound
-                    truck.safety_steps += 1
-                    safety_steps += 1
-            truck.overridden = overridden
-            next_speed[vid] = speed
-            truck.previous_speed = s.speed_mps
-            truck.commanded = speed
+            # The acceleration at this step, as the one platoon records it: the plant's state
+            # before it integrates the step.
             accels[vid] = truck.plant_accel
+            road, pos = truck.road, s.route_pos_m
+            position = _draft_position(s, snaps)
+            acted = actuation.step(
+                s.speed_mps,
+                truck.plant_accel,
+                truck.held_u,
+                engine_limit_mps2=actuation.engine_limit_mps2(
+                    s.speed_mps,
+                    position,
+                    s.leader_gap_m if position else math.inf,
+                    road.grade_at(pos),
+                ),
+                speed_limit_mps=float(road.speed_limit_at(pos)),
+                ahead=_ahead(s, roles.get(vid, no_role), next_speed),
+                lane_end_m=s.lane_end_m,
+            )
+            truck.plant_accel = acted.accel_mps2
+            if acted.overridden:
+                if not truck.overridden:
+                    events.add(t, vid, "safety_override", acted.cause_text())
+                brake_limited += acted.brake_limited
+                truck.safety_steps += 1
+                safety_steps += 1
+            truck.overridden = acted.overridden
+            next_speed[vid] = acted.speed_mps
+            truck.previous_speed = s.speed_mps
+            truck.commanded = acted.speed_mps
 
         # Fuel of every truck at this step, and the trip's counters.
         rates = _fuel_rates(present, snaps, state, accels, real_fuel)
@@ -444,17 +430,28 @@ def _measurement(snap, truck: _Truck, role: Role, sensor_range_m: float) -> Truc
     )
 
 
+def _ahead(snap, role: Role, decided: dict[str, float]) -> Ahead | None:
+    """What is directly ahead of a fleet truck for the safety layer: its V2V predecessor, whose
+    next speed is decided when it was stepped before it, or a vehicle it knows by sensors."""
+    if not snap.leader_id:
+        return None
+    v2v = role.v2v_predecessor == snap.leader_id
+    return Ahead(
+        snap.leader_id,
+        snap.leader_gap_m,
+        snap.leader_speed_mps,
+        snap.leader_decel_mps2,
+        PLATOON_TRUCK if v2v else VEHICLE,
+        decided.get(snap.leader_id) if v2v else None,
+    )
+
+
 def _draft_position(snap, snaps) -> int:
     """0: no fleet truck directly ahead; 1: behind one that itself has none; 2: further back."""
     ahead = snaps.get(snap.leader_id) if snap.leader_id else None
     if ahead is None:
         return 0
     return 2 if ahead.leader_id in snaps else 1
-
-
-def _drag(snap, snaps, fuel) -> float:
-    position = _draft_position(snap, snaps)
-    return float(drag_coefficient(position, snap.leader_gap_m if position else math.inf, fuel))
 
 
 def _fuel_rates(present, snaps, state, accels, fuel):

@@ -30,20 +30,19 @@ from typing import Any
 
 import numpy as np
 
-from controllers.fuel import accel_at_power_mps2, drag_coefficient, fuel_rate
+from controllers.fuel import drag_coefficient, fuel_rate
 from controllers.interface import STATUS_FALLBACK
-from controllers.plant import TruckPlant
 from controllers.platoon import (
     PlatoonController,
     PlatoonParams,
     TruckMeasurement,
     plant_fuel,
-    plant_vehicle,
     spacing_error_m,
 )
 from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE, SafeGapModel
 from controllers.solver_faults import FallbackTally
 from platoon_traci import following, lanes
+from platoon_traci.actuation import OVERRIDE_TOL_MPS, Actuation, Ahead, lowered_by_sumo
 from platoon_traci.cycle import DriveCycle
 from platoon_traci.lanes import LaneChangeParams
 from platoon_traci.records import EventLog, Recorder
@@ -55,8 +54,6 @@ GAP_CROSS_CHECK_TOL_M = 0.05
 REPLAN_GAP_TOL_M = 0.5
 """A truck below the safe gap its plan keeps plans again off the schedule when its gap is this
 much smaller than its plan said it would be now [m] (``SafetyParams.replan_on_events``)."""
-OVERRIDE_TOL_MPS = 1e-6
-"""A speed lowered by less than this is not an override [m/s]."""
 HDV_RECOVERY_ACCEL_MPS2 = 5.0
 """The HDV's acceleration when it catches up with its cycle after traffic held it back [m/s^2]
 (its SUMO accel)."""
@@ -176,14 +173,12 @@ def loop_steps(
     horizon = params.preview_steps
     sample_time = platoon.sample_time_s if platoon else params.dmpc.sample_time_s
     period = steps_per_control(sample_time, dt)
-    # The truck as it is (params.plant), not as its controllers believe (params.vehicle, .fuel).
-    real_vehicle, real_fuel = plant_vehicle(params), plant_fuel(params)
-    plant = TruckPlant(real_vehicle, dt)
+    actuation = Actuation(params, dt, safety_layer=not unsafe_without_safety_layer)
     recorder = Recorder(ids, n_steps)
     events = EventLog()
     lane_change = lane_change or LaneChangeParams()
     safety = params.safety
-    safe_gaps = SafeGapModel(safety, params.vehicle, dt, params.v2v.delay_s)
+    safe_gaps = actuation.safe_gaps
     replanning = safety.replan_on_events and platoon is not None
     signal_stops = None
     if safety.stop_for_signals:
@@ -194,7 +189,6 @@ def loop_steps(
     controlled = platoon is not None
     road = world.road
     road_is_flat = road.is_flat
-    power_limited = math.isfinite(real_vehicle.max_power_kw)
     # One speed limit along the whole route needs no lookup per truck and step.
     one_limit = road.single_speed_limit_mps
     trucks = frozenset(ids[1:])
@@ -210,8 +204,6 @@ def loop_steps(
     fallback_episodes = _Episodes(n_trucks)
     fallbacks, violation_max, mismatches = FallbackTally(), 0.0, 0
     safety_steps = sumo_steps = replans = brake_limited_steps = 0
-    # The most speed an override may take in one step (None: any).
-    brake_floor = truck_decel * dt if safety.brake_limited else None
     replan_from: int | None = None  # the first truck to plan again at this step
     # Each truck's newest plan: when it was made, the plan, what the truck followed then.
     planned: list[tuple[float, object, tuple[str, str]] | None] = [None] * n_trucks
@@ -283,7 +275,7 @@ def loop_steps(
             # commanded speed: the plant continues from what the truck actually did.
             for k in range(n_trucks):
                 actual = snaps[k + 1].speed_mps
-                lowered = commanded is not None and actual < commanded[k] - OVERRIDE_TOL_MPS
+                lowered = lowered_by_sumo(None if commanded is None else commanded[k], actual)
                 if lowered:
                     plant_accel[k] = (actual - previous_speed[k]) / dt
                     sumo_steps += 1
@@ -380,49 +372,30 @@ def loop_steps(
             next_speeds = []
             for k in range(n_trucks):
                 me = snaps[k + 1]
-                engine_limit = math.inf
-                if power_limited:
-                    drag = drag_coefficient(
-                        k,
-                        gaps[k + 1] if snaps[k + 1].leader_id in trucks else math.inf,
-                        real_fuel,
-                    )
-                    engine_limit = accel_at_power_mps2(
-                        real_vehicle.max_power_kw, me.speed_mps, drag, grades[k + 1], real_fuel
-                    )
-                state = plant.step(me.speed_mps, plant_accel[k], held_u[k], engine_limit)
-                speed = state.speed_mps
-                plant_accel[k] = state.accel_mps2
-                # The truck's speed governor holds the road's limit (SUMO would cap it there).
+                behind_truck = me.leader_id in trucks
+                engine_limit = actuation.engine_limit_mps2(
+                    me.speed_mps, k, gaps[k + 1] if behind_truck else math.inf, grades[k + 1]
+                )
                 limit = one_limit if one_limit is not None else float(road.speed_limit_at(me.pos_m))
-                if speed > limit:
-                    speed = max(limit, min(me.speed_mps, speed))
-                    plant_accel[k] = (speed - me.speed_mps) / dt
-                if not unsafe_without_safety_layer:
-                    bound, cause = _safe_speed(
-                        snaps,
-                        k + 1,
-                        ids,
-                        members,
-                        next_speeds,
-                        hdv_announced,
-                        safe_gaps,
-                        math.inf if stops is None else stops[k + 1],
-                    )
-                    overridden = speed > bound + OVERRIDE_TOL_MPS
-                    if overridden:
-                        if brake_floor is not None and bound < me.speed_mps - brake_floor:
-                            # More than the brakes give: brake fully, and count the step.
-                            bound = max(0.0, me.speed_mps - brake_floor)
-                            brake_limited_steps += 1
-                        plant_accel[k] = (bound - me.speed_mps) / dt
-                        speed = bound
-                        safety_steps += 1
-                        if replanning and (replan_from is None or k < replan_from):
-                            replan_from = k
-                    if safety_episodes.update(k, overridden):
-                        events.add(t, ids[k + 1], "safety_override", _cause_text(cause))
-                next_speeds.append(speed)
+                acted = actuation.step(
+                    me.speed_mps,
+                    plant_accel[k],
+                    held_u[k],
+                    engine_limit_mps2=engine_limit,
+                    speed_limit_mps=limit,
+                    ahead=_ahead(snaps, k + 1, ids, members, next_speeds, hdv_announced),
+                    lane_end_m=me.lane_end_m,
+                    signal_stop_m=math.inf if stops is None else stops[k + 1],
+                )
+                plant_accel[k] = acted.accel_mps2
+                if acted.overridden:
+                    brake_limited_steps += acted.brake_limited
+                    safety_steps += 1
+                    if replanning and (replan_from is None or k < replan_from):
+                        replan_from = k
+                if safety_episodes.update(k, acted.overridden):
+                    events.add(t, ids[k + 1], "safety_override", acted.cause_text())
+                next_speeds.append(acted.speed_mps)
                 previous_speed[k] = me.speed_mps
             commanded = next_speeds
 
@@ -538,54 +511,36 @@ def _actual_gap(snaps, index: int, ids, members: frozenset[str]) -> float:
     return me.leader_gap_m
 
 
-def _safe_speed(
+def _ahead(
     snaps,
     index: int,
     ids,
     members: frozenset[str],
     decided: list[float],
     hdv_announced_mps: float | None,
-    safe_gaps: SafeGapModel,
-    signal_stop_m: float = math.inf,
-) -> tuple[float, tuple[str, float] | None]:
-    """The safety layer's bound on platoon vehicle ``index``'s next speed, and its cause: the
-    vehicle ahead and its gap [m], or "" and the distance to the lane's end or a red light's
-    stop line [m] (the event's text is written only when an override starts, by
-    ``_cause_text``).
+) -> Ahead | None:
+    """What is directly ahead of platoon vehicle ``index`` for the safety layer.
 
     The next speed of a platoon member ahead is known when it is a truck already decided in
-    this step (its V2V plan) or the HDV while it drives its cycle (``hdv_announced_mps``), as
-    long as V2V has no latency (``SafeGapModel.knows_next_speeds``); anything else may brake as
-    the safe-gap model assumes from now on.
+    this step (its V2V plan) or the HDV while it drives its cycle (``hdv_announced_mps``); the
+    safety layer uses it as long as V2V has no latency (``SafeGapModel.knows_next_speeds``).
     """
     me = snaps[index]
-    dt = safe_gaps.step_s
-    bound, cause = math.inf, None
-    if me.leader_id:
-        if me.leader_id in members:
-            j = ids.index(me.leader_id)
-            ahead = snaps[j]
-            gap = ahead.pos_m - ahead.length_m - me.pos_m
-            # Trucks ahead in the serial loop have their next speed decided (and sent by V2V).
-            known = decided[j - 1] if 1 <= j <= len(decided) else None
-            kind = PLATOON_TRUCK
-            if j == 0:
-                known, kind = hdv_announced_mps, VEHICLE
-            if not safe_gaps.knows_next_speeds:
-                known = None
-        else:
-            gap, known, kind = me.leader_gap_m, None, VEHICLE
-        bound = safe_gaps.toward(kind, me.leader_decel_mps2).speed_bound_mps(
-            gap, me.speed_mps, me.leader_speed_mps, dt, known
+    if not me.leader_id:
+        return None
+    if me.leader_id not in members:
+        return Ahead(
+            me.leader_id, me.leader_gap_m, me.leader_speed_mps, me.leader_decel_mps2, VEHICLE
         )
-        cause = (me.leader_id, gap)
-    stop = min(me.lane_end_m, signal_stop_m)
-    if math.isfinite(stop):
-        at_end = safe_gaps.toward(STOP_POINT).speed_bound_mps(stop, me.speed_mps, 0.0, dt)
-        if at_end < bound:
-            bound = at_end
-            cause = ("", me.lane_end_m) if stop == me.lane_end_m else ("red light", stop)
-    return bound, cause
+    j = ids.index(me.leader_id)
+    ahead = snaps[j]
+    gap = ahead.pos_m - ahead.length_m - me.pos_m
+    if j == 0:
+        known, kind = hdv_announced_mps, VEHICLE
+    else:
+        # Trucks ahead in the serial loop have their next speed decided (and sent by V2V).
+        known, kind = (decided[j - 1] if j <= len(decided) else None), PLATOON_TRUCK
+    return Ahead(me.leader_id, gap, me.leader_speed_mps, me.leader_decel_mps2, kind, known)
 
 
 def _model_safe_gap(
@@ -601,14 +556,6 @@ def _model_safe_gap(
         kind = PLATOON_TRUCK
     safe = safe_gaps.toward(kind, me.leader_decel_mps2)
     return safe.gap_m(max(me.speed_mps, 0.0), max(me.leader_speed_mps, 0.0))
-
-
-def _cause_text(cause: tuple[str, float]) -> str:
-    """The ``safety_override`` event's detail for a cause of ``_safe_speed``."""
-    ahead, distance_m = cause
-    if ahead == "red light":
-        return f"red light in {distance_m:.1f} m"
-    return f"{ahead} ahead at {distance_m:.1f} m" if ahead else f"lane end in {distance_m:.1f} m"
 
 
 def _red_light_events(
