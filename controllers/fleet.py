@@ -13,7 +13,9 @@ Each truck owns its controllers for the whole trip, built once when it enters (s
   ``catch_up_speed_margin_mps``: it closes the gap no faster than that, and its plan keeps the
   safe gap to the target all the way;
 * a follower or a joiner with a vehicle of the traffic between it and its V2V predecessor (a
-  cut-in) eco-drives behind that vehicle, as a solo truck would, until it is gone.
+  cut-in) eco-drives behind that vehicle, as a solo truck would, until it is gone;
+* a truck that stops at a red light its predecessor passes (``SafetyParams.stop_for_signals``)
+  plans the stop behind the stop line, a standing obstacle, as a solo truck.
 
 ``strategy="idm"`` gives every truck the IDM (eq. 21-22) behind whatever is ahead instead, and
 never platoons. The V2V link of a fleet is perfect (plans arrive the instant they are made).
@@ -36,7 +38,7 @@ from controllers.interface import Command, Controller, Observation, Plan
 from controllers.platoon import PlatoonParams, TruckMeasurement
 from controllers.predictors import AheadState, Predictor
 from controllers.road import RoadProfile
-from controllers.safety import PLATOON_TRUCK, VEHICLE, SafeGapModel
+from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE, SafeGapModel
 
 FLEET_STRATEGIES = ("eco", "idm")
 """Strategies whose trucks the fleet's controllers drive (``sumo`` and ``simpla`` are SUMO's)."""
@@ -192,7 +194,12 @@ class FleetTruckControl:
         """Behind a vehicle known by the sensors, or a free road (module docstring)."""
         p = self.params
         safe = None if self.safe_gap is None else self.safe_gap.for_plans(VEHICLE)
-        if m.ahead_id:
+        if m.stop_point:
+            # The stop line of a red light: a standing obstacle (``TruckMeasurement``).
+            gap, speed = m.gap_m, 0.0
+            forecast = np.zeros(self.horizon_steps + 1)
+            safe = None if self.safe_gap is None else self.safe_gap.for_plans(STOP_POINT)
+        elif m.ahead_id:
             gap, speed = m.gap_m, m.predecessor_speed_mps
             forecast = self.predictor.forecast(ahead, self.horizon_steps)
         else:

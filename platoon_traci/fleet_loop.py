@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -45,7 +45,8 @@ from controllers.formation import (
 from controllers.fuel import drag_coefficient, fuel_rate
 from controllers.interface import STATUS_FALLBACK
 from controllers.platoon import PlatoonParams, TruckMeasurement
-from controllers.safety import PLATOON_TRUCK, VEHICLE
+from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE
+from platoon_traci import following
 from platoon_traci.actuation import Actuation, Ahead, lowered_by_sumo
 from platoon_traci.fleet_world import FleetWorld
 from platoon_traci.records import EventLog
@@ -98,6 +99,7 @@ TRUCK_COLUMNS = {
     "sumo_override_steps": "steps at which SUMO's own checks lowered its commanded speed [-]",
     "sumo_lane_change_steps": "steps SUMO drove it to leave a lane that ends (an on-ramp's "
     "acceleration lane) [-]",
+    "red_light_entries": "times it entered a junction on red (``red_light`` events) [-]",
     "route": "its first and last edge",
 }
 """The columns of trucks.csv, in order (docs/outputs.md)."""
@@ -132,6 +134,7 @@ class _Truck:
     sumo_driven: bool = False
     """SUMO drives it until it has left a lane that ends (``sumo_lane_change_m``)."""
     sumo_lane_change_steps: int = 0
+    red_light_entries: int = 0
 
 
 @dataclass
@@ -178,6 +181,13 @@ def run_fleet(
     real_fuel = actuation.fuel
     safety = params.safety
     safe_gaps = actuation.safe_gaps
+    # Red lights planned as in the one platoon (``SafetyParams.stop_for_signals``).
+    signal_stops = None
+    if controlled and safety.stop_for_signals and world.read_signals:
+        signal_stops = following.SignalStops(params.vehicle.max_brake_decel_mps2)
+    toward_stop = safe_gaps.toward(STOP_POINT)
+    red_lights = following.RedLights()
+    policy = _Spacing.of(params)
     manager = PlatoonManager(
         formation,
         params.platoon_gap_m,
@@ -197,7 +207,7 @@ def run_fleet(
     roles: dict[str, Role] = {}
     order: list[str] = []
     solve_ms: dict[str, list[float]] = {"leader": [], "follower": []}
-    fallbacks = safety_steps = sumo_steps = brake_limited = vehicles_max = 0
+    fallbacks = safety_steps = sumo_steps = brake_limited = vehicles_max = driven_steps = 0
     step = 0
     interrupted = False
     no_role = Role("solo", -1, 0, 1, None)
@@ -215,6 +225,9 @@ def run_fleet(
                 done.append((vid, truck))
             if fleet is not None:
                 fleet.remove(vid)
+            red_lights.forget(vid)
+            if signal_stops is not None:
+                signal_stops.forget(vid)
         snaps = world.snapshot()
         for vid in world.entered:
             road = world.road_of(vid)
@@ -269,9 +282,28 @@ def run_fleet(
                     world.ignore(vid, roles.get(vid, no_role).v2v_predecessor or "")
                     truck.plant_accel, truck.commanded = s.accel_mps2, None
                 truck.sumo_driven = merging
+        stops: dict[str, float] = {}
+        if signal_stops is not None:
+            stops = {
+                vid: signal_stops.stop_m(vid, snaps[vid], toward_stop)
+                for vid in present
+                if not state[vid].sumo_driven
+            }
+        if world.read_signals:
+            for vid in present:
+                passed = red_lights.entered_on_red(vid, snaps[vid])
+                if passed:
+                    events.add(t, vid, "red_light", f"passed {passed} on red")
+                    state[vid].red_light_entries += 1
         if controlled and scheduled:
             measurements = {
-                vid: _measurement(snaps[vid], state[vid], roles[vid], formation.sensor_range_m)
+                vid: _measurement(
+                    snaps[vid],
+                    state[vid],
+                    roles[vid],
+                    formation.sensor_range_m,
+                    _stop_line(vid, snaps, stops, policy),
+                )
                 for vid in present
                 if not state[vid].sumo_driven
             }
@@ -291,6 +323,7 @@ def run_fleet(
                 accels[vid] = s.accel_mps2
                 truck.sumo_lane_change_steps += truck.sumo_driven
                 continue
+            driven_steps += 1
             if lowered_by_sumo(truck.commanded, s.speed_mps):
                 truck.plant_accel = (s.speed_mps - truck.previous_speed) / dt
                 truck.sumo_steps += 1
@@ -313,6 +346,7 @@ def run_fleet(
                 speed_limit_mps=float(road.speed_limit_at(pos)),
                 ahead=_ahead(s, roles.get(vid, no_role), next_speed),
                 lane_end_m=s.lane_end_m,
+                signal_stop_m=stops.get(vid, math.inf),
             )
             truck.plant_accel = acted.accel_mps2
             if acted.overridden:
@@ -392,6 +426,7 @@ def run_fleet(
         "fallbacks": fallbacks,
         "safety_override_steps": safety_steps,
         "sumo_override_steps": sumo_steps,
+        "driven_truck_steps": driven_steps,
         "brake_limited_steps": brake_limited,
         "leader_solve_ms_median": _median(solve_ms["leader"]),
         "follower_step_us_median": 1e3 * _median(solve_ms["follower"]),
@@ -416,7 +451,78 @@ def _manager_view(snap, truck: _Truck, sensor_range_m: float) -> FleetTruck:
     )
 
 
-def _measurement(snap, truck: _Truck, role: Role, sensor_range_m: float) -> TruckMeasurement:
+@dataclass(frozen=True)
+class _Spacing:
+    """The gaps a truck keeps, as ``following`` weighs a stop line against a vehicle."""
+
+    standstill_gap_m: float
+    time_gap_s: float
+    platoon_gap_m: float
+    platoon_time_gap_s: float
+
+    @classmethod
+    def of(cls, params: PlatoonParams) -> _Spacing:
+        unconnected = params.unconnected
+        return cls(
+            unconnected.standstill_gap_m,
+            unconnected.time_gap_s,
+            params.platoon_gap_m,
+            params.platoon_time_gap_s,
+        )
+
+
+def _stop_line(vid: str, snaps, stops: Mapping[str, float], policy: _Spacing) -> float:
+    """The stop line truck ``vid`` follows at a red light [m] (inf: none): the light it stops
+    at (``SignalStops``) within the distance a stop starts to matter, unless what is ahead of
+    it stops there too (``following.stop_line_first``, the one platoon's rule)."""
+    stop = stops.get(vid, math.inf)
+    me = snaps[vid]
+    horizon = following.lane_end_horizon_m(me.speed_mps, policy.standstill_gap_m, policy.time_gap_s)
+    if not (stop < me.lane_end_m and stop < horizon):
+        return math.inf
+    if not me.leader_id:
+        return stop
+    ahead = following.Followed(
+        following.FOREIGN, me.leader_gap_m, me.leader_speed_mps, me.leader_id, me.leader_decel_mps2
+    )
+    fleet_truck = snaps.get(me.leader_id)
+    if fleet_truck is not None:
+        there_too = fleet_truck.signal_id == me.signal_id and math.isfinite(
+            stops.get(me.leader_id, math.inf)
+        )
+    else:
+        there_too = following.traffic_stops_before(ahead, stop, math.nan)
+    if there_too:
+        return math.inf
+    first = following.stop_line_first(
+        me.speed_mps,
+        ahead,
+        me.leader_gap_m,
+        stop,
+        policy.standstill_gap_m,
+        policy.time_gap_s,
+        policy.platoon_gap_m,
+        policy.platoon_time_gap_s,
+    )
+    return stop if first else math.inf
+
+
+def _measurement(
+    snap, truck: _Truck, role: Role, sensor_range_m: float, stop_line_m: float = math.inf
+) -> TruckMeasurement:
+    """What the truck's sensors report at a control instant: the vehicle ahead within their
+    range, or the stop line of a red light it stops at (``_stop_line``)."""
+    if math.isfinite(stop_line_m):
+        return TruckMeasurement(
+            stop_line_m,
+            snap.speed_mps,
+            truck.plant_accel,
+            0.0,
+            connected=False,
+            route_position_m=snap.route_pos_m,
+            stop_point=True,
+            ahead_id=f"signal:{snap.signal_id}",
+        )
     in_range = bool(snap.leader_id) and snap.leader_gap_m <= sensor_range_m
     connected = in_range and role.v2v_predecessor == snap.leader_id
     return TruckMeasurement(
@@ -503,6 +609,7 @@ def _truck_table(trucks) -> pd.DataFrame:
                 "safety_override_steps": t.safety_steps,
                 "sumo_override_steps": t.sumo_steps,
                 "sumo_lane_change_steps": t.sumo_lane_change_steps,
+                "red_light_entries": t.red_light_entries,
                 "route": f"{t.route[0]}..{t.route[-1]}",
             }
         )

@@ -14,6 +14,7 @@ import numpy as np
 import pandas as pd
 from tqdm import tqdm
 
+from controllers.fleet import FLEET_STRATEGIES
 from controllers.formation import FOLLOWER, JOINER, LEADER, SOLO, Role
 from outputs.names import EVENTS, FLEET_TRUCKS, SUMMARY, TRAJECTORIES, TRAJECTORIES_PARQUET
 from outputs.writing import (
@@ -154,11 +155,12 @@ def run_fleet_to_folder(
             scenario.begin_s,
             scenario.seed,
             tuple(scenario.platoon_vtypes),
-            controlled=strategy in ("eco", "idm"),
+            controlled=strategy in FLEET_STRATEGIES,
             gui=scenario.gui,
             gui_view=scenario.gui_view,
             gui_track=scenario.gui_track,
             truck_decel_mps2=params.vehicle.max_brake_decel_mps2,
+            own_signals=strategy in FLEET_STRATEGIES and params.safety.stop_for_signals,
             **sumo_checks(params, scenario.step_length_s, strategy),
         )
         world = FleetWorld(setup)
@@ -288,6 +290,10 @@ def fleet_summary(
                 "min_ttc_s": finite_min("min_ttc_s"),
                 "safety_override_steps": loop["safety_override_steps"],
                 "sumo_override_steps": loop["sumo_override_steps"],
+                "sumo_override_share": loop["sumo_override_steps"] / loop["driven_truck_steps"]
+                if loop["driven_truck_steps"]
+                else math.nan,
+                "red_light_entries": events.count("red_light"),
                 "brake_limited_steps": loop["brake_limited_steps"],
             },
             "solver": {

@@ -6,7 +6,8 @@ SUMO inserts the trucks where the demand says. On departure a truck is subscribe
 variable subscription a truck), its route is planned (``network.plan_route``: its road profile,
 cached per route) and, when the step loop drives it, its modes are set: speed mode
 ``SPEED_MODE_CONTROLLED`` (SUMO's safe speed toward vehicles it does not ignore, right of way,
-red lights; no acceleration limits, the plant owns them), SUMO reaction time one step (the
+red lights; no acceleration limits, the plant owns them; without red lights where the trucks'
+controllers plan them, ``FleetSetup.own_signals``), SUMO reaction time one step (the
 safety layer of the step loop assumes the real one), and a lane-change mode that keeps SUMO's
 strategic and cooperative changes (the truck's own route, ramps) without changes for speed; a
 platoon follower or joiner changes lanes only where its route needs it. A truck ignores its V2V
@@ -31,6 +32,7 @@ from platoon_traci.scenario import GuiParams
 from platoon_traci.sumo_world import (
     CONTROLLED_TRUCK_ACCEL_CAP_MPS2,
     SPEED_MODE_CONTROLLED,
+    SPEED_MODE_OWN_SIGNALS,
     VIEW_ID,
     common_sumo_options,
     start_sumo,
@@ -90,6 +92,10 @@ class FleetSetup:
     traffic, the gaps other vehicles' lane changes leave it) assume [s]; None: one step."""
     truck_min_gap_m: float | None = None
     """A controlled truck's SUMO minGap [m]; None: its vType's."""
+    own_signals: bool = False
+    """The controlled trucks' controllers and safety layer stop them at red lights
+    (``SafetyParams.stop_for_signals``): SUMO's own red-light check is off for them while the
+    loop drives them (speed mode ``SPEED_MODE_OWN_SIGNALS``), so that one owner decides."""
 
 
 @dataclass(frozen=True)
@@ -118,6 +124,13 @@ class FleetSnapshot:
     lane_end_m: float = math.inf
     """Distance to where it must have left its lane to stay on its route [m] (an acceleration
     lane's end, a lane that turns off): inf when the lane continues."""
+    signal_id: str = ""
+    """The next traffic light on its way and its link, ``"<tls id>:<link index>"``; "" when
+    none is ahead (or the network has none)."""
+    signal_m: float = math.inf
+    """Distance from the front bumper to that light's stop line [m]."""
+    signal_state: str = ""
+    """That link's state, SUMO's letter (``r`` red, ``y`` yellow, ``G``/``g`` green, ...)."""
 
 
 class FleetWorld:
@@ -147,8 +160,9 @@ class FleetWorld:
         self._colors: dict[str, tuple[int, int, int]] = {}
         self._last_pos: dict[str, float] = {}
         self._top_speed: dict[str, float] = {}
+        self._speed_factor: dict[str, float] = {}
         self._accel: dict[str, float] = {}
-        self._roads: dict[tuple[tuple[str, ...], float], RoadProfile] = {}
+        self._roads: dict[tuple[tuple[str, ...], float, float], RoadProfile] = {}
         self._collision_pairs: set[tuple[str, str]] = set()
         self._incidents: list[tuple[str, str, str]] = []
         self.collisions = 0
@@ -158,6 +172,9 @@ class FleetWorld:
         self._tracking = ""
         self.api = self._start()
         self._start_time = self.api.simulation.getTime()
+        self.read_signals = self.api.trafficlight.getIDCount() > 0
+        """The network has traffic lights: every snapshot reads the next one of every truck."""
+        self._speed_mode = SPEED_MODE_OWN_SIGNALS if setup.own_signals else SPEED_MODE_CONTROLLED
 
     def _start(self):
         setup = self.setup
@@ -194,14 +211,16 @@ class FleetWorld:
         return self._plans[self.routes[truck]]
 
     def road_of(self, truck: str) -> RoadProfile:
-        """The road profile of the truck's route, its limits capped at the truck's top speed
-        (its vType's maxSpeed, which SUMO enforces)."""
+        """The road profile of the truck's route with the speeds SUMO lets it drive: each
+        lane's limit times the truck's own speed factor, at most its top speed (its vType's
+        maxSpeed and speedFactor, which SUMO enforces on a commanded speed)."""
         route, top = self.routes[truck], self._top_speed[truck]
-        road = self._roads.get((route, top))
+        factor = self._speed_factor[truck]
+        road = self._roads.get((route, top, factor))
         if road is None:
             plain = self._plans[route].road
-            capped = np.minimum(plain.speed_limit_mps, top)
-            road = self._roads[(route, top)] = replace(plain, speed_limit_mps=capped)
+            capped = np.minimum(plain.speed_limit_mps * factor, top)
+            road = self._roads[(route, top, factor)] = replace(plain, speed_limit_mps=capped)
         return road
 
     def _plan(self, route: tuple[str, ...]) -> RoutePlan:
@@ -224,6 +243,7 @@ class FleetWorld:
         self._decel[vid] = api.vehicle.getDecel(vid)
         self._min_gap[vid] = api.vehicle.getMinGap(vid)
         self._top_speed[vid] = api.vehicle.getMaxSpeed(vid)
+        self._speed_factor[vid] = api.vehicle.getSpeedFactor(vid)
         self._accel[vid] = api.vehicle.getAccel(vid)
         variables = [
             tc.VAR_ROAD_ID,
@@ -239,7 +259,7 @@ class FleetWorld:
         lookahead = ("d", FLEET_LOOKAHEAD_M) if self.setup.gui else FLEET_LOOKAHEAD_M
         api.vehicle.subscribe(vid, variables, parameters={tc.VAR_LEADER: lookahead})
         if self.setup.controlled:
-            api.vehicle.setSpeedMode(vid, SPEED_MODE_CONTROLLED)
+            api.vehicle.setSpeedMode(vid, self._speed_mode)
             reaction = self.setup.truck_reaction_s
             api.vehicle.setTau(vid, self.setup.step_length_s if reaction is None else reaction)
             if self.setup.truck_min_gap_m is not None:
@@ -257,7 +277,7 @@ class FleetWorld:
     def _leave(self, vid: str) -> None:
         self.present.remove(vid)
         tables = (self.routes, self._lc_mode, self._ignored, self._colors, self._last_pos)
-        for table in (*tables, self._top_speed, self._accel):
+        for table in (*tables, self._top_speed, self._speed_factor, self._accel):
             table.pop(vid, None)
 
     # --- reading --------------------------------------------------------------------------
@@ -290,6 +310,13 @@ class FleetWorld:
                     if decel is None:
                         decel = self._decel[leader_id] = api.vehicle.getDecel(leader_id)
             x, y = r[tc.VAR_POSITION][:2]
+            signal_id, signal_m, signal_state = "", math.inf, ""
+            if self.read_signals:
+                # A compound value: libsumo's subscriptions do not decode it, the getter does.
+                upcoming = api.vehicle.getNextTLS(vid)
+                if upcoming:
+                    tls, link, signal_m, signal_state = upcoming[0]
+                    signal_id = f"{tls}:{link}"
             out[vid] = FleetSnapshot(
                 vid,
                 edge,
@@ -305,6 +332,9 @@ class FleetWorld:
                 decel,
                 r[tc.VAR_ROUTE_INDEX],
                 plan.lane_end_m(r[tc.VAR_LANE_ID], pos),
+                signal_id,
+                signal_m,
+                signal_state,
             )
         return out
 
@@ -359,10 +389,14 @@ class FleetWorld:
         adapts the speed to the gap it merges into), with its vType's acceleration."""
         self.api.vehicle.setSpeed(vid, -1.0)
         self.api.vehicle.setAccel(vid, self._accel[vid])
+        if self.setup.own_signals:
+            self.api.vehicle.setSpeedMode(vid, SPEED_MODE_CONTROLLED)  # SUMO stops it at lights
 
     def take_over(self, vid: str) -> None:
         """The step loop drives the truck again (after ``release``)."""
         self.api.vehicle.setAccel(vid, CONTROLLED_TRUCK_ACCEL_CAP_MPS2)
+        if self.setup.own_signals:
+            self.api.vehicle.setSpeedMode(vid, self._speed_mode)
 
     def command(self, speeds_mps: Mapping[str, float]) -> None:
         set_speed = self.api.vehicle.setSpeed

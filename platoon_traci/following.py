@@ -22,8 +22,9 @@ Pure logic on the world's snapshots (no SUMO calls), so that it can be tested on
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Hashable, Sequence
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
@@ -56,6 +57,16 @@ GAP_TOLERANCE_M = 0.05
 """A leader whose gap is within this of the platoon predecessor's gap is the predecessor [m]."""
 
 
+class SignalView(Protocol):
+    """What a truck's snapshot says of the next light on its way (``VehicleSnapshot``,
+    ``FleetSnapshot``)."""
+
+    speed_mps: float
+    signal_id: str
+    signal_m: float
+    signal_state: str
+
+
 @dataclass(frozen=True)
 class Followed:
     """What one truck follows at this step."""
@@ -86,26 +97,58 @@ class SignalStops:
     up only where even full braking (``max_brake_decel_mps2``) no longer stops the truck before
     the line."""
 
-    def __init__(self, n_trucks: int, brake_decel_mps2: float) -> None:
-        self._decided = [("", False)] * n_trucks
+    def __init__(self, brake_decel_mps2: float) -> None:
+        self._decided: dict[Hashable, tuple[str, bool]] = {}
         self._brake_decel = brake_decel_mps2
 
-    def stop_m(self, index: int, snap: VehicleSnapshot, safe_gap: SafeGap) -> float:
-        """Distance to the stop line truck ``index`` stops at [m], inf when it passes (or no
-        light is ahead)."""
+    def stop_m(self, truck: Hashable, snap: SignalView, safe_gap: SafeGap) -> float:
+        """Distance to the stop line ``truck`` (its index or id) stops at [m], inf when it
+        passes (or no light is ahead)."""
         state, distance = snap.signal_state, snap.signal_m
         if not snap.signal_id or state not in STOP_STATES or not math.isfinite(distance):
             return math.inf
         v = max(snap.speed_mps, 0.0)
-        signal, stopping = self._decided[index]
+        signal, stopping = self._decided.get(truck, ("", False))
         if signal != snap.signal_id:
             # It can stop before the line: the safe gap's reaction and braking, no standstill
             # gap (the line is not a vehicle that might roll back).
             stopping = distance >= safe_gap.gap_m(v, 0.0) - safe_gap.standstill_gap_m
         elif stopping:
             stopping = distance >= v * v / (2.0 * self._brake_decel)
-        self._decided[index] = (snap.signal_id, stopping)
+        self._decided[truck] = (snap.signal_id, stopping)
         return distance if stopping else math.inf
+
+    def forget(self, truck: Hashable) -> None:
+        """``truck`` has left the network."""
+        self._decided.pop(truck, None)
+
+
+PASSED_LINE_JUMP_M = 1.0
+"""The next light's stop line is farther than the previous step's by more than this [m]: the
+truck passed the previous one (a lane change only moves to another link of the same light)."""
+
+
+class RedLights:
+    """Notices a truck entering a junction on red: it passed the stop line of its next light
+    (another light is next, none is, or the next stop line is suddenly farther) while that
+    light was red. A lane change to another link of the same light is no passing."""
+
+    def __init__(self) -> None:
+        self._previous: dict[Hashable, tuple[str, float, str]] = {}
+
+    def entered_on_red(self, truck: Hashable, snap: SignalView) -> str:
+        """The light ``truck`` just passed on red ("": none), and remember what it sees now."""
+        signal, distance_m, state = self._previous.get(truck, ("", math.inf, ""))
+        self._previous[truck] = (snap.signal_id, snap.signal_m, snap.signal_state)
+        if not signal or state not in RED_STATES:
+            return ""
+        same_light = snap.signal_id.rpartition(":")[0] == signal.rpartition(":")[0]
+        if same_light and snap.signal_m <= distance_m + PASSED_LINE_JUMP_M:
+            return ""
+        return signal
+
+    def forget(self, truck: Hashable) -> None:
+        self._previous.pop(truck, None)
 
 
 def platoon_gap_m(snaps: Sequence[VehicleSnapshot], index: int) -> float:
@@ -163,19 +206,47 @@ def _stops_there_too(
     snaps, vehicle_ids, index: int, followed: Followed, stops_m, stop_m: float
 ) -> bool:
     """What truck ``index`` follows stops before the same stop line: a platoon member that
-    stops at the same light (``stops_m``), or a vehicle of the traffic whose front is before the
-    line and that can still brake for it at its decel (SUMO's rule for its vehicles)."""
+    stops at the same light (``stops_m``), or a vehicle of the traffic that does
+    (``traffic_stops_before``)."""
     if followed.mode not in (PLATOON, FOREIGN):
         return False
     me = snaps[index]
     if followed.vehicle_id in vehicle_ids:
         j = vehicle_ids.index(followed.vehicle_id)
         return snaps[j].signal_id == me.signal_id and math.isfinite(stops_m[j])
-    length = me.leader_length_m if math.isfinite(me.leader_length_m) else 0.0
+    return traffic_stops_before(followed, stop_m, me.leader_length_m)
+
+
+def traffic_stops_before(followed: Followed, stop_m: float, length_m: float) -> bool:
+    """A vehicle of the traffic ``followed.gap_m`` ahead (``length_m`` long, NaN: unknown)
+    stops before a stop line ``stop_m`` ahead: its front is before the line and it can still
+    brake for it at its decel (SUMO's rule for its vehicles)."""
+    length = length_m if math.isfinite(length_m) else 0.0
     room = stop_m - followed.gap_m - length
     v = max(followed.speed_mps, 0.0)
     decel = followed.decel_mps2 if followed.decel_mps2 > 0 else math.inf
     return room > 0.0 and room >= v * v / (2.0 * decel)
+
+
+def stop_line_first(
+    speed_mps: float,
+    followed: Followed,
+    vehicle_gap_m: float,
+    stop_m: float,
+    standstill_gap_m: float,
+    time_gap_s: float,
+    desired_gap_m: float,
+    platoon_time_gap_s: float,
+) -> bool:
+    """A truck that stops at a light which what it follows passes follows the stop line
+    instead where the line is closer than the vehicle's rear (``vehicle_gap_m``, inf where it
+    is not in the truck's lane) or asks for less acceleration."""
+    line_demand = _demand_mps2(stop_m - standstill_gap_m - time_gap_s * speed_mps, -speed_mps)
+    vehicle_demand = _demand_mps2(
+        followed.gap_m - desired_gap_m - platoon_time_gap_s * speed_mps,
+        followed.speed_mps - speed_mps,
+    )
+    return stop_m < vehicle_gap_m or line_demand < vehicle_demand
 
 
 def identify(
@@ -234,17 +305,16 @@ def identify(
             and followed.mode != LANE_END
             and not _stops_there_too(snaps, vehicle_ids, i, followed, signal_stops_m, stop)
         ):
-            # The truck stops at a light that what it follows passes: it follows the stop line
-            # where that is closer than the vehicle's rear, or asks for less acceleration.
-            rear = vehicle_gap if followed.mode != LANE_END else math.inf
-            line_demand = _demand_mps2(
-                stop - standstill_gap_m - time_gap_s * me.speed_mps, -me.speed_mps
-            )
-            vehicle_demand = _demand_mps2(
-                followed.gap_m - desired_gap_m - platoon_time_gap_s * me.speed_mps,
-                followed.speed_mps - me.speed_mps,
-            )
-            if stop < rear or line_demand < vehicle_demand:
+            if stop_line_first(
+                me.speed_mps,
+                followed,
+                vehicle_gap,
+                stop,
+                standstill_gap_m,
+                time_gap_s,
+                desired_gap_m,
+                platoon_time_gap_s,
+            ):
                 followed = Followed(SIGNAL, stop, 0.0, "", math.inf)
         out.append(followed)
     return out

@@ -182,7 +182,8 @@ def loop_steps(
     replanning = safety.replan_on_events and platoon is not None
     signal_stops = None
     if safety.stop_for_signals:
-        signal_stops = following.SignalStops(n_trucks, params.vehicle.max_brake_decel_mps2)
+        signal_stops = following.SignalStops(params.vehicle.max_brake_decel_mps2)
+    red_lights = following.RedLights()
     truck_decel = params.vehicle.max_brake_decel_mps2
     recovery = HDV_RECOVERY_ACCEL_MPS2 if safety.trust_hdv_recovery else 0.0
     member_decel = [HDV_DECEL_MPS2] + [truck_decel] * n_trucks
@@ -209,7 +210,6 @@ def loop_steps(
     planned: list[tuple[float, object, tuple[str, str]] | None] = [None] * n_trucks
     plan_samples = np.arange(2.0)
     split = [False] * n_trucks
-    previous_signals: list[tuple[str, str]] = [("", "")] * n_trucks
     foreign_steps = [0] * n_trucks
     truncated = interrupted = False
     step = 0
@@ -261,7 +261,10 @@ def loop_steps(
                 events.add(t, vid, "rejoin", f"{ids[k]} at {f.gap_m:.1f} m")
             previous_modes[k], previous_followed[k] = f.mode, f.vehicle_id
         if signal_stops is not None:
-            _red_light_events(events, t, ids, snaps, previous_signals)
+            for k, snap in enumerate(snaps[1:]):
+                passed = red_lights.entered_on_red(k, snap)
+                if passed:
+                    events.add(t, ids[k + 1], "red_light", f"passed {passed} on red")
         gaps = [_actual_gap(snaps, i, ids, members) for i in range(len(snaps))]
         mismatches += sum(
             1
@@ -556,18 +559,6 @@ def _model_safe_gap(
         kind = PLATOON_TRUCK
     safe = safe_gaps.toward(kind, me.leader_decel_mps2)
     return safe.gap_m(max(me.speed_mps, 0.0), max(me.leader_speed_mps, 0.0))
-
-
-def _red_light_events(
-    events: EventLog, t: float, ids, snaps, previous: list[tuple[str, str]]
-) -> None:
-    """A truck whose next light changed (it passed the stop line) while that light was red
-    entered the junction on red: a ``red_light`` event."""
-    for k, snap in enumerate(snaps[1:]):
-        signal, state = previous[k]
-        if signal and snap.signal_id != signal and state in following.RED_STATES:
-            events.add(t, ids[k + 1], "red_light", f"passed {signal} on red")
-        previous[k] = (snap.signal_id, snap.signal_state)
 
 
 def _lane_change_events(events: EventLog, t: float, ids, snaps, previous) -> None:
