@@ -182,17 +182,20 @@ def run_fleet_to_folder(
                 mininterval=0.5,
             )
             every = int(round(scenario.record_every_s / scenario.step_length_s))
-            result = run_fleet(
-                world,
-                params,
-                strategy,
-                n_steps,
-                platooning=scenario.platooning,
-                record_every_steps=every,
-                simpla=None if platoons is None else SimplaRoles(platoons),
-                on_step=lambda _: bar.update(),
-                should_stop=interrupts.requested,
-            )
+            # A signal ends the loop at the next step (``should_stop``); the steps so far are
+            # written, as in the one platoon's run.
+            with interrupts.deferred():
+                result = run_fleet(
+                    world,
+                    params,
+                    strategy,
+                    n_steps,
+                    platooning=scenario.platooning,
+                    record_every_steps=every,
+                    simpla=None if platoons is None else SimplaRoles(platoons),
+                    on_step=lambda _: bar.update(),
+                    should_stop=interrupts.requested,
+                )
             bar.close()
             vehicles_max = result.summary.pop("vehicles_max", None)
         finally:
@@ -241,6 +244,11 @@ def fleet_summary(
     loop = result.summary
     return jsonable(
         {
+            "config": {
+                "scenario": scenario,
+                "controllers": resolved.controllers,
+                "world": resolved.world,
+            },
             "mode": "fleet",
             "strategy": scenario.strategy,
             "platooning": scenario.platooning and scenario.strategy in ("eco", "simpla"),
