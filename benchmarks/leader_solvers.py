@@ -11,7 +11,7 @@ iterations come from the first run (the runs are deterministic). Then the solver
 within ``FUEL_TOLERANCE`` of IPOPT's and that never fail there, and IPOPT, drive every shipped
 scenario with every shipped cycle (``platoon run --scenario S --cycle C``, SUMO) for every
 strategy that uses the Eco-NMPC, once each, interleaved: failures (steps on the controller's
-fallback), the solves a solver's own backup took over (``solved_by`` in its stats) and fuel
+fallback), the solves a solver's own backup answered (``Command.solved_by``) and fuel
 against IPOPT's on the same run. The fastest of the solvers that never fail anywhere and whose
 followers' L-infinity spacing errors on the ideal road are within ``SPACING_TOLERANCE`` of
 IPOPT's is the one ``EcoNmpcParams.solver`` should default to; the table says which. Last, the
@@ -42,7 +42,7 @@ import numpy as np
 import controllers.platoon as platoon_module
 from controllers import leader_sqp
 from controllers.eco_nmpc import EcoNmpcLeader
-from controllers.interface import STATUS_FALLBACK
+from controllers.interface import SOLVED_BY_COLD_RETRY, SOLVED_BY_IPOPT, STATUS_FALLBACK
 from controllers.leader_solvers import SOLVERS, DaqpLeaderSolver
 from controllers.params import EcoNmpcParams
 from controllers.platoon import STRATEGIES, PlatoonParams
@@ -64,6 +64,8 @@ SLOW_STEP_MS = 20.0
 """Solvers whose first run has a median step above this are not repeated (minutes a run)."""
 ECO_STRATEGIES = tuple(name for name in STRATEGIES if name.startswith("eco"))
 """The strategies whose leader is the Eco-NMPC (``eco``, and ``eco-plus`` where it exists)."""
+BACKUPS = (SOLVED_BY_COLD_RETRY, SOLVED_BY_IPOPT)
+"""``Command.solved_by`` of a solve that a solver's own backup answered."""
 
 
 class _Recorded:
@@ -85,7 +87,7 @@ class _Recorded:
                         "iterations": command.iterations,
                         "status": command.status,
                         "return_status": str(stats.get("return_status", "")),
-                        "solved_by": str(stats.get("solved_by", "")),
+                        "solved_by": command.solved_by,
                     }
                 )
                 return command
@@ -124,7 +126,7 @@ def closed_loop(scenario: ScenarioParams, params: PlatoonParams, world: str) -> 
         "linf_spacing_error_m": summary["linf_spacing_error_m"],
         "steps": len(steps),
         "failures": int(sum(s["status"] == STATUS_FALLBACK for s in steps)),
-        "backup_solves": int(sum(s["solved_by"] not in ("", "sqp") for s in steps)),
+        "backup_solves": int(sum(s["solved_by"] in BACKUPS for s in steps)),
         "loop_solver_failures": summary["solver_failures"],
         "step_ms_median": float(np.median(step_ms)),
         "step_ms_p99": float(np.percentile(step_ms, 99)),

@@ -21,6 +21,8 @@ from controllers.fuel import accel_at_power_mps2
 from controllers.interface import (
     FALLBACK_INJECTED,
     SOFT_VIOLATION_TOL_M,
+    SOLVED_BY_FALLBACK,
+    SOLVED_BY_PRIMARY,
     STATUS_FALLBACK,
     STATUS_OK,
     STATUS_SOFTENED,
@@ -621,6 +623,7 @@ class DmpcFollower:
             {"spacing_error_bounds_m": (error_min, error_max)},
             reason,
             failures,
+            SOLVED_BY_PRIMARY if solved else SOLVED_BY_FALLBACK,
         )
 
     def _plan(

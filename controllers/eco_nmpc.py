@@ -33,6 +33,8 @@ from controllers.fuel import (
 from controllers.interface import (
     FALLBACK_INJECTED,
     SOFT_VIOLATION_TOL_M,
+    SOLVED_BY_FALLBACK,
+    SOLVED_BY_PRIMARY,
     STATUS_FALLBACK,
     STATUS_OK,
     STATUS_SOFTENED,
@@ -620,6 +622,8 @@ class EcoNmpcLeader:
             {"return_status": stats.get("return_status", ""), "fuel_ml": fuel_ml},
             reason,
             self._failures.record(not solved),
+            # A solver with a backup says which attempt solved (leader_solvers.DaqpLeaderSolver).
+            stats.get("solved_by", SOLVED_BY_PRIMARY) if solved else SOLVED_BY_FALLBACK,
         )
 
     def _failure(self, stats: dict, result: dict, solution: np.ndarray) -> str:

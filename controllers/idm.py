@@ -7,7 +7,7 @@ import time
 
 import numpy as np
 
-from controllers.interface import Command, Observation, Plan
+from controllers.interface import SOLVED_BY_LAW, Command, Observation, Plan
 from controllers.params import IdmParams
 
 
@@ -71,4 +71,4 @@ class IdmDriver:
             speed_mps=np.array([observation.speed_mps, speed_next]),
             gap_m=np.array([observation.gap_m, gap_next]),
         )
-        return Command(u, plan, solve_time_s=time.perf_counter() - started)
+        return Command(u, plan, solve_time_s=time.perf_counter() - started, solved_by=SOLVED_BY_LAW)

@@ -24,6 +24,28 @@ STATUS_FALLBACK = "fallback"
 FALLBACK_INJECTED = "injected"
 """``Command.fallback_reason`` of a failure forced by ``SolverFaultParams`` (no solve was run)."""
 
+SOLVED_BY_PRIMARY = "primary"
+"""``Command.solved_by``: the controller's own solver, at its first attempt (the leader's SQP warm
+started from the previous plan, the DMPC's QP, or whichever ``EcoNmpcParams.solver`` names)."""
+SOLVED_BY_COLD_RETRY = "cold-retry"
+"""``Command.solved_by``: the leader's SQP (``sqp-daqp``) again from a cold start, after the
+warm-started attempt did not converge."""
+SOLVED_BY_IPOPT = "ipopt"
+"""``Command.solved_by``: IPOPT, the ``sqp-daqp`` leader's backup after both SQP attempts."""
+SOLVED_BY_FALLBACK = "fallback"
+"""``Command.solved_by``: no solver answered; the fallback law (``STATUS_FALLBACK``)."""
+SOLVED_BY_LAW = "law"
+"""``Command.solved_by``: a controller without a solver (IDM): its law is the answer."""
+SOLVED_BY = {
+    SOLVED_BY_PRIMARY: "the controller's own solver at its first attempt",
+    SOLVED_BY_COLD_RETRY: "the leader's SQP again from a cold start",
+    SOLVED_BY_IPOPT: "IPOPT, the leader's backup after both SQP attempts",
+    SOLVED_BY_FALLBACK: "the fallback law (the solver failed or a failure was injected)",
+    SOLVED_BY_LAW: "a controller without a solver (IDM)",
+}
+"""Every value of ``Command.solved_by`` and what it means (docs/outputs.md): one closed set for
+every controller."""
+
 SOFT_VIOLATION_TOL_M = 1e-3
 """Violations below this [m or m/s] are solver tolerance, not a softened constraint."""
 
@@ -125,6 +147,10 @@ class Command:
     consecutive_failures: int = 0
     """Control instants in a row, this one included, at which this controller fell back [-]; 0
     when it solved."""
+    solved_by: str = SOLVED_BY_LAW
+    """Which solver answered, one of ``SOLVED_BY``: ``SOLVED_BY_FALLBACK`` exactly when
+    ``status`` is ``STATUS_FALLBACK``. Every controller with a solver sets it; the default is
+    that of a law without one."""
 
 
 class Controller(Protocol):

@@ -20,6 +20,7 @@ import casadi as ca
 import numpy as np
 
 from controllers.dynamics import LinearModel, PredictionMatrices
+from controllers.interface import SOLVED_BY_COLD_RETRY, SOLVED_BY_IPOPT, SOLVED_BY_PRIMARY
 from controllers.leader_ocp import OcpLayout, leader_ocp
 from controllers.leader_sqp import DaqpSqp, SqpSettings
 from controllers.params import LEADER_SOLVERS, EcoNmpcParams, FuelParams
@@ -161,8 +162,9 @@ class DaqpLeaderSolver:
     When the SQP does not converge it runs again from a cold start (no multipliers, no active
     set: those of the previous problem shape its first Hessian and QP), and when that does not
     converge either, the backup (IPOPT) solves the problem from the same guess. ``stats()``
-    says which one solved it (``"solved_by"``: ``"sqp"``, ``"sqp-cold"``, ``"backup"``);
-    benchmarks/leader_solvers.py counts them.
+    says which one answered (``"solved_by"``, ``Command.solved_by``'s values
+    ``SOLVED_BY_PRIMARY``, ``SOLVED_BY_COLD_RETRY``, ``SOLVED_BY_IPOPT``); the runs count them
+    per truck (``solver_faults.SolverTally``), benchmarks/leader_solvers.py per solver.
 
     ``build_backup`` builds the backup when it is first needed: IPOPT's set-up (about 10 ms)
     takes as long as building the rest of the leader from the compile cache, and most runs
@@ -194,8 +196,8 @@ class DaqpLeaderSolver:
         x0 = np.asarray(x0, dtype=float).ravel()
         p = np.asarray(p, dtype=float).ravel()
         stats = {"iter_count": 0, "qp_iterations": 0}
-        for solved_by in ("sqp", "sqp-cold"):
-            if solved_by == "sqp-cold":
+        for solved_by in (SOLVED_BY_PRIMARY, SOLVED_BY_COLD_RETRY):
+            if solved_by == SOLVED_BY_COLD_RETRY:
                 sqp.reset()
             x, f, g, converged = sqp.solve(x0, p, lbx, ubx, lbg, ubg)
             stats["iter_count"] += sqp.iterations
@@ -217,7 +219,7 @@ class DaqpLeaderSolver:
             stats.update(
                 success=bool(backup_stats["success"]),
                 return_status=str(backup_stats.get("return_status", "")),
-                solved_by="backup",
+                solved_by=SOLVED_BY_IPOPT,
             )
         self._stats = stats
         return {"x": x, "f": f, "g": g}

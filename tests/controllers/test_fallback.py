@@ -12,6 +12,8 @@ from controllers.dmpc import DmpcFollower
 from controllers.eco_nmpc import EcoNmpcLeader
 from controllers.interface import (
     FALLBACK_INJECTED,
+    SOLVED_BY_FALLBACK,
+    SOLVED_BY_PRIMARY,
     STATUS_FALLBACK,
     STATUS_OK,
     Command,
@@ -270,18 +272,20 @@ def test_a_solver_failure_carries_the_solvers_status():
     first = follower.step(Observation(D_S - 3.0, 25.0, 0.0, 20.0))
     second = follower.step(Observation(D_S - 3.0, 25.0, 0.0, 20.0))
     assert (first.status, first.fallback_reason) == (STATUS_FALLBACK, "maximum iterations reached")
+    assert first.solved_by == SOLVED_BY_FALLBACK  # the solver's own failure, not an injected one
     assert (first.consecutive_failures, second.consecutive_failures) == (1, 2)
 
     # sqpmethod: sqp-daqp would hand the failed step to its IPOPT backup
     leader = EcoNmpcLeader(EcoNmpcParams(max_sqp_iterations=1, solver="sqpmethod"))
     command = leader.step(leader_observation(30.0, 10.0, 0.0, np.linspace(10.0, 25.0, N + 1)))
-    assert command.status == STATUS_FALLBACK
+    assert (command.status, command.solved_by) == (STATUS_FALLBACK, SOLVED_BY_FALLBACK)
     assert command.fallback_reason == command.info["return_status"] != ""
     assert command.fallback_reason != FALLBACK_INJECTED
 
 
 def test_solved_commands_have_no_reason_and_no_failures():
     command = DmpcFollower().step(OBS_SOLVED)
+    assert command.solved_by == SOLVED_BY_PRIMARY
     assert (command.status, command.fallback_reason, command.consecutive_failures) == (
         STATUS_OK,
         "",

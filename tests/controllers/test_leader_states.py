@@ -11,7 +11,13 @@ import numpy as np
 import pytest
 
 from controllers.eco_nmpc import EcoNmpcLeader, leader_nlp
-from controllers.interface import SOFT_VIOLATION_TOL_M, STATUS_OK, STATUS_SOFTENED
+from controllers.interface import (
+    SOFT_VIOLATION_TOL_M,
+    SOLVED_BY_IPOPT,
+    SOLVED_BY_PRIMARY,
+    STATUS_OK,
+    STATUS_SOFTENED,
+)
 from controllers.leader_solvers import (
     ABORTED,
     SQP_OPTIONS,
@@ -105,14 +111,14 @@ def test_sqp_hands_over_to_its_backup_and_says_so(problem, solvers):
     capped = DaqpLeaderSolver(problem.nlp, SqpSettings(max_iterations=1), build_backup)
     assert not built  # IPOPT is built when it is first needed, once
     result, stats = solve(capped, state)
-    assert stats["solved_by"] == "backup" and stats["success"]
+    assert stats["solved_by"] == SOLVED_BY_IPOPT and stats["success"]
     solve(capped, state)
     assert len(built) == 1
     assert stats["iter_count"] > 2  # two SQP iterations, then IPOPT's
     reference, _ = solve(solvers["ipopt"], state)
     np.testing.assert_allclose(result["x"], np.asarray(reference["x"]).ravel(), atol=1e-9)
     result, stats = solve(DaqpLeaderSolver(problem.nlp, SqpSettings()), state)
-    assert stats["solved_by"] == "sqp" and stats["success"]
+    assert stats["solved_by"] == SOLVED_BY_PRIMARY and stats["success"]
 
 
 def test_sqpmethod_without_enough_eigen_sweeps_reports_no_stale_status(problem, solvers):
