@@ -25,6 +25,18 @@ DAQP_EXIT_FLAGS = {
 }
 """DAQP's exit flags (daqp/include/constants.h)."""
 
+DAQP_SOLVED_FLAGS = frozenset({1, 2})
+"""The exit flags at which a QP is solved: "optimal", and "soft optimal" (optimal, with a
+constraint marked soft violated). DAQP lets only rows marked soft (``sense``) be violated, and
+our QPs mark none: every hard row holds at both flags (docs/choices.md). Any other flag is a
+failure, new positive ones too (a later DAQP's "optimal inexact" breaks a hard row)."""
+
+
+def daqp_solved(exitflag: int) -> bool:
+    """Whether DAQP solved the QP (``DAQP_SOLVED_FLAGS``): the one reading of its exit flags,
+    for the DMPC's QPs (``DaqpKernel``) and the leader's SQP (``leader_sqp.DaqpSqp``)."""
+    return exitflag in DAQP_SOLVED_FLAGS
+
 
 class DaqpKernel:
     """``min z'Hz/2 + q'z s.t. lower <= C z <= upper`` on DAQP, with C fixed (but for general
@@ -95,7 +107,7 @@ class DaqpKernel:
             self._model.update(f=self._q, bupper=self._upper, blower=self._lower)
         self._rows_changed = False
         x, _, exitflag, info = self._model.solve()
-        solved = exitflag == 1
+        solved = daqp_solved(exitflag)
         if not solved:
             self._model = None  # never hot-start from a failed working set
         status = DAQP_EXIT_FLAGS.get(exitflag, f"exit flag {exitflag}")

@@ -37,7 +37,7 @@ from scipy.linalg.lapack import dsyevd
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import connected_components
 
-from controllers.daqp_kernel import DAQP_INFINITY
+from controllers.daqp_kernel import DAQP_INFINITY, daqp_solved
 
 
 @dataclass(frozen=True)
@@ -560,7 +560,7 @@ class DaqpSqp:
             z, lam, exitflag, qp_iterations = self._solve_qp()
             self.iterations += 1
             self.qp_iterations += qp_iterations
-            if exitflag < 0:
+            if not daqp_solved(exitflag):
                 self.return_status = f"QP_Failed_{exitflag}"
                 self.reset()
                 break

@@ -1,11 +1,15 @@
-"""DAQP behind the DMPC's QP interface: closed-form QPs, failures, the hot start."""
+"""DAQP behind the DMPC's QP interface: closed-form QPs, failures, the hot start, and the one
+reading of DAQP's exit flags that the DMPC and the leader's SQP share."""
 
 from __future__ import annotations
 
+import daqp
 import numpy as np
 import pytest
 
-from controllers.daqp_kernel import DAQP_INFINITY, DaqpKernel
+from controllers.daqp_kernel import DAQP_EXIT_FLAGS, DAQP_INFINITY, DaqpKernel, daqp_solved
+from controllers.eco_nmpc import EcoNmpcLeader, leader_nlp
+from controllers.leader_sqp import DaqpSqp
 
 # z in R^2; rows: z0 bound, a general row z0 + z1, z1 bound (the simple rows out of order in C).
 CONSTRAINT = np.array([[1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
@@ -65,3 +69,72 @@ def test_simple_rows_must_be_the_identity_in_order():
         DaqpKernel(np.eye(2), CONSTRAINT, np.array([2, 0]))
     with pytest.raises(ValueError, match="simple_rows"):
         DaqpKernel(np.eye(2), CONSTRAINT, np.array([0, 1]))
+
+
+def test_soft_optimal_is_solved_and_keeps_every_hard_row():
+    """DAQP's exit flag 2: optimal with a row *marked soft* violated; the hard rows hold. Here
+    min (z - 2)^2 / 2 with z <= 1 (hard) and z >= 1.5: infeasible when both are hard, soft
+    optimal at z = 1 when the second is soft (DAQP's sense 8)."""
+    hessian, cost, rows = np.eye(1), np.array([-2.0]), np.array([[1.0]])
+    upper, lower = np.array([1.0, DAQP_INFINITY]), np.array([-DAQP_INFINITY, 1.5])
+    _, _, hard_flag, _ = daqp.solve(hessian, cost, rows, upper, lower)
+    x, _, soft_flag, _ = daqp.solve(
+        hessian, cost, rows, upper, lower, np.array([0, 8], dtype=np.int32)
+    )
+    assert (hard_flag, soft_flag) == (-1, 2)
+    assert DAQP_EXIT_FLAGS[soft_flag] == "soft optimal"
+    assert x[0] == pytest.approx(1.0, abs=1e-9)  # the hard bound holds, the soft row does not
+    assert daqp_solved(1) and daqp_solved(2)
+    # Every failure flag, and a positive flag this DAQP does not document (a later DAQP's
+    # "optimal inexact", 4, breaks a hard row), is a failure.
+    assert not any(daqp_solved(flag) for flag in (*(f for f in DAQP_EXIT_FLAGS if f < 0), 0, 4))
+
+
+class _Relabelled:
+    """A daqp.Model whose "optimal" exits report ``FLAG`` instead: the same solutions."""
+
+    FLAG = 1
+
+    def __init__(self) -> None:
+        self._model = _REAL_MODEL()
+
+    def setup(self, *args, **kwargs):
+        return self._model.setup(*args, **kwargs)
+
+    def update(self, *args, **kwargs):
+        return self._model.update(*args, **kwargs)
+
+    def solve(self):
+        x, fval, exitflag, info = self._model.solve()
+        return x, fval, self.FLAG if exitflag == 1 else exitflag, info
+
+
+_REAL_MODEL = daqp.Model
+
+
+@pytest.mark.parametrize("flag", [2, 4], ids=["soft-optimal", "undocumented"])
+def test_the_dmpc_and_the_leaders_sqp_read_an_exit_flag_alike(monkeypatch, flag):
+    """The DMPC's kernel and the leader's SQP both solve through DAQP: relabel its "optimal"
+    exits as ``flag`` and both accept the same solutions (soft optimal), or both fail."""
+    leader = EcoNmpcLeader()
+    nlp = leader_nlp(leader.params, leader.fuel, leader.prediction)
+    T = np.arange(11.0)
+    p = np.concatenate([[43.0, 20.0, 0.5], 20.0 + 0.8 * T[:-1] + 0.4, [0.0], np.zeros(10)])
+    bounds = (leader._lbx, leader._ubx, leader._lbg, leader._ubg)
+    guess = np.zeros(4 * 10)
+    sqp_reference = DaqpSqp(nlp).solve(guess, p, *bounds)
+    upper = np.array([1.5, 3.0, DAQP_INFINITY])
+    reference = kernel().solve(np.array([-2.0, -2.0]), FREE, upper, None)
+    assert sqp_reference[3] and reference[1]
+    monkeypatch.setattr(daqp, "Model", _Relabelled)
+    monkeypatch.setattr(_Relabelled, "FLAG", flag)
+    sqp = DaqpSqp(nlp)
+    sqp_x, _, _, converged = sqp.solve(guess, p, *bounds)
+    x, solved, _, status = kernel().solve(np.array([-2.0, -2.0]), FREE, upper, None)
+    assert solved == converged == daqp_solved(flag)
+    if solved:
+        assert status == "soft optimal"
+        np.testing.assert_array_equal(x, reference[0])
+        np.testing.assert_array_equal(sqp_x, sqp_reference[0])
+    else:
+        assert status == f"exit flag {flag}" and sqp.return_status == f"QP_Failed_{flag}"
