@@ -27,6 +27,7 @@ import os
 import shutil
 import subprocess
 import tempfile
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -142,6 +143,37 @@ def cached_library(name: str, made_from: str, compiler: str) -> Path:
     return compile_cache_dir() / f"{name}_{digest}.so"
 
 
+class CompileFallbackWarning(RuntimeWarning):
+    """A CasADi function runs interpreted, about 10x slower: no C compiler, or compiling failed
+    (``compiled``)."""
+
+
+_INTERPRETED: set[str] = set()
+"""The functions ``compiled`` returned interpreted in this process, by name."""
+
+
+def interpreted_functions() -> tuple[str, ...]:
+    """The functions that were to be compiled and run interpreted instead, in this process."""
+    return tuple(sorted(_INTERPRETED))
+
+
+def functions_compiled() -> bool:
+    """True unless a function that was to be compiled runs interpreted (this process): what
+    summary.json's ``compiled_functions`` says."""
+    return not _INTERPRETED
+
+
+def _interpreted(function: ca.Function, why: str) -> ca.Function:
+    """``function`` as it is, counted and warned about (once per process and message)."""
+    _INTERPRETED.add(function.name())
+    warnings.warn(
+        f"{why}: CasADi functions run interpreted, about 10x slower (the same numbers)",
+        CompileFallbackWarning,
+        stacklevel=3,
+    )
+    return function
+
+
 def compiled(function: ca.Function, made_from: str | None = None) -> ca.Function:
     """``function`` as C code compiled to a shared library, else ``function`` itself.
 
@@ -152,11 +184,11 @@ def compiled(function: ca.Function, made_from: str | None = None) -> ca.Function
     function: cheaper to serialize than derivatives), else the function's own serialized
     expression graph, which holds every number of the problem. Without a C compiler (``$CC``,
     else ``cc``), or if compiling fails, the function is returned as it is: slower, the same
-    numbers.
+    numbers, with a ``CompileFallbackWarning`` and ``functions_compiled()`` False from then on.
     """
     compiler = _c_compiler()
     if compiler is None:
-        return function
+        return _interpreted(function, f"no C compiler ({os.environ.get('CC', 'cc')!r} not found)")
     name = function.name()
     library = cached_library(
         name, function.serialize() if made_from is None else made_from, compiler
@@ -178,8 +210,12 @@ def compiled(function: ca.Function, made_from: str | None = None) -> ca.Function
                 )
                 shutil.move(partial, cache / f"{library.name}.{os.getpid()}")
                 os.replace(cache / f"{library.name}.{os.getpid()}", library)  # atomic
-            except (OSError, subprocess.CalledProcessError):
-                return function
+            except (OSError, subprocess.CalledProcessError) as error:
+                detail = getattr(error, "stderr", b"") or str(error).encode()
+                first = detail.decode(errors="replace").strip().splitlines()[:1]
+                return _interpreted(
+                    function, f"compiling {name} with {compiler} failed ({''.join(first)})"
+                )
     return ca.external(name, str(library))
 
 

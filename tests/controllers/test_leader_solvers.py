@@ -15,7 +15,7 @@ from controllers.fuel import fuel_rate
 from controllers.interface import STATUS_OK, Observation
 from controllers.leader_ocp import OcpLayout, leader_ocp
 from controllers.leader_solvers import SOLVERS
-from controllers.leader_sqp import DaqpSqp, SqpSettings, compiled
+from controllers.leader_sqp import CompileFallbackWarning, DaqpSqp, SqpSettings, compiled
 from controllers.params import LEADER_SOLVERS, EcoNmpcParams, FuelParams, VehicleParams
 from controllers.plant import TruckPlant
 
@@ -180,11 +180,47 @@ def test_interpreted_and_compiled_functions_give_the_same_solution():
     np.testing.assert_allclose(results[0][0], results[1][0], atol=1e-9)
 
 
-def test_without_a_c_compiler_functions_stay_interpreted(monkeypatch):
+def test_without_a_c_compiler_functions_stay_interpreted_and_say_so(monkeypatch):
+    monkeypatch.setattr(leader_sqp, "_INTERPRETED", set())
     monkeypatch.setenv("CC", "no-such-compiler-here")
     x = ca.SX.sym("x")
     function = ca.Function("square", [x], [x * x])
-    assert compiled(function) is function
+    assert leader_sqp.functions_compiled()
+    with pytest.warns(CompileFallbackWarning, match="no C compiler .*about 10x slower"):
+        assert compiled(function) is function
+    assert not leader_sqp.functions_compiled()
+    assert leader_sqp.interpreted_functions() == ("square",)
+
+
+def test_a_failed_compile_is_a_warning_and_caches_nothing(tmp_path, monkeypatch):
+    monkeypatch.setattr(leader_sqp, "_INTERPRETED", set())
+    monkeypatch.setenv("SUMO_PLATOON_CACHE", str(tmp_path))
+    monkeypatch.setenv("CC", "false")  # a "compiler" that always fails
+    x = ca.SX.sym("x")
+    function = ca.Function("fourth", [x], [x**4])
+    with pytest.warns(CompileFallbackWarning, match="compiling fourth with .*false failed"):
+        assert compiled(function) is function
+    assert leader_sqp.interpreted_functions() == ("fourth",)
+    assert list(tmp_path.glob("*.so")) == []
+
+
+def test_an_sqp_built_without_a_compiler_warns_and_solves_the_same(monkeypatch):
+    monkeypatch.setattr(leader_sqp, "_INTERPRETED", set())
+    leader = EcoNmpcLeader()
+    nlp = leader_nlp(leader.params, leader.fuel, leader.prediction)
+    p, bounds = _powered_problem(leader)
+    compiled_solution = DaqpSqp(nlp).solve(np.zeros(4 * N), p, *bounds)
+    assert leader_sqp.functions_compiled()
+    monkeypatch.setenv("CC", "no-such-compiler-here")
+    with pytest.warns(CompileFallbackWarning) as caught:
+        interpreted = DaqpSqp(nlp).solve(np.zeros(4 * N), p, *bounds)
+    assert len(caught) == len(leader_sqp.SQP_FUNCTIONS)  # one per function (Python shows one)
+    assert leader_sqp.interpreted_functions() == tuple(sorted(leader_sqp.SQP_FUNCTIONS))
+    np.testing.assert_allclose(interpreted[0], compiled_solution[0], atol=1e-9)
+    # Deliberately interpreted (compile_functions=False) is no fallback.
+    monkeypatch.setattr(leader_sqp, "_INTERPRETED", set())
+    DaqpSqp(nlp, SqpSettings(compile_functions=False))
+    assert leader_sqp.functions_compiled()
 
 
 def test_compiled_functions_are_cached(tmp_path, monkeypatch):
