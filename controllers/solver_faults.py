@@ -1,16 +1,18 @@
 """Solver failures: forced ones (to study the fallback), and the counts a run reports.
 
 Every controller with a solver owns a ``FaultInjector`` (from ``SolverFaultParams``) and a
-``FailureCounter``; a run adds every command to a ``FallbackTally``.
+``FailureCounter``; a run adds every command to a ``FallbackTally`` and, with its truck, to a
+``SolverTally``.
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 import numpy as np
 
-from controllers.interface import FALLBACK_INJECTED, STATUS_FALLBACK, Command
+from controllers.interface import FALLBACK_INJECTED, SOLVED_BY, STATUS_FALLBACK, Command
 from controllers.params import SolverFaultParams
 
 
@@ -73,3 +75,55 @@ class FallbackTally:
         self.failures += command.status == STATUS_FALLBACK
         self.injected += command.fallback_reason == FALLBACK_INJECTED
         self.consecutive_max = max(self.consecutive_max, command.consecutive_failures)
+
+
+def solve_column(solved_by: str) -> str:
+    """The trucks.csv column counting the commands ``solved_by`` answered: ``solves_cold_retry``."""
+    return "solves_" + solved_by.replace("-", "_")
+
+
+SOLVE_COLUMNS = {
+    solve_column(value): f"control instants answered by {meaning} [-]"
+    for value, meaning in SOLVED_BY.items()
+}
+"""The per-truck counts of ``SolverTally.columns``, by column name (docs/outputs.md)."""
+
+TOTAL = "total"
+"""``SolverTally.summary``'s key of the counts over every truck."""
+
+
+class SolverTally:
+    """How many commands each solver answered (``Command.solved_by``), per truck: how healthy
+    the solvers were over a run. ``trucks``: those counted from the start (zeros until they
+    get a command)."""
+
+    def __init__(self, trucks: Iterable[str] = ()) -> None:
+        self._counts: dict[str, dict[str, int]] = {}
+        for truck in trucks:
+            self._new(truck)
+
+    def _new(self, truck: str) -> dict[str, int]:
+        if truck == TOTAL:
+            raise ValueError(f"a truck may not be called {TOTAL!r} (the summary's total)")
+        counts = self._counts[truck] = dict.fromkeys(SOLVED_BY, 0)
+        return counts
+
+    def add(self, truck: str, command: Command) -> None:
+        counts = self._counts.get(truck) or self._new(truck)
+        counts[command.solved_by] += 1  # a KeyError: a value outside the closed set
+
+    def counts(self, truck: str) -> dict[str, int]:
+        """The truck's count of each ``SOLVED_BY`` value (zeros for a truck never counted)."""
+        return dict(self._counts.get(truck) or dict.fromkeys(SOLVED_BY, 0))
+
+    def total(self) -> dict[str, int]:
+        """The count of each ``SOLVED_BY`` value over every truck."""
+        return {value: sum(c[value] for c in self._counts.values()) for value in SOLVED_BY}
+
+    def summary(self) -> dict[str, dict[str, int]]:
+        """summary.json's ``solves``: each truck's counts and their ``total``."""
+        return {**{truck: dict(c) for truck, c in self._counts.items()}, TOTAL: self.total()}
+
+    def columns(self, truck: str) -> dict[str, int]:
+        """The truck's counts as trucks.csv columns (``SOLVE_COLUMNS``)."""
+        return {solve_column(value): n for value, n in self.counts(truck).items()}

@@ -47,6 +47,7 @@ from controllers.interface import STATUS_FALLBACK
 from controllers.plant import TruckPlant
 from controllers.platoon import PlatoonParams, TruckMeasurement, plant_fuel, plant_vehicle
 from controllers.safety import PLATOON_TRUCK, VEHICLE, SafeGapModel
+from controllers.solver_faults import SOLVE_COLUMNS, SolverTally
 from platoon_traci.fleet_world import FleetWorld
 from platoon_traci.records import EventLog
 
@@ -101,6 +102,7 @@ TRUCK_COLUMNS = {
     "sumo_lane_change_steps": "steps SUMO drove it to leave a lane that ends (an on-ramp's "
     "acceleration lane) [-]",
     "route": "its first and last edge",
+    **SOLVE_COLUMNS,
 }
 """The columns of trucks.csv, in order (docs/outputs.md)."""
 
@@ -145,6 +147,8 @@ class FleetResult:
     wall_time_s: float
     summary: dict[str, Any] = field(default_factory=dict)
     interrupted: bool = False
+    solves: SolverTally = field(default_factory=SolverTally)
+    """Which solver answered each truck's commands (``Command.solved_by``)."""
 
 
 class _Columns:
@@ -202,6 +206,7 @@ def run_fleet(
     order: list[str] = []
     solve_ms: dict[str, list[float]] = {"leader": [], "follower": []}
     fallbacks = safety_steps = sumo_steps = brake_limited = vehicles_max = 0
+    solves = SolverTally()
     step = 0
     interrupted = False
     no_role = Role("solo", -1, 0, 1, None)
@@ -285,6 +290,7 @@ def run_fleet(
                 kind = "follower" if roles[vid].role in (FOLLOWER, JOINER, OPENING) else "leader"
                 solve_ms[kind].append(1e3 * command.solve_time_s)
                 fallbacks += command.status == STATUS_FALLBACK
+                solves.add(vid, command)
 
         # Plant, governor and safety layer, each truck after its V2V predecessor.
         next_speed: dict[str, float] = {}
@@ -399,9 +405,11 @@ def run_fleet(
     for vid, kind, detail in world.take_incidents():
         events.add(world.time_s(), vid, kind, detail)
     trucks = [*done, *state.items()]
-    trucks_frame = _truck_table(trucks)
+    trucks_frame = _truck_table(trucks, solves)
     wall = time.perf_counter() - started
-    result = FleetResult(records.frame(), trucks_frame, events, step, wall, interrupted=interrupted)
+    result = FleetResult(
+        records.frame(), trucks_frame, events, step, wall, interrupted=interrupted, solves=solves
+    )
     result.summary = {
         "fallbacks": fallbacks,
         "safety_override_steps": safety_steps,
@@ -483,7 +491,7 @@ def _finite(value: float) -> float:
     return value if math.isfinite(value) else math.nan
 
 
-def _truck_table(trucks) -> pd.DataFrame:
+def _truck_table(trucks, solves: SolverTally) -> pd.DataFrame:
     rows = []
     for vid, t in trucks:
         distance = t.pos_m - t.start_pos_m
@@ -507,6 +515,7 @@ def _truck_table(trucks) -> pd.DataFrame:
                 "sumo_override_steps": t.sumo_steps,
                 "sumo_lane_change_steps": t.sumo_lane_change_steps,
                 "route": f"{t.route[0]}..{t.route[-1]}",
+                **solves.columns(vid),
             }
         )
     return pd.DataFrame(rows, columns=list(TRUCK_COLUMNS))

@@ -27,7 +27,7 @@ from platoon_traci.fleet_loop import FleetResult, run_fleet
 from platoon_traci.fleet_world import FleetSetup, FleetWorld
 from platoon_traci.options import Resolved
 from platoon_traci.provenance import code_summary
-from platoon_traci.run_common import prepare_out_dir, sumo_checks
+from platoon_traci.run_common import prepare_out_dir, solver_health, sumo_checks
 
 FLEET_DEFAULT_DURATION_S = 3600.0
 """A fleet run's simulated time when ``--duration`` is not given [s]: the corridor's hour."""
@@ -294,6 +294,7 @@ def fleet_summary(
                 "fallbacks": loop["fallbacks"],
                 "leader_solve_ms_median": loop["leader_solve_ms_median"],
                 "follower_step_us_median": loop["follower_step_us_median"],
+                **solver_health(result.solves),
             },
             "code": code_summary(),
         }

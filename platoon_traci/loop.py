@@ -42,7 +42,7 @@ from controllers.platoon import (
     spacing_error_m,
 )
 from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE, SafeGapModel
-from controllers.solver_faults import FallbackTally
+from controllers.solver_faults import FallbackTally, SolverTally
 from platoon_traci import following, lanes
 from platoon_traci.cycle import DriveCycle
 from platoon_traci.lanes import LaneChangeParams
@@ -85,6 +85,8 @@ class LoopResult:
     brake_limited_steps: int = 0
     """Truck steps at which the safety layer needed more than the brakes give and braked fully
     (``SafetyParams.brake_limited``)."""
+    solves: SolverTally = field(default_factory=SolverTally)
+    """Which solver answered each truck's commands (``Command.solved_by``)."""
 
 
 def steps_per_control(sample_time_s: float, step_length_s: float) -> int:
@@ -209,6 +211,7 @@ def loop_steps(
     safety_episodes, sumo_episodes = _Episodes(n_trucks), _Episodes(n_trucks)
     fallback_episodes = _Episodes(n_trucks)
     fallbacks, violation_max, mismatches = FallbackTally(), 0.0, 0
+    solves = SolverTally(ids[1:])
     safety_steps = sumo_steps = replans = brake_limited_steps = 0
     # The most speed an override may take in one step (None: any).
     brake_floor = truck_decel * dt if safety.brake_limited else None
@@ -353,6 +356,7 @@ def loop_steps(
                 solve_ms[k] = 1e3 * command.solve_time_s
                 status[k] = command.status
                 fallbacks.add(command)
+                solves.add(ids[k + 1], command)
                 if fallback_episodes.update(k, command.status == STATUS_FALLBACK):
                     events.add(t, ids[k + 1], "solver_fallback", command.fallback_reason)
                 if math.isfinite(command.constraint_violation_m):
@@ -505,6 +509,7 @@ def loop_steps(
         interrupted=interrupted,
         replans=replans,
         brake_limited_steps=brake_limited_steps,
+        solves=solves,
     )
 
 

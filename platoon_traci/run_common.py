@@ -1,13 +1,15 @@
-"""What the one platoon's run and a fleet's run share before they start: the output folder, and
-what SUMO's own checks assume of a controlled truck."""
+"""What the one platoon's run and a fleet's run share: before they start, the output folder and
+what SUMO's own checks assume of a controlled truck; after, the solvers' health in summary.json."""
 
 from __future__ import annotations
 
 from pathlib import Path
 from typing import Any
 
+from controllers.leader_sqp import functions_compiled
 from controllers.platoon import PlatoonParams
 from controllers.safety import VEHICLE, SafeGapModel
+from controllers.solver_faults import SolverTally
 from outputs.names import FLEET_TRUCKS, OUTPUTS, TRAJECTORIES_PARQUET
 from platoon_traci.cycle import InputError
 from platoon_traci.scenario import SUMO_DRIVEN
@@ -41,3 +43,11 @@ def sumo_checks(params: PlatoonParams, step_s: float, strategy: str) -> dict[str
         "truck_reaction_s": model.toward(VEHICLE).delay_s,
         "truck_min_gap_m": params.safety.min_gap_m,
     }
+
+
+def solver_health(solves: SolverTally) -> dict[str, Any]:
+    """summary.json's solver health: which solver answered how many control instants, per
+    truck and in total (``solves``), and whether every CasADi function that was to be compiled
+    to C is (``compiled_functions``; False: they ran interpreted, about 10x slower, in the
+    process of the run, ``leader_sqp.CompileFallbackWarning``)."""
+    return {"solves": solves.summary(), "compiled_functions": functions_compiled()}

@@ -30,7 +30,7 @@ from platoon_traci.loop import (
 from platoon_traci.options import WORLDS, Resolved, RunOptions, derived_from_run, resolve
 from platoon_traci.provenance import code_summary
 from platoon_traci.records import EventLog, check_records_fit, run_safety_measures, summarize
-from platoon_traci.run_common import prepare_out_dir, sumo_checks
+from platoon_traci.run_common import prepare_out_dir, solver_health, sumo_checks
 from platoon_traci.safety_measures import ssm_measures
 from platoon_traci.scenario import SUMO_DRIVEN, ScenarioParams
 from platoon_traci.ssm import SsmParams, read_ssm_output
@@ -438,6 +438,7 @@ class Simulation:
             "solver_failures": result.fallbacks.failures,
             "solver_failures_consecutive_max": result.fallbacks.consecutive_max,
             "solver_faults_injected": result.fallbacks.injected,
+            "solver": solver_health(result.solves),
             "constraint_violation_max_m": result.constraint_violation_max_m,
             "gap_cross_check_mismatches": result.gap_mismatches,
             "lane_changes": events.count("lane_change"),

@@ -11,15 +11,27 @@ from controllers.dmpc import DmpcFollower
 from controllers.eco_nmpc import EcoNmpcLeader
 from controllers.interface import (
     FALLBACK_INJECTED,
+    SOLVED_BY,
+    SOLVED_BY_COLD_RETRY,
+    SOLVED_BY_FALLBACK,
+    SOLVED_BY_IPOPT,
+    SOLVED_BY_LAW,
+    SOLVED_BY_PRIMARY,
     STATUS_FALLBACK,
     STATUS_OK,
     Command,
     Observation,
     Plan,
 )
-from controllers.params import SolverFaultParams
+from controllers.params import EcoNmpcParams, SolverFaultParams
 from controllers.platoon import PlatoonParams, TruckMeasurement, build_platoon
-from controllers.solver_faults import FailureCounter, FallbackTally, FaultInjector
+from controllers.solver_faults import (
+    SOLVE_COLUMNS,
+    FailureCounter,
+    FallbackTally,
+    FaultInjector,
+    SolverTally,
+)
 
 
 def draws(injector: FaultInjector, n: int) -> list[bool]:
@@ -73,9 +85,18 @@ def test_the_counter_counts_failures_in_a_row():
     assert counter.record(True) == 1
 
 
-def _command(status: str, reason: str = "", consecutive: int = 0) -> Command:
+def _command(
+    status: str, reason: str = "", consecutive: int = 0, solved_by: str = SOLVED_BY_PRIMARY
+) -> Command:
     plan = Plan(np.zeros(1), np.zeros(2), np.zeros(2), np.zeros(2))
-    return Command(0.0, plan, status, fallback_reason=reason, consecutive_failures=consecutive)
+    return Command(
+        0.0,
+        plan,
+        status,
+        fallback_reason=reason,
+        consecutive_failures=consecutive,
+        solved_by=solved_by,
+    )
 
 
 def test_the_tally_counts_failures_injections_and_the_longest_run():
@@ -90,6 +111,45 @@ def test_the_tally_counts_failures_injections_and_the_longest_run():
     ]:
         tally.add(command)
     assert (tally.failures, tally.injected, tally.consecutive_max) == (4, 3, 3)
+
+
+def test_the_solver_tally_counts_each_truck_and_the_total():
+    tally = SolverTally(["a", "b", "idle"])
+    for truck, solved_by in [
+        ("a", SOLVED_BY_PRIMARY),
+        ("a", SOLVED_BY_PRIMARY),
+        ("a", SOLVED_BY_COLD_RETRY),
+        ("a", SOLVED_BY_IPOPT),
+        ("b", SOLVED_BY_FALLBACK),
+        ("b", SOLVED_BY_PRIMARY),
+        ("late", SOLVED_BY_LAW),  # a truck not known at the start
+    ]:
+        status = STATUS_FALLBACK if solved_by == SOLVED_BY_FALLBACK else STATUS_OK
+        tally.add(truck, _command(status, solved_by=solved_by))
+    zero = dict.fromkeys(SOLVED_BY, 0)
+    assert tally.counts("a") == {**zero, "primary": 2, "cold-retry": 1, "ipopt": 1}
+    assert tally.counts("idle") == tally.counts("never seen") == zero
+    summary = tally.summary()
+    assert list(summary) == ["a", "b", "idle", "late", "total"]
+    assert summary["total"] == {
+        "primary": 3,
+        "cold-retry": 1,
+        "ipopt": 1,
+        "fallback": 1,
+        "law": 1,
+    }
+    assert tally.columns("b") == {
+        "solves_primary": 1,
+        "solves_cold_retry": 0,
+        "solves_ipopt": 0,
+        "solves_fallback": 1,
+        "solves_law": 0,
+    }
+    assert list(SOLVE_COLUMNS) == list(tally.columns("b"))
+    with pytest.raises(KeyError):  # the vocabulary is closed
+        tally.add("a", _command(STATUS_OK, solved_by="sqp"))
+    with pytest.raises(ValueError, match="total"):
+        SolverTally(["total"])
 
 
 # --- the platoon -----------------------------------------------------------------------------
@@ -115,6 +175,81 @@ def test_build_platoon_gives_every_solver_its_own_stream(strategy):
         expected = (stream.random(40) < 0.5).tolist()
         assert failed[:, index].tolist() == expected, f"truck {index}"
     assert len({tuple(column) for column in failed.T}) == 4  # no two trucks fail together
+
+
+@pytest.mark.parametrize("strategy", ["eco", "dmpc"])
+def test_forced_faults_are_counted_as_the_fallback_law_per_truck(strategy):
+    """A tally over a platoon with forced failures: each truck's fallbacks are the failures
+    its documented stream draws (as above), its other instants its primary solver's."""
+    params = PlatoonParams(solver_faults=SolverFaultParams(failure_rate=0.5, seed=5))
+    tally = SolverTally()
+    for commands in _step_platoon(build_platoon(strategy, 4, params), 40):
+        for index, command in enumerate(commands):
+            tally.add(f"truck{index}", command)
+            assert (command.solved_by == SOLVED_BY_FALLBACK) == (command.status == STATUS_FALLBACK)
+    for index in range(4):
+        stream = np.random.default_rng(np.random.SeedSequence(5, spawn_key=(index, 0)))
+        failures = int((stream.random(40) < 0.5).sum())
+        counts = tally.counts(f"truck{index}")
+        assert counts == {
+            **dict.fromkeys(SOLVED_BY, 0),
+            "primary": 40 - failures,
+            "fallback": failures,
+        }
+    assert tally.summary()["total"]["fallback"] == sum(
+        tally.counts(f"truck{index}")["fallback"] for index in range(4)
+    )
+
+
+def test_idm_drivers_are_a_law_without_a_solver():
+    tally = SolverTally()
+    for commands in _step_platoon(build_platoon("idm", 3), 5):
+        for index, command in enumerate(commands):
+            tally.add(str(index), command)
+    assert tally.summary()["total"] == {**dict.fromkeys(SOLVED_BY, 0), "law": 15}
+
+
+def _leader_observation() -> Observation:
+    preview = 20.0 + 0.8 * np.arange(11.0)
+    return Observation(43.0, 20.0, 0.5, float(preview[0]), preview_speed_mps=preview)
+
+
+def test_a_failed_warm_sqp_is_answered_by_the_cold_retry():
+    """The leader's first SQP attempt forced to fail: the cold retry answers, with the solution
+    of a leader that starts cold (a fresh one)."""
+    leader = EcoNmpcLeader()
+    sqp = leader._solver._sqp
+    solve, calls = sqp.solve, []
+
+    def warm_attempt_fails(*args):
+        x, f, g, converged = solve(*args)
+        calls.append(converged)
+        return x, f, g, converged and len(calls) > 1
+
+    sqp.solve = warm_attempt_fails
+    command = leader.step(_leader_observation())
+    fresh = EcoNmpcLeader().step(_leader_observation())
+    assert calls == [True, True]  # it did converge: only the first answer was refused
+    assert (command.status, command.solved_by) == (STATUS_OK, SOLVED_BY_COLD_RETRY)
+    assert fresh.solved_by == SOLVED_BY_PRIMARY
+    np.testing.assert_array_equal(command.plan.u_mps2, fresh.plan.u_mps2)
+
+
+def test_an_sqp_that_never_converges_is_answered_by_ipopt():
+    """One SQP iteration never converges (the convergence test comes before the second QP): the
+    cold retry fails too and IPOPT answers, as the IPOPT leader would."""
+    capped = EcoNmpcLeader(EcoNmpcParams(max_sqp_iterations=1))
+    command = capped.step(_leader_observation())
+    reference = EcoNmpcLeader(solver="ipopt").step(_leader_observation())
+    assert command.solved_by == SOLVED_BY_IPOPT and command.status != STATUS_FALLBACK
+    assert reference.solved_by == SOLVED_BY_PRIMARY  # IPOPT as the leader's own solver
+    assert command.u_mps2 == pytest.approx(reference.u_mps2, abs=1e-9)
+
+
+def test_the_leader_on_its_fallback_law_says_so():
+    leader = EcoNmpcLeader(solver_faults=SolverFaultParams(failure_rate=1.0))
+    command = leader.step(_leader_observation())
+    assert (command.status, command.solved_by) == (STATUS_FALLBACK, SOLVED_BY_FALLBACK)
 
 
 def test_the_leader_and_the_followers_are_built_with_the_fault_params():

@@ -21,6 +21,8 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
+from controllers.interface import SOLVED_BY
+from controllers.solver_faults import solve_column
 from platoon_traci.options import RunOptions, resolve
 from platoon_traci.simulation import run
 from tests.platoon_traci.networks import build_network, edge, line_nodes
@@ -124,6 +126,24 @@ def test_the_summary_counts_what_the_events_say(three):
     trucks = three.trucks
     assert trucks["catch_up_s"].sum() == pytest.approx(platoons["catch_up_time_s"])
     assert three.summary["safety"]["collisions"] == 0
+
+
+def test_trucks_csv_and_the_summary_count_which_solver_answered(three):
+    trucks = three.trucks.set_index("truck_id")
+    solver = three.summary["solver"]
+    solves = solver["solves"]
+    columns = [solve_column(value) for value in SOLVED_BY]
+    assert set(solves) == {"lead", "mid", "tail", "total"}
+    for truck in ("lead", "mid", "tail"):
+        assert trucks.loc[truck, columns].tolist() == list(solves[truck].values())
+        assert solves[truck]["primary"] > 0 and solves[truck]["law"] == 0
+        # A command every control period (1 s) it drove, at most one off (its departure or
+        # arrival within a period).
+        driven_s = (three.trajectories["truck_id"] == truck).sum() * 1.0
+        assert abs(sum(solves[truck].values()) - driven_s) <= 1
+    assert solves["total"] == dict(zip(SOLVED_BY, trucks[columns].sum().tolist(), strict=True))
+    assert solves["total"]["fallback"] == solver["fallbacks"]
+    assert solver["compiled_functions"] is True
 
 
 def test_followers_keep_the_spacing_policy_and_the_safe_gap(three):

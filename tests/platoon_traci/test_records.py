@@ -123,3 +123,20 @@ def test_every_event_kind_and_follow_mode_is_documented():
     assert missing == []
     follow_row = next(line for line in text.splitlines() if line.startswith("| `follow_mode` |"))
     assert [mode for mode in FOLLOW_MODES if f"`{mode}`" not in follow_row] == []
+
+
+def test_every_solved_by_value_and_solver_key_is_documented():
+    """docs/outputs.md's table of ``solved_by`` has exactly the vocabulary's values, and the
+    summary's ``solver`` row names its keys."""
+    from pathlib import Path
+
+    from controllers.interface import SOLVED_BY
+    from controllers.solver_faults import SolverTally
+    from platoon_traci.run_common import solver_health
+
+    text = (Path(__file__).resolve().parents[2] / "docs" / "outputs.md").read_text()
+    table = text[text.index("| `solved_by` |") :].split("\n\n")[0]
+    documented = [line.split("`")[1] for line in table.splitlines()[2:]]
+    assert documented == list(SOLVED_BY)
+    solver_row = next(line for line in text.splitlines() if line.startswith("| `solver` |"))
+    assert [key for key in solver_health(SolverTally()) if f"`{key}`" not in solver_row] == []

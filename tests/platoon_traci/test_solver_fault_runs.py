@@ -10,7 +10,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from controllers.interface import STATUS_FALLBACK
+from controllers import leader_sqp
+from controllers.interface import SOLVED_BY, STATUS_FALLBACK
+from controllers.leader_sqp import CompileFallbackWarning
 from controllers.params import DmpcParams, SolverFaultParams
 from controllers.platoon import PlatoonParams, build_platoon
 from platoon_traci.cycle import DriveCycle
@@ -19,6 +21,8 @@ from platoon_traci.options import RunOptions, controllers_of
 from platoon_traci.scenario import ScenarioParams
 from platoon_traci.simulation import make_world, run_scenario
 from studies.cli import main
+
+NONE = dict.fromkeys(SOLVED_BY, 0)
 
 
 def faulty_run(out: Path, strategy: str, rate: float, world: str, duration_s: float, seed=42):
@@ -96,6 +100,30 @@ def test_fallback_counts_agree_with_the_trajectories(tmp_path, strategy, rate):
     else:
         assert 2 <= summary["solver_failures_consecutive_max"] < 120
         assert 0.4 < fallbacks / (4 * 120) < 0.6
+    # Which solver answered, per truck: the fallbacks are its fallback rows, the rest its own
+    # solver's first attempts (nothing here makes the leader's SQP retry).
+    solves = summary["solver"]["solves"]
+    instants = trucks[trucks["solver_status"] != ""]
+    for truck, rows in instants.groupby("vehicle_id"):
+        failed = int((rows["solver_status"] == STATUS_FALLBACK).sum())
+        assert solves[truck] == {**NONE, "fallback": failed, "primary": len(rows) - failed}
+    assert solves["total"]["fallback"] == fallbacks
+    assert set(solves) == {*instants["vehicle_id"], "total"}
+    assert summary["solver"]["compiled_functions"] is True
+
+
+def test_a_run_without_a_c_compiler_says_so_in_its_summary(tmp_path, monkeypatch):
+    monkeypatch.setattr(leader_sqp, "_INTERPRETED", set())
+    monkeypatch.setenv("CC", "no-such-compiler-here")
+    with pytest.warns(CompileFallbackWarning, match="no C compiler"):
+        summary, frame = faulty_run(tmp_path, "eco", 0.0, "ideal", 10.0)
+    assert summary["solver"]["compiled_functions"] is False
+    assert summary["solver"]["solves"]["total"]["primary"] == 4 * 10  # slower, but solved
+
+
+def test_an_idm_run_counts_its_laws(tmp_path):
+    summary, _ = faulty_run(tmp_path, "idm", 0.5, "ideal", 10.0)
+    assert summary["solver"]["solves"]["total"] == {**NONE, "law": 4 * 10}
 
 
 def test_no_fault_rate_no_fallback(tmp_path):
