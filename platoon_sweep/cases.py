@@ -9,9 +9,11 @@ value is found before anything runs.
 
 The case id hashes the fully resolved run (the scenario, the controllers' parameters, the
 world; every input file by its content, not its path) together with the code's fingerprint
-(``code_fingerprint``). So a case is the same on every machine and whatever the spelling of the
-spec; and after a changed default, a changed input file or changed code, a resumed sweep finds
-no finished case of that id and runs it again: old results are never relabelled.
+(``code_fingerprint``: the source and the versions of the dependencies that decide results,
+SUMO's, the solvers' and the numerics'). So a case is the same on every machine with those
+versions and whatever the spelling of the spec; and after a changed default, a changed input
+file, changed code or another version of SUMO or a solver, a resumed sweep finds no finished
+case of that id and runs it again: old results are never relabelled.
 """
 
 from __future__ import annotations
@@ -133,7 +135,8 @@ def _identity(value: Any) -> Any:
 
 def resolved_identity(resolved: Resolved) -> dict[str, Any]:
     """What a run computes from, as plain data: the resolved scenario (input files by their
-    content), the controllers' parameters, the world and the code's fingerprint."""
+    content), the controllers' parameters, the world and the code's fingerprint (with the
+    dependencies' versions)."""
     scenario = _identity(resolved.scenario)
     for name in PATH_FIELDS:
         value = scenario[name]

@@ -18,22 +18,15 @@ import pandas as pd
 
 from controllers.platoon import PlatoonParams
 from outputs.writing import write_csv_atomic
+from platoon_traci.provenance import RESULT_DEPENDENCIES
 from platoon_traci.scenario import ScenarioParams
 from platoon_traci.simulation import run_scenario
 
 REFERENCE = Path(__file__).with_name("references") / "short_runs.csv"
 LOCK = Path(__file__).resolve().parents[2] / "requirements-lock.txt"
-NUMERIC_PACKAGES = (
-    "casadi",
-    "daqp",
-    "osqp",
-    "numpy",
-    "scipy",
-    "pandas",
-    "eclipse-sumo",
-    "libsumo",
-)
-"""The dependencies whose version can move the numbers: solvers, linear algebra, SUMO."""
+NUMERIC_PACKAGES = RESULT_DEPENDENCIES
+"""The dependencies whose version can move the numbers: solvers, linear algebra, SUMO (those
+the code fingerprint covers)."""
 DURATION_S = 120.0
 CASES = [("ideal", s) for s in ("eco", "dmpc", "idm")] + [
     ("sumo", s) for s in ("eco", "dmpc", "idm", "sumo")

@@ -56,6 +56,26 @@ def test_ids_ignore_key_order_spelling_number_form_and_defaults():
     assert make_case({**IDEAL, "gap": 5.5}).case_id != a.case_id
 
 
+def test_ids_and_the_fingerprint_change_with_the_dependencies_versions(monkeypatch):
+    """The code fingerprint covers the versions of SUMO, the solvers and the numerics, read
+    from the installed distributions: a case run on another CasADi is another case."""
+    import casadi
+    import numpy
+
+    from platoon_traci import provenance
+
+    versions = provenance.dependency_versions()
+    assert set(versions) == {"python", *provenance.RESULT_DEPENDENCIES}
+    assert (versions["casadi"], versions["numpy"]) == (casadi.__version__, numpy.__version__)
+    assert provenance.code_summary()["dependencies"] == versions
+    base, fingerprint = make_case(IDEAL).case_id, provenance.code_fingerprint()
+    monkeypatch.setattr(provenance, "dependency_versions", lambda: {**versions, "casadi": "3.0.0"})
+    assert provenance.code_fingerprint() != fingerprint
+    assert make_case(IDEAL).case_id != base
+    monkeypatch.undo()
+    assert (make_case(IDEAL).case_id, provenance.code_fingerprint()) == (base, fingerprint)
+
+
 def test_infinite_values_have_an_id():
     """JSON has no inf: the id is still defined (the default engine power is unlimited), and
     differs from a finite value's; the controllers refuse inf where it has no meaning."""
