@@ -46,6 +46,7 @@ from controllers.fuel import drag_coefficient, fuel_rate
 from controllers.interface import STATUS_FALLBACK
 from controllers.platoon import PlatoonParams, TruckMeasurement
 from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE
+from controllers.solver_faults import SOLVE_COLUMNS, SolverTally
 from platoon_traci import following
 from platoon_traci.actuation import Actuation, Ahead, lowered_by_sumo
 from platoon_traci.fleet_world import FleetWorld
@@ -101,6 +102,7 @@ TRUCK_COLUMNS = {
     "acceleration lane) [-]",
     "red_light_entries": "times it entered a junction on red (``red_light`` events) [-]",
     "route": "its first and last edge",
+    **SOLVE_COLUMNS,
 }
 """The columns of trucks.csv, in order (docs/outputs.md)."""
 
@@ -146,6 +148,8 @@ class FleetResult:
     wall_time_s: float
     summary: dict[str, Any] = field(default_factory=dict)
     interrupted: bool = False
+    solves: SolverTally = field(default_factory=SolverTally)
+    """Which solver answered each truck's commands (``Command.solved_by``)."""
 
 
 class _Columns:
@@ -208,6 +212,7 @@ def run_fleet(
     order: list[str] = []
     solve_ms: dict[str, list[float]] = {"leader": [], "follower": []}
     fallbacks = safety_steps = sumo_steps = brake_limited = vehicles_max = driven_steps = 0
+    solves = SolverTally()
     step = 0
     interrupted = False
     no_role = Role("solo", -1, 0, 1, None)
@@ -313,6 +318,7 @@ def run_fleet(
                 kind = "follower" if roles[vid].role in (FOLLOWER, JOINER, OPENING) else "leader"
                 solve_ms[kind].append(1e3 * command.solve_time_s)
                 fallbacks += command.status == STATUS_FALLBACK
+                solves.add(vid, command)
 
         # Plant, governor and safety layer, each truck after its V2V predecessor.
         next_speed: dict[str, float] = {}
@@ -419,9 +425,11 @@ def run_fleet(
     for vid, kind, detail in world.take_incidents():
         events.add(world.time_s(), vid, kind, detail)
     trucks = [*done, *state.items()]
-    trucks_frame = _truck_table(trucks)
+    trucks_frame = _truck_table(trucks, solves)
     wall = time.perf_counter() - started
-    result = FleetResult(records.frame(), trucks_frame, events, step, wall, interrupted=interrupted)
+    result = FleetResult(
+        records.frame(), trucks_frame, events, step, wall, interrupted=interrupted, solves=solves
+    )
     result.summary = {
         "fallbacks": fallbacks,
         "safety_override_steps": safety_steps,
@@ -586,7 +594,7 @@ def _finite(value: float) -> float:
     return value if math.isfinite(value) else math.nan
 
 
-def _truck_table(trucks) -> pd.DataFrame:
+def _truck_table(trucks, solves: SolverTally) -> pd.DataFrame:
     rows = []
     for vid, t in trucks:
         distance = t.pos_m - t.start_pos_m
@@ -611,6 +619,7 @@ def _truck_table(trucks) -> pd.DataFrame:
                 "sumo_lane_change_steps": t.sumo_lane_change_steps,
                 "red_light_entries": t.red_light_entries,
                 "route": f"{t.route[0]}..{t.route[-1]}",
+                **solves.columns(vid),
             }
         )
     return pd.DataFrame(rows, columns=list(TRUCK_COLUMNS))
