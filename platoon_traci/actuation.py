@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Protocol
 
 from controllers.fuel import accel_at_power_mps2, drag_coefficient
 from controllers.plant import TruckPlant
@@ -24,6 +25,14 @@ OVERRIDE_TOL_MPS = 1e-6
 """A speed lowered by less than this is not an override [m/s] (SUMO's and the safety layer's)."""
 RED_LIGHT = "red light"
 """The cause of an override toward a red light's stop line (``Override.ahead_id``)."""
+
+
+class SignalView(Protocol):
+    """Where a truck is, as ``at_junction`` reads it (``VehicleSnapshot``, ``FleetSnapshot``)."""
+
+    edge_id: str
+    signal_m: float
+    signal_state: str
 
 
 @dataclass(frozen=True)
@@ -158,6 +167,21 @@ class Actuation:
             # More than the brakes give: brake fully, and count the step.
             bound = max(0.0, speed_mps - floor)
         return Actuated(bound, (bound - speed_mps) / dt, True, brake_limited, cause)
+
+
+JUNCTION_APPROACH_M = 50.0
+"""A truck this close to a green light's stop line is at the junction it controls [m]."""
+GREEN_STATES = frozenset("Gg")
+"""SUMO link states of a green light (with priority; without: yield to the foes)."""
+
+
+def at_junction(snap: SignalView) -> bool:
+    """The truck is inside a junction (on an internal edge) or at the stop line of a green
+    light: where SUMO's right-of-way lowers a speed that our controllers do not plan (they plan
+    red lights, not the yielding to crossing traffic)."""
+    if snap.edge_id.startswith(":"):
+        return True
+    return snap.signal_m <= JUNCTION_APPROACH_M and snap.signal_state in GREEN_STATES
 
 
 def lowered_by_sumo(commanded_mps: float | None, actual_mps: float) -> bool:

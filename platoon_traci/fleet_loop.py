@@ -48,7 +48,7 @@ from controllers.platoon import PlatoonParams, TruckMeasurement
 from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE
 from controllers.solver_faults import SOLVE_COLUMNS, SolverTally
 from platoon_traci import following
-from platoon_traci.actuation import Actuation, Ahead, lowered_by_sumo
+from platoon_traci.actuation import Actuation, Ahead, at_junction, lowered_by_sumo
 from platoon_traci.fleet_world import FleetWorld
 from platoon_traci.records import EventLog
 
@@ -212,6 +212,7 @@ def run_fleet(
     order: list[str] = []
     solve_ms: dict[str, list[float]] = {"leader": [], "follower": []}
     fallbacks = safety_steps = sumo_steps = brake_limited = vehicles_max = driven_steps = 0
+    sumo_junction_steps = 0
     solves = SolverTally()
     step = 0
     interrupted = False
@@ -334,6 +335,7 @@ def run_fleet(
                 truck.plant_accel = (s.speed_mps - truck.previous_speed) / dt
                 truck.sumo_steps += 1
                 sumo_steps += 1
+                sumo_junction_steps += at_junction(s)
             # The acceleration at this step, as the one platoon records it: the plant's state
             # before it integrates the step.
             accels[vid] = truck.plant_accel
@@ -434,6 +436,7 @@ def run_fleet(
         "fallbacks": fallbacks,
         "safety_override_steps": safety_steps,
         "sumo_override_steps": sumo_steps,
+        "sumo_junction_override_steps": sumo_junction_steps,
         "driven_truck_steps": driven_steps,
         "brake_limited_steps": brake_limited,
         "leader_solve_ms_median": _median(solve_ms["leader"]),

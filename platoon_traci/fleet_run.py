@@ -298,9 +298,8 @@ def fleet_summary(
                 "min_ttc_s": finite_min("min_ttc_s"),
                 "safety_override_steps": loop["safety_override_steps"],
                 "sumo_override_steps": loop["sumo_override_steps"],
-                "sumo_override_share": loop["sumo_override_steps"] / loop["driven_truck_steps"]
-                if loop["driven_truck_steps"]
-                else math.nan,
+                "sumo_junction_override_steps": loop["sumo_junction_override_steps"],
+                **_override_shares(loop),
                 "red_light_entries": events.count("red_light"),
                 "brake_limited_steps": loop["brake_limited_steps"],
             },
@@ -313,6 +312,19 @@ def fleet_summary(
             "code": code_summary(),
         }
     )
+
+
+def _override_shares(loop: Mapping[str, Any]) -> dict[str, float]:
+    """SUMO's overrides over the truck-steps the loop drove, all and outside junctions (where
+    SUMO's right of way, which the controllers do not plan, is not the cause)."""
+    driven = loop["driven_truck_steps"]
+    if not driven:
+        return {"sumo_override_share": math.nan, "sumo_override_share_outside_junctions": math.nan}
+    outside = loop["sumo_override_steps"] - loop["sumo_junction_override_steps"]
+    return {
+        "sumo_override_share": loop["sumo_override_steps"] / driven,
+        "sumo_override_share_outside_junctions": outside / driven,
+    }
 
 
 def fleet_summary_lines(summary: Mapping[str, Any], out_dir: Path) -> list[str]:

@@ -95,7 +95,8 @@ class SignalStops:
     then full braking; ``controllers.safety``) is a stop; one closer it passes, as a driver past
     the point of no return does, and keeps passing while the light turns red. A stop is given
     up only where even full braking (``max_brake_decel_mps2``) no longer stops the truck before
-    the line."""
+    the line. A light already red when the truck first sees it stopping (it departed just
+    before it, or the program has no yellow) is a stop wherever full braking still stops it."""
 
     def __init__(self, brake_decel_mps2: float) -> None:
         self._decided: dict[Hashable, tuple[str, bool]] = {}
@@ -109,7 +110,11 @@ class SignalStops:
             return math.inf
         v = max(snap.speed_mps, 0.0)
         signal, stopping = self._decided.get(truck, ("", False))
-        if signal != snap.signal_id:
+        if signal != snap.signal_id and state in RED_STATES:
+            # Red at first sight (a truck that departed before it, a program without yellow):
+            # no yellow's dilemma, it stops wherever full braking still stops it.
+            stopping = distance >= v * v / (2.0 * self._brake_decel)
+        elif signal != snap.signal_id:
             # It can stop before the line: the safe gap's reaction and braking, no standstill
             # gap (the line is not a vehicle that might roll back).
             stopping = distance >= safe_gap.gap_m(v, 0.0) - safe_gap.standstill_gap_m

@@ -42,7 +42,13 @@ from controllers.platoon import (
 from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE, SafeGapModel
 from controllers.solver_faults import FallbackTally, SolverTally
 from platoon_traci import following, lanes
-from platoon_traci.actuation import OVERRIDE_TOL_MPS, Actuation, Ahead, lowered_by_sumo
+from platoon_traci.actuation import (
+    OVERRIDE_TOL_MPS,
+    Actuation,
+    Ahead,
+    at_junction,
+    lowered_by_sumo,
+)
 from platoon_traci.cycle import DriveCycle
 from platoon_traci.lanes import LaneChangeParams
 from platoon_traci.records import EventLog, Recorder
@@ -71,6 +77,8 @@ class LoopResult:
     wall_time_s: float
     safety_override_steps: int = 0
     sumo_override_steps: int = 0
+    sumo_junction_override_steps: int = 0
+    """Of these, the steps at a junction (``actuation.at_junction``): SUMO's right of way."""
     foreign_time_s: dict[str, float] = field(default_factory=dict)
     hdv_behind_cycle_max_m: float = 0.0
     hdv_behind_cycle_final_m: float = 0.0
@@ -207,7 +215,7 @@ def loop_steps(
     fallback_episodes = _Episodes(n_trucks)
     fallbacks, violation_max, mismatches = FallbackTally(), 0.0, 0
     solves = SolverTally(ids[1:])
-    safety_steps = sumo_steps = replans = brake_limited_steps = 0
+    safety_steps = sumo_steps = sumo_junction_steps = replans = brake_limited_steps = 0
     replan_from: int | None = None  # the first truck to plan again at this step
     # Each truck's newest plan: when it was made, the plan, what the truck followed then.
     planned: list[tuple[float, object, tuple[str, str]] | None] = [None] * n_trucks
@@ -285,6 +293,7 @@ def loop_steps(
                 if lowered:
                     plant_accel[k] = (actual - previous_speed[k]) / dt
                     sumo_steps += 1
+                    sumo_junction_steps += at_junction(snaps[k + 1])
                     if replanning and (replan_from is None or k < replan_from):
                         replan_from = k
                 if sumo_episodes.update(k, lowered):
@@ -479,6 +488,7 @@ def loop_steps(
         time.perf_counter() - started,
         safety_override_steps=safety_steps,
         sumo_override_steps=sumo_steps,
+        sumo_junction_override_steps=sumo_junction_steps,
         foreign_time_s={ids[k + 1]: foreign_steps[k] * dt for k in range(n_trucks)},
         hdv_behind_cycle_max_m=float(behind.max(initial=0.0)),
         hdv_behind_cycle_final_m=float(behind[-1]) if behind.size else 0.0,

@@ -454,6 +454,7 @@ class Simulation:
             "ssm": ssm,
             "sumo_overrides": events.count("sumo_override"),
             "sumo_override_steps": result.sumo_override_steps,
+            "sumo_junction_override_steps": result.sumo_junction_override_steps,
             "time_behind_foreign_s": result.foreign_time_s,
             "hdv_tracking_rms_mps": hdv_tracking_rms_mps(result.recorder),
             "hdv_behind_cycle_max_m": result.hdv_behind_cycle_max_m,

@@ -1,5 +1,5 @@
-"""The one actuation of the one platoon and fleets (``platoon_traci.actuation``), and the red-light
-watch (``following.RedLights``), on made-up numbers: no SUMO."""
+"""The one actuation of the one platoon and fleets (``platoon_traci.actuation``), the red-light
+watch and stops (``following.RedLights``, ``SignalStops``), on made-up numbers: no SUMO."""
 
 from __future__ import annotations
 
@@ -9,9 +9,16 @@ import pytest
 
 from controllers.params import SafetyParams
 from controllers.platoon import PlatoonParams
-from controllers.safety import PLATOON_TRUCK
-from platoon_traci.actuation import RED_LIGHT, Actuation, Ahead, lowered_by_sumo
-from platoon_traci.following import RedLights
+from controllers.safety import PLATOON_TRUCK, STOP_POINT, SafeGapModel
+from platoon_traci.actuation import (
+    JUNCTION_APPROACH_M,
+    RED_LIGHT,
+    Actuation,
+    Ahead,
+    at_junction,
+    lowered_by_sumo,
+)
+from platoon_traci.following import RedLights, SignalStops
 from platoon_traci.world import VehicleSnapshot
 
 DT = 0.1
@@ -110,3 +117,33 @@ def test_a_lane_change_to_another_link_of_the_same_red_light_is_no_entry():
     assert lights.entered_on_red("t", _at("J5:2", 58.0, "r")) == ""
     # Past the line of a light that also controls the next junction: the line jumps away.
     assert lights.entered_on_red("t", _at("J5:4", 250.0, "G")) == "J5:2"
+
+
+def _approaching(distance_m: float, state: str, speed_mps: float = 19.0) -> VehicleSnapshot:
+    return VehicleSnapshot(
+        0.0, speed_mps, 0.0, 16.5, signal_id="J1:0", signal_m=distance_m, signal_state=state
+    )
+
+
+def test_red_at_first_sight_is_a_stop_wherever_full_braking_still_stops_the_truck():
+    params = PlatoonParams()
+    brake = params.vehicle.max_brake_decel_mps2
+    toward_stop = SafeGapModel(params.safety, params.vehicle, DT).toward(STOP_POINT)
+    # 19 m/s stops in 19^2 / (2 b) at full braking; the comfortable criterion needs more.
+    full = 19.0**2 / (2.0 * brake)
+    comfortable = toward_stop.gap_m(19.0, 0.0) - toward_stop.standstill_gap_m
+    between = 0.5 * (full + comfortable)
+    assert full < between < comfortable
+    assert SignalStops(brake).stop_m("t", _approaching(between, "r"), toward_stop) == between
+    # Yellow there: past the point of no return, it passes.
+    assert SignalStops(brake).stop_m("t", _approaching(between, "y"), toward_stop) == math.inf
+    # Closer than full braking allows, even red is passed (the event counts it).
+    closer = 0.9 * full
+    assert SignalStops(brake).stop_m("t", _approaching(closer, "r"), toward_stop) == math.inf
+
+
+def test_a_junction_is_its_internal_edges_and_the_stop_line_of_a_green_light():
+    assert at_junction(VehicleSnapshot(0.0, 5.0, 0.0, 16.5, edge_id=":J2_13"))
+    assert at_junction(_approaching(JUNCTION_APPROACH_M - 1.0, "g"))
+    assert not at_junction(_approaching(JUNCTION_APPROACH_M + 1.0, "G"))
+    assert not at_junction(_approaching(10.0, "r"))
