@@ -17,31 +17,108 @@ Each truck owns its controllers for the whole trip, built once when it enters (s
 * a truck that stops at a red light its predecessor passes (``SafetyParams.stop_for_signals``)
   plans the stop behind the stop line, a standing obstacle, as a solo truck.
 
-``strategy="idm"`` gives every truck the IDM (eq. 21-22) behind whatever is ahead instead, and
-never platoons. The V2V link of a fleet is perfect (plans arrive the instant they are made).
+What drives a leader or a solo truck is the strategy's (``FLEET_DESIGNS``): eco's Eco-NMPC,
+eco-plus's (its followers' fuel counted for the platoon it leads) or eco-traffic's (the band that
+widens with the speed, the gap left charged); dmpc's DMPC behind whatever is ahead with the time
+gap; idm's IDM (eq. 21-22), which never platoons. Followers run the DMPC in every strategy that
+platoons, as in the one platoon. The V2V link of a fleet is perfect (plans arrive the instant
+they are made).
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
-from dataclasses import replace
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from controllers.dmpc import DmpcFollower, SpacingBound
 from controllers.eco_nmpc import EcoNmpcLeader
-from controllers.formation import FOLLOWER, JOINER, OPENING, Role, catch_up_offset_m, v2v_order
+from controllers.formation import (
+    FOLLOWER,
+    JOINER,
+    LEADER,
+    OPENING,
+    Role,
+    catch_up_offset_m,
+    v2v_order,
+)
 from controllers.fuel import drag_coefficient
 from controllers.idm import IdmDriver
 from controllers.interface import Command, Controller, Observation, Plan
+from controllers.params import EcoNmpcParams
 from controllers.platoon import PlatoonParams, TruckMeasurement
 from controllers.predictors import AheadState, Predictor
 from controllers.road import RoadProfile
 from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE, SafeGapModel
 
-FLEET_STRATEGIES = ("eco", "idm")
-"""Strategies whose trucks the fleet's controllers drive (``sumo`` and ``simpla`` are SUMO's)."""
+
+@dataclass(frozen=True)
+class FleetDesign:
+    """What drives a fleet truck of one strategy when it leads or drives alone."""
+
+    leader: Callable[[PlatoonParams, RoadProfile | None, SafeGapModel | None, int], Controller]
+    """Builds the controller of a leader or solo truck from the parameters, its road, the
+    safe-gap model of the plans (None: none) and the followers it leads."""
+    platoons: bool = True
+    """Its trucks form platoons (followers run the DMPC)."""
+    sized: Callable[[PlatoonParams], bool] = lambda params: False
+    """The leader's design depends on the followers it leads (one controller per size)."""
+    free_road_at_desired_gap: bool = False
+    """On a free road the virtual vehicle ahead is at the leader's desired gap (a gap-keeping
+    law then holds the free speed); False: in the middle of the Eco-NMPC's band."""
+
+
+def _eco_nmpc(design: EcoNmpcParams, params: PlatoonParams, road, safe_gap) -> EcoNmpcLeader:
+    return EcoNmpcLeader(
+        design,
+        params.vehicle,
+        params.fuel,
+        road=road,
+        unconnected=params.unconnected,
+        solver_faults=params.solver_faults,
+        time_gap_s=params.hdv_time_gap_s,
+        safe_gap_rows=safe_gap is not None,
+    )
+
+
+def _unconnected_dmpc(params: PlatoonParams, road, safe_gap, n_followers: int) -> DmpcFollower:
+    del n_followers
+    return DmpcFollower(
+        params.unconnected_dmpc(),
+        spacing_bound=SpacingBound.FIRST_FOLLOWER,
+        drag_coeff=params.fuel.nominal_drag_coeff,
+        vehicle=params.vehicle,
+        road=road,
+        fuel=params.fuel,
+        min_gap_m=params.safety.min_gap_m,
+        safe_gap_rows=safe_gap is not None,
+        solver_faults=params.solver_faults,
+    )
+
+
+def _free_idm(params: PlatoonParams, road, safe_gap, n_followers: int) -> IdmDriver:
+    del road, safe_gap, n_followers
+    return IdmDriver(replace(params.idm, desired_speed_mps=params.formation.free_road_speed_mps))
+
+
+FLEET_DESIGNS: dict[str, FleetDesign] = {
+    "eco": FleetDesign(lambda p, road, safe, n: _eco_nmpc(p.eco_leader(), p, road, safe)),
+    "eco-plus": FleetDesign(
+        lambda p, road, safe, n: _eco_nmpc(p.eco_plus_leader(n), p, road, safe),
+        sized=lambda p: p.eco_plus.follower_fuel,
+    ),
+    "eco-traffic": FleetDesign(
+        lambda p, road, safe, n: _eco_nmpc(p.eco_traffic_leader(n), p, road, safe),
+        sized=lambda p: p.eco_traffic.follower_fuel,
+    ),
+    "dmpc": FleetDesign(_unconnected_dmpc, free_road_at_desired_gap=True),
+    "idm": FleetDesign(_free_idm, platoons=False),
+}
+"""The strategies whose trucks the fleet's controllers drive, by name (``sumo``, ``acc``,
+``cacc`` and ``simpla`` are SUMO's car-following)."""
+FLEET_STRATEGIES = tuple(FLEET_DESIGNS)
 
 
 class FleetTruckControl:
@@ -54,28 +131,18 @@ class FleetTruckControl:
         safe_gap: SafeGapModel | None,
         strategy: str = "eco",
     ) -> None:
-        if strategy not in FLEET_STRATEGIES:
+        if strategy not in FLEET_DESIGNS:
             raise ValueError(f"unknown fleet strategy {strategy!r}; choose {FLEET_STRATEGIES}")
         self.params = params
         self.road = road
         self.safe_gap = safe_gap
         self.strategy = strategy
+        self.design = FLEET_DESIGNS[strategy]
         self.sample_time_s = params.dmpc.sample_time_s
         self.horizon_steps = params.preview_steps
-        if strategy == "idm":
-            free = params.formation.free_road_speed_mps
-            self._free: Controller = IdmDriver(replace(params.idm, desired_speed_mps=free))
-        else:
-            self._free = EcoNmpcLeader(
-                params.eco_leader(),
-                params.vehicle,
-                params.fuel,
-                road=road,
-                unconnected=params.unconnected,
-                solver_faults=params.solver_faults,
-                time_gap_s=params.hdv_time_gap_s,
-                safe_gap_rows=safe_gap is not None,
-            )
+        self._sized = self.design.sized(params)
+        self._leaders: dict[int, Controller] = {}
+        self._free = self._leader(0)
         self._followers: dict[SpacingBound, DmpcFollower] = {}
         self.predictor = Predictor(params.predictor, self.sample_time_s)
         self._active: Controller | None = None
@@ -86,6 +153,16 @@ class FleetTruckControl:
         self.gap_offset_m = 0.0
         self._offset_target: tuple[str, bool] = ("", False)
         self._offset_time = math.nan
+
+    def _leader(self, n_followers: int) -> Controller:
+        """The controller of a leader of ``n_followers`` (0: solo), built the first time; one for
+        every size only where the strategy's design depends on it."""
+        key = n_followers if self._sized else 0
+        controller = self._leaders.get(key)
+        if controller is None:
+            controller = self.design.leader(self.params, self.road, self.safe_gap, key)
+            self._leaders[key] = controller
+        return controller
 
     def _follower(self, bound: SpacingBound) -> DmpcFollower:
         """The DMPC of this bound, built the first time the truck follows that way."""
@@ -131,7 +208,7 @@ class FleetTruckControl:
         ``predecessor_plan``."""
         ahead = AheadState(time_s, m.predecessor_speed_mps, key=m.ahead_id)
         follows = (
-            self.strategy == "eco"
+            self.design.platoons
             and role.role in (FOLLOWER, JOINER, OPENING)
             and m.connected
             and predecessor_plan is not None
@@ -158,6 +235,8 @@ class FleetTruckControl:
             self._offset_target = ("", False)
             self.gap_offset_m = 0.0
             self.spacing_error_m = math.nan
+            leading = role.size - 1 if role.role == LEADER else 0
+            self._free = self._leader(leading)
             controller = self._switch(self._free)
             observation = self._free_observation(time_s, m, ahead)
         command = controller.step(observation)
@@ -207,8 +286,10 @@ class FleetTruckControl:
             if self.road is not None and math.isfinite(m.route_position_m):
                 limit = float(self.road.speed_limit_at(m.route_position_m))
             speed = min(p.formation.free_road_speed_mps, limit)
-            if self.strategy == "idm":
+            if isinstance(self._free, IdmDriver):
                 gap = p.formation.sensor_range_m
+            elif self.design.free_road_at_desired_gap:
+                gap = p.unconnected.standstill_gap_m + p.unconnected.time_gap_s * m.speed_mps
             else:
                 eco = p.eco_leader()
                 band = eco.gap_max_m - eco.gap_min_m

@@ -31,7 +31,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from controllers.fleet import FLEET_STRATEGIES, FleetController
+from controllers.fleet import FLEET_DESIGNS, FLEET_STRATEGIES, FleetController
 from controllers.formation import (
     FOLLOWER,
     JOINER,
@@ -196,7 +196,7 @@ def run_fleet(
         formation,
         params.platoon_gap_m,
         params.platoon_time_gap_s,
-        enabled=platooning and strategy == "eco",
+        enabled=platooning and controlled and FLEET_DESIGNS[strategy].platoons,
         free_gap_m=params.unconnected.standstill_gap_m,
         free_time_gap_s=params.unconnected.time_gap_s,
     )

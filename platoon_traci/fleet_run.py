@@ -29,6 +29,7 @@ from platoon_traci.fleet_world import FleetSetup, FleetWorld
 from platoon_traci.options import Resolved
 from platoon_traci.provenance import code_summary
 from platoon_traci.run_common import prepare_out_dir, solver_health, sumo_checks
+from platoon_traci.strategies import REGISTRY
 
 FLEET_DEFAULT_DURATION_S = 3600.0
 """A fleet run's simulated time when ``--duration`` is not given [s]: the corridor's hour."""
@@ -251,7 +252,7 @@ def fleet_summary(
             },
             "mode": "fleet",
             "strategy": scenario.strategy,
-            "platooning": scenario.platooning and scenario.strategy in ("eco", "simpla"),
+            "platooning": scenario.platooning and REGISTRY[scenario.strategy].platoons,
             "seed": scenario.seed,
             "duration_s": result.steps * scenario.step_length_s,
             "requested_duration_s": duration_s,

@@ -28,38 +28,64 @@ from controllers.params import (
     SpacingParams,
     VehicleParams,
 )
-from controllers.platoon import STRATEGIES, PlatoonParams
+from controllers.platoon import PlatoonParams
 from controllers.predictors import PREDICTORS, ROAD_PREDICTOR
 from controllers.sensors import SensorNoiseParams
 from controllers.v2v import V2VParams
 from platoon_traci.cycle import DriveCycle, InputError
 from platoon_traci.loop import steps_per_control
 from platoon_traci.overrides import apply_assignments, parse_assignment
-from platoon_traci.scenario import OUTPUT_FORMATS, SUMO_DRIVEN, GuiParams, ScenarioParams
+from platoon_traci.scenario import OUTPUT_FORMATS, GuiParams, ScenarioParams
+from platoon_traci.strategies import (
+    CONTROLLERS,
+    FLEET,
+    ONE_PLATOON,
+    REGISTRY,
+    RUN_KINDS,
+    strategies_in,
+    strategy_help,
+)
 from platoon_traci.sumocfg import read_sumocfg
 from sumo_scenarios import paths
 from sumo_scenarios.catalog import DEFAULT_SCENARIO, SCENARIOS
 
-FLEET_RUN_STRATEGIES = ("eco", "idm", "sumo", "simpla")
-"""A fleet's strategies: Eco-NMPC leaders and DMPC followers (eco), the IDM per truck (idm),
-SUMO's Krauss (sumo), SUMO's Krauss with SUMO's simpla forming platoons (simpla)."""
-RUN_STRATEGIES = (*STRATEGIES, *SUMO_DRIVEN, "simpla")
-ONE_PLATOON_OPTIONS = (
-    "trucks",
-    "cycle",
-    "leader_gap",
-    "lane",
-    "no_hdv_preview",
-    "v2v_delay",
-    "v2v_loss",
-    "gap_noise_std",
-    "speed_noise_std",
-    "estimator",
-    "solver_fault_rate",
-    "screenshot_every",
-)
-"""Options a fleet refuses: they set the HDV, its cycle, the one platoon's size and start, or
-what the fleet does not model (its V2V link is perfect, its sensors exact, docs/choices.md)."""
+RUN_STRATEGIES = tuple(REGISTRY)
+FLEET_RUN_STRATEGIES = strategies_in(FLEET)
+"""A fleet's strategies (``platoon_traci.strategies``)."""
+_NO_HDV = "a fleet has no HDV: its trucks are the demand's vehicles of --platoon-vtypes"
+_NOT_YET = "not yet in a fleet, whose {}: docs/choices.md"
+_OWN_ROUTES = "a fleet's trucks drive their own routes, the demand's"
+RUN_KIND_REFUSALS: dict[str, tuple[tuple[str, str], ...]] = {
+    "trucks": ((FLEET, _NO_HDV),),
+    "cycle": ((FLEET, _NO_HDV),),
+    "leader_gap": ((FLEET, _NO_HDV),),
+    "lane": ((FLEET, "a fleet's trucks depart on the demand's lanes"),),
+    "no_hdv_preview": ((FLEET, _NO_HDV),),
+    "v2v_delay": ((FLEET, _NOT_YET.format("V2V link is perfect")),),
+    "v2v_loss": ((FLEET, _NOT_YET.format("V2V link is perfect")),),
+    "gap_noise_std": ((FLEET, _NOT_YET.format("sensors are exact")),),
+    "speed_noise_std": ((FLEET, _NOT_YET.format("sensors are exact")),),
+    "estimator": ((FLEET, _NOT_YET.format("sensors are exact")),),
+    "solver_fault_rate": (
+        (FLEET, _NOT_YET.format("controllers are built as trucks depart, without fault streams")),
+    ),
+    "screenshot_every": ((FLEET, _NOT_YET.format("GUI follows a truck without screenshots")),),
+    "route_edges": ((FLEET, _OWN_ROUTES),),
+    "route_from": ((FLEET, _OWN_ROUTES),),
+    "route_to": ((FLEET, _OWN_ROUTES),),
+    "no_traffic": ((FLEET, "a fleet's trucks are vehicles of the demand's route files"),),
+    "vehicle_id_prefix": ((FLEET, "a fleet's trucks keep the demand's ids"),),
+    "world": ((FLEET, "a fleet needs the SUMO world (the ideal road has one platoon)"),),
+    "traci": ((FLEET, "a fleet starts its own SUMO (it cannot attach yet)"),),
+    "traci_order": ((FLEET, "a fleet starts its own SUMO (it cannot attach yet)"),),
+    "no_platooning": ((ONE_PLATOON, "it drives a fleet's trucks solo; the one platoon is one"),),
+    "format": ((ONE_PLATOON, "the one platoon writes CSV, a row per vehicle and step"),),
+    "record_every": ((ONE_PLATOON, "the one platoon records every step"),),
+    "gui_track": ((ONE_PLATOON, "sumo-gui follows the one platoon's leader"),),
+}
+"""Options that do not work in a kind of run, with why (``RunOptions`` field -> (kind, why));
+every other option works in both. ``resolve`` refuses them in one line with the reason, and
+docs/inputs.md's matrix is generated from this table (``run_kinds_markdown``)."""
 WORLDS = ("sumo", "ideal")
 MAX_TRUCKS = 100
 """Most trucks in one platoon: each builds its own solver and the serial DMPC loop grows with
@@ -138,13 +164,7 @@ class RunOptions:
 
     strategy: str = option(
         "eco",
-        "eco: Eco-NMPC leader + DMPC followers; eco-plus: the Eco-NMPC leader with a 30 s "
-        "preview and its followers' fuel in its cost + DMPC followers; eco-traffic: the Eco-NMPC "
-        "leader for traffic (a gap band widening with the speed, the gap left charged) + DMPC "
-        "followers that ramp their gap at cut-ins; dmpc: DMPC for every "
-        "truck; idm: IDM drivers; sumo, acc, cacc: SUMO drives the trucks with its Krauss, ACC "
-        "or CACC car-following model; simpla (a fleet only): SUMO's Krauss with SUMO's simpla "
-        "forming platoons",
+        strategy_help(),
         choices=RUN_STRATEGIES,
         group="run",
     )
@@ -612,6 +632,35 @@ def options_markdown() -> str:
     return "\n".join(rows) + "\n"
 
 
+RUN_KINDS_BEGIN = (
+    "<!-- BEGIN GENERATED from platoon_traci.strategies.REGISTRY and "
+    "platoon_traci.options.RUN_KIND_REFUSALS (run_kinds_markdown) -->"
+)
+
+
+def run_kinds_markdown() -> str:
+    """docs/inputs.md's matrix of every strategy and option against the kinds of run: works, or
+    refused with the reason ``resolve`` gives, from the tables that enforce it."""
+    header = " | ".join(RUN_KINDS)
+    rows = [f"| strategy or option | {header} |", "|---|" + "---|" * len(RUN_KINDS)]
+
+    def cell(why: str) -> str:
+        return f"refused: {why}".replace("|", "\\|") if why else "works"
+
+    for name, entry in REGISTRY.items():
+        cells = " | ".join(cell(entry.refusal(kind)) for kind in RUN_KINDS)
+        rows.append(f"| `--strategy {name}` | {cells} |")
+    for spec in fields(RunOptions):
+        if spec.name == "strategy":
+            continue
+        refusals = dict(RUN_KIND_REFUSALS.get(spec.name, ()))
+        cells = " | ".join(cell(refusals.get(kind, "")) for kind in RUN_KINDS)
+        if spec.name == "platoon_vtypes":
+            cells = " | ".join("makes the run a fleet" for _ in RUN_KINDS)
+        rows.append(f"| `{flag_of(spec.name)}` | {cells} |")
+    return "\n".join(rows) + "\n"
+
+
 # --- resolve: options -> scenario, controllers, world ------------------------------------------
 
 
@@ -696,8 +745,6 @@ def _scenario_and_warnings(
     elif has_ends:
         edges = ()
     vtypes = _fleet_of(o, shipped.platoon_vtypes if not custom else ())
-    if vtypes and (has_edges or has_ends):
-        raise InputError("a fleet's trucks drive their own routes: no --route-edges or --from/--to")
     if o.step_length is not None:
         step = o.step_length
     if o.no_traffic:
@@ -751,35 +798,32 @@ def _fleet_of(options: RunOptions, shipped_vtypes: tuple[str, ...]) -> tuple[str
             raise InputError(
                 f"--platoon-vtypes: {o.platoon_vtypes!r} is not a comma-separated list of vTypes"
             )
-    if vtypes:
-        if o.strategy not in FLEET_RUN_STRATEGIES:
-            raise InputError(
-                f"--strategy {o.strategy}: a fleet (--platoon-vtypes) runs "
-                f"{', '.join(FLEET_RUN_STRATEGIES)}"
-            )
-        if o.no_platooning and o.strategy != "eco":
-            raise InputError("--no-platooning is for --strategy eco (idm and sumo never platoon)")
-        if o.world != "sumo" or o.traci:
-            raise InputError("a fleet (--platoon-vtypes) needs the SUMO world started here")
-        defaults = RunOptions()
-        for name in ONE_PLATOON_OPTIONS:
-            if getattr(o, name) != getattr(defaults, name):
-                flag = "--" + name.replace("_", "-")
-                raise InputError(f"{flag} is an option of the one platoon, not of a fleet")
-        return vtypes
-    if o.strategy == "simpla":
+    kind = FLEET if vtypes else ONE_PLATOON
+    # What the flag needs, where it is a fleet's only: the user's way to a fleet.
+    needs = {FLEET: "", ONE_PLATOON: " needs a fleet (--platoon-vtypes or --scenario corridor)"}
+    why = REGISTRY[o.strategy].refusal(kind)
+    if why:
+        raise InputError(f"--strategy {o.strategy}{needs[kind]}: {why}")
+    defaults = RunOptions()
+    for name, refusals in RUN_KIND_REFUSALS.items():
+        why = dict(refusals).get(kind)
+        if why and getattr(o, name) != getattr(defaults, name):
+            raise InputError(f"{flag_of(name)}{needs[kind]}: {why}")
+    if o.no_platooning and not _platoons_in_fleets(o.strategy):
         raise InputError(
-            "--strategy simpla needs a fleet (--platoon-vtypes or --scenario corridor)"
+            f"--no-platooning: --strategy {o.strategy} never forms platoons (those that do and "
+            f"drive by our controllers: {', '.join(_platooning_strategies())})"
         )
-    for flag, given in (
-        ("--no-platooning", o.no_platooning),
-        ("--format", o.format != ScenarioParams().output_format),
-        ("--record-every", o.record_every != ScenarioParams().record_every_s),
-        ("--gui-track", o.gui_track is not None),
-    ):
-        if given:
-            raise InputError(f"{flag} needs a fleet (--platoon-vtypes or --scenario corridor)")
-    return ()
+    return vtypes
+
+
+def _platoons_in_fleets(strategy: str) -> bool:
+    entry = REGISTRY[strategy]
+    return entry.platoons and entry.driver == CONTROLLERS
+
+
+def _platooning_strategies() -> tuple[str, ...]:
+    return tuple(name for name in REGISTRY if _platoons_in_fleets(name))
 
 
 def _gui_view(options: RunOptions) -> GuiParams:

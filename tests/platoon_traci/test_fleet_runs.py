@@ -213,7 +213,8 @@ def test_parquet_trajectories(road, tmp_path):
     ("arguments", "words"),
     [
         (["--platoon-vtypes", "nope"], "the demand defines no vType 'nope'"),
-        (["--platoon-vtypes", "fleet_truck", "--strategy", "dmpc"], "--strategy dmpc: a fleet"),
+        (["--platoon-vtypes", "fleet_truck", "--world", "ideal"], "--world: a fleet needs"),
+        (["--platoon-vtypes", "fleet_truck", "--v2v-delay", "1"], "--v2v-delay: not yet"),
         (["--no-platooning"], "--no-platooning needs a fleet"),
         (["--strategy", "simpla"], "--strategy simpla needs a fleet"),
         (["--format", "parquet"], "--format needs a fleet"),

@@ -14,12 +14,14 @@ from platoon_traci.cycle import InputError
 from platoon_traci.options import (
     INPUTS_BEGIN,
     INPUTS_END,
+    RUN_KINDS_BEGIN,
     RunOptions,
     add_run_arguments,
     flag_of,
     options_markdown,
     resolve,
     run_argument_parser,
+    run_kinds_markdown,
 )
 from sumo_scenarios import paths
 
@@ -105,7 +107,13 @@ def test_resolve_derives_what_every_run_derives_once():
 def test_inputs_doc_has_the_generated_table():
     text = INPUTS.read_text()
     start = text.index(INPUTS_BEGIN) + len(INPUTS_BEGIN) + 1
-    assert text[start : text.index(INPUTS_END)] == options_markdown()
+    assert text[start : text.index(INPUTS_END, start)] == options_markdown()
+
+
+def test_inputs_doc_has_the_generated_matrix_of_run_kinds():
+    text = INPUTS.read_text()
+    start = text.index(RUN_KINDS_BEGIN) + len(RUN_KINDS_BEGIN) + 1
+    assert text[start : text.index(INPUTS_END, start)] == run_kinds_markdown()
 
 
 def test_every_option_is_in_the_hand_written_table_of_inputs():
