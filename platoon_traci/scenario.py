@@ -36,6 +36,15 @@ class SumoCarFollowing:
     """The model's own vType attributes, by name."""
     description: str = ""
 
+    def vtype_attributes(self) -> dict[str, str]:
+        """The vType attributes that give a vehicle this model: tau, carFollowModel and the
+        model's own parameters (the one platoon's trucks and a fleet's copies of its vTypes)."""
+        return {
+            "tau": f"{self.tau_s:g}",
+            "carFollowModel": self.model,
+            **{name: f"{value:g}" for name, value in self.parameters},
+        }
+
 
 SUMO_DRIVEN: dict[str, SumoCarFollowing] = {
     SUMO_STRATEGY: SumoCarFollowing("Krauss", 1.0, (), "SUMO's default model (timing floor)"),

@@ -292,6 +292,17 @@ def read_vtype_attributes(
     raise ValueError(f"vType {vtype_id!r} is not defined in {names}")
 
 
+def write_vtype_file(path: str | os.PathLike[str], vtypes: Mapping[str, Mapping[str, str]]) -> Path:
+    """A route file of vTypes, by id with their attributes (copies of the demand's,
+    :func:`read_vtype_attributes`), for SUMO to load next to the demand; returns its path."""
+    routes = ElementTree.Element("routes")
+    for vtype_id, attributes in vtypes.items():
+        ElementTree.SubElement(routes, "vType", {"id": vtype_id, **attributes})
+    path = Path(path)
+    _write_xml(routes, path)
+    return path
+
+
 def write_simpla_files(
     folder: str | os.PathLike[str],
     vtype_ids: Sequence[str],
@@ -326,7 +337,7 @@ def write_simpla_files(
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
 
-    routes = ElementTree.Element("routes")
+    types: dict[str, dict[str, str]] = {}
     for vtype_id in vtype_ids:
         original = dict(vtype_attributes[vtype_id])
         original.pop("id", None)
@@ -334,11 +345,9 @@ def write_simpla_files(
         follower = {"tau": repr(params.follower_tau_s), "minGap": repr(params.follower_min_gap_m)}
         changes = {"leader": {}, "follower": follower, "catchup": {}, "catchupFollower": follower}
         for mode in MODES:
-            attributes = {"id": mode_vtype_id(vtype_id, mode), **original, **changes[mode]}
-            attributes["color"] = MODE_COLORS[mode]
-            ElementTree.SubElement(routes, "vType", attributes)
-    types_path = folder / TYPES_FILE
-    _write_xml(routes, types_path)
+            attributes = {**original, **changes[mode], "color": MODE_COLORS[mode]}
+            types[mode_vtype_id(vtype_id, mode)] = attributes
+    types_path = write_vtype_file(folder / TYPES_FILE, types)
 
     config = ElementTree.Element("configuration")
     values = {

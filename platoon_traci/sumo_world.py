@@ -304,11 +304,8 @@ def platoon_routes(setup: SumoSetup, plan: RoutePlan, vehicles: Sequence[Platoon
         )
     else:
         model = setup.truck_model or SumoCarFollowing("Krauss", 1.0)
-        extra = "".join(f' {name}="{value:g}"' for name, value in model.parameters)
-        truck_dynamics = (
-            f'accel="2.6" decel="4.5" emergencyDecel="9" tau="{model.tau_s:g}" '
-            f'carFollowModel="{model.model}"{extra}'
-        )
+        attributes = " ".join(f'{k}="{v}"' for k, v in model.vtype_attributes().items())
+        truck_dynamics = f'accel="2.6" decel="4.5" emergencyDecel="9" {attributes}'
     lines = [
         "<routes>",
         f'  <vType id="{HDV_TYPE}" vClass="passenger" length="{vehicles[0].length_m:g}" '
