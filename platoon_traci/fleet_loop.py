@@ -15,9 +15,10 @@ Every simulation step:
    behind another truck of the fleet at its actual gap, whatever drives them), and every
    ``record_every_steps`` step a row per truck is recorded.
 
-With ``strategy`` ``sumo`` or ``simpla`` SUMO's car-following drives the trucks (for simpla, its
-platoon manager switches their vTypes); the loop then only records, integrates the fuel the same
-way and reads simpla's platoons.
+With ``strategy`` ``sumo``, ``acc``, ``cacc`` or ``simpla`` SUMO's car-following drives the trucks
+(acc, cacc: its ACC or CACC model on copies of their vTypes, ``FleetSetup.driven_vtypes``; for
+simpla, its platoon manager switches their vTypes); the loop then only records, integrates the
+fuel the same way and reads simpla's platoons.
 """
 
 from __future__ import annotations

@@ -24,15 +24,19 @@ from outputs.writing import (
     write_parquet_atomic,
 )
 from platoon_traci import interrupts
+from platoon_traci.cycle import InputError
 from platoon_traci.fleet_loop import FleetResult, run_fleet
 from platoon_traci.fleet_world import FleetSetup, FleetWorld
 from platoon_traci.options import Resolved
 from platoon_traci.provenance import code_summary
 from platoon_traci.run_common import prepare_out_dir, sumo_checks
+from platoon_traci.scenario import SUMO_DRIVEN, SUMO_STRATEGY
 
 FLEET_DEFAULT_DURATION_S = 3600.0
 """A fleet run's simulated time when ``--duration`` is not given [s]: the corridor's hour."""
 SIMPLA_ROLES = {"leader": LEADER, "follower": FOLLOWER, "catchup": JOINER, "solo": SOLO}
+MODEL_TYPES_FILE = "model_vtypes.rou.xml"
+"""The fleet's vTypes with SUMO's model of ``acc`` or ``cacc`` (``write_model_vtypes``)."""
 
 
 class FleetRunResult:
@@ -147,6 +151,13 @@ def run_fleet_to_folder(
                 scratch, scenario.platoon_vtypes, simpla_params, attributes
             )
             routes = (*routes, str(types))
+        driven_vtypes: tuple[tuple[str, str], ...] = ()
+        # ``sumo`` drives the demand's vTypes as they are; acc and cacc copies with their model.
+        if strategy in SUMO_DRIVEN and strategy != SUMO_STRATEGY:
+            types, driven_vtypes = write_model_vtypes(
+                scratch, routes, scenario.platoon_vtypes, strategy
+            )
+            routes = (*routes, str(types))
         setup = FleetSetup(
             scenario.network_path,
             routes,
@@ -156,6 +167,7 @@ def run_fleet_to_folder(
             scenario.seed,
             tuple(scenario.platoon_vtypes),
             controlled=strategy in FLEET_STRATEGIES,
+            driven_vtypes=driven_vtypes,
             gui=scenario.gui,
             gui_view=scenario.gui_view,
             gui_track=scenario.gui_track,
@@ -216,6 +228,27 @@ def run_fleet_to_folder(
             else f"after the run finished; wrote {out_dir} ({written})"
         )
     return run
+
+
+def write_model_vtypes(
+    folder: str | Path, route_files: tuple[str, ...], vtype_ids: tuple[str, ...], strategy: str
+) -> tuple[Path, tuple[tuple[str, str], ...]]:
+    """A copy ``<vType>_<strategy>`` of each platoon vType with the car-following of
+    ``SUMO_DRIVEN[strategy]`` (the one platoon's model, tau and gains), its other attributes
+    (length, accelerations, maxSpeed, speedFactor, vClass, minGap, ...) as the demand has them;
+    returns the route file SUMO loads with the demand and (vType, copy) pairs."""
+    from platoon_traci import simpla_baseline as sb
+
+    model = SUMO_DRIVEN[strategy].vtype_attributes()
+    copies = {}
+    for vtype in vtype_ids:
+        try:
+            attributes = sb.read_vtype_attributes(route_files, vtype)
+        except ValueError as error:
+            raise InputError(f"--platoon-vtypes: {error}") from None
+        copies[f"{vtype}_{strategy}"] = {**attributes, **model}
+    path = sb.write_vtype_file(Path(folder) / MODEL_TYPES_FILE, copies)
+    return path, tuple((vtype, f"{vtype}_{strategy}") for vtype in vtype_ids)
 
 
 def fleet_summary(

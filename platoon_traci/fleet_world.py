@@ -80,7 +80,11 @@ class FleetSetup:
     platoon_vtypes: tuple[str, ...]
     """The vTypes whose vehicles are the fleet's trucks."""
     controlled: bool = True
-    """The step loop drives the trucks (else SUMO's car-following: ``sumo``, ``simpla``)."""
+    """The step loop drives the trucks (else SUMO's car-following: ``sumo``, ``acc``, ``cacc``,
+    ``simpla``)."""
+    driven_vtypes: tuple[tuple[str, str], ...] = ()
+    """(platoon vType, its copy): a truck of that vType drives with the copy from its departure
+    (``acc``, ``cacc``: the copy has SUMO's model; ``fleet_run.write_model_vtypes``)."""
     gui: bool = False
     gui_view: GuiParams = field(default_factory=GuiParams)
     gui_track: str = ""
@@ -146,6 +150,7 @@ class FleetWorld:
         self.step_length_s = setup.step_length_s
         self._net = read_network(setup.network_path)
         self._types = frozenset(setup.platoon_vtypes)
+        self._driven_types = dict(setup.driven_vtypes)
         self._plans: dict[tuple[str, ...], RoutePlan] = {}
         self._ends: dict[tuple[str, ...], dict[str, float]] = {}
         self.routes: dict[str, tuple[str, ...]] = {}
@@ -236,6 +241,10 @@ class FleetWorld:
 
     def _enter(self, vid: str) -> None:
         api, tc = self.api, self._tc
+        if self._driven_types:
+            # After its insertion, as simpla switches types: the truck keeps the devices SUMO
+            # built from its own vType, and SUMO makes the new model's per-vehicle state.
+            api.vehicle.setType(vid, self._driven_types[api.vehicle.getTypeID(vid)])
         route = tuple(api.vehicle.getRoute(vid))
         self._plan(route)
         self.routes[vid] = route

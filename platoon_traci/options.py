@@ -40,9 +40,10 @@ from platoon_traci.sumocfg import read_sumocfg
 from sumo_scenarios import paths
 from sumo_scenarios.catalog import DEFAULT_SCENARIO, SCENARIOS
 
-FLEET_RUN_STRATEGIES = ("eco", "idm", "sumo", "simpla")
+FLEET_RUN_STRATEGIES = ("eco", "idm", "sumo", "acc", "cacc", "simpla")
 """A fleet's strategies: Eco-NMPC leaders and DMPC followers (eco), the IDM per truck (idm),
-SUMO's Krauss (sumo), SUMO's Krauss with SUMO's simpla forming platoons (simpla)."""
+SUMO's Krauss (sumo), SUMO's ACC or CACC (acc, cacc), SUMO's Krauss with SUMO's simpla forming
+platoons (simpla)."""
 RUN_STRATEGIES = (*STRATEGIES, *SUMO_DRIVEN, "simpla")
 ONE_PLATOON_OPTIONS = (
     "trucks",
@@ -143,8 +144,8 @@ class RunOptions:
         "leader for traffic (a gap band widening with the speed, the gap left charged) + DMPC "
         "followers that ramp their gap at cut-ins; dmpc: DMPC for every "
         "truck; idm: IDM drivers; sumo, acc, cacc: SUMO drives the trucks with its Krauss, ACC "
-        "or CACC car-following model; simpla (a fleet only): SUMO's Krauss with SUMO's simpla "
-        "forming platoons",
+        "or CACC car-following model (the one platoon or a fleet); simpla (a fleet only): SUMO's "
+        "Krauss with SUMO's simpla forming platoons",
         choices=RUN_STRATEGIES,
         group="run",
     )
@@ -758,7 +759,10 @@ def _fleet_of(options: RunOptions, shipped_vtypes: tuple[str, ...]) -> tuple[str
                 f"{', '.join(FLEET_RUN_STRATEGIES)}"
             )
         if o.no_platooning and o.strategy != "eco":
-            raise InputError("--no-platooning is for --strategy eco (idm and sumo never platoon)")
+            raise InputError(
+                "--no-platooning is for --strategy eco (idm, sumo, acc and cacc never platoon, "
+                "simpla always does)"
+            )
         if o.world != "sumo" or o.traci:
             raise InputError("a fleet (--platoon-vtypes) needs the SUMO world started here")
         defaults = RunOptions()

@@ -198,6 +198,11 @@ def test_parquet_trajectories(road, tmp_path):
         (["--strategy", "simpla"], "--strategy simpla needs a fleet"),
         (["--format", "parquet"], "--format needs a fleet"),
         (["--platoon-vtypes", "a,,b"], "not a comma-separated list"),
+        (["--platoon-vtypes", "nope", "--strategy", "acc"], "vType 'nope' is not defined in"),
+        (
+            ["--platoon-vtypes", "fleet_truck", "--strategy", "cacc", "--no-platooning"],
+            "--no-platooning is for --strategy eco",
+        ),
     ],
 )
 def test_bad_fleet_input_is_refused_in_one_line(road, tmp_path, arguments, words):
