@@ -66,19 +66,13 @@ REGISTRY: dict[str, Strategy] = {
         Strategy("dmpc", "DMPC for every truck", CONTROLLERS, True),
         Strategy("idm", "IDM drivers", CONTROLLERS, False),
         Strategy("sumo", "SUMO drives the trucks with its Krauss model", SUMO, False),
-        Strategy(
-            "acc",
-            "SUMO drives the trucks with its ACC model",
-            SUMO,
-            False,
-            ((FLEET, "SUMO's ACC drives the one platoon's trucks only (not yet a fleet's)"),),
-        ),
+        Strategy("acc", "SUMO drives the trucks with its ACC model", SUMO, False),
         Strategy(
             "cacc",
-            "SUMO drives the trucks with its CACC model",
+            "SUMO drives the trucks with its CACC model (a fleet's: CACC behind a CACC truck, "
+            "its ACC mode behind traffic)",
             SUMO,
             False,
-            ((FLEET, "SUMO's CACC drives the one platoon's trucks only (not yet a fleet's)"),),
         ),
         Strategy(
             "simpla",
