@@ -39,6 +39,7 @@ from controllers.params import (
     UnconnectedFollowingParams,
     VehicleParams,
 )
+from controllers.partner_link import PartnerLink
 from controllers.predictors import AheadState, Predictor, PredictorParams
 from controllers.road import RoadProfile
 from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE, SafeGap, SafeGapModel
@@ -160,16 +161,10 @@ class PlatoonController:
                 )
                 for _ in range(n)
             ]
-        self.degraded = [False] * n
-        """Per truck: its V2V partner's plans are missing or too old, and it follows the
-        partner as a vehicle without V2V (``V2VParams.degrade_after_s``)."""
-        self._fresh_since = [math.nan] * n
-        self.gap_offsets = [0.0] * n
-        """Per truck: the part of its gap its spacing policy does not count yet [m]
-        (``Observation.gap_offset_m``), ramping to 0 after its link degraded or recovered."""
-        self._link_mode: list[object] = [None] * n
-        self._fused = [math.nan] * n  # when the newest message fused was made [s]
-        self._offset_time = [math.nan] * n
+        self.links = [
+            PartnerLink(self.v2v, self.unconnected, desired_gap_m, time_gap_s) for _ in range(n)
+        ]
+        """Per truck: its V2V link's degradation and its gap ramp (``PartnerLink``)."""
         self.channel_events: list[tuple[float, int, str, str]] = []
         """(time [s], truck, kind, detail) of every degradation and recovery, for the loop to
         take (``take_channel_events``)."""
@@ -195,13 +190,21 @@ class PlatoonController:
             predictor.reset()
         for estimator in self.estimators or ():
             estimator.reset()
-        self.degraded = [False] * len(self.trucks)
-        self._fresh_since = [math.nan] * len(self.trucks)
-        self.gap_offsets = [0.0] * len(self.trucks)
-        self._link_mode = [None] * len(self.trucks)
-        self._fused = [math.nan] * len(self.trucks)
-        self._offset_time = [math.nan] * len(self.trucks)
+        for link in self.links:
+            link.reset()
         self.channel_events = []
+
+    @property
+    def degraded(self) -> list[bool]:
+        """Per truck: its V2V partner's plans are missing or too old, and it follows the
+        partner as a vehicle without V2V (``V2VParams.degrade_after_s``)."""
+        return [link.degraded for link in self.links]
+
+    @property
+    def gap_offsets(self) -> list[float]:
+        """Per truck: the part of its gap its spacing policy does not count yet [m]
+        (``Observation.gap_offset_m``), ramping to 0 after its link degraded or recovered."""
+        return [link.gap_offset_m for link in self.links]
 
     @property
     def senses_every_step(self) -> bool:
@@ -239,63 +242,26 @@ class PlatoonController:
         self.hdv_channel.send(0, time_s, message)
 
     def _ramp(self, index: int, time_s: float, m: TruckMeasurement, degraded: bool | None) -> float:
-        """Truck ``index``'s gap offset at ``time_s`` (``gap_offsets``): on a switch between its
-        platoon gap and the degraded link's the gap it has minus the new policy's, then
-        ramping to 0 at ``V2VParams.gap_ramp_mps``; 0 outside these two modes (``degraded``
-        None: it follows something else). With ``ramp_cut_ins`` a follower behind a vehicle
-        of the traffic is in a third mode, one per vehicle: a cut-in and a cut-out ramp too."""
+        """Truck ``index``'s gap offset at ``time_s`` (``PartnerLink.ramp``): between its platoon
+        gap and the degraded link's (``degraded`` None: it follows something else, no offset).
+        With ``ramp_cut_ins`` a follower behind a vehicle of the traffic is in a third mode, one
+        per vehicle: a cut-in and a cut-out ramp too."""
         mode: object = degraded
         if degraded is None and self.ramp_cut_ins and index > 0 and not m.stop_point:
             mode = ("foreign", m.ahead_id)
-        previous, self._link_mode[index] = self._link_mode[index], mode
-        offset = self.gap_offsets[index]
-        if mode is None:
-            offset = 0.0
-        elif previous is not None and previous != mode:
-            if mode is not False:
-                wanted = (
-                    self.unconnected.standstill_gap_m + self.unconnected.time_gap_s * m.speed_mps
-                )
-            else:
-                wanted = self.desired_gap_m + self.time_gap_s * m.speed_mps
-            offset = m.gap_m - wanted
-        elif offset != 0.0:
-            step = self.v2v.gap_ramp_mps * (time_s - self._offset_time[index])
-            offset = math.copysign(max(0.0, abs(offset) - step), offset)
-        self._offset_time[index] = time_s
-        self.gap_offsets[index] = offset
-        return offset
+        return self.links[index].ramp(time_s, m.gap_m, m.speed_mps, mode)
 
     def take_channel_events(self) -> list[tuple[float, int, str, str]]:
         events, self.channel_events = self.channel_events, []
         return events
 
     def _degrade(self, index: int, time_s: float, plan: Plan | None, age_s: float) -> bool:
-        """Truck ``index``'s V2V mode at ``time_s``: degraded when its partner's newest plan is
-        missing or older than ``degrade_after_s``, back after ``recover_after_s`` of plans young
-        enough (hysteresis); every switch is an event."""
-        p = self.v2v
-        fresh = plan is not None and age_s <= p.degrade_after_s + 1e-9
-        if not fresh:
-            self._fresh_since[index] = math.nan
-            if not self.degraded[index]:
-                self.degraded[index] = True
-                why = "no plan" if plan is None else f"plan {age_s:.1f} s old"
-                self.channel_events.append((time_s, index, "v2v_degraded", why))
-            return True
-        if math.isnan(self._fresh_since[index]):
-            self._fresh_since[index] = time_s
-        if self.degraded[index] and time_s - self._fresh_since[index] >= p.recover_after_s - 1e-9:
-            self.degraded[index] = False
-            self.channel_events.append(
-                (
-                    time_s,
-                    index,
-                    "v2v_restored",
-                    f"plans {age_s:.1f} s old for {p.recover_after_s:g} s",
-                )
-            )
-        return self.degraded[index]
+        """Truck ``index``'s V2V mode at ``time_s`` (``PartnerLink.degrade``); every switch is
+        an event."""
+        degraded, kind, detail = self.links[index].degrade(time_s, plan, age_s)
+        if kind:
+            self.channel_events.append((time_s, index, kind, detail))
+        return degraded
 
     def spacing_error_m(self, index: int, m: TruckMeasurement) -> float:
         """Truck ``index``'s spacing error under the policy that applies to it [m]."""
@@ -327,7 +293,7 @@ class PlatoonController:
         if m.connected != self._was_connected[index] and truck.connected is not truck.unconnected:
             controller.forget_plan()
             if m.connected and isinstance(controller, DmpcFollower):
-                error = self.spacing_error_m(index, m) - self.gap_offsets[index]
+                error = self.spacing_error_m(index, m) - self.links[index].gap_offset_m
                 controller.relax_string_bound(error)
         self._was_connected[index] = m.connected
         return controller
@@ -384,9 +350,10 @@ class PlatoonController:
                 plan = channel.receive(max(i - 1, 0), time_s)
                 age = channel.last_age_s
             made = channel.last_made_s if plan is not None else math.nan
-            if plan is not None and self.estimators is not None and made != self._fused[i]:
+            link = self.links[i]
+            if plan is not None and self.estimators is not None and made != link.fused_made_s:
                 # Each message once (a replan off the schedule receives the same one again).
-                self._fused[i] = made
+                link.fused_made_s = made
                 estimator = self.estimators[i]
                 estimator.fuse_broadcast(float(plan.speed_mps[0]), float(plan.accel_mps2[0]))
                 m = replace(m, predecessor_speed_mps=float(estimator.estimate()[3]))

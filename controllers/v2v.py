@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
+from collections.abc import Hashable
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -123,10 +124,11 @@ class ChannelCounts:
 
 
 class V2VChannel:
-    """Links 0..n-1: link i carries truck i's plans to truck i + 1."""
+    """Links keyed by the sending truck: in the one platoon link i carries truck i's plans to
+    truck i + 1 (``n_links``), in a fleet a truck's id keys its link (made on its first send)."""
 
     def __init__(
-        self, params: V2VParams, sample_time_s: float, n_links: int, stream: int = STREAM
+        self, params: V2VParams, sample_time_s: float, n_links: int = 0, stream: int = STREAM
     ) -> None:
         steps = params.delay_s / sample_time_s
         if abs(steps - round(steps)) > 1e-9:
@@ -139,8 +141,10 @@ class V2VChannel:
         self.counts = ChannelCounts()
         self._stream = stream
         self._rng = np.random.default_rng([params.seed, stream])
-        self._queues: list[deque[tuple[float, Plan]]] = [deque() for _ in range(n_links)]
-        self._newest: list[tuple[float, Plan] | None] = [None] * n_links
+        self._queues: dict[Hashable, deque[tuple[float, Plan]]] = {
+            link: deque() for link in range(n_links)
+        }
+        self._newest: dict[Hashable, tuple[float, Plan] | None] = dict.fromkeys(self._queues)
         self.last_age_s = math.nan
         """Age of the plan the last ``receive`` returned [s] (NaN: it returned none)."""
         self.last_made_s = math.nan
@@ -149,25 +153,30 @@ class V2VChannel:
     def reset(self) -> None:
         self.counts = ChannelCounts()
         self._rng = np.random.default_rng([self.params.seed, self._stream])
-        self._queues = [deque() for _ in self._queues]
-        self._newest = [None] * len(self._newest)
+        self._queues = {link: deque() for link in self._queues}
+        self._newest = dict.fromkeys(self._queues)
         self.last_age_s = self.last_made_s = math.nan
 
-    def send(self, link: int, time_s: float, plan: Plan) -> None:
+    def send(self, link: Hashable, time_s: float, plan: Plan) -> None:
         """Truck ``link`` broadcasts ``plan``, computed at ``time_s``."""
         self.counts.sent += 1
         if self.params.loss > 0.0 and self._rng.random() < self.params.loss:
             self.counts.lost += 1
             return
-        self._queues[link].append((time_s, plan))
+        self._queues.setdefault(link, deque()).append((time_s, plan))
 
-    def receive(self, link: int, time_s: float) -> Plan | None:
+    def forget(self, link: Hashable) -> None:
+        """Truck ``link`` has left: its link goes."""
+        self._queues.pop(link, None)
+        self._newest.pop(link, None)
+
+    def receive(self, link: Hashable, time_s: float) -> Plan | None:
         """The newest plan on ``link`` that has arrived by ``time_s``, shifted to ``time_s``;
         None when there is none young enough."""
-        queue, tolerance = self._queues[link], 1e-9
+        queue, tolerance = self._queues.setdefault(link, deque()), 1e-9
         while queue and queue[0][0] + self.params.delay_s <= time_s + tolerance:
             self._newest[link] = queue.popleft()
-        newest = self._newest[link]
+        newest = self._newest.get(link)
         too_old = self.params.delay_s + self.params.max_silence_s + tolerance
         if newest is None or time_s - newest[0] > too_old:
             self.counts.stale += 1

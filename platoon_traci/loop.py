@@ -420,6 +420,7 @@ def loop_steps(
             for k, degraded in enumerate(platoon.degraded):
                 if degraded and modes[k] == following.PLATOON:
                     modes[k] = following.DEGRADED
+        offsets = platoon.gap_offsets if controlled else [0.0] * n_trucks
         spacing_error = [math.nan] + [
             spacing_error_m(
                 k,
@@ -430,7 +431,7 @@ def loop_steps(
                 params.unconnected,
                 platoon_time_gap,
             )
-            - (platoon.gap_offsets[k] if controlled else 0.0)
+            - offsets[k]
             for k, f in enumerate(followed)
         ]
         recorder.record(
