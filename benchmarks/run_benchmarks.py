@@ -20,6 +20,7 @@ import cProfile
 import importlib
 import json
 import math
+import os
 import platform
 import pstats
 import subprocess
@@ -689,6 +690,19 @@ DEFAULT_SECTIONS = tuple(section for section in SECTIONS if section not in ("sol
 for: they take long."""
 
 
+def _git_commit() -> str:
+    """The checkout's commit, with ``+dirty`` when its tracked files differ from it."""
+    root = Path(__file__).resolve().parents[1]
+    try:
+        commit = subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"], cwd=root, capture_output=True, text=True
+        ).stdout.strip()
+        dirty = subprocess.run(["git", "diff", "--quiet", "HEAD"], cwd=root).returncode != 0
+    except OSError:
+        return "unknown"
+    return f"{commit}+dirty" if dirty and commit else commit or "unknown"
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
@@ -703,6 +717,9 @@ def main(argv: list[str] | None = None) -> int:
         "machine": f"{platform.node()} {platform.processor() or platform.machine()}, "
         f"Python {platform.python_version()}",
         "date": time.strftime("%Y-%m-%d %H:%M"),
+        "commit": _git_commit(),
+        # The machine may be shared: the load before the run says how far to trust its times.
+        "load_average_before": [round(load, 2) for load in os.getloadavg()],
     }
     if "loop" in args.only:
         controller_loop(results)
@@ -736,6 +753,7 @@ def main(argv: list[str] | None = None) -> int:
             "file": leader_solvers.RESULTS.name,
         }
         leader_solvers.print_table(comparison)
+    results["load_average_after"] = [round(load, 2) for load in os.getloadavg()]
     _print_table(results)
     # Sections not run this time keep their figures; "sections_run" dates each one.
     previous = json.loads(args.out.read_text()) if args.out.exists() else {}
