@@ -123,6 +123,10 @@ class Option:
     ``pair`` (two words)."""
     group: str = "scenario"
     """``run`` (only `platoon run` has it: the strategy) or ``scenario`` (every study too)."""
+    sumo_ids: bool = False
+    """The value is one or more SUMO ids (edges, vTypes, vehicles), which may begin with ``-``
+    as OpenStreetMap's reverse edges do (``-30668#0``): the parser takes such a word as the
+    value, not as an option."""
 
 
 def option(default: Any, help: str, **kwargs: Any) -> Any:
@@ -224,15 +228,18 @@ class RunOptions:
         None, "SUMO network; the route comes from --route-edges or --from/--to"
     )
     route_edges: str | None = option(
-        None, 'space-separated edges of the platoon route, e.g. "e0 e1 e2"'
+        None, 'space-separated edges of the platoon route, e.g. "e0 e1 e2"', sumo_ids=True
     )
     route_from: str | None = option(
         None,
         "first edge of the route (with --to: the shortest route for trucks)",
         flags=("--from",),
         metavar="EDGE",
+        sumo_ids=True,
     )
-    route_to: str | None = option(None, "last edge of the route", flags=("--to",), metavar="EDGE")
+    route_to: str | None = option(
+        None, "last edge of the route", flags=("--to",), metavar="EDGE", sumo_ids=True
+    )
     traffic: tuple[str, ...] | None = option(
         None,
         "background demand (repeatable; default: the scenario's or the sumocfg's own "
@@ -361,6 +368,7 @@ class RunOptions:
         "that they cannot collide with the demand's; checked against the loaded routes (the "
         "outputs keep the names); '' for none",
         metavar="TEXT",
+        sumo_ids=True,
     )
     traci: str | None = option(
         None,
@@ -382,6 +390,7 @@ class RunOptions:
         "controlled truck on its own route, and the trucks form platoons (no HDV; strategies "
         f"{', '.join(FLEET_RUN_STRATEGIES)}); default: the scenario's (corridor: fleet_truck)",
         metavar="A,B",
+        sumo_ids=True,
     )
     no_platooning: bool = option(
         False,
@@ -404,6 +413,7 @@ class RunOptions:
         None,
         "with --gui and a fleet: the truck the view follows (default: the first to depart)",
         metavar="ID",
+        sumo_ids=True,
     )
 
     def __post_init__(self) -> None:
@@ -547,12 +557,53 @@ class OptionParser(argparse.ArgumentParser):
             # argparse (3.11) gives ``--gap=--`` the value [] instead of refusing it.
             if token.startswith("-") and token.endswith("=--"):
                 self.error(f"argument {token[:-3]}: expected a value, got '--'")
-        return super().parse_known_args(tokens, namespace)
+        return super().parse_known_args(self._joined_sumo_ids(tokens), namespace)
+
+    def _joined_sumo_ids(self, tokens: list[str]) -> list[str]:
+        """``--from -30668#0`` as ``--from=-30668#0``: argparse takes a word that begins with
+        ``-`` for an option, and OpenStreetMap's reverse edges all do. A word that is one of
+        this parser's options stays an option."""
+        joined: list[str] = []
+        words = iter(tokens)
+        for token in words:
+            action = self._option_string_actions.get(token)
+            if action is not None and action.dest in SUMO_ID_FIELDS:
+                value = next(words, None)
+                if value is not None and value.startswith("-") and not self._is_option(value):
+                    joined.append(f"{token}={value}")
+                    continue
+                joined.append(token)
+                if value is not None:
+                    joined.append(value)
+                continue
+            joined.append(token)
+        return joined
+
+    def _sumo_id_flags(self) -> list[str]:
+        """argparse's names of the SUMO-id options in its messages (``--from``)."""
+        return [
+            "/".join(action.option_strings)
+            for action in self._actions
+            if action.dest in SUMO_ID_FIELDS and action.option_strings
+        ]
+
+    def _is_option(self, word: str) -> bool:
+        return word == "--" or word.split("=", 1)[0] in self._option_string_actions
 
     def error(self, message: str) -> None:  # type: ignore[override]
+        for flags in self._sumo_id_flags():
+            if message.startswith(f"argument {flags}: expected one argument"):
+                name = flags.split("/")[-1]
+                message += f" (an id that begins with '-' can be given as {name}=-ID)"
         if self.raise_errors:
             raise InputError(message)
         self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+SUMO_ID_FIELDS = frozenset(
+    spec.name for spec in fields(RunOptions) if spec.metadata[OPTION].sumo_ids
+)
+"""The fields whose values are SUMO ids, which may begin with ``-``."""
 
 
 @functools.cache

@@ -115,3 +115,42 @@ def test_every_option_is_in_the_hand_written_table_of_inputs():
     hand = text[: text.index(INPUTS_BEGIN)]
     missing = [flag_of(f.name) for f in fields(RunOptions) if f"`{flag_of(f.name)}" not in hand]
     assert missing == []
+
+
+# --- SUMO ids that begin with "-" (OpenStreetMap's reverse edges) ----------------------------
+
+
+@pytest.mark.parametrize(
+    ("words", "field", "value"),
+    [
+        (["--from", "-30668#0", "--to", "-2#1"], "route_from", "-30668#0"),
+        (["--from", "-30668#0", "--to", "-2#1"], "route_to", "-2#1"),
+        (["--from=-30668#0"], "route_from", "-30668#0"),
+        (["--route-edges", "-1#0 2#0"], "route_edges", "-1#0 2#0"),
+        (["--route-edges", "-1#0"], "route_edges", "-1#0"),
+        (["--platoon-vtypes", "-lorry,truck"], "platoon_vtypes", "-lorry,truck"),
+        (["--vehicle-id-prefix", "-p."], "vehicle_id_prefix", "-p."),
+        (["--gui-track", "-t1"], "gui_track", "-t1"),
+    ],
+)
+def test_an_id_that_begins_with_a_dash_is_the_options_value(words, field, value):
+    parsed = run_argument_parser().parse_args(words)
+    assert getattr(parsed, field) == value
+
+
+def test_an_option_after_an_id_option_stays_an_option_and_the_error_says_how():
+    with pytest.raises(InputError) as raised:
+        run_argument_parser().parse_args(["--from", "--to", "e2"])
+    assert str(raised.value) == (
+        "argument --from: expected one argument (an id that begins with '-' can be given as "
+        "--from=-ID)"
+    )
+
+
+def test_platoon_run_takes_a_reverse_edge_as_the_user_types_it():
+    from studies.cli import build_parser
+
+    parsed = build_parser().parse_args(
+        ["run", "--net", "osm.net.xml", "--from", "-30668#0", "--to", "-30668#2", "--quiet"]
+    )
+    assert (parsed.route_from, parsed.route_to, parsed.quiet) == ("-30668#0", "-30668#2", True)
