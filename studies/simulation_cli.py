@@ -22,6 +22,7 @@ from platoon_traci.options import (
     positive_int,
     resolve,
 )
+from platoon_traci.provenance import code_version
 from platoon_traci.simulation import run_to_folder, summary_lines
 from platoon_traci.sumocfg import read_sumocfg
 
@@ -153,6 +154,9 @@ def build_parser() -> argparse.ArgumentParser:
     """`platoon run` and `platoon sweep`; ``parser.commands`` takes further subcommands."""
     parser = OptionParser(
         prog="platoon", description=__doc__, formatter_class=argparse.ArgumentDefaultsHelpFormatter
+    )
+    parser.add_argument(
+        "--version", action="version", version=f"platoon {code_version() or 'not installed'}"
     )
     commands = parser.add_subparsers(dest="command", required=True, parser_class=OptionParser)
     parser.commands = commands
