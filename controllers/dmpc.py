@@ -185,6 +185,8 @@ class GapKeepingLaw:
         self.hessian = 2.0 * (Gamma.T @ Qbar @ Gamma + input_weight * np.eye(N))
         """H [(m/s^2)^-2]."""
         # The states with U = 0 are affine in z; the disturbance is diff(speeds) / Ts.
+        if model.sample_time_s is None:
+            raise ValueError("the DMPC's prediction needs a discrete model (discretize_zoh)")
         differences = (np.eye(N + 1, k=1) - np.eye(N + 1))[:N] / model.sample_time_s
         self.free_map = np.hstack([self.prediction.Phi, self.prediction.Lambda @ differences])
         """Free response: the stacked states x_{k+1}..x_{k+N} with U = 0 are free_map @ z."""
@@ -348,6 +350,7 @@ class DmpcFollower:
         self._lower = np.concatenate([np.full(N, lim.u_min_mps2), np.zeros(self._n_rows - N)])
         self._upper = np.concatenate([np.full(N, lim.u_max_mps2), np.zeros(self._n_rows - N)])
         self._q = np.concatenate([np.zeros(N), np.full(N, p.spacing_violation_penalty)])
+        self._qp: DaqpKernel | QpKernel
         if p.qp_solver == "daqp":
             if osqp_settings or use_osqp_wrapper:
                 raise ValueError("osqp_settings and use_osqp_wrapper need qp_solver='osqp'")
@@ -405,7 +408,7 @@ class DmpcFollower:
 
     def forget_plan(self) -> None:
         self._previous_u = None
-        self._previous_speeds: np.ndarray | None = None
+        self._previous_speeds = None
         self._qp.reset()
 
     def relax_string_bound(self, spacing_error_m: float) -> None:
@@ -490,6 +493,7 @@ class DmpcFollower:
         if safe is None:
             slope, bound = np.zeros(N), np.full(N, -self._qp.infinity)
         else:
+            assert speeds_mps is not None, "safe-gap rows are tangent at the own speeds"
             slope, bound = self.safe_gap_tangent(safe, speeds_mps, predecessor_speeds_mps)
             bound = bound - (error_free + slope * speed_error_free)
         if not np.array_equal(slope, self._safe_slopes):
@@ -520,7 +524,7 @@ class DmpcFollower:
             speeds = np.full(N + 1, v0)
         else:
             speeds = np.concatenate([[v0], self._previous_speeds[2:], self._previous_speeds[-1:]])
-        grade = np.zeros(N)
+        grade: float | np.ndarray = np.zeros(N)
         if self.road is not None and math.isfinite(observation.route_position_m):
             ahead = positions_ahead_m(observation.route_position_m, speeds, p.sample_time_s)
             grade = self.road.grade_at(ahead[1:])
@@ -604,13 +608,9 @@ class DmpcFollower:
         plan = self._plan(x0, u, free, predecessor_speeds)
         self._previous_speeds = plan.speed_mps
         if not solved:
-            violation = float(
-                max(
-                    0.0,
-                    error_min - plan.spacing_error_m[1:].min(),
-                    plan.spacing_error_m[1:].max() - error_max,
-                )
-            )
+            errors = plan.spacing_error_m
+            assert errors is not None, "a follower's plan has its spacing errors"
+            violation = float(max(0.0, error_min - errors[1:].min(), errors[1:].max() - error_max))
         return Command(
             float(u[0]),
             plan,

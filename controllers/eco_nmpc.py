@@ -43,6 +43,7 @@ from controllers.interface import (
 )
 from controllers.leader_ocp import path_rows
 from controllers.leader_solvers import (
+    CasadiLeaderSolver,
     LeaderProblem,
     build_leader_solver,
     stdout_silenced,
@@ -505,12 +506,13 @@ class EcoNmpcLeader:
             if self.road is None or not math.isfinite(s0):
                 return self._level, self._unlimited, own_speed
             return self._level, self._road_limit, own_speed
+        assert self.road is not None and speeds is not None  # lookups: a road, speeds ahead
         ahead = positions_ahead_m(s0, speeds, p.sample_time_s)[1:]
         if p.grade_preview:
-            grade = self.road.grade_at(ahead)
+            grade = np.asarray(self.road.grade_at(ahead))
         else:
             grade = np.full(N, self.road.grade_at(s0))
-        return grade, self.road.speed_limit_at(ahead), speeds[1:]
+        return grade, np.asarray(self.road.speed_limit_at(ahead)), speeds[1:]
 
     def _bounds_for(
         self,
@@ -701,5 +703,7 @@ class EcoNmpcLeader:
 
     def _stationary(self, result: dict, tol: float = STATIONARITY_TOL) -> bool:
         """The gradient of the Lagrangian vanishes at the returned point and multipliers."""
+        # indefinite_qp is qpOASES's, inside CasADi's sqpmethod.
+        assert isinstance(self._solver, CasadiLeaderSolver), "indefinite_qp needs sqpmethod"
         residual = self._solver.lagrangian_gradient(result, self._parameters)
         return bool(np.max(np.abs(residual), initial=0.0) <= tol)

@@ -378,9 +378,12 @@ class PlatoonManager:
         """Opening ends once the gap is the free policy's, or the truck left is not ahead."""
         for truck, ahead in list(self._opening.items()):
             view = trucks.get(truck)
-            done = view is None or ahead not in trucks or view.leader_id != ahead
-            if not done and view.leader_gap_m >= self.free_gap_at(view.speed_mps):
-                done = True
+            done = (
+                view is None
+                or ahead not in trucks
+                or view.leader_id != ahead
+                or view.leader_gap_m >= self.free_gap_at(view.speed_mps)
+            )
             if done or self.platoons[self._of[truck]][0] != truck or truck in self._joins:
                 del self._opening[truck]
 

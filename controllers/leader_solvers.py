@@ -15,6 +15,7 @@ import os
 import sys
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -193,7 +194,7 @@ class DaqpLeaderSolver:
         sqp = self._sqp
         x0 = np.asarray(x0, dtype=float).ravel()
         p = np.asarray(p, dtype=float).ravel()
-        stats = {"iter_count": 0, "qp_iterations": 0}
+        stats: dict[str, Any] = {"iter_count": 0, "qp_iterations": 0}
         for solved_by in ("sqp", "sqp-cold"):
             if solved_by == "sqp-cold":
                 sqp.reset()
@@ -246,10 +247,11 @@ class OcpLeaderSolver(CasadiLeaderSolver):
     def bounds(self, lbx, ubx, lbg, ubg) -> dict:
         return super().bounds(**self.layout.bounds(lbx, ubx, lbg, ubg))
 
-    def __call__(self, *, p, lbx, ubx, lbg, ubg, x0) -> dict:
-        p = np.asarray(p, dtype=float).ravel()
-        guess = self.layout.guess(np.asarray(x0, dtype=float).ravel(), p)
-        result = self._function(p=p, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg, x0=guess)
+    def __call__(self, **arguments: Any) -> dict:
+        # p, x0 and the bounds (already mapped by bounds()); x0 maps to a multiple-shooting guess.
+        p = np.asarray(arguments.pop("p"), dtype=float).ravel()
+        guess = self.layout.guess(np.asarray(arguments.pop("x0"), dtype=float).ravel(), p)
+        result = self._function(p=p, x0=guess, **arguments)
         x = np.asarray(result["x"]).ravel()
         g = np.asarray(result["g"]).ravel()
         return {

@@ -137,7 +137,7 @@ def _c_compiler() -> str | None:
 
 def cached_library(name: str, made_from: str, compiler: str) -> Path:
     """Where the library of the function ``name`` made from ``made_from`` is cached."""
-    key = "\n".join([name, made_from, ca.__version__, compiler])
+    key = "\n".join([name, made_from, ca.CasadiMeta.version(), compiler])
     digest = hashlib.sha256(key.encode()).hexdigest()[:20]
     return compile_cache_dir() / f"{name}_{digest}.so"
 
@@ -196,12 +196,13 @@ class _Bound:
         for i, array in enumerate(inputs):
             if array.size != function.nnz_in(i) or not array.flags["C_CONTIGUOUS"]:
                 raise ValueError(f"input {i} of {function.name()} has the wrong size")
-            self._buffer.set_arg(i, memoryview(array))
+            # casadi's stubs state the C API's size argument; Python's takes it from the buffer.
+            self._buffer.set_arg(i, array.data)  # type: ignore[call-arg]
         for i in range(function.n_out()):
             rows, cols = function.size_out(i)
             out = np.zeros((cols, rows)) if cols > 1 else np.zeros(rows)
             self.outputs.append(out)
-            self._buffer.set_res(i, memoryview(out))
+            self._buffer.set_res(i, out.data)  # type: ignore[call-arg]
 
     def __call__(self) -> None:
         self._evaluate()
@@ -540,8 +541,9 @@ class DaqpSqp:
         self.iterations = self.qp_iterations = 0
         self.return_status = "Maximum_Iterations_Exceeded"
         converged = False
-        real_time = s.real_time_iterations is not None and self._converged_before
-        limit = min(s.real_time_iterations, s.max_iterations) if real_time else s.max_iterations
+        real_time_limit = s.real_time_iterations if self._converged_before else None
+        real_time = real_time_limit is not None
+        limit = min(real_time_limit, s.max_iterations) if real_time_limit else s.max_iterations
         for iteration in range(limit):
             curvature()
             if iteration > 0 and primal[0] <= s.tol_primal and dual[0] <= s.tol_dual:

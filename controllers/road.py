@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import bisect
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -49,6 +49,14 @@ class RoadProfile:
     """Grade of each segment between knots [-]; None: rise over the segment's length along the
     route. (SUMO measures lane positions along the 3D shape, so rise over run is the rise over
     the segment's horizontal length, which the network reader passes here.)"""
+
+    # Derived in __post_init__, for the lookups.
+    _grades: np.ndarray = field(init=False, repr=False, compare=False)
+    _level: bool = field(init=False, repr=False, compare=False)
+    _knots: list[float] = field(init=False, repr=False, compare=False)
+    _grade_list: list[float] = field(init=False, repr=False, compare=False)
+    _starts: list[float] = field(init=False, repr=False, compare=False)
+    _limits: list[float] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         s = _as_float_array(self.position_m, "position_m")
@@ -123,9 +131,9 @@ class RoadProfile:
         s = np.asarray(position_m, dtype=float)
         if self._level:  # 0 everywhere, outside the profile too: no lookup
             return 0.0 if s.ndim == 0 else np.zeros(s.shape)
-        segment = np.searchsorted(self.position_m, s, side="right") - 1
-        inside = (segment >= 0) & (segment < self._grades.size)
-        grade = np.where(inside, self._grades[np.clip(segment, 0, self._grades.size - 1)], 0.0)
+        segments = np.searchsorted(self.position_m, s, side="right") - 1
+        inside = (segments >= 0) & (segments < self._grades.size)
+        grade = np.where(inside, self._grades[np.clip(segments, 0, self._grades.size - 1)], 0.0)
         return float(grade) if grade.ndim == 0 else grade
 
     def elevation_at(self, position_m: float | np.ndarray) -> float | np.ndarray:

@@ -91,9 +91,7 @@ def shift_plan(plan: Plan, steps: float) -> Plan:
     whole = round(steps)
     fractional = abs(steps - whole) > 1e-9
 
-    def shifted(values: np.ndarray | None) -> np.ndarray | None:
-        if values is None:
-            return None
+    def shifted(values: np.ndarray) -> np.ndarray:
         n = values.shape[0]
         if not fractional:
             return values[np.minimum(np.arange(whole, whole + n), n - 1)]
@@ -106,7 +104,7 @@ def shift_plan(plan: Plan, steps: float) -> Plan:
         accel_mps2=shifted(plan.accel_mps2),
         speed_mps=shifted(plan.speed_mps),
         gap_m=shifted(plan.gap_m),
-        spacing_error_m=shifted(plan.spacing_error_m),
+        spacing_error_m=None if plan.spacing_error_m is None else shifted(plan.spacing_error_m),
     )
 
 

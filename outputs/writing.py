@@ -68,7 +68,8 @@ def write_atomic(path: Path, write: Callable[[IO[Any]], object], binary: bool = 
     # O_EXCL: never write into a file that is already there.
     fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_CLOEXEC, 0o666)
     try:
-        with os.fdopen(fd, "wb" if binary else "w", **({} if binary else {"newline": ""})) as f:
+        # Text files without newline translation: the writer's own line ends, on any OS.
+        with os.fdopen(fd, "wb") if binary else os.fdopen(fd, "w", newline="") as f:
             write(f)
         os.replace(tmp, path)
     except BaseException:

@@ -182,7 +182,8 @@ def _fork_case(request: dict[str, Any]) -> tuple[int, int]:
     read_end, write_end = os.pipe()
     pid = os.fork()
     if pid == 0:  # the child: never returns
-        code, message = 1, {}
+        code = 1
+        message: dict[str, Any] = {}
         try:
             os.close(read_end)
             code, error, seconds = _child(request)

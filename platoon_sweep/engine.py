@@ -23,7 +23,7 @@ import threading
 import time
 import uuid
 import warnings
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -244,7 +244,7 @@ class Engine:
                 and (out_dir / case.folder / SUMMARY).is_file()
             )
             kept_failure = before is not None and before["status"] == "failed" and not retry_failed
-            if finished or kept_failure:
+            if before is not None and (finished or kept_failure):
                 rows[case.case_id] = {
                     "case_id": case.case_id,
                     **parameter_values(case, columns),
@@ -391,7 +391,7 @@ class Engine:
 
 
 @contextlib.contextmanager
-def _signals_raise():  # type: ignore[no-untyped-def]
+def _signals_raise() -> Iterator[None]:
     """SIGINT and SIGTERM raise ``_Stop`` in the main thread while the sweep runs."""
     if threading.current_thread() is not threading.main_thread():
         yield
@@ -409,7 +409,7 @@ def _signals_raise():  # type: ignore[no-untyped-def]
 
 
 @contextlib.contextmanager
-def _signals_ignored():  # type: ignore[no-untyped-def]
+def _signals_ignored() -> Iterator[None]:
     """A second Ctrl-C while the sweep winds down does not cut the table short."""
     if threading.current_thread() is not threading.main_thread():
         yield

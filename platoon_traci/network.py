@@ -178,7 +178,7 @@ def _via_chain(net: sumolib.net.Net, connection) -> list:
     A junction with internal junctions splits a connection's internal lane in two; the first
     part's own connection names the second as its ``via``.
     """
-    chain = []
+    chain: list[sumolib.net.lane.Lane] = []
     via = connection.getViaLaneID()
     while via and len(chain) < 10:
         lane = net.getLane(via)

@@ -551,7 +551,7 @@ class OptionParser(argparse.ArgumentParser):
     commands: argparse._SubParsersAction | None = None
     """The subcommands, on a top-level parser (the CLI's)."""
 
-    def parse_known_args(self, args=None, namespace=None):  # type: ignore[override]
+    def parse_known_args(self, args=None, namespace=None):
         tokens = sys.argv[1:] if args is None else list(args)
         for token in tokens:
             # argparse (3.11) gives ``--gap=--`` the value [] instead of refusing it.
@@ -717,9 +717,11 @@ def _scenario_and_warnings(
     shipped = SCENARIOS[o.scenario or DEFAULT_SCENARIO]
     name, network = shipped.name, shipped.network
     edges: tuple[str, ...] = shipped.route_edges
-    traffic, additional = shipped.traffic, ()
+    traffic: tuple[str, ...] = shipped.traffic
+    additional: tuple[str, ...] = ()
     begin, step = defaults.begin_s, defaults.step_length_s
-    cfg_path, warnings = "", ()
+    cfg_path = ""
+    warnings: tuple[str, ...] = ()
     if custom:
         name, edges, traffic = "custom", (), ()
         if o.sumocfg is not None:
@@ -734,13 +736,13 @@ def _scenario_and_warnings(
                         f"{cfg.step_length_s:g} of {cfg.path}"
                     )
                 step = cfg.step_length_s
-        else:
+        elif o.net is not None:  # custom: --net or --sumocfg
             network = o.net
         if not (has_edges or has_ends) and o.platoon_vtypes is None:
             raise InputError(
                 "a custom network needs the platoon's route: --route-edges or --from/--to"
             )
-    if has_edges:
+    if o.route_edges is not None:
         edges = tuple(o.route_edges.split())
         if not edges:
             raise InputError("--route-edges is empty")
