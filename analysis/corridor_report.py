@@ -674,6 +674,28 @@ def _seeds(n: int) -> str:
     return f"{n} seed" + ("" if n == 1 else "s")
 
 
+MIN_SEEDS_FOR_CLAIMS = 5
+"""Fewer seeds than this make a report preliminary: a t-interval over 2 to 4 seeds is wide and
+rests on the normality of very few draws."""
+
+
+def _preliminary(table: pd.DataFrame, n_seeds: int) -> str:
+    """The stamp's warning line when the report rests on too few seeds ("" otherwise)."""
+    if n_seeds >= MIN_SEEDS_FOR_CLAIMS:
+        return ""
+    fewest = {
+        variant: int(table.loc[table["variant"] == variant, "seed"].nunique())
+        for variant in dict.fromkeys(table["variant"])
+    }
+    fewer = [f"{variant}: {_seeds(n)}" for variant, n in fewest.items() if n < n_seeds]
+    return (
+        f"> **Preliminary**: {_seeds(n_seeds)}"
+        + (f" ({', '.join(fewer)})" if fewer else "")
+        + f", fewer than the {MIN_SEEDS_FOR_CLAIMS} a claim needs: the intervals below say "
+        f"little. Rerun with `--seeds {MIN_SEEDS_FOR_CLAIMS}` or more.\n"
+    )
+
+
 def _where(table: pd.DataFrame, runs: Sequence[CorridorRun]) -> str:
     seeds = list(dict.fromkeys(run.seed for run in runs))
     scenarios = ", ".join(f"`{s}`" for s in dict.fromkeys(table["scenario"]))
@@ -733,7 +755,7 @@ def build_corridor_report(
     formation["largest platoon"] = [_largest(per_seed(table, v, "max_size")) for v in platooning]
     text = f"""# The corridor: platoons that form, against trucks alone
 
-{stamp}
+{stamp}{_preliminary(table, n_seeds)}
 A fleet of trucks drives the demand's own routes (fleet mode). {_where(table, runs)}
 Run folders: `seed<seed>/<variant>/`; the numbers per run are in `{CORRIDOR_CSV}`.
 

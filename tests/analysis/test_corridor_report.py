@@ -403,3 +403,15 @@ def test_the_fuel_is_split_by_what_is_ahead_worked_by_hand(tmp_path):
 
 def test_no_trajectories_no_split(tmp_path):
     assert all(math.isnan(v) for v in fuel_decomposition(tmp_path).values())
+
+
+def test_a_report_on_fewer_than_five_seeds_is_marked_preliminary():
+    from analysis.corridor_report import _preliminary
+
+    two_seeds = pd.DataFrame({"variant": ["platoon", "platoon", "simpla"], "seed": [42, 43, 42]})
+    assert _preliminary(two_seeds, 2) == (
+        "> **Preliminary**: 2 seeds (simpla: 1 seed), fewer than the 5 a claim needs: the "
+        "intervals below say little. Rerun with `--seeds 5` or more.\n"
+    )
+    five_seeds = pd.DataFrame({"variant": ["platoon"] * 5, "seed": [42, 43, 44, 45, 46]})
+    assert _preliminary(five_seeds, 5) == ""
