@@ -34,6 +34,7 @@ from unittest import mock
 import numpy as np
 import pandas as pd
 from fleet_benchmark import fleet_scale, print_fleet
+from performance_table import PERFORMANCE_DOC, write_table
 from sweep_benchmark import print_sweep, sweep_engine
 
 from controllers.params import EcoNmpcParams
@@ -761,6 +762,9 @@ def main(argv: list[str] | None = None) -> int:
     merged = {**previous, **results, "sections_run": dated}
     args.out.write_text(json.dumps(jsonable(merged), indent=2) + "\n")
     print(f"wrote {args.out}")
+    if args.out == RESULTS:  # the published figures: docs/performance.md's table follows them
+        write_table(json.loads(args.out.read_text()))
+        print(f"wrote {PERFORMANCE_DOC}")
     return 0
 
 
