@@ -1,5 +1,5 @@
 """The README: short, every figure of its results table in the generated report it cites, its
-layout the tree's, its links alive, its second Quick start command the one CI runs."""
+layout the tree's, its links alive (its Quick start: tests/platoon_traci/test_references.py)."""
 
 from __future__ import annotations
 
@@ -76,10 +76,3 @@ def test_the_readmes_local_links_exist():
     for target in LINK.findall(README.read_text()):
         if "://" not in target:
             assert (ROOT / target).exists(), target
-
-
-def test_the_second_quick_start_command_is_what_ci_runs():
-    quick_start = section(README.read_text(), "Quick start")
-    commands = [line for line in quick_start.splitlines() if line.startswith("python3 -m venv")]
-    ci = (ROOT / ".ci" / "run").read_text().strip().splitlines()[-1]
-    assert commands[1] == ci
