@@ -2,11 +2,17 @@
 
 from __future__ import annotations
 
+import fcntl
 import json
 import os
+import pty
+import re
+import select
 import signal
+import struct
 import subprocess
 import sys
+import termios
 import time
 from pathlib import Path
 
@@ -25,7 +31,13 @@ EXIT_CODES = {signal.SIGINT: 130, signal.SIGTERM: 143}
 
 
 def send(signal_number: int) -> None:
-    os.kill(os.getpid(), signal_number)
+    """Deliver the signal to this thread before returning, and run its Python handler.
+
+    ``os.kill`` of our own process may deliver it to another thread (pytest's, faulthandler's),
+    after which the handler runs whenever the main thread next checks: a race a sleep hid.
+    ``raise_signal`` delivers it to the calling thread, and the handler runs before it returns.
+    """
+    signal.raise_signal(signal_number)
 
 
 # --- the mechanism ---------------------------------------------------------------------------
@@ -35,7 +47,6 @@ def send(signal_number: int) -> None:
 def test_a_signal_outside_a_deferred_block_raises_at_once(signal_number):
     with pytest.raises(interrupts.Interrupted) as raised, interrupts.handling_signals():
         send(signal_number)
-        time.sleep(5)  # the handler runs at the next bytecode: never reached
         pytest.fail("the signal did not interrupt")
     assert raised.value.signal_number == signal_number
     assert raised.value.exit_code == EXIT_CODES[signal_number]
@@ -47,10 +58,8 @@ def test_inside_a_deferred_block_a_signal_is_recorded_for_the_code_to_poll():
         with interrupts.deferred():
             assert not interrupts.requested()
             send(signal.SIGTERM)
-            time.sleep(0.01)
             assert interrupts.requested()
             send(signal.SIGINT)  # a second one is recorded, not raised
-            time.sleep(0.01)
         with pytest.raises(interrupts.Interrupted) as raised:
             interrupts.raise_if_requested("at 3.0 s")
     assert raised.value.signal_number == signal.SIGTERM  # the first one counts
@@ -127,6 +136,59 @@ def wait_for(condition, proc: subprocess.Popen, timeout_s: float = 120.0) -> Non
         time.sleep(0.01)
 
 
+PROGRESS = re.compile(r"(\d+)/\d+ \[")
+"""tqdm's count of steps done, in the progress bar a run draws on a terminal."""
+
+
+class TerminalRun:
+    """A default `platoon run` with its stderr on a pseudo-terminal, so that it draws its
+    progress bar: the test sees how many steps the loop has done, without guessing a time."""
+
+    def __init__(self, out: Path) -> None:
+        primary, secondary = pty.openpty()
+        # A terminal of 24 x 120: tqdm draws nothing on one without columns.
+        fcntl.ioctl(secondary, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 120, 0, 0))
+        self.proc = subprocess.Popen(
+            [str(PLATOON), "run", "--out", str(out)],
+            stdout=subprocess.DEVNULL,
+            stderr=secondary,
+            text=True,
+        )
+        os.close(secondary)
+        self._primary = primary
+        self.output = ""
+
+    def _read(self, timeout_s: float) -> bool:
+        """Append what the run wrote within ``timeout_s``; False once it closed its stderr."""
+        ready, _, _ = select.select([self._primary], [], [], timeout_s)
+        if not ready:
+            return True
+        try:
+            chunk = os.read(self._primary, 65536)
+        except OSError:  # EIO: the run exited and the terminal closed
+            return False
+        self.output += chunk.decode(errors="replace")
+        return bool(chunk)
+
+    def wait_for_steps(self, steps: int, timeout_s: float = 120.0) -> None:
+        deadline = time.monotonic() + timeout_s
+        while max(map(int, PROGRESS.findall(self.output)), default=0) < steps:
+            assert self.proc.poll() is None, f"the run ended first: {self.output}"
+            assert time.monotonic() < deadline, f"timed out: {self.output}"
+            self._read(0.1)
+
+    def finish(self, timeout_s: float = 60.0) -> list[str]:
+        """Wait for the exit; the lines of stderr that are not the progress bar."""
+        deadline = time.monotonic() + timeout_s
+        while self._read(1.0):
+            assert time.monotonic() < deadline, f"timed out: {self.output}"
+        os.close(self._primary)
+        self.proc.wait(timeout=timeout_s)
+        text = re.sub(r"\x1b\[[0-9;]*[A-Za-z]", "", self.output)
+        pieces = (piece.strip() for piece in re.split(r"[\r\n]+", text))
+        return [piece for piece in pieces if piece and not PROGRESS.search(piece)]
+
+
 def stray_files(out: Path) -> list[str]:
     return sorted(p.name for p in out.iterdir() if p.name not in OUTPUTS)
 
@@ -138,21 +200,19 @@ def test_a_signal_during_the_run_leaves_the_steps_so_far(tmp_path, signal_number
     out = tmp_path / "run"
     out.mkdir()
     (out / TRAJECTORIES).write_text("stale output of an earlier run\n")
-    proc = start_run(out)
-    # The run removes stale outputs once SUMO and the controllers are up, just before its loop.
-    wait_for(lambda: not (out / TRAJECTORIES).exists(), proc)
-    time.sleep(0.5)
-    proc.send_signal(signal_number)
-    _, stderr = proc.communicate(timeout=60)
+    run = TerminalRun(out)
+    run.wait_for_steps(10)  # the loop is running: its bar counts the steps done
+    assert not (out / TRAJECTORIES).exists()  # stale outputs went before the loop started
+    run.proc.send_signal(signal_number)
+    lines = run.finish()
 
-    assert proc.returncode == EXIT_CODES[signal_number], stderr
-    lines = stderr.strip().splitlines()
-    assert len(lines) == 1, stderr
+    assert run.proc.returncode == EXIT_CODES[signal_number], run.output
+    assert len(lines) == 1, lines
     assert f"interrupted by {signal.Signals(signal_number).name}" in lines[0]
     summary = json.loads((out / SUMMARY).read_text())
     frame = pd.read_csv(out / TRAJECTORIES)
     assert summary["interrupted"] is True and summary["truncated"] is False
-    assert 0 < summary["steps"] < 6000
+    assert 10 <= summary["steps"] < 6000
     assert summary["duration_s"] == pytest.approx(summary["steps"] * 0.1)
     assert f"({summary['steps']} steps)" in lines[0]
     assert tuple(frame.columns) == COLUMNS
