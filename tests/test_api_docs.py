@@ -48,5 +48,7 @@ def test_every_example_runs_and_prints_what_the_page_says(tmp_path, monkeypatch)
     assert (tmp_path / "runs" / "us06-eco" / "summary.json").is_file()
     fuel, overrides, collisions = printed[6].split()
     assert float(fuel) > 0 and int(collisions) == 0
-    assert int(overrides) >= 0
+    # The summary's count is the events the run logged (the safety layer acts on our inputs).
+    events = namespace["mine"].events
+    assert int(overrides) == int((events["kind"] == "safety_override").sum())
     assert printed[7].split() == ["True", "True", "3"]  # a fleet's result

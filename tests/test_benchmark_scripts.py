@@ -3,16 +3,24 @@
 from __future__ import annotations
 
 import importlib.util
+import re
 import sys
 from pathlib import Path
 
 import pytest
 
-SCRIPTS = sorted((Path(__file__).parents[1] / "benchmarks").glob("*.py"))
+ROOT = Path(__file__).parents[1]
+SCRIPTS = sorted((ROOT / "benchmarks").glob("*.py"))
 
 
-def test_there_are_benchmark_scripts():
-    assert len(SCRIPTS) >= 4
+def test_every_benchmark_script_the_docs_name_is_here():
+    """The README, CONTRIBUTING.md and docs/ send readers to these scripts by path."""
+    pages = [ROOT / "README.md", ROOT / "CONTRIBUTING.md", *sorted((ROOT / "docs").rglob("*.md"))]
+    named = {
+        name for page in pages for name in re.findall(r"benchmarks/(\w+\.py)", page.read_text())
+    }
+    assert "run_benchmarks.py" in named
+    assert named <= {script.name for script in SCRIPTS}
 
 
 @pytest.mark.parametrize("script", SCRIPTS, ids=lambda path: path.name)

@@ -202,7 +202,12 @@ def test_motorway_lane_changes_and_traffic_without_collisions(tmp_path):
     # Foreign vehicles were ahead of the trucks at times, and the gaps never closed.
     assert (trucks["predecessor_id"].fillna("").str.startswith("bg_")).any()
     assert trucks["gap_m"].min() > 0.0
-    assert summary["hdv_behind_cycle_max_m"] >= 0.0
+    # The HDV's lag behind its cycle is the largest distance its odometer trails the cycle's.
+    hdv = frame[frame["vehicle_id"] == "hdv"]
+    cycle = DriveCycle.from_csv(paths.cycle("us06"))
+    driven = hdv["pos_m"].to_numpy() - hdv["pos_m"].iloc[0]
+    lag = cycle.distance_at(hdv["time_s"].to_numpy()) - driven
+    assert summary["hdv_behind_cycle_max_m"] == pytest.approx(max(lag.max(), 0.0), abs=1e-3)
 
 
 # --- hills ----------------------------------------------------------------------------------
