@@ -153,3 +153,38 @@ def watchdog() -> Iterator[None]:
     faulthandler.dump_traceback_later(WATCHDOG_S, exit=True)
     yield
     faulthandler.cancel_dump_traceback_later()
+
+
+# --- the fast loop: `pytest -m "not slow"` --------------------------------------------------
+
+SLOW_FIXTURES = frozenset({"dask_scheduler", "start_external_cluster", "watchdog", "sumo_runs"})
+"""Fixtures that start a Dask cluster, a study, or SUMO runs: their tests are slow."""
+SLOW_MARKS = ("sumo", "runs_platoon")
+"""A test with one of these marks is slow too: it starts SUMO, or a `platoon` process."""
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """Mark slow every test that starts SUMO, a `platoon` process, a Dask cluster or a study,
+    so that `pytest -m "not slow"` is the contributor's fast loop (CONTRIBUTING.md)."""
+    for item in items:
+        uses_slow_fixture = not SLOW_FIXTURES.isdisjoint(getattr(item, "fixturenames", ()))
+        if uses_slow_fixture or any(item.get_closest_marker(mark) for mark in SLOW_MARKS):
+            item.add_marker(pytest.mark.slow)
+
+
+@pytest.fixture(autouse=True)
+def sumo_starts_only_where_marked(
+    request: pytest.FixtureRequest, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A test that starts SUMO without the `sumo` mark fails, naming the mark it needs: the
+    fast loop stays fast as tests are added."""
+    if request.node.get_closest_marker("sumo"):
+        return
+    import libsumo
+    import traci
+
+    def refuse(*args: object, **kwargs: object) -> None:
+        raise AssertionError(f"{request.node.nodeid} starts SUMO: mark it pytest.mark.sumo")
+
+    monkeypatch.setattr(libsumo, "start", refuse)
+    monkeypatch.setattr(traci, "start", refuse)

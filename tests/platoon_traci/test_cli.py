@@ -210,6 +210,7 @@ def test_entry_point_runs_and_reports(tmp_path):
     assert (tmp_path / "trajectories.csv").is_file() and (tmp_path / "summary.json").is_file()
 
 
+@pytest.mark.runs_platoon
 def test_a_reader_that_closes_the_pipe_early_gets_no_traceback(tmp_path):
     """``platoon run ... | head -1``: the reader has gone when the command prints its summary."""
     exe = Path(sys.executable).with_name("platoon")

@@ -11,6 +11,8 @@ import pytest
 
 from studies.cli import main
 
+pytestmark = pytest.mark.slow  # whole US06 trips of the platoon, on the ideal road
+
 
 def run(tmp_path, name: str, *options: str) -> tuple[dict, pd.DataFrame, pd.DataFrame]:
     out = tmp_path / name

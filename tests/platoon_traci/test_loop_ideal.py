@@ -87,6 +87,7 @@ def _ideal_frame(strategy: str, params: PlatoonParams, out, duration_s: float) -
     return pd.read_csv(out / "trajectories.csv")
 
 
+@pytest.mark.slow  # two whole US06 trips of the Eco-NMPC
 def test_eco_plus_with_its_additions_off_commands_what_eco_does(tmp_path):
     """The same commands to 1e-6 for every truck over the first 120 s of US06."""
     off = EcoPlusParams(
@@ -106,6 +107,7 @@ def test_spacing_errors_do_not_grow_along_the_platoon(ideal_run):
     assert np.all(np.diff(linf) <= 1e-9), linf
 
 
+@pytest.mark.slow  # two whole US06 trips of the Eco-NMPC
 def test_on_the_papers_road_eco_traffic_burns_no_more_than_eco_plus(tmp_path):
     """US06 on the ideal road (the paper's laboratory): the wide band lets the leader absorb the
     HDV's speed changes that eco-plus follows within its 40 m; over the whole cycle eco-traffic's
