@@ -8,6 +8,7 @@ strict: true
 
 theme:
   name: material
+  font: false  # the system's fonts: the site loads nothing from elsewhere
   features:
     - navigation.sections
     - navigation.top
