@@ -15,6 +15,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 import numpy as np
 
@@ -374,7 +375,7 @@ class PlatoonController:
                 time_s, m.predecessor_speed_mps, ahead_accel[i], broadcast_accel, m.ahead_id
             )
             controller = self._switch(i, m)
-            common = dict(
+            common: dict[str, Any] = dict(
                 gap_m=m.gap_m,
                 speed_mps=m.speed_mps,
                 accel_mps2=m.accel_mps2,
@@ -618,7 +619,7 @@ def _dmpc_truck(
     """The two DMPCs of one truck: behind its V2V partner (``design``, default a platoon
     truck's) and behind anything else."""
     drag = float(drag_coefficient(position, params.drafting_gap_m, params.fuel))
-    common = dict(
+    common: dict[str, Any] = dict(
         vehicle=params.vehicle,
         road=road,
         fuel=params.fuel,

@@ -14,25 +14,17 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Protocol
 
 from controllers.fuel import accel_at_power_mps2, drag_coefficient
 from controllers.plant import TruckPlant
 from controllers.platoon import PlatoonParams, plant_fuel, plant_vehicle
 from controllers.safety import STOP_POINT, SafeGapModel
+from platoon_traci.following import SignalView
 
 OVERRIDE_TOL_MPS = 1e-6
 """A speed lowered by less than this is not an override [m/s] (SUMO's and the safety layer's)."""
 RED_LIGHT = "red light"
 """The cause of an override toward a red light's stop line (``Override.ahead_id``)."""
-
-
-class SignalView(Protocol):
-    """Where a truck is, as ``at_junction`` reads it (``VehicleSnapshot``, ``FleetSnapshot``)."""
-
-    edge_id: str
-    signal_m: float
-    signal_state: str
 
 
 @dataclass(frozen=True)
@@ -162,9 +154,10 @@ class Actuation:
         if not speed > bound + OVERRIDE_TOL_MPS:
             return Actuated(speed, accel, cause=cause)
         floor = self.brake_floor_mps
-        brake_limited = floor is not None and bound < speed_mps - floor
-        if brake_limited:
+        brake_limited = False
+        if floor is not None and bound < speed_mps - floor:
             # More than the brakes give: brake fully, and count the step.
+            brake_limited = True
             bound = max(0.0, speed_mps - floor)
         return Actuated(bound, (bound - speed_mps) / dt, True, brake_limited, cause)
 

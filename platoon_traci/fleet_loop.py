@@ -302,7 +302,7 @@ def run_fleet(
                 if passed:
                     events.add(t, vid, "red_light", f"passed {passed} on red")
                     state[vid].red_light_entries += 1
-        if controlled and scheduled:
+        if fleet is not None and scheduled:
             measurements = {
                 vid: _measurement(
                     snaps[vid],

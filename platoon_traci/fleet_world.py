@@ -315,9 +315,10 @@ class FleetWorld:
                     decel = self._decel[leader_id]
                 else:
                     speed = api.vehicle.getSpeed(leader_id)
-                    decel = self._decel.get(leader_id)
-                    if decel is None:
-                        decel = self._decel[leader_id] = api.vehicle.getDecel(leader_id)
+                    known = self._decel.get(leader_id)
+                    if known is None:
+                        known = self._decel[leader_id] = api.vehicle.getDecel(leader_id)
+                    decel = known
             x, y = r[tc.VAR_POSITION][:2]
             signal_id, signal_m, signal_state = "", math.inf, ""
             if self.read_signals:

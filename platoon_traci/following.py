@@ -58,13 +58,19 @@ GAP_TOLERANCE_M = 0.05
 
 
 class SignalView(Protocol):
-    """What a truck's snapshot says of the next light on its way (``VehicleSnapshot``,
-    ``FleetSnapshot``)."""
+    """What a truck's snapshot says of where it is and of the next light on its way
+    (``VehicleSnapshot``, ``FleetSnapshot``)."""
 
-    speed_mps: float
-    signal_id: str
-    signal_m: float
-    signal_state: str
+    @property
+    def edge_id(self) -> str: ...
+    @property
+    def speed_mps(self) -> float: ...
+    @property
+    def signal_id(self) -> str: ...
+    @property
+    def signal_m(self) -> float: ...
+    @property
+    def signal_state(self) -> str: ...
 
 
 @dataclass(frozen=True)

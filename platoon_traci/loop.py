@@ -22,6 +22,7 @@ Every step is recorded for every vehicle; events go to an event log.
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 from collections.abc import Callable, Generator, Mapping
@@ -31,7 +32,7 @@ from typing import Any
 import numpy as np
 
 from controllers.fuel import drag_coefficient, fuel_rate
-from controllers.interface import STATUS_FALLBACK
+from controllers.interface import STATUS_FALLBACK, Plan
 from controllers.platoon import (
     PlatoonController,
     PlatoonParams,
@@ -52,7 +53,7 @@ from platoon_traci.actuation import (
 from platoon_traci.cycle import DriveCycle
 from platoon_traci.lanes import LaneChangeParams
 from platoon_traci.records import EventLog, Recorder
-from platoon_traci.world import HDV_DECEL_MPS2, VehicleSnapshot, World
+from platoon_traci.world import HDV_DECEL_MPS2, SideView, VehicleSnapshot, World
 
 GAP_CROSS_CHECK_TOL_M = 0.05
 """Route-frame gap and the world's own leader gap may differ by this much [m]: they agree to
@@ -218,14 +219,14 @@ def loop_steps(
     safety_steps = sumo_steps = sumo_junction_steps = replans = brake_limited_steps = 0
     replan_from: int | None = None  # the first truck to plan again at this step
     # Each truck's newest plan: when it was made, the plan, what the truck followed then.
-    planned: list[tuple[float, object, tuple[str, str]] | None] = [None] * n_trucks
+    planned: list[tuple[float, Plan, tuple[str, str]] | None] = [None] * n_trucks
     plan_samples = np.arange(2.0)
     split = [False] * n_trucks
     foreign_steps = [0] * n_trucks
     truncated = interrupted = False
     step = 0
     # The cycle's speed at every step (the world's clock starts at 0 and advances by dt).
-    cycle_speeds = cycle.speed_at(dt * np.arange(n_steps + 1)).tolist()
+    cycle_speeds = np.asarray(cycle.speed_at(dt * np.arange(n_steps + 1))).tolist()
     for step in range(n_steps):
         if should_stop is not None and should_stop():
             interrupted = True
@@ -296,10 +297,12 @@ def loop_steps(
                     sumo_junction_steps += at_junction(snaps[k + 1])
                     if replanning and (replan_from is None or k < replan_from):
                         replan_from = k
-                if sumo_episodes.update(k, lowered):
+                if sumo_episodes.update(k, lowered) and commanded is not None:
                     events.add(t, ids[k + 1], "sumo_override", f"{commanded[k] - actual:.3f} m/s")
         accel = [s.accel_mps2 for s in snaps[1:]] if not controlled else list(plant_accel)
-        grades = [0.0] * len(snaps) if road_is_flat else [road.grade_at(s.pos_m) for s in snaps]
+        grades = (
+            [0.0] * len(snaps) if road_is_flat else [float(road.grade_at(s.pos_m)) for s in snaps]
+        )
 
         model_safe = [math.nan] + [
             _model_safe_gap(snaps, k + 1, ids, members, safe_gaps) for k in range(n_trucks)
@@ -331,13 +334,13 @@ def loop_steps(
         status = [""] * n_trucks
         scheduled = step % period == 0
         measurements = None
-        if controlled and platoon.senses_every_step:
+        if platoon is not None and platoon.senses_every_step:
             measurements = _measurements(followed, snaps, accel)
             platoon.sense(measurements)
-        if controlled and (scheduled or replan_from is not None):
+        if platoon is not None and (scheduled or replan_from is not None):
             # Off the schedule, the overridden truck and those behind it plan again from what
             # it actually does, so that what they broadcast is what they will do.
-            first = 0 if scheduled else replan_from
+            first = 0 if scheduled or replan_from is None else replan_from
             replans += not scheduled
             replan_from = None
             if measurements is None:
@@ -416,11 +419,12 @@ def loop_steps(
             commanded = next_speeds
 
         modes = [f.mode for f in followed]
-        if controlled:
+        offsets = [0.0] * n_trucks
+        if platoon is not None:
             for k, degraded in enumerate(platoon.degraded):
                 if degraded and modes[k] == following.PLATOON:
                     modes[k] = following.DEGRADED
-        offsets = platoon.gap_offsets if controlled else [0.0] * n_trucks
+            offsets = platoon.gap_offsets
         spacing_error = [math.nan] + [
             spacing_error_m(
                 k,
@@ -454,15 +458,7 @@ def loop_steps(
             snaps,
             ids,
             world.side_view,
-            lambda i, view, together, speeds=speeds_now: lanes.safe_to_enter(
-                view,
-                speeds[i],
-                together,
-                lane_change,
-                safe_gaps,
-                members,
-                trucks,
-            ),
+            functools.partial(_safe_to_enter, speeds_now, lane_change, safe_gaps, members, trucks),
             lane_change,
             controlled,
         )
@@ -560,6 +556,20 @@ def _ahead(
         # Trucks ahead in the serial loop have their next speed decided (and sent by V2V).
         known, kind = (decided[j - 1] if j <= len(decided) else None), PLATOON_TRUCK
     return Ahead(me.leader_id, gap, me.leader_speed_mps, me.leader_decel_mps2, kind, known)
+
+
+def _safe_to_enter(
+    speeds: list[float],
+    params: LaneChangeParams,
+    safe_gaps: SafeGapModel,
+    members: frozenset[str],
+    trucks: frozenset[str],
+    i: int,
+    view: SideView,
+    together: set[str],
+) -> bool:
+    """Whether vehicle i may enter the lane ``view`` shows (``lanes.decide``'s check)."""
+    return lanes.safe_to_enter(view, speeds[i], together, params, safe_gaps, members, trucks)
 
 
 def _model_safe_gap(

@@ -189,7 +189,7 @@ class Recorder:
         data: dict[str, Any] = {
             "time_s": np.repeat(self.time_s, n),
             "vehicle_id": np.tile(self.vehicle_ids, k),
-            "role": np.tile([role_of(i) for i in index], k),
+            "role": np.tile([role_of(int(i)) for i in index], k),
             "index": np.tile(index, k),
             "lane_index": self._lane[:k].ravel(),
         }

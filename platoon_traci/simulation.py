@@ -9,7 +9,7 @@ import tempfile
 import time
 from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import pandas as pd
 from tqdm import tqdm
@@ -35,6 +35,9 @@ from platoon_traci.safety_measures import ssm_measures
 from platoon_traci.scenario import SUMO_DRIVEN, ScenarioParams
 from platoon_traci.ssm import SsmParams, read_ssm_output
 from platoon_traci.world import World
+
+if TYPE_CHECKING:
+    from platoon_traci.fleet_run import FleetRunResult
 
 SSM = SsmParams()
 """The trucks' SSM devices: SUMO's thresholds (TTC 3 s, DRAC 3 m/s^2, PET 2 s, 50 m); conflicts
@@ -504,7 +507,7 @@ def summary_lines(summary: Mapping[str, Any], out_dir: Path) -> tuple[list[str],
     return notices, lines
 
 
-def run(options: RunOptions | Resolved, *, quiet: bool = True) -> RunResult:
+def run(options: RunOptions | Resolved, *, quiet: bool = True) -> RunResult | FleetRunResult:
     """One run to the end, in memory (``RunResult.write(folder)`` puts it on disk)."""
     resolved = options if isinstance(options, Resolved) else resolve(options)
     if resolved.scenario.fleet:
@@ -520,7 +523,7 @@ def run_to_folder(
     out_dir: Path,
     quiet: bool = False,
     provenance: Mapping[str, Any] | None = None,
-) -> RunResult:
+) -> RunResult | FleetRunResult:
     """One run written into ``out_dir``, as `platoon run` does: nothing is written when the
     run cannot start. ``provenance``: entries added to summary.json (a sweep's ``case_id``).
 
@@ -555,7 +558,7 @@ def run_scenario(
     out_dir: Path,
     world_kind: str = "sumo",
     quiet: bool = False,
-) -> RunResult:
+) -> RunResult | FleetRunResult:
     """``run_to_folder`` with the controllers' parameters completed as ``resolve`` does (the
     IDM's v_s from the cycle, the random streams from the scenario's seed)."""
     resolved = Resolved(scenario, derived_from_run(params, scenario), world_kind)

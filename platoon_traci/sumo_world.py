@@ -121,7 +121,7 @@ def sumo_api_errors() -> tuple[type[Exception], ...]:
 
 def sumo_binary(gui: bool = False) -> str:
     """The ``sumo`` (or ``sumo-gui``) binary of the eclipse-sumo wheel, else the one on PATH."""
-    import sumo  # the eclipse-sumo wheel: binaries without a system install
+    import sumo  # type: ignore[import-untyped]  # the eclipse-sumo wheel: binaries without a system install
 
     name = "sumo-gui" if gui else "sumo"
     candidate = Path(sumo.SUMO_HOME) / "bin" / name
@@ -422,10 +422,11 @@ def start_sumo(api, command: list[str], gui: bool, view: GuiParams, step_length_
     # libsumo writes its load errors to stderr as well: one line from both (sumo-gui, a
     # process of its own that outlives the start, keeps the terminal's stderr).
     capture = contextlib.nullcontext(Captured()) if gui else capturing_stderr()
+    refusals: tuple[type[BaseException], ...] = (*sumo_api_errors(), OSError)
     try:
         with capture as sumo_stderr:
             api.start(command)
-    except (*sumo_api_errors(), OSError) as exc:  # SUMO refused the files; no sumo-gui
+    except refusals as exc:  # SUMO refused the files; no sumo-gui
         message = sumo_messages.one_line(exc, sumo_stderr.text)
         raise InputError(f"SUMO could not load the scenario: {message}") from None
     if sumo_stderr.text:
@@ -504,7 +505,7 @@ class SumoWorld:
         self._incidents: list[tuple[str, str, str]] = []
         self._start_time = 0.0
         self._platoon_file: Path | None = None
-        self._view = None
+        self._view: PlatoonView | None = None
         self._typed_parameters = True
         """TraCI encodes a subscription's parameter with its type; libsumo takes the value."""
         if attached:
