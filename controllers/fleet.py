@@ -21,8 +21,14 @@ What drives a leader or a solo truck is the strategy's (``FLEET_DESIGNS``): eco'
 eco-plus's (its followers' fuel counted for the platoon it leads) or eco-traffic's (the band that
 widens with the speed, the gap left charged); dmpc's DMPC behind whatever is ahead with the time
 gap; idm's IDM (eq. 21-22), which never platoons. Followers run the DMPC in every strategy that
-platoons, as in the one platoon. The V2V link of a fleet is perfect (plans arrive the instant
-they are made).
+platoons, as in the one platoon.
+
+Plans travel on the V2V channel of the one platoon (``controllers.v2v``: ``--v2v-delay``,
+``--v2v-loss``), each truck's link keyed by its id; a follower or joiner whose partner's newest
+plan is missing or too old degrades (``PartnerLink``) and follows its partner as a vehicle without
+V2V, as a solo truck does, until plans have come young enough for ``recover_after_s``; it then
+closes up to its platoon gap no faster than the catch-up margin, as a joiner. Solver faults
+(``--solver-fault-rate``) draw from a stream per truck (its order of departure) and controller.
 """
 
 from __future__ import annotations
@@ -48,19 +54,24 @@ from controllers.fuel import drag_coefficient
 from controllers.idm import IdmDriver
 from controllers.interface import Command, Controller, Observation, Plan
 from controllers.params import EcoNmpcParams
+from controllers.partner_link import PartnerLink
 from controllers.platoon import PlatoonParams, TruckMeasurement
 from controllers.predictors import AheadState, Predictor
 from controllers.road import RoadProfile
 from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE, SafeGapModel
+from controllers.v2v import V2VChannel
 
 
 @dataclass(frozen=True)
 class FleetDesign:
     """What drives a fleet truck of one strategy when it leads or drives alone."""
 
-    leader: Callable[[PlatoonParams, RoadProfile | None, SafeGapModel | None, int], Controller]
+    leader: Callable[
+        [PlatoonParams, RoadProfile | None, SafeGapModel | None, int, tuple[int, ...]], Controller
+    ]
     """Builds the controller of a leader or solo truck from the parameters, its road, the
-    safe-gap model of the plans (None: none) and the followers it leads."""
+    safe-gap model of the plans (None: none), the followers it leads and its solver faults'
+    stream."""
     platoons: bool = True
     """Its trucks form platoons (followers run the DMPC)."""
     sized: Callable[[PlatoonParams], bool] = lambda params: False
@@ -70,7 +81,9 @@ class FleetDesign:
     law then holds the free speed); False: in the middle of the Eco-NMPC's band."""
 
 
-def _eco_nmpc(design: EcoNmpcParams, params: PlatoonParams, road, safe_gap) -> EcoNmpcLeader:
+def _eco_nmpc(
+    design: EcoNmpcParams, params: PlatoonParams, road, safe_gap, stream: tuple[int, ...]
+) -> EcoNmpcLeader:
     return EcoNmpcLeader(
         design,
         params.vehicle,
@@ -78,12 +91,15 @@ def _eco_nmpc(design: EcoNmpcParams, params: PlatoonParams, road, safe_gap) -> E
         road=road,
         unconnected=params.unconnected,
         solver_faults=params.solver_faults,
+        fault_stream=stream,
         time_gap_s=params.hdv_time_gap_s,
         safe_gap_rows=safe_gap is not None,
     )
 
 
-def _unconnected_dmpc(params: PlatoonParams, road, safe_gap, n_followers: int) -> DmpcFollower:
+def _unconnected_dmpc(
+    params: PlatoonParams, road, safe_gap, n_followers: int, stream: tuple[int, ...]
+) -> DmpcFollower:
     del n_followers
     return DmpcFollower(
         params.unconnected_dmpc(),
@@ -95,22 +111,25 @@ def _unconnected_dmpc(params: PlatoonParams, road, safe_gap, n_followers: int) -
         min_gap_m=params.safety.min_gap_m,
         safe_gap_rows=safe_gap is not None,
         solver_faults=params.solver_faults,
+        fault_stream=stream,
     )
 
 
-def _free_idm(params: PlatoonParams, road, safe_gap, n_followers: int) -> IdmDriver:
-    del road, safe_gap, n_followers
+def _free_idm(
+    params: PlatoonParams, road, safe_gap, n_followers: int, stream: tuple[int, ...]
+) -> IdmDriver:
+    del road, safe_gap, n_followers, stream
     return IdmDriver(replace(params.idm, desired_speed_mps=params.formation.free_road_speed_mps))
 
 
 FLEET_DESIGNS: dict[str, FleetDesign] = {
-    "eco": FleetDesign(lambda p, road, safe, n: _eco_nmpc(p.eco_leader(), p, road, safe)),
+    "eco": FleetDesign(lambda p, road, safe, n, s: _eco_nmpc(p.eco_leader(), p, road, safe, s)),
     "eco-plus": FleetDesign(
-        lambda p, road, safe, n: _eco_nmpc(p.eco_plus_leader(n), p, road, safe),
+        lambda p, road, safe, n, s: _eco_nmpc(p.eco_plus_leader(n), p, road, safe, s),
         sized=lambda p: p.eco_plus.follower_fuel,
     ),
     "eco-traffic": FleetDesign(
-        lambda p, road, safe, n: _eco_nmpc(p.eco_traffic_leader(n), p, road, safe),
+        lambda p, road, safe, n, s: _eco_nmpc(p.eco_traffic_leader(n), p, road, safe, s),
         sized=lambda p: p.eco_traffic.follower_fuel,
     ),
     "dmpc": FleetDesign(_unconnected_dmpc, free_road_at_desired_gap=True),
@@ -130,13 +149,17 @@ class FleetTruckControl:
         road: RoadProfile | None,
         safe_gap: SafeGapModel | None,
         strategy: str = "eco",
+        ordinal: int = 0,
     ) -> None:
+        """``ordinal``: the truck's place in the order of departure (its solver faults'
+        stream)."""
         if strategy not in FLEET_DESIGNS:
             raise ValueError(f"unknown fleet strategy {strategy!r}; choose {FLEET_STRATEGIES}")
         self.params = params
         self.road = road
         self.safe_gap = safe_gap
         self.strategy = strategy
+        self.ordinal = ordinal
         self.design = FLEET_DESIGNS[strategy]
         self.sample_time_s = params.dmpc.sample_time_s
         self.horizon_steps = params.preview_steps
@@ -153,6 +176,14 @@ class FleetTruckControl:
         self.gap_offset_m = 0.0
         self._offset_target: tuple[str, bool] = ("", False)
         self._offset_time = math.nan
+        self.link = PartnerLink(
+            params.v2v, params.unconnected, params.platoon_gap_m, params.platoon_time_gap_s
+        )
+        """Its V2V link to its partner (degradation and recovery)."""
+        self._partner: str | None = None
+        self._rejoining = False
+        self.link_events: list[tuple[float, str, str]] = []
+        """(time [s], kind, detail) of its link's degradations and recoveries, for the loop."""
 
     def _leader(self, n_followers: int) -> Controller:
         """The controller of a leader of ``n_followers`` (0: solo), built the first time; one for
@@ -160,7 +191,8 @@ class FleetTruckControl:
         key = n_followers if self._sized else 0
         controller = self._leaders.get(key)
         if controller is None:
-            controller = self.design.leader(self.params, self.road, self.safe_gap, key)
+            stream = (self.ordinal, 0, key)
+            controller = self.design.leader(self.params, self.road, self.safe_gap, key, stream)
             self._leaders[key] = controller
         return controller
 
@@ -180,6 +212,7 @@ class FleetTruckControl:
                 min_gap_m=p.safety.min_gap_m,
                 safe_gap_rows=p.safety.in_plans,
                 solver_faults=p.solver_faults,
+                fault_stream=(self.ordinal, 1, position),
             )
             self._followers[bound] = controller
         return controller
@@ -202,17 +235,17 @@ class FleetTruckControl:
         role: Role,
         predecessor_plan: Plan | None,
         predecessor_error_m: float,
+        plan_age_s: float = 0.0,
     ) -> Command:
         """One control instant. ``m.connected``: the vehicle directly ahead is the truck's V2V
-        predecessor (``role.v2v_predecessor``), whose plan of this instant is
-        ``predecessor_plan``."""
+        predecessor (``role.v2v_predecessor``), whose newest plan received is
+        ``predecessor_plan`` (shifted to this instant), ``plan_age_s`` old."""
         ahead = AheadState(time_s, m.predecessor_speed_mps, key=m.ahead_id)
-        follows = (
-            self.design.platoons
-            and role.role in (FOLLOWER, JOINER, OPENING)
-            and m.connected
-            and predecessor_plan is not None
-        )
+        follows = self.design.platoons and role.role in (FOLLOWER, JOINER, OPENING) and m.connected
+        if follows and self._degraded(time_s, role, predecessor_plan, plan_age_s):
+            follows = False  # the partner as a vehicle without V2V, as a CACC falls back to ACC
+        if follows and predecessor_plan is None:
+            follows = False
         if follows:
             self.predictor.observe(ahead)
             offset = self._offset(time_s, m, role)
@@ -243,6 +276,21 @@ class FleetTruckControl:
         self.plan = command.plan
         return command
 
+    def _degraded(self, time_s: float, role: Role, plan: Plan | None, age_s: float) -> bool:
+        """Its link's mode behind its partner (``PartnerLink.degrade``); a new partner starts a
+        new link. A link that recovers makes the gap it has the start of a catch-up."""
+        if role.v2v_predecessor != self._partner:
+            self._partner = role.v2v_predecessor
+            self.link.reset()
+        was = self.link.degraded
+        degraded, kind, detail = self.link.degrade(time_s, plan, age_s)
+        if kind:
+            self.link_events.append((time_s, kind, detail))
+        if was and not degraded:
+            self._offset_target = ("", False)
+            self._rejoining = True
+        return degraded
+
     def _offset(self, time_s: float, m: TruckMeasurement, role: Role) -> float:
         """The joiner's gap offset (``catch_up_offset_m``); a follower's ramps out the same way."""
         target = (role.v2v_predecessor or "", role.role == OPENING)
@@ -250,7 +298,9 @@ class FleetTruckControl:
         if target != self._offset_target:
             self._offset_target = target
             offset = m.gap_m - self._desired_gap_m(m.speed_mps)
-            self.gap_offset_m = offset if role.role in (JOINER, OPENING) else 0.0
+            closing = role.role in (JOINER, OPENING) or self._rejoining
+            self.gap_offset_m = offset if closing else 0.0
+            self._rejoining = False
         elif role.role == OPENING:
             # Opens to the free policy's gap no faster than the margin.
             elapsed = time_s - self._offset_time
@@ -319,12 +369,28 @@ class FleetController:
         self.strategy = strategy
         self.trucks: dict[str, FleetTruckControl] = {}
         self.sample_time_s = params.dmpc.sample_time_s
+        self.channel = V2VChannel(params.v2v, self.sample_time_s)
+        """The trucks' V2V channel, a link per sending truck (its id)."""
+        self._departed = 0
 
     def add(self, truck_id: str, road: RoadProfile | None) -> None:
-        self.trucks[truck_id] = FleetTruckControl(self.params, road, self.safe_gap, self.strategy)
+        self.trucks[truck_id] = FleetTruckControl(
+            self.params, road, self.safe_gap, self.strategy, self._departed
+        )
+        self._departed += 1
 
     def remove(self, truck_id: str) -> None:
         self.trucks.pop(truck_id, None)
+        self.channel.forget(truck_id)
+
+    def take_link_events(self) -> list[tuple[float, str, str, str]]:
+        """(time [s], truck, kind, detail) of the links' degradations and recoveries since the
+        last call."""
+        events = []
+        for truck_id, control in self.trucks.items():
+            events += [(when, truck_id, kind, detail) for when, kind, detail in control.link_events]
+            control.link_events = []
+        return sorted(events)
 
     def step(
         self,
@@ -338,11 +404,13 @@ class FleetController:
                 continue
             role = roles[truck]
             ahead = role.v2v_predecessor
-            plan, error = None, math.nan
-            if ahead is not None and ahead in commands:
-                plan = commands[ahead].plan
-                error = self.trucks[ahead].spacing_error_m
-            commands[truck] = self.trucks[truck].step(
-                time_s, measurements[truck], role, plan, error
-            )
+            plan, error, age = None, math.nan, math.nan
+            if ahead is not None:
+                plan = self.channel.receive(ahead, time_s)
+                age = self.channel.last_age_s
+                if ahead in self.trucks:
+                    error = self.trucks[ahead].spacing_error_m
+            command = self.trucks[truck].step(time_s, measurements[truck], role, plan, error, age)
+            commands[truck] = command
+            self.channel.send(truck, time_s, command.plan)
         return commands

@@ -48,6 +48,7 @@ from controllers.interface import STATUS_FALLBACK
 from controllers.platoon import PlatoonParams, TruckMeasurement
 from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE
 from controllers.solver_faults import SOLVE_COLUMNS, SolverTally
+from controllers.v2v import ChannelCounts
 from platoon_traci import following
 from platoon_traci.actuation import Actuation, Ahead, at_junction, lowered_by_sumo
 from platoon_traci.fleet_world import FleetWorld
@@ -151,6 +152,8 @@ class FleetResult:
     interrupted: bool = False
     solves: SolverTally = field(default_factory=SolverTally)
     """Which solver answered each truck's commands (``Command.solved_by``)."""
+    channel: ChannelCounts | None = None
+    """What the trucks' V2V channel did (None: SUMO drove the trucks)."""
 
 
 class _Columns:
@@ -315,6 +318,8 @@ def run_fleet(
                 if not state[vid].sumo_driven
             }
             commands = fleet.step(t, measurements, roles)
+            for when, vid, kind, detail in fleet.take_link_events():
+                events.add(when, vid, kind, detail)
             for vid, command in commands.items():
                 state[vid].held_u = command.u_mps2
                 kind = "follower" if roles[vid].role in (FOLLOWER, JOINER, OPENING) else "leader"
@@ -431,7 +436,14 @@ def run_fleet(
     trucks_frame = _truck_table(trucks, solves)
     wall = time.perf_counter() - started
     result = FleetResult(
-        records.frame(), trucks_frame, events, step, wall, interrupted=interrupted, solves=solves
+        records.frame(),
+        trucks_frame,
+        events,
+        step,
+        wall,
+        interrupted=interrupted,
+        solves=solves,
+        channel=None if fleet is None else fleet.channel.counts,
     )
     result.summary = {
         "fallbacks": fallbacks,

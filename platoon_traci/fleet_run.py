@@ -29,7 +29,7 @@ from platoon_traci.fleet_loop import FleetResult, run_fleet
 from platoon_traci.fleet_world import FleetSetup, FleetWorld
 from platoon_traci.options import Resolved
 from platoon_traci.provenance import code_summary
-from platoon_traci.run_common import prepare_out_dir, solver_health, sumo_checks
+from platoon_traci.run_common import prepare_out_dir, solver_health, sumo_checks, v2v_summary
 from platoon_traci.scenario import SUMO_DRIVEN, SUMO_STRATEGY
 from platoon_traci.strategies import REGISTRY
 
@@ -337,6 +337,7 @@ def fleet_summary(
                 "red_light_entries": events.count("red_light"),
                 "brake_limited_steps": loop["brake_limited_steps"],
             },
+            "v2v": v2v_summary(result.channel, None, events),
             "solver": {
                 "fallbacks": loop["fallbacks"],
                 "leader_solve_ms_median": loop["leader_solve_ms_median"],

@@ -10,6 +10,7 @@ from controllers.leader_sqp import functions_compiled
 from controllers.platoon import PlatoonParams
 from controllers.safety import VEHICLE, SafeGapModel
 from controllers.solver_faults import SolverTally
+from controllers.v2v import ChannelCounts
 from outputs.names import FLEET_TRUCKS, OUTPUTS, TRAJECTORIES_PARQUET
 from platoon_traci.cycle import InputError
 from platoon_traci.scenario import SUMO_DRIVEN
@@ -51,3 +52,22 @@ def solver_health(solves: SolverTally) -> dict[str, Any]:
     to C is (``compiled_functions``; False: they ran interpreted, about 10x slower, in the
     process of the run, ``leader_sqp.CompileFallbackWarning``)."""
     return {"solves": solves.summary(), "compiled_functions": functions_compiled()}
+
+
+def v2v_summary(
+    trucks: ChannelCounts | None, hdv: ChannelCounts | None, events: Any
+) -> dict[str, Any]:
+    """What the V2V channel did: the trucks' plans sent and lost, control instants a follower
+    had no plan young enough, the oldest plan used [s], the HDV's messages to the leader sent
+    and lost (a fleet has no HDV: 0), and the links' degradations and recoveries (``events``:
+    the run's ``EventLog``; zeros for strategies SUMO drives)."""
+    return {
+        "messages_sent": trucks.sent if trucks else 0,
+        "messages_lost": trucks.lost if trucks else 0,
+        "stale_instants": trucks.stale if trucks else 0,
+        "max_plan_age_s": trucks.max_age_used_s if trucks else 0.0,
+        "hdv_messages_sent": hdv.sent if hdv else 0,
+        "hdv_messages_lost": hdv.lost if hdv else 0,
+        "degradations": events.count("v2v_degraded"),
+        "recoveries": events.count("v2v_restored"),
+    }

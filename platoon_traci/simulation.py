@@ -29,8 +29,8 @@ from platoon_traci.loop import (
 )
 from platoon_traci.options import WORLDS, Resolved, RunOptions, derived_from_run, resolve
 from platoon_traci.provenance import code_summary
-from platoon_traci.records import EventLog, check_records_fit, run_safety_measures, summarize
-from platoon_traci.run_common import prepare_out_dir, solver_health, sumo_checks
+from platoon_traci.records import check_records_fit, run_safety_measures, summarize
+from platoon_traci.run_common import prepare_out_dir, solver_health, sumo_checks, v2v_summary
 from platoon_traci.safety_measures import ssm_measures
 from platoon_traci.scenario import SUMO_DRIVEN, ScenarioParams
 from platoon_traci.ssm import SsmParams, read_ssm_output
@@ -133,24 +133,6 @@ def make_world(
     )
     launch = SumoLaunch(setup, plan, vehicles)
     return launch.start() if connect else launch
-
-
-def v2v_summary(platoon, events: EventLog) -> dict[str, Any]:
-    """What the V2V channel did: the trucks' plans sent and lost, control instants a follower
-    had no plan young enough, the oldest plan used [s], the HDV's messages to the leader sent
-    and lost, and the links' degradations and recoveries (zeros for strategies SUMO drives)."""
-    counts = platoon.channel.counts if platoon is not None else None
-    hdv = platoon.hdv_channel.counts if platoon is not None else None
-    return {
-        "messages_sent": counts.sent if counts else 0,
-        "messages_lost": counts.lost if counts else 0,
-        "stale_instants": counts.stale if counts else 0,
-        "max_plan_age_s": counts.max_age_used_s if counts else 0.0,
-        "hdv_messages_sent": hdv.sent if hdv else 0,
-        "hdv_messages_lost": hdv.lost if hdv else 0,
-        "degradations": events.count("v2v_degraded"),
-        "recoveries": events.count("v2v_restored"),
-    }
 
 
 def road_summary(world: World) -> dict[str, Any]:
@@ -462,7 +444,11 @@ class Simulation:
             "hdv_tracking_rms_mps": hdv_tracking_rms_mps(result.recorder),
             "hdv_behind_cycle_max_m": result.hdv_behind_cycle_max_m,
             "hdv_behind_cycle_final_m": result.hdv_behind_cycle_final_m,
-            "v2v": v2v_summary(self.platoon, events),
+            "v2v": v2v_summary(
+                None if self.platoon is None else self.platoon.channel.counts,
+                None if self.platoon is None else self.platoon.hdv_channel.counts,
+                events,
+            ),
             "road": road,
             "wall_time_s": time.perf_counter() - self._started,
             "loop_wall_time_s": result.wall_time_s,

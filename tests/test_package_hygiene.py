@@ -67,3 +67,22 @@ def test_ruff_format_check_passes():
 def test_mypy_passes_on_the_typed_packages():
     done = checker("mypy")
     assert done.returncode == 0, done.stdout + done.stderr
+
+
+def test_no_tracked_text_file_holds_a_merge_conflict_marker():
+    # A marker once landed in docs/outputs.md through a merge; Markdown renders it silently.
+    tracked = subprocess.run(
+        ["git", "ls-files", "*.py", "*.md", "*.toml", "*.yml", "*.txt", "*.xml", "*.cfg"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    if tracked.returncode != 0:
+        pytest.skip("not a git checkout")
+    marker = re.compile(r"^(<{7} |>{7} |={7}$)", re.MULTILINE)
+    found = [
+        name
+        for name in tracked.stdout.split()
+        if (ROOT / name).is_file() and marker.search((ROOT / name).read_text(errors="replace"))
+    ]
+    assert found == []

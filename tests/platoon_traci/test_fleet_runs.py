@@ -146,6 +146,29 @@ def test_trucks_csv_and_the_summary_count_which_solver_answered(three):
     assert solver["compiled_functions"] is True
 
 
+def test_a_lossy_channel_and_solver_faults_drive_a_fleet_and_are_counted(road):
+    # The same three trucks with 10 % of the plans lost and 10 % of the solves forced to fail
+    # (links recovering after 5 s of plans): the links degrade and recover, the fallbacks
+    # drive, the trucks still platoon, nothing collides.
+    folder, net = road
+    result = fleet_run(
+        net,
+        demand(folder, "three_lossy", THREE),
+        ("v2v.recover_after_s", 5.0),
+        v2v_loss=0.1,
+        solver_fault_rate=0.1,
+    )
+    v2v, solver = result.summary["v2v"], result.summary["solver"]
+    assert 0 < v2v["messages_lost"] < 0.2 * v2v["messages_sent"]
+    assert v2v["degradations"] == len(events_of(result, "v2v_degraded")) > 0
+    assert v2v["recoveries"] == len(events_of(result, "v2v_restored")) > 0
+    assert v2v["max_plan_age_s"] >= 1.0  # a lost plan: the one before it is used
+    assert solver["fallbacks"] == solver["solves"]["total"]["fallback"] > 0
+    assert result.summary["safety"]["collisions"] == 0
+    assert result.summary["platoons"]["joins"] >= 1
+    assert result.summary["safety"]["min_time_gap_platoon_s"] > 0.3
+
+
 def test_followers_keep_the_spacing_policy_and_the_safe_gap(three):
     rows = three.trajectories
     followers = rows[(rows["role"] == "follower") & (rows["speed_mps"] > 15.0)]
@@ -214,7 +237,7 @@ def test_parquet_trajectories(road, tmp_path):
     [
         (["--platoon-vtypes", "nope"], "the demand defines no vType 'nope'"),
         (["--platoon-vtypes", "fleet_truck", "--world", "ideal"], "--world: a fleet needs"),
-        (["--platoon-vtypes", "fleet_truck", "--v2v-delay", "1"], "--v2v-delay: not yet"),
+        (["--platoon-vtypes", "fleet_truck", "--traci", "localhost:1"], "--traci: a fleet starts"),
         (["--no-platooning"], "--no-platooning needs a fleet"),
         (["--strategy", "simpla"], "--strategy simpla needs a fleet"),
         (["--format", "parquet"], "--format needs a fleet"),

@@ -1,0 +1,89 @@
+"""A fleet's V2V channel, link degradation and solver-fault streams (controllers.fleet), without
+SUMO: two trucks of one platoon driven at the control instants by hand."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from controllers.fleet import FleetController
+from controllers.formation import FOLLOWER, LEADER, Role
+from controllers.params import SolverFaultParams
+from controllers.platoon import PlatoonParams, TruckMeasurement
+from controllers.v2v import V2VParams
+
+LEAD = Role(LEADER, 0, 0, 2, None)
+FOLLOW = Role(FOLLOWER, 0, 1, 2, "lead")
+ROLES = {"lead": LEAD, "back": FOLLOW}
+
+
+def _measurements(gap_m: float = 20.0, speed_mps: float = 20.0) -> dict[str, TruckMeasurement]:
+    return {
+        "lead": TruckMeasurement(np.nan, speed_mps, 0.0, np.nan, connected=False, ahead_id=""),
+        "back": TruckMeasurement(gap_m, speed_mps, 0.0, speed_mps, True, ahead_id="lead"),
+    }
+
+
+def _fleet(**v2v) -> FleetController:
+    params = replace(PlatoonParams(), v2v=V2VParams(**v2v))
+    fleet = FleetController(params, None, "eco")
+    fleet.add("lead", None)
+    fleet.add("back", None)
+    return fleet
+
+
+def test_a_perfect_channel_gives_the_follower_its_predecessor_plan_of_the_same_instant():
+    fleet = _fleet()
+    commands = fleet.step(0.0, _measurements(), ROLES)
+    back = fleet.trucks["back"]
+    assert back._active in back._followers.values()  # the DMPC behind the plan
+    assert fleet.take_link_events() == []
+    assert fleet.channel.counts.sent == 2 and fleet.channel.counts.lost == 0
+    assert commands["back"].plan is not None
+
+
+def test_a_delayed_channel_degrades_the_link_then_restores_it_after_recover_after_s():
+    # 1 s latency: no plan at the first instant (degraded), then plans 1 s old, within the
+    # degrade threshold of 1.5 s here, for recover_after_s = 3 s.
+    fleet = _fleet(delay_s=1.0, degrade_after_s=1.5, recover_after_s=3.0)
+    kinds, offsets = [], []
+    for t in range(6):
+        fleet.step(float(t), _measurements(gap_m=60.0), ROLES)
+        back = fleet.trucks["back"]
+        following_plan = back._active in back._followers.values()
+        kinds += [(when, kind) for when, _, kind, _ in fleet.take_link_events()]
+        assert following_plan == (t >= 4), t
+        offsets.append(back.gap_offset_m)
+    assert kinds == [(0.0, "v2v_degraded"), (4.0, "v2v_restored")]
+    # Restored with a gap of 60 m: it closes up from there as a joiner, at the catch-up margin,
+    # not in one step.
+    back = fleet.trucks["back"]
+    margin = back.params.formation.catch_up_speed_margin_mps
+    assert offsets[4] == pytest.approx(60.0 - back._desired_gap_m(20.0))
+    assert offsets[5] == pytest.approx(offsets[4] - margin * 1.0)
+
+
+def test_a_lost_plan_is_counted_and_a_truck_that_leaves_takes_its_link_along():
+    fleet = _fleet(loss=0.5, seed=3)
+    for t in range(20):
+        fleet.step(float(t), _measurements(), ROLES)
+    assert 0 < fleet.channel.counts.lost < fleet.channel.counts.sent == 40
+    fleet.remove("lead")
+    assert "lead" not in fleet.channel._queues
+
+
+def test_each_truck_draws_its_solver_faults_from_its_own_stream():
+    params = replace(PlatoonParams(), solver_faults=SolverFaultParams(failure_rate=0.5, seed=1))
+    fleet = FleetController(params, None, "eco")
+    for truck in ("a", "b"):
+        fleet.add(truck, None)
+    solo = {truck: Role("solo", i, 0, 1, None) for i, truck in enumerate(("a", "b"))}
+    m = TruckMeasurement(np.nan, 20.0, 0.0, np.nan, connected=False)
+    failed = {"a": [], "b": []}
+    for t in range(30):
+        for truck, command in fleet.step(float(t), {"a": m, "b": m}, solo).items():
+            failed[truck].append(command.solved_by == "fallback")
+    assert 0 < sum(failed["a"]) < 30 and 0 < sum(failed["b"]) < 30
+    assert failed["a"] != failed["b"]  # one stream each, not the same draws
