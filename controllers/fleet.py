@@ -27,7 +27,9 @@ Plans travel on the V2V channel of the one platoon (``controllers.v2v``: ``--v2v
 ``--v2v-loss``), each truck's link keyed by its id; a follower or joiner whose partner's newest
 plan is missing or too old degrades (``PartnerLink``) and follows its partner as a vehicle without
 V2V, as a solo truck does, until plans have come young enough for ``recover_after_s``; it then
-closes up to its platoon gap no faster than the catch-up margin, as a joiner. Solver faults
+closes up to its platoon gap no faster than the catch-up margin, as a joiner. The sensors' noise
+(``--gap-noise-std``, ``--speed-noise-std``) is added to what every truck measures; the Kalman
+estimator is the one platoon's only. Solver faults
 (``--solver-fault-rate``) draw from a stream per truck (its order of departure) and controller.
 """
 
@@ -59,6 +61,7 @@ from controllers.platoon import PlatoonParams, TruckMeasurement
 from controllers.predictors import AheadState, Predictor
 from controllers.road import RoadProfile
 from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE, SafeGapModel
+from controllers.sensors import SensorNoise
 from controllers.v2v import V2VChannel
 
 
@@ -371,6 +374,9 @@ class FleetController:
         self.sample_time_s = params.dmpc.sample_time_s
         self.channel = V2VChannel(params.v2v, self.sample_time_s)
         """The trucks' V2V channel, a link per sending truck (its id)."""
+        self.noise = SensorNoise(params.noise)
+        """What every truck's sensors add to what they measure (``--gap-noise-std``,
+        ``--speed-noise-std``), one stream drawn in V2V order."""
         self._departed = 0
 
     def add(self, truck_id: str, road: RoadProfile | None) -> None:
@@ -410,7 +416,8 @@ class FleetController:
                 age = self.channel.last_age_s
                 if ahead in self.trucks:
                     error = self.trucks[ahead].spacing_error_m
-            command = self.trucks[truck].step(time_s, measurements[truck], role, plan, error, age)
+            measured = self.noise.measure(measurements[truck])
+            command = self.trucks[truck].step(time_s, measured, role, plan, error, age)
             commands[truck] = command
             self.channel.send(truck, time_s, command.plan)
         return commands

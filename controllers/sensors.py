@@ -8,6 +8,7 @@ keep the exact state.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -65,13 +66,15 @@ class SensorNoise:
         self, gap_m: float, speed_mps: float, predecessor_speed_mps: float, draw
     ) -> tuple[float, float, float]:
         """The gap [m], own speed and predecessor speed [m/s] with the noise of one ``draws``
-        row; speeds stay >= 0."""
+        row; speeds stay >= 0, and nothing measured (NaN: no vehicle in sensor range) stays
+        NaN."""
         p = self.params
         gap, own, other = draw
+        ahead = predecessor_speed_mps + p.speed_std_mps * other
         return (
             gap_m + p.gap_std_m * gap,
             max(0.0, speed_mps + p.speed_std_mps * own),
-            max(0.0, predecessor_speed_mps + p.speed_std_mps * other),
+            ahead if math.isnan(ahead) else max(0.0, ahead),
         )
 
     def measure(self, measurement):

@@ -87,3 +87,27 @@ def test_each_truck_draws_its_solver_faults_from_its_own_stream():
             failed[truck].append(command.solved_by == "fallback")
     assert 0 < sum(failed["a"]) < 30 and 0 < sum(failed["b"]) < 30
     assert failed["a"] != failed["b"]  # one stream each, not the same draws
+
+
+def test_every_truck_acts_on_noisy_measurements_and_nothing_measured_stays_nothing(monkeypatch):
+    from controllers.fleet import FleetTruckControl
+    from controllers.sensors import SensorNoiseParams
+
+    params = replace(PlatoonParams(), noise=SensorNoiseParams(gap_std_m=1.0, speed_std_mps=0.5))
+    fleet = FleetController(params, None, "eco")
+    fleet.add("lead", None)
+    fleet.add("back", None)
+    seen = {}
+    original = FleetTruckControl.step
+
+    def step(control, time_s, m, *rest):
+        seen[control.ordinal] = m
+        return original(control, time_s, m, *rest)
+
+    monkeypatch.setattr(FleetTruckControl, "step", step)
+    exact = _measurements(gap_m=30.0)
+    fleet.step(0.0, exact, ROLES)
+    lead, back = seen[0], seen[1]
+    assert np.isnan(lead.gap_m) and np.isnan(lead.predecessor_speed_mps)  # a free road
+    assert lead.speed_mps != exact["lead"].speed_mps
+    assert back.gap_m != 30.0 and abs(back.gap_m - 30.0) < 6.0
