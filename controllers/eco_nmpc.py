@@ -522,16 +522,20 @@ class EcoNmpcLeader:
         speed_max: np.ndarray,
         accel_max: np.ndarray,
         safe_standstill_m: float | None = None,
+        gap_offset_m: float = 0.0,
     ) -> dict:
         """Constraint bounds of this step, in the solver's form (rebuilt only when they change).
-        ``safe_standstill_m``: the safe-gap rows' bound, None leaves them inactive."""
-        key = (connected, speed_max.tobytes(), accel_max.tobytes(), safe_standstill_m)
+        ``safe_standstill_m``: the safe-gap rows' bound, None leaves them inactive.
+        ``gap_offset_m`` moves the band over the whole horizon (``Observation.gap_offset_m``);
+        the safe-gap rows stay where they are."""
+        key = (connected, speed_max.tobytes(), accel_max.tobytes(), safe_standstill_m, gap_offset_m)
         if key != self._bounds_key:
             p, N = self.params, self.params.stage_count
             lbg, ubg = self._lbg, self._ubg
             # Without V2V the band keeps eq. 14's width on top of the time-gap distance: the
             # leader keeps up with traffic (an open upper bound would make stopping optimal).
             low = p.gap_min_m if connected else self.unconnected.standstill_gap_m
+            low += gap_offset_m
             lbg[N : 2 * N] = low
             ubg[2 * N : 3 * N] = low + p.gap_max_m - p.gap_min_m
             ubg[4 * N : 5 * N] = speed_max
@@ -573,6 +577,7 @@ class EcoNmpcLeader:
             at_stages(speed_max),
             at_stages(accel_max),
             None if safe_gap is None else safe_gap.standstill_gap_m,
+            observation.gap_offset_m,
         )
         parameters = self._parameters
         parameters[:3] = x0
@@ -682,6 +687,7 @@ class EcoNmpcLeader:
                 - half_band
                 - self.unconnected.time_gap_s * observation.speed_mps
             )
+        gap_error -= observation.gap_offset_m  # the band where the NMPC has it
         state = np.array([gap_error, speed_error, observation.accel_mps2])
         per_period = law.inputs(state, observation.predecessor_speed_profile(T), accel_max)
         return per_period[self._layout.end_steps - self._layout.periods]

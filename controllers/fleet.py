@@ -143,6 +143,11 @@ FLEET_DESIGNS: dict[str, FleetDesign] = {
 FLEET_STRATEGIES = tuple(FLEET_DESIGNS)
 
 
+PULLING_AWAY_TOL_MPS = 0.1
+"""A vehicle ahead this much below a truck's free-road speed still pulls away [m/s] (the
+speeds SUMO reports round to its step's precision)."""
+
+
 class FleetTruckControl:
     """The controllers of one truck of a fleet, built once (module docstring)."""
 
@@ -185,6 +190,11 @@ class FleetTruckControl:
         """Its V2V link to its partner (degradation and recovery)."""
         self._partner: str | None = None
         self._rejoining = False
+        self._virtual_time_s = math.nan
+        self._virtual_offset = 0.0
+        self._cut_in_ahead = ""
+        self._cut_in_offset = 0.0
+        self._cut_in_time_s = math.nan
         self.link_events: list[tuple[float, str, str]] = []
         """(time [s], kind, detail) of its link's degradations and recoveries, for the loop."""
 
@@ -322,34 +332,79 @@ class FleetTruckControl:
         self._offset_time = time_s
         return self.gap_offset_m
 
+    def _virtual_offset_m(self, time_s: float, speed_mps: float, free_speed_mps: float) -> float:
+        """Where the free road's virtual vehicle is within the Eco-NMPC's band [m], above the
+        band's lower end. It starts in the middle of the band; with
+        ``FormationParams.free_road_virtual_vehicle_moves`` it then drives on at the free-road
+        speed, so that a truck cruising slower falls back in the band and is drawn back to that
+        speed (a virtual vehicle put back in the middle at every instant lets the truck cruise
+        as slowly as the band's soft bounds allow), within the band's ends."""
+        # The band of the leader design driving it (eco-traffic's widens with the speed).
+        design = self._free.params if isinstance(self._free, EcoNmpcLeader) else None
+        eco = design or self.params.eco_leader()
+        band = eco.gap_max_m - eco.gap_min_m + eco.band_time_gap_s * speed_mps
+        if (
+            math.isnan(self._virtual_time_s)
+            or not self.params.formation.free_road_virtual_vehicle_moves
+        ):
+            self._virtual_offset = 0.5 * band
+        else:
+            elapsed = time_s - self._virtual_time_s
+            moved = self._virtual_offset + (free_speed_mps - speed_mps) * elapsed
+            self._virtual_offset = min(max(moved, 0.0), band)
+        self._virtual_time_s = time_s
+        return self._virtual_offset
+
+    def _free_speed_mps(self, m: TruckMeasurement) -> float:
+        """The speed it cruises at on a free road: the free-road speed, within its road's limit
+        (the lane's limit times its speed factor, at most its top speed) [m/s]."""
+        limit = math.inf
+        if self.road is not None and math.isfinite(m.route_position_m):
+            limit = float(self.road.speed_limit_at(m.route_position_m))
+        return min(self.params.formation.free_road_speed_mps, limit)
+
+    def _pulling_away(self, m: TruckMeasurement) -> bool:
+        """The vehicle ahead drives at least the truck's free-road speed from at least the gap
+        the truck would keep to it: the truck cannot close up, so its road counts as free
+        (``FormationParams.free_road_when_pulling_away``)."""
+        p = self.params
+        if not p.formation.free_road_when_pulling_away:
+            return False
+        kept = p.unconnected.standstill_gap_m + p.unconnected.time_gap_s * m.speed_mps
+        faster = m.predecessor_speed_mps >= self._free_speed_mps(m) - PULLING_AWAY_TOL_MPS
+        return faster and m.gap_m >= kept
+
     def _free_observation(self, time_s: float, m: TruckMeasurement, ahead: AheadState):
         """Behind a vehicle known by the sensors, or a free road (module docstring)."""
         p = self.params
         safe = None if self.safe_gap is None else self.safe_gap.for_plans(VEHICLE)
+        free = False
+        offset = 0.0
         if m.stop_point:
             # The stop line of a red light: a standing obstacle (``TruckMeasurement``).
             gap, speed = m.gap_m, 0.0
             forecast = np.zeros(self.horizon_steps + 1)
             safe = None if self.safe_gap is None else self.safe_gap.for_plans(STOP_POINT)
-        elif m.ahead_id:
+        elif m.ahead_id and not self._pulling_away(m):
             gap, speed = m.gap_m, m.predecessor_speed_mps
             forecast = self.predictor.forecast(ahead, self.horizon_steps)
+            offset = self._cut_in_offset_m(time_s, m)
         else:
-            limit = math.inf
-            if self.road is not None and math.isfinite(m.route_position_m):
-                limit = float(self.road.speed_limit_at(m.route_position_m))
-            speed = min(p.formation.free_road_speed_mps, limit)
+            speed = self._free_speed_mps(m)
             if isinstance(self._free, IdmDriver):
                 gap = p.formation.sensor_range_m
             elif self.design.free_road_at_desired_gap:
                 gap = p.unconnected.standstill_gap_m + p.unconnected.time_gap_s * m.speed_mps
             else:
-                eco = p.eco_leader()
-                band = eco.gap_max_m - eco.gap_min_m
                 gap = p.unconnected.standstill_gap_m + p.unconnected.time_gap_s * m.speed_mps
-                gap += 0.5 * band
+                gap += self._virtual_offset_m(time_s, m.speed_mps, speed)
             forecast = np.full(self.horizon_steps + 1, speed)
             safe = None  # nothing to keep a gap to
+            free = True
+        if not free:
+            self._virtual_time_s = math.nan
+        if not m.ahead_id or m.stop_point or free:
+            self._cut_in_ahead = ""  # the next vehicle ahead is new
         return Observation(
             gap_m=gap,
             speed_mps=m.speed_mps,
@@ -359,7 +414,27 @@ class FleetTruckControl:
             connected=False,
             route_position_m=m.route_position_m,
             safe_gap=safe,
+            gap_offset_m=offset,
         )
+
+    def _cut_in_offset_m(self, time_s: float, m: TruckMeasurement) -> float:
+        """The gap offset of a leader or solo truck behind a vehicle of the traffic [m]: a new
+        vehicle ahead nearer than the unconnected time gap (a cut-in) starts it at the gap it
+        has minus that gap; it ramps to 0 at ``V2VParams.gap_ramp_mps``, as a follower's gap
+        does at a cut-in, instead of a brake to open the time gap at once; the plan keeps the
+        safe gap throughout (``FormationParams.leader_cut_in_ramp``; False: always 0)."""
+        p = self.params
+        if not p.formation.leader_cut_in_ramp:
+            return 0.0
+        if m.ahead_id != self._cut_in_ahead:
+            self._cut_in_ahead = m.ahead_id
+            wanted = p.unconnected.standstill_gap_m + p.unconnected.time_gap_s * m.speed_mps
+            self._cut_in_offset = min(0.0, m.gap_m - wanted)
+        elif self._cut_in_offset:
+            step = p.v2v.gap_ramp_mps * (time_s - self._cut_in_time_s)
+            self._cut_in_offset = min(0.0, self._cut_in_offset + step)
+        self._cut_in_time_s = time_s
+        return self._cut_in_offset
 
 
 class FleetController:

@@ -877,6 +877,22 @@ class FormationParams:
     free_road_speed_mps: float = 25.0
     """The speed a truck with nothing ahead cruises at, where the road's limit allows [m/s]: a
     truck's governed 90 km/h."""
+    free_road_when_pulling_away: bool = True
+    """A leader or solo truck behind a vehicle that drives at least its free-road speed, at
+    least the unconnected time gap ahead, drives as on a free road: it cannot close up, and
+    following it (the Eco-NMPC's band pulls the truck after it, the plan asks for more than the
+    truck's top speed gives) costs fuel that closes no gap (docs/choices.md). False: it follows
+    every vehicle in sensor range."""
+    free_road_virtual_vehicle_moves: bool = True
+    """On a free road the Eco-NMPC of a leader or solo truck follows a virtual vehicle at the
+    free-road speed that starts in the middle of its band and drives on (a truck cruising slower
+    falls back and is drawn back to the free-road speed); False: the virtual vehicle is put
+    back in the middle of the band at every control instant (docs/choices.md)."""
+    leader_cut_in_ramp: bool = True
+    """A leader or solo truck that a vehicle cuts in ahead of, nearer than the unconnected time
+    gap, opens the gap as a ramp at ``V2VParams.gap_ramp_mps`` (as followers do at a cut-in)
+    instead of braking to the time gap at once; its plan keeps the safe gap throughout. False:
+    it aims at the time gap at once (docs/choices.md)."""
     sensor_range_m: float = 250.0
     """How far ahead a truck's radar sees the vehicle in its lane [m]; beyond, the road counts
     as free."""

@@ -148,13 +148,15 @@ def test_trucks_csv_and_the_summary_count_which_solver_answered(three):
 
 def test_a_lossy_channel_and_solver_faults_drive_a_fleet_and_are_counted(road):
     # The same three trucks with 10 % of the plans lost and 10 % of the solves forced to fail
-    # (links recovering after 5 s of plans): the links degrade and recover, the fallbacks
-    # drive, the trucks still platoon, nothing collides.
+    # (a link degrading after two lost plans in a row, recovering after 5 s of plans): the
+    # links degrade and recover, the fallbacks drive, the trucks still platoon, nothing
+    # collides.
     folder, net = road
     result = fleet_run(
         net,
         demand(folder, "three_lossy", THREE),
         ("v2v.recover_after_s", 5.0),
+        ("v2v.degrade_after_s", 1.5),
         v2v_loss=0.1,
         solver_fault_rate=0.1,
     )
