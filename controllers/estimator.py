@@ -31,6 +31,8 @@ ESTIMATORS = ("none", "kalman")
 
 GAP, SPEED, ACCEL, SPEED_AHEAD, ACCEL_AHEAD = range(5)
 """Indices of the filter's state."""
+AHEAD_ROWS = (GAP, SPEED_AHEAD, ACCEL_AHEAD)
+"""The states of what is ahead (NaN while nothing is in sensor range)."""
 
 
 @dataclass(frozen=True)
@@ -151,12 +153,20 @@ class KalmanEstimator:
         key: object = None,
     ) -> None:
         """One step's measurements; ``key`` names what is ahead (a new one restarts its part of
-        the estimate from this measurement)."""
+        the estimate from this measurement). A gap or speed ahead of NaN (nothing in sensor
+        range) leaves the estimate of what is ahead NaN and updates the truck's own states on
+        their measurements alone."""
+        nothing_ahead = math.isnan(gap_m) or math.isnan(speed_ahead_mps)
         if self._x is None:
             self._x = np.array([gap_m, speed_mps, accel_mps2, speed_ahead_mps, 0.0])
+            if nothing_ahead:
+                self._x[list(AHEAD_ROWS)] = math.nan
             self._key = key
             return
-        x = self.F @ self._x
+        previous = self._x
+        if nothing_ahead or math.isnan(previous[GAP]):
+            previous = np.nan_to_num(previous)  # 0 * NaN would spread to the own states
+        x = self.F @ previous
         if key != self._key:
             x[GAP], x[SPEED_AHEAD], x[ACCEL_AHEAD] = gap_m, speed_ahead_mps, 0.0
             self._key = key
@@ -165,12 +175,16 @@ class KalmanEstimator:
         innovation[1] = speed_mps - x[SPEED]
         innovation[2] = accel_mps2 - x[ACCEL]
         innovation[3] = speed_ahead_mps - x[SPEED_AHEAD]
+        if nothing_ahead:
+            innovation[0] = innovation[3] = 0.0
         self._x = x + self.sensor_gain @ innovation
+        if nothing_ahead:
+            self._x[list(AHEAD_ROWS)] = math.nan
 
     def fuse_broadcast(self, speed_ahead_mps: float, accel_ahead_mps2: float) -> None:
         """What the vehicle ahead broadcast (shifted to now), after this step's ``update``."""
-        if self._x is None:
-            return
+        if self._x is None or math.isnan(self._x[SPEED_AHEAD]):
+            return  # nothing ahead in sensor range to fuse it with
         z = np.array([speed_ahead_mps, accel_ahead_mps2])
         self._x = self._x + self.broadcast_gain @ (z - self._x[list(BROADCAST_ROWS)])
 
@@ -185,5 +199,6 @@ class KalmanEstimator:
             raise RuntimeError("KalmanEstimator.estimate before the first update")
         x = self._x.copy()
         x[SPEED] = max(x[SPEED], 0.0)
-        x[SPEED_AHEAD] = max(x[SPEED_AHEAD], 0.0)
+        if not math.isnan(x[SPEED_AHEAD]):
+            x[SPEED_AHEAD] = max(x[SPEED_AHEAD], 0.0)
         return x

@@ -28,8 +28,10 @@ Plans travel on the V2V channel of the one platoon (``controllers.v2v``: ``--v2v
 plan is missing or too old degrades (``PartnerLink``) and follows its partner as a vehicle without
 V2V, as a solo truck does, until plans have come young enough for ``recover_after_s``; it then
 closes up to its platoon gap no faster than the catch-up margin, as a joiner. The sensors' noise
-(``--gap-noise-std``, ``--speed-noise-std``) is added to what every truck measures; the Kalman
-estimator is the one platoon's only. Solver faults
+(``--gap-noise-std``, ``--speed-noise-std``) is added to what every truck measures, and with
+``--estimator kalman`` each truck's Kalman filter (``controllers.estimator``) runs on every
+simulation step's noisy readings and its partner's broadcasts, and its controllers act on the
+estimates. Solver faults
 (``--solver-fault-rate``) draw from a stream per truck (its order of departure) and controller.
 """
 
@@ -43,6 +45,7 @@ import numpy as np
 
 from controllers.dmpc import DmpcFollower, SpacingBound
 from controllers.eco_nmpc import EcoNmpcLeader
+from controllers.estimator import KalmanEstimator
 from controllers.formation import (
     FOLLOWER,
     JOINER,
@@ -451,18 +454,65 @@ class FleetController:
         """The trucks' V2V channel, a link per sending truck (its id)."""
         self.noise = SensorNoise(params.noise)
         """What every truck's sensors add to what they measure (``--gap-noise-std``,
-        ``--speed-noise-std``), one stream drawn in V2V order."""
+        ``--speed-noise-std``), one stream drawn in V2V order, or in the order ``sense`` gets
+        the trucks."""
+        self.estimators: dict[str, KalmanEstimator] = {}
+        """Per truck, with ``--estimator kalman``: its filter, run on every simulation step's
+        readings (``sense``); the controllers get its estimates."""
         self._departed = 0
 
-    def add(self, truck_id: str, road: RoadProfile | None) -> None:
+    @property
+    def senses_every_step(self) -> bool:
+        """The estimator wants every simulation step's measurements (``sense``)."""
+        return self.params.estimator.filtering
+
+    def add(self, truck_id: str, road: RoadProfile | None, step_s: float = 0.1) -> None:
+        """A truck that entered; ``step_s``: the simulation's step, at which ``sense`` runs."""
         self.trucks[truck_id] = FleetTruckControl(
             self.params, road, self.safe_gap, self.strategy, self._departed
         )
         self._departed += 1
+        if self.senses_every_step:
+            noise = self.params.noise
+            self.estimators[truck_id] = KalmanEstimator(
+                self.params.estimator, step_s, noise.gap_std_m, noise.speed_std_mps
+            )
 
     def remove(self, truck_id: str) -> None:
         self.trucks.pop(truck_id, None)
+        self.estimators.pop(truck_id, None)
         self.channel.forget(truck_id)
+
+    def sense(self, measurements: Mapping[str, TruckMeasurement]) -> None:
+        """One simulation step's sensor readings of the trucks, with the sensors' noise, for
+        their estimators."""
+        for truck, m in measurements.items():
+            estimator = self.estimators.get(truck)
+            if estimator is None:
+                continue
+            noisy = self.noise.measure(m)
+            key = (m.ahead_id, m.connected, m.stop_point)
+            estimator.update(
+                noisy.gap_m, noisy.speed_mps, m.accel_mps2, noisy.predecessor_speed_mps, key
+            )
+
+    def _measured(self, truck: str, m: TruckMeasurement, plan: Plan | None) -> TruckMeasurement:
+        """What the truck's controllers get of ``m``: the measurement with the sensors' noise,
+        or its estimator's estimate, a broadcast it has not fused yet fused first."""
+        estimator = self.estimators.get(truck)
+        if estimator is None:
+            return self.noise.measure(m)
+        if not estimator.ready:
+            self.sense({truck: m})  # a caller that did not sense this step
+        link = self.trucks[truck].link
+        made = self.channel.last_made_s if plan is not None else math.nan
+        if plan is not None and made != link.fused_made_s:
+            link.fused_made_s = made  # each message once
+            estimator.fuse_broadcast(float(plan.speed_mps[0]), float(plan.accel_mps2[0]))
+        gap, speed, accel, speed_ahead, _ = estimator.estimate()
+        return replace(
+            m, gap_m=gap, speed_mps=speed, accel_mps2=accel, predecessor_speed_mps=speed_ahead
+        )
 
     def take_link_events(self) -> list[tuple[float, str, str, str]]:
         """(time [s], truck, kind, detail) of the links' degradations and recoveries since the
@@ -491,7 +541,7 @@ class FleetController:
                 age = self.channel.last_age_s
                 if ahead in self.trucks:
                     error = self.trucks[ahead].spacing_error_m
-            measured = self.noise.measure(measurements[truck])
+            measured = self._measured(truck, measurements[truck], plan)
             command = self.trucks[truck].step(time_s, measured, role, plan, error, age)
             commands[truck] = command
             self.channel.send(truck, time_s, command.plan)

@@ -246,7 +246,7 @@ def run_fleet(
                 t, snap.route_pos_m, road, world.routes[vid], pos_m=snap.route_pos_m
             )
             if fleet is not None:
-                fleet.add(vid, road)
+                fleet.add(vid, road, dt)
         present = world.present
         scheduled = step % period == 0
         if scheduled or world.entered or world.left:
@@ -305,7 +305,8 @@ def run_fleet(
                 if passed:
                     events.add(t, vid, "red_light", f"passed {passed} on red")
                     state[vid].red_light_entries += 1
-        if fleet is not None and scheduled:
+        sensing = fleet is not None and fleet.senses_every_step
+        if fleet is not None and (scheduled or sensing):
             measurements = {
                 vid: _measurement(
                     snaps[vid],
@@ -317,6 +318,9 @@ def run_fleet(
                 for vid in present
                 if not state[vid].sumo_driven
             }
+            if sensing:
+                fleet.sense(measurements)
+        if fleet is not None and scheduled:
             commands = fleet.step(t, measurements, roles)
             for when, vid, kind, detail in fleet.take_link_events():
                 events.add(when, vid, kind, detail)

@@ -61,7 +61,6 @@ RUN_KIND_REFUSALS: dict[str, tuple[tuple[str, str], ...]] = {
     "leader_gap": ((FLEET, _NO_HDV),),
     "lane": ((FLEET, "a fleet's trucks depart on the demand's lanes"),),
     "no_hdv_preview": ((FLEET, _NO_HDV),),
-    "estimator": ((FLEET, _NOT_YET.format("trucks act on their noisy measurements")),),
     "screenshot_every": ((FLEET, _NOT_YET.format("GUI follows a truck without screenshots")),),
     "route_edges": ((FLEET, _OWN_ROUTES),),
     "route_from": ((FLEET, _OWN_ROUTES),),

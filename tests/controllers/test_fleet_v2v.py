@@ -111,3 +111,46 @@ def test_every_truck_acts_on_noisy_measurements_and_nothing_measured_stays_nothi
     assert np.isnan(lead.gap_m) and np.isnan(lead.predecessor_speed_mps)  # a free road
     assert lead.speed_mps != exact["lead"].speed_mps
     assert back.gap_m != 30.0 and abs(back.gap_m - 30.0) < 6.0
+
+
+def test_the_estimator_tracks_its_own_states_with_nothing_ahead_and_restarts_on_a_vehicle():
+    from controllers.estimator import EstimatorParams, KalmanEstimator
+
+    estimator = KalmanEstimator(EstimatorParams(kind="kalman"), 0.1, 0.5, 0.2)
+    for _ in range(50):
+        estimator.update(np.nan, 20.0, 0.0, np.nan, key=("", False, False))
+    gap, speed, accel, ahead, ahead_accel = estimator.estimate()
+    assert np.isnan(gap) and np.isnan(ahead) and np.isnan(ahead_accel)
+    assert speed == pytest.approx(20.0) and accel == pytest.approx(0.0, abs=1e-9)
+    estimator.fuse_broadcast(22.0, 0.0)  # nothing ahead to fuse it with: ignored
+    assert np.isnan(estimator.estimate()[3])
+    estimator.update(40.0, 20.0, 0.0, 21.0, key=("car", False, False))
+    gap, speed, _, ahead, _ = estimator.estimate()
+    assert gap == pytest.approx(40.0, abs=0.5) and ahead == pytest.approx(21.0, abs=0.3)
+    assert speed == pytest.approx(20.0, abs=0.05)
+
+
+def test_a_fleet_with_the_estimator_acts_on_each_trucks_estimates():
+    from controllers.estimator import EstimatorParams
+    from controllers.sensors import SensorNoiseParams
+
+    params = replace(
+        PlatoonParams(),
+        noise=SensorNoiseParams(gap_std_m=1.0, speed_std_mps=0.3, seed=2),
+        estimator=EstimatorParams(kind="kalman"),
+    )
+    fleet = FleetController(params, None, "eco")
+    assert fleet.senses_every_step
+    for truck in ("lead", "back"):
+        fleet.add(truck, None, 0.1)
+    exact = _measurements(gap_m=30.0)
+    for _ in range(30):
+        fleet.sense(exact)
+    seen = {truck: fleet._measured(truck, m, None) for truck, m in exact.items()}
+    # Filtered: far nearer the exact gap than one noisy reading's 1 m, and not exactly it.
+    assert seen["back"].gap_m != 30.0 and abs(seen["back"].gap_m - 30.0) < 0.5
+    assert np.isnan(seen["lead"].gap_m)
+    commands = fleet.step(3.0, exact, ROLES)
+    assert set(commands) == {"lead", "back"}
+    fleet.remove("back")
+    assert "back" not in fleet.estimators

@@ -171,6 +171,33 @@ def test_a_lossy_channel_and_solver_faults_drive_a_fleet_and_are_counted(road):
     assert result.summary["safety"]["min_time_gap_platoon_s"] > 0.3
 
 
+def test_noisy_sensors_and_the_kalman_filter_drive_a_fleet(road):
+    # Sensor noise switches the estimator on, as in the one platoon; the trucks still platoon.
+    folder, net = road
+    result = fleet_run(
+        net, demand(folder, "three_noisy", THREE), gap_noise_std=0.5, speed_noise_std=0.2
+    )
+    controllers = result.summary["config"]["controllers"]
+    assert controllers["estimator"]["kind"] == "kalman"
+    assert controllers["noise"]["gap_std_m"] == 0.5
+    assert result.summary["platoons"]["joins"] >= 1
+    assert result.summary["safety"]["collisions"] == 0
+    assert result.summary["safety"]["min_time_gap_platoon_s"] > 0.3
+
+
+def test_a_fleets_fuel_is_the_integral_of_the_rate_it_logged(road):
+    # Recorded at every step, each truck's fuel (trucks.csv, the summary) is the sum of its
+    # logged fuel rate times the step length, as in the one platoon.
+    folder, net = road
+    result = fleet_run(net, demand(folder, "integral", THREE), duration=60.0, record_every=0.1)
+    rows, trucks = result.trajectories, result.trucks.set_index("truck_id")
+    integral = rows.groupby("truck_id")["fuel_rate_lps"].sum() * 0.1
+    assert set(integral.index) == set(trucks.index) == {"lead", "mid", "tail"}
+    for vid, litres in integral.items():
+        assert trucks.loc[vid, "fuel_l"] == pytest.approx(litres, rel=1e-9), vid
+    assert result.summary["fleet"]["fuel_l"] == pytest.approx(integral.sum(), rel=1e-9)
+
+
 def test_followers_keep_the_spacing_policy_and_the_safe_gap(three):
     rows = three.trajectories
     followers = rows[(rows["role"] == "follower") & (rows["speed_mps"] > 15.0)]
