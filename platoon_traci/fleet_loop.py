@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Generator, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -109,6 +109,38 @@ TRUCK_COLUMNS = {
 """The columns of trucks.csv, in order (docs/outputs.md)."""
 
 
+@dataclass(frozen=True)
+class FleetTruckView:
+    """One fleet truck at one step, as a controller of the user's sees it."""
+
+    role: Role
+    """Its place in the fleet (the platoon manager's, ``controllers.formation.Role``)."""
+    measurement: TruckMeasurement | None
+    """What its sensors report of itself and of what it follows (exact); None while SUMO drives
+    it (a lane that ends, a strategy SUMO drives)."""
+    route_pos_m: float
+    """Its front bumper along its own route [m]."""
+    input_mps2: float
+    """Its held input u, as its controller commanded it [m/s^2] (NaN while SUMO drives it)."""
+
+
+@dataclass(frozen=True)
+class FleetStepView:
+    """What a controller of the user's sees of a fleet at one step, before the trucks' inputs
+    are applied (``fleet_steps(..., observing=True)``)."""
+
+    time_s: float
+    """Simulation time of the step [s]."""
+    step: int
+    """Index of the step from the start of the loop [-]."""
+    trucks: Mapping[str, FleetTruckView]
+    """Every fleet truck in the network at this step, by its SUMO id."""
+
+
+FleetOverrides = Mapping[str, float]
+"""Inputs u that replace the controllers' for one step, by truck id [m/s^2]."""
+
+
 @dataclass
 class _Truck:
     """What the loop keeps of one truck between steps."""
@@ -166,7 +198,18 @@ class _Columns:
         return pd.DataFrame(self.data)
 
 
-def run_fleet(
+def run_fleet(*args: Any, **kwargs: Any) -> FleetResult:
+    """Drive ``world`` for ``n_steps`` (the arguments of ``fleet_steps``) and return what the
+    loop recorded."""
+    steps = fleet_steps(*args, **kwargs)
+    try:
+        while True:
+            next(steps)
+    except StopIteration as done:
+        return done.value
+
+
+def fleet_steps(
     world: FleetWorld,
     params: PlatoonParams,
     strategy: str,
@@ -177,9 +220,15 @@ def run_fleet(
     simpla: Any = None,
     on_step: Callable[[int], None] | None = None,
     should_stop: Callable[[], bool] | None = None,
-) -> FleetResult:
+    observing: bool = False,
+) -> Generator[FleetStepView | None, FleetOverrides | None, FleetResult]:
     """Drive ``world`` for ``n_steps`` (module docstring); ``simpla``: a started
-    ``fleet_run.SimplaRoles`` whose platoons are read at every decision instant."""
+    ``fleet_run.SimplaRoles`` whose platoons are read at every decision instant.
+
+    A generator: once per step, after the controllers and before the plant, it yields a
+    ``FleetStepView`` (``observing``; else None) and takes the inputs that replace the
+    controllers' for that step, by truck id (``send``; None: the controllers' own; checked by
+    the caller). The plant, its lag and the safety layer act on them as on any controller's."""
     started = time.perf_counter()
     dt = world.step_length_s
     controlled = strategy in FLEET_STRATEGIES
@@ -330,6 +379,28 @@ def run_fleet(
                 solve_ms[kind].append(1e3 * command.solve_time_s)
                 fallbacks += command.status == STATUS_FALLBACK
                 solves.add(vid, command)
+
+        view = None
+        if observing:
+            view = FleetStepView(
+                t,
+                step,
+                _truck_views(
+                    present,
+                    snaps,
+                    state,
+                    roles,
+                    no_role,
+                    controlled,
+                    formation.sensor_range_m,
+                    stops,
+                    policy,
+                ),
+            )
+        overrides = yield view
+        if overrides:
+            for vid, u_mps2 in overrides.items():
+                state[vid].held_u = u_mps2
 
         # Plant, governor and safety layer, each truck after its V2V predecessor.
         next_speed: dict[str, float] = {}
@@ -533,6 +604,33 @@ def _stop_line(vid: str, snaps, stops: Mapping[str, float], policy: _Spacing) ->
         policy.platoon_time_gap_s,
     )
     return stop if first else math.inf
+
+
+def _truck_views(
+    present,
+    snaps,
+    state,
+    roles,
+    no_role: Role,
+    controlled: bool,
+    sensor_range_m: float,
+    stops,
+    policy,
+) -> dict[str, FleetTruckView]:
+    """Every truck's ``FleetTruckView`` at this step."""
+    views = {}
+    for vid in present:
+        s, truck, role = snaps[vid], state[vid], roles.get(vid, no_role)
+        driven = controlled and not truck.sumo_driven
+        measured = None
+        if driven:
+            measured = _measurement(
+                s, truck, role, sensor_range_m, _stop_line(vid, snaps, stops, policy)
+            )
+        views[vid] = FleetTruckView(
+            role, measured, s.route_pos_m, truck.held_u if driven else math.nan
+        )
+    return views
 
 
 def _measurement(

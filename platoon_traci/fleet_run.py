@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 import tempfile
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -25,12 +25,13 @@ from outputs.writing import (
 )
 from platoon_traci import interrupts
 from platoon_traci.cycle import InputError
-from platoon_traci.fleet_loop import FleetResult, run_fleet
+from platoon_traci.fleet_loop import FleetResult, FleetStepView, fleet_steps
 from platoon_traci.fleet_world import FleetSetup, FleetWorld
-from platoon_traci.options import Resolved
+from platoon_traci.options import Resolved, RunOptions, resolve
 from platoon_traci.provenance import code_summary
 from platoon_traci.run_common import prepare_out_dir, solver_health, sumo_checks, v2v_summary
 from platoon_traci.scenario import SUMO_DRIVEN, SUMO_STRATEGY
+from platoon_traci.simulation import Simulation
 from platoon_traci.strategies import REGISTRY
 
 FLEET_DEFAULT_DURATION_S = 3600.0
@@ -51,6 +52,10 @@ class FleetRunResult:
         """A row per truck (``fleet_loop.TRUCK_COLUMNS``)."""
         rows = result.events.rows
         self.events = pd.DataFrame(rows, columns=["time_s", "vehicle_id", "kind", "detail"])
+        self.steps = result.steps
+        """Simulation steps run [-]."""
+        self.interrupted = result.interrupted
+        """A signal ended the run before its duration."""
         self.out_dir: Path | None = None
 
     @property
@@ -121,6 +126,186 @@ class SimplaRoles:
         return events
 
 
+class FleetSimulation(Simulation):
+    """A fleet run one step at a time (``Simulation(options)`` of a fleet gives one): for a
+    controller of the user's (``observe``, then ``step`` with inputs by truck id), or to the end
+    (``run``). Trucks appear as they depart and go as they arrive: ``truck_ids`` and
+    ``observe().trucks`` are the trucks in the network at the current step. The parameters are
+    ``Simulation``'s."""
+
+    def __init__(
+        self,
+        resolved: Resolved | RunOptions,
+        *,
+        quiet: bool = True,
+        observing: bool = True,
+        before_loop: Callable[[], None] | None = None,
+    ) -> None:
+        resolved = getattr(self, "_resolved_early", None) or (
+            resolved if isinstance(resolved, Resolved) else resolve(resolved)
+        )
+        self.resolved = resolved
+        scenario, params = resolved.scenario, resolved.controllers
+        self.duration_s = scenario.duration_s or FLEET_DEFAULT_DURATION_S
+        self.n_steps = n_steps = int(round(self.duration_s / scenario.step_length_s))
+        self.strategy = strategy = scenario.strategy
+        self._scratch = tempfile.TemporaryDirectory(prefix="platoon-fleet-")
+        self._platoons = None
+        self._closed = False
+        try:
+            setup, simpla_config = _fleet_setup(self._scratch.name, resolved)
+            self.world = FleetWorld(setup)
+        except BaseException:
+            self._scratch.cleanup()
+            raise
+        try:
+            if simpla_config is not None:
+                from platoon_traci.simpla_baseline import SimplaPlatoons
+
+                self._platoons = SimplaPlatoons()
+                self._platoons.start(self.world.api, simpla_config)
+            if before_loop is not None:
+                before_loop()
+        except BaseException:
+            self.close()
+            raise
+        self._bar = tqdm(
+            total=n_steps,
+            unit="step",
+            desc=f"fleet {strategy}",
+            leave=False,
+            disable=True if quiet else None,
+            mininterval=0.5,
+        )
+        # A signal ends the loop at the next step (``should_stop``); the steps so far are
+        # written, as in the one platoon's run.
+        self._steps = fleet_steps(
+            self.world,
+            params,
+            strategy,
+            n_steps,
+            platooning=scenario.platooning,
+            record_every_steps=int(round(scenario.record_every_s / scenario.step_length_s)),
+            simpla=None if self._platoons is None else SimplaRoles(self._platoons),
+            on_step=lambda _: self._bar.update(),
+            should_stop=interrupts.requested,
+            observing=observing,
+        )
+        self._view = None
+        self._loop = None
+        self._result = None
+        self._advance(None, first=True)
+
+    @property
+    def truck_ids(self) -> tuple[str, ...]:
+        """The fleet's trucks in the network at the current step, in the order they departed."""
+        return tuple(self.world.present)
+
+    def observe(self) -> FleetStepView:  # type: ignore[override]  # a fleet's view
+        """What the fleet's trucks see at the current step, before their inputs are applied."""
+        return super().observe()  # type: ignore[return-value]
+
+    def _checked_inputs(self, inputs: Mapping[str | int, float]) -> dict[str, float]:  # type: ignore[override]
+        """``inputs`` by truck id, each checked (``ValueError`` before anything moves)."""
+        if self.strategy not in FLEET_STRATEGIES:
+            raise ValueError("the trucks of a strategy SUMO drives take no inputs")
+        present = set(self.world.present)
+        view = self._view
+        checked = {}
+        for vid, u_mps2 in inputs.items():
+            if vid not in present:
+                raise ValueError(
+                    f"no fleet truck {vid!r} in the network at {self.world.time_s():.1f} s "
+                    f"({len(present)} now: truck_ids lists them)"
+                )
+            if view is not None and view.trucks[str(vid)].measurement is None:
+                raise ValueError(f"{vid}: SUMO drives it at this step (its lane ends)")
+            value = float(u_mps2)
+            if not math.isfinite(value):
+                raise ValueError(f"{vid}: the input must be finite, got {u_mps2}")
+            checked[str(vid)] = value
+        return checked
+
+    def run(self) -> FleetRunResult:  # type: ignore[override]  # a fleet's result
+        """Drive to the end of the run with the controllers' own inputs; the result."""
+        return super().run()  # type: ignore[return-value]
+
+    def result(self) -> FleetRunResult:  # type: ignore[override]  # a fleet's result
+        """The run's result: the run so far ends here if it had not (``interrupted``)."""
+        return super().result()  # type: ignore[return-value]
+
+    def close(self) -> None:
+        """End SUMO (and simpla) and free what the run holds (the result stays)."""
+        if self._closed:
+            return
+        self._closed = True
+        if hasattr(self, "_bar"):
+            self._bar.close()
+        try:
+            if self._platoons is not None:
+                self._platoons.close()
+        finally:
+            self.world.close()
+            self._scratch.cleanup()
+
+    def _finish(self, result: FleetResult) -> FleetRunResult:  # type: ignore[override]
+        vehicles_max = result.summary.pop("vehicles_max", None)
+        self.close()
+        summary = fleet_summary(self.resolved, result, self.world, self.duration_s)
+        summary["sumo_vehicles_max"] = vehicles_max
+        return FleetRunResult(summary, result)
+
+
+def _fleet_setup(scratch: str, resolved: Resolved) -> tuple[FleetSetup, Any]:
+    """The fleet's SUMO setup, and simpla's configuration file (None: no simpla); the vType
+    files that simpla and SUMO's ACC and CACC need are written into ``scratch``."""
+    scenario, params = resolved.scenario, resolved.controllers
+    strategy = scenario.strategy
+    routes = tuple(scenario.traffic_paths)
+    simpla_config = None
+    if strategy == "simpla":
+        from platoon_traci import simpla_baseline as sb
+
+        attributes = {
+            vtype: sb.read_vtype_attributes(routes, vtype) for vtype in scenario.platoon_vtypes
+        }
+        # Followers stop no farther back than the demand's own trucks (simpla's check).
+        gaps = [float(a.get("minGap", sb.SUMO_DEFAULT_MIN_GAP_M)) for a in attributes.values()]
+        defaults = sb.SimplaParams()
+        simpla_params = replace(
+            defaults, follower_min_gap_m=min(defaults.follower_min_gap_m, *gaps)
+        )
+        simpla_config, types = sb.write_simpla_files(
+            scratch, scenario.platoon_vtypes, simpla_params, attributes
+        )
+        routes = (*routes, str(types))
+    driven_vtypes: tuple[tuple[str, str], ...] = ()
+    # ``sumo`` drives the demand's vTypes as they are; acc and cacc copies with their model.
+    if strategy in SUMO_DRIVEN and strategy != SUMO_STRATEGY:
+        types, driven_vtypes = write_model_vtypes(
+            scratch, routes, scenario.platoon_vtypes, strategy
+        )
+        routes = (*routes, str(types))
+    setup = FleetSetup(
+        scenario.network_path,
+        routes,
+        tuple(scenario.additional_paths),
+        scenario.step_length_s,
+        scenario.begin_s,
+        scenario.seed,
+        tuple(scenario.platoon_vtypes),
+        controlled=strategy in FLEET_STRATEGIES,
+        driven_vtypes=driven_vtypes,
+        gui=scenario.gui,
+        gui_view=scenario.gui_view,
+        gui_track=scenario.gui_track,
+        truck_decel_mps2=params.vehicle.max_brake_decel_mps2,
+        own_signals=strategy in FLEET_STRATEGIES and params.safety.stop_for_signals,
+        **sumo_checks(params, scenario.step_length_s, strategy),
+    )
+    return setup, simpla_config
+
+
 def run_fleet_to_folder(
     resolved: Resolved,
     out_dir: Path | None,
@@ -129,103 +314,17 @@ def run_fleet_to_folder(
 ) -> FleetRunResult:
     """One fleet run; written into ``out_dir`` (None: kept in memory), nothing written when it
     cannot start."""
-    scenario, params = resolved.scenario, resolved.controllers
-    duration = scenario.duration_s or FLEET_DEFAULT_DURATION_S
-    n_steps = int(round(duration / scenario.step_length_s))
-    strategy = scenario.strategy
-    with tempfile.TemporaryDirectory(prefix="platoon-fleet-") as scratch:
-        routes = tuple(scenario.traffic_paths)
-        simpla_config = None
-        if strategy == "simpla":
-            from platoon_traci import simpla_baseline as sb
-
-            attributes = {
-                vtype: sb.read_vtype_attributes(routes, vtype) for vtype in scenario.platoon_vtypes
-            }
-            # Followers stop no farther back than the demand's own trucks (simpla's check).
-            gaps = [float(a.get("minGap", sb.SUMO_DEFAULT_MIN_GAP_M)) for a in attributes.values()]
-            defaults = sb.SimplaParams()
-            simpla_params = replace(
-                defaults, follower_min_gap_m=min(defaults.follower_min_gap_m, *gaps)
-            )
-            simpla_config, types = sb.write_simpla_files(
-                scratch, scenario.platoon_vtypes, simpla_params, attributes
-            )
-            routes = (*routes, str(types))
-        driven_vtypes: tuple[tuple[str, str], ...] = ()
-        # ``sumo`` drives the demand's vTypes as they are; acc and cacc copies with their model.
-        if strategy in SUMO_DRIVEN and strategy != SUMO_STRATEGY:
-            types, driven_vtypes = write_model_vtypes(
-                scratch, routes, scenario.platoon_vtypes, strategy
-            )
-            routes = (*routes, str(types))
-        setup = FleetSetup(
-            scenario.network_path,
-            routes,
-            tuple(scenario.additional_paths),
-            scenario.step_length_s,
-            scenario.begin_s,
-            scenario.seed,
-            tuple(scenario.platoon_vtypes),
-            controlled=strategy in FLEET_STRATEGIES,
-            driven_vtypes=driven_vtypes,
-            gui=scenario.gui,
-            gui_view=scenario.gui_view,
-            gui_track=scenario.gui_track,
-            truck_decel_mps2=params.vehicle.max_brake_decel_mps2,
-            own_signals=strategy in FLEET_STRATEGIES and params.safety.stop_for_signals,
-            **sumo_checks(params, scenario.step_length_s, strategy),
-        )
-        world = FleetWorld(setup)
-        platoons = None
-        try:
-            if simpla_config is not None:
-                from platoon_traci.simpla_baseline import SimplaPlatoons
-
-                platoons = SimplaPlatoons()
-                platoons.start(world.api, simpla_config)
-            if out_dir is not None:
-                prepare_out_dir(out_dir)
-            bar = tqdm(
-                total=n_steps,
-                unit="step",
-                desc=f"fleet {strategy}",
-                leave=False,
-                disable=True if quiet else None,
-                mininterval=0.5,
-            )
-            every = int(round(scenario.record_every_s / scenario.step_length_s))
-            # A signal ends the loop at the next step (``should_stop``); the steps so far are
-            # written, as in the one platoon's run.
-            with interrupts.deferred():
-                result = run_fleet(
-                    world,
-                    params,
-                    strategy,
-                    n_steps,
-                    platooning=scenario.platooning,
-                    record_every_steps=every,
-                    simpla=None if platoons is None else SimplaRoles(platoons),
-                    on_step=lambda _: bar.update(),
-                    should_stop=interrupts.requested,
-                )
-            bar.close()
-            vehicles_max = result.summary.pop("vehicles_max", None)
-        finally:
-            if platoons is not None:
-                platoons.close()
-            world.close()
-    summary = fleet_summary(resolved, result, world, duration)
-    summary["sumo_vehicles_max"] = vehicles_max
-    summary.update(provenance or {})
-    run = FleetRunResult(summary, result)
+    before = None if out_dir is None else (lambda: prepare_out_dir(out_dir))
+    with FleetSimulation(resolved, quiet=quiet, observing=False, before_loop=before) as fleet:
+        run = fleet.run()
+    run.summary.update(provenance or {})
     if out_dir is not None:
         run._write(out_dir)
         written = ", ".join(run.files())
+        simulated = run.steps * resolved.scenario.step_length_s
         interrupts.raise_if_requested(
-            f"at {result.steps * scenario.step_length_s:.1f} s simulated; wrote the steps so far "
-            f"to {out_dir} ({written})"
-            if result.interrupted
+            f"at {simulated:.1f} s simulated; wrote the steps so far to {out_dir} ({written})"
+            if run.interrupted
             else f"after the run finished; wrote {out_dir} ({written})"
         )
     return run

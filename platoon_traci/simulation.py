@@ -7,9 +7,9 @@ from __future__ import annotations
 import math
 import tempfile
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Generator, Mapping
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Self
 
 import pandas as pd
 from tqdm import tqdm
@@ -208,6 +208,28 @@ class Simulation:
         prepares its output folder there, so that a run that cannot start writes nothing).
     """
 
+    # What the step loop yields, returns and makes: the one platoon's, or a fleet's
+    # (``fleet_run.FleetSimulation``).
+    _steps: Generator[Any, Any, Any]
+    _view: Any
+    _loop: Any
+    _result: Any
+    _resolved_early: Resolved | None = None
+
+    def __new__(cls, resolved: Resolved | RunOptions, **kwargs: Any) -> Simulation:
+        """A fleet's options make a ``fleet_run.FleetSimulation``."""
+        if cls is Simulation:
+            early = resolved if isinstance(resolved, Resolved) else resolve(resolved)
+            if early.scenario.fleet:
+                from platoon_traci.fleet_run import FleetSimulation
+
+                instance: Simulation = super().__new__(FleetSimulation)
+            else:
+                instance = super().__new__(cls)
+            instance._resolved_early = early  # resolved once
+            return instance
+        return super().__new__(cls)
+
     def __init__(
         self,
         resolved: Resolved | RunOptions,
@@ -216,12 +238,9 @@ class Simulation:
         observing: bool = True,
         before_loop: Callable[[], None] | None = None,
     ) -> None:
-        if not isinstance(resolved, Resolved):
-            resolved = resolve(resolved)
-        if resolved.scenario.fleet:
-            raise InputError(
-                "a fleet (--platoon-vtypes) runs to its end: use run(), not Simulation"
-            )
+        resolved = getattr(self, "_resolved_early", None) or (
+            resolved if isinstance(resolved, Resolved) else resolve(resolved)
+        )
         scenario, params, world_kind = resolved.scenario, resolved.controllers, resolved.world
         if world_kind not in WORLDS:
             raise InputError(f"unknown world {world_kind!r}; choose one of {', '.join(WORLDS)}")
@@ -281,9 +300,9 @@ class Simulation:
             should_stop=interrupts.requested,
             observing=observing,
         )
-        self._view: StepView | None = None
-        self._loop: LoopResult | None = None
-        self._result: RunResult | None = None
+        self._view = None
+        self._loop = None
+        self._result = None
         self._closed = False
         self._advance(None, first=True)
 
@@ -369,7 +388,7 @@ class Simulation:
         self.world.close()
         self._ssm_dir.cleanup()
 
-    def __enter__(self) -> Simulation:
+    def __enter__(self) -> Self:
         return self
 
     def __exit__(self, *exc_info: object) -> None:

@@ -185,6 +185,58 @@ def test_noisy_sensors_and_the_kalman_filter_drive_a_fleet(road):
     assert result.summary["safety"]["min_time_gap_platoon_s"] > 0.3
 
 
+def _fleet_options(net, routes, **options):
+    return RunOptions(
+        net=str(net),
+        traffic=(str(routes),),
+        platoon_vtypes="fleet_truck,slow_truck",
+        param=(("formation.min_shared_route_m", 3000.0),),
+        **options,
+    )
+
+
+def test_simulation_steps_a_fleet_by_truck_id_with_inputs_of_the_users(road):
+    from platoon_traci.fleet_run import FleetSimulation
+    from platoon_traci.simulation import Simulation
+
+    folder, net = road
+    options = _fleet_options(net, demand(folder, "stepped", THREE), duration=30.0, record_every=0.1)
+    with Simulation(options) as simulation:
+        assert isinstance(simulation, FleetSimulation)
+        seen, steps = set(), 0
+        while not simulation.done:
+            view = simulation.observe()
+            seen |= set(view.trucks)
+            assert set(view.trucks) == set(simulation.truck_ids)
+            tail = view.trucks.get("tail")
+            simulation.step({"tail": -0.2} if tail is not None else None)
+            steps += 1
+        fleet = simulation.result()
+    assert seen == {"lead", "mid", "tail"} and steps == 300
+    rows = fleet.trajectories
+    # The input held at every step is the user's (the lag and the safety layer act after it).
+    assert (rows[rows["truck_id"] == "tail"]["u_mps2"] == -0.2).all()
+    assert not (rows[rows["truck_id"] == "mid"]["u_mps2"] == -0.2).all()
+    assert fleet.summary["steps"] == 300 and fleet.summary["safety"]["collisions"] == 0
+
+
+def test_a_stepped_fleet_refuses_inputs_it_cannot_take_before_anything_moves(road):
+    from platoon_traci.simulation import Simulation
+
+    folder, net = road
+    routes = demand(folder, "refusing", THREE)
+    with Simulation(_fleet_options(net, routes, duration=5.0)) as simulation:
+        simulation.step()  # the trucks depart in the first step
+        with pytest.raises(ValueError, match="no fleet truck 'nope' in the network at 0.1 s"):
+            simulation.step({"nope": 0.0})
+        with pytest.raises(ValueError, match="tail: the input must be finite"):
+            simulation.step({"tail": math.nan})
+        assert simulation.observe().step == 1
+    with Simulation(_fleet_options(net, routes, duration=5.0, strategy="sumo")) as simulation:
+        with pytest.raises(ValueError, match="a strategy SUMO drives take no inputs"):
+            simulation.step({"tail": 0.0})
+
+
 def test_a_fleets_fuel_is_the_integral_of_the_rate_it_logged(road):
     # Recorded at every step, each truck's fuel (trucks.csv, the summary) is the sum of its
     # logged fuel rate times the step length, as in the one platoon.
