@@ -195,6 +195,8 @@ class FleetTruckControl:
         self._rejoining = False
         self._virtual_time_s = math.nan
         self._virtual_offset = 0.0
+        self.easing_off = False
+        """It leads a platoon that a truck behind is catching up with (``FleetController``)."""
         self._cut_in_ahead = ""
         self._cut_in_offset = 0.0
         self._cut_in_time_s = math.nan
@@ -360,11 +362,16 @@ class FleetTruckControl:
 
     def _free_speed_mps(self, m: TruckMeasurement) -> float:
         """The speed it cruises at on a free road: the free-road speed, within its road's limit
-        (the lane's limit times its speed factor, at most its top speed) [m/s]."""
+        (the lane's limit times its speed factor, at most its top speed), less
+        ``FormationParams.cooperative_ease_off_mps`` while a truck catches up with the platoon
+        it leads (``easing_off``) [m/s]."""
         limit = math.inf
         if self.road is not None and math.isfinite(m.route_position_m):
             limit = float(self.road.speed_limit_at(m.route_position_m))
-        return min(self.params.formation.free_road_speed_mps, limit)
+        speed = min(self.params.formation.free_road_speed_mps, limit)
+        if self.easing_off:
+            speed = max(0.0, speed - self.params.formation.cooperative_ease_off_mps)
+        return speed
 
     def _pulling_away(self, m: TruckMeasurement) -> bool:
         """The vehicle ahead drives at least the truck's free-road speed from at least the gap
@@ -530,6 +537,13 @@ class FleetController:
         roles: Mapping[str, Role],
     ) -> dict[str, Command]:
         commands: dict[str, Command] = {}
+        targets = [role.v2v_predecessor for role in roles.values() if role.role == JOINER]
+        caught_up = {roles[t].platoon_id for t in targets if t is not None and t in roles}
+        for truck, control in self.trucks.items():
+            role = roles.get(truck)
+            control.easing_off = (
+                role is not None and role.position == 0 and role.platoon_id in caught_up
+            )
         for truck in v2v_order(roles):
             if truck not in measurements:
                 continue

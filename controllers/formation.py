@@ -338,7 +338,9 @@ class PlatoonManager:
         needed = view.leader_gap_m - self.desired_gap_m(target.speed_mps)
         if needed <= p.join_gap_tolerance_m:
             return ""
-        closing = min(p.catch_up_speed_margin_mps, view.max_speed_mps - target.speed_mps)
+        # The platoon ahead eases off while it is caught up with (cooperative catch-up).
+        faster = view.max_speed_mps - target.speed_mps + p.cooperative_ease_off_mps
+        closing = min(p.catch_up_speed_margin_mps, faster)
         if closing <= 0.05 * p.catch_up_speed_margin_mps:
             return f"cannot drive faster than {target.truck_id} here"
         if needed / closing > p.max_catch_up_s:

@@ -865,6 +865,12 @@ class FormationParams:
     margin, and it is given up after 1.5 times this [s]."""
     catch_up_speed_margin_mps: float = 2.0
     """A joiner closes the gap at most this much faster than the platoon ahead [m/s]."""
+    cooperative_ease_off_mps: float = 0.0
+    """While a truck catches up with a platoon, that platoon's leader cruises this much below
+    its free-road speed [m/s], so that trucks held at the same top speed can close up (a join
+    is then started where the joiner alone could not drive faster than its target); 0: the
+    platoon ahead drives on as it would. OPEN CHOICE: off by default; 1.5 m/s tripled the
+    corridor's platooned share on one seed without saving fuel (docs/choices.md)."""
     split_before_exit_m: float = 1500.0
     """A member whose route leaves its predecessor's within this distance splits off here [m],
     so that it has opened a safe gap before it changes lanes to exit."""
@@ -923,6 +929,7 @@ class FormationParams:
             "split_before_exit_m",
             "cut_in_split_s",
             "sumo_lane_change_m",
+            "cooperative_ease_off_mps",
         ):
             value = getattr(self, name)
             _require(value >= 0, f"FormationParams.{name} must be >= 0, got {value!r}")

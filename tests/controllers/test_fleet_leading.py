@@ -124,3 +124,28 @@ def test_the_eco_nmpc_brakes_less_for_a_cut_in_whose_gap_it_ramps():
     braking, ramped = command(0.0), command(20.0 - KEPT_GAP_M)
     assert braking < -0.3
     assert ramped > braking + 0.3 and ramped > -0.3
+
+
+def test_the_leader_of_a_platoon_being_caught_up_with_eases_off_its_free_road_speed():
+    from controllers.fleet import FleetController
+    from controllers.formation import JOINER, LEADER, SOLO, Role
+
+    ease = 1.5
+    params = replace(PARAMS, formation=replace(PARAMS.formation, cooperative_ease_off_mps=ease))
+    fleet = FleetController(params, None, "eco")
+    for truck in ("a", "b", "c"):
+        fleet.add(truck, None)
+    nothing = TruckMeasurement(np.nan, 24.0, 0.0, np.nan, connected=False)
+    behind = TruckMeasurement(120.0, 24.0, 0.0, 24.0, True, ahead_id="a")
+    roles = {
+        "a": Role(SOLO, 0, 0, 1, None),
+        "b": Role(JOINER, 1, 0, 1, "a"),
+        "c": Role(LEADER, 2, 0, 2, None),
+    }
+    fleet.step(0.0, {"a": nothing, "b": behind, "c": nothing}, roles)
+    assert fleet.trucks["a"].easing_off and not fleet.trucks["c"].easing_off
+    assert fleet.trucks["a"]._free_speed_mps(nothing) == pytest.approx(25.0 - ease)
+    assert fleet.trucks["c"]._free_speed_mps(nothing) == 25.0
+    roles["b"] = Role(SOLO, 1, 0, 1, None)  # the catch-up is over
+    fleet.step(1.0, {"a": nothing, "b": behind, "c": nothing}, roles)
+    assert not fleet.trucks["a"].easing_off

@@ -142,12 +142,26 @@ def test_a_join_is_refused_when_the_routes_part_soon():
 
 
 def test_a_join_is_refused_when_it_cannot_close_the_gap_in_time():
-    # 80 m - 17.4 m at 0.5 m/s (25.0 - 24.5) takes 125 s > 100 s.
-    m = manager(max_catch_up_s=100.0)
+    # 80 m - 17.4 m at 0.5 m/s (25.0 - 24.5) takes 125 s > 100 s, the platoon ahead driving on.
+    m = manager(max_catch_up_s=100.0, cooperative_ease_off_mps=0.0)
     trucks = {"a": truck("a", speed=24.5), "b": truck("b", "a", 80.0)}
     m.update(0.0, trucks, far_apart)
     (event,) = m.take_events()
     assert event[2] == "join_refused" and "takes 125 s > 100 s" in event[3]
+
+
+def test_a_platoon_that_eases_off_lets_a_truck_at_the_same_top_speed_catch_up():
+    # Both at their 25 m/s: alone b cannot close up; with a easing off by 1.5 m/s, 62.6 m take
+    # 42 s at 1.5 m/s.
+    trucks = {"a": truck("a", speed=25.0), "b": truck("b", "a", 80.0, speed=25.0)}
+    alone = manager(cooperative_ease_off_mps=0.0)
+    alone.update(0.0, trucks, far_apart)
+    (event,) = alone.take_events()
+    assert event[2] == "join_refused" and "cannot drive faster than a" in event[3]
+    eased = manager(cooperative_ease_off_mps=1.5)
+    eased.update(0.0, trucks, far_apart)
+    assert [e[2] for e in eased.take_events()] == ["catch_up"]
+    assert eased.role("b").role == JOINER and eased.role("b").v2v_predecessor == "a"
 
 
 def test_a_catch_up_rides_out_a_short_cut_in_and_gives_up_after_a_long_one():
