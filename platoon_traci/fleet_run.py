@@ -31,7 +31,7 @@ from platoon_traci.options import Resolved, RunOptions, resolve
 from platoon_traci.provenance import code_summary
 from platoon_traci.run_common import prepare_out_dir, solver_health, sumo_checks, v2v_summary
 from platoon_traci.scenario import SUMO_DRIVEN, SUMO_STRATEGY
-from platoon_traci.simulation import Simulation
+from platoon_traci.stepped import SteppedRun
 from platoon_traci.strategies import REGISTRY
 
 FLEET_DEFAULT_DURATION_S = 3600.0
@@ -126,7 +126,7 @@ class SimplaRoles:
         return events
 
 
-class FleetSimulation(Simulation):
+class FleetSimulation(SteppedRun[FleetStepView, "FleetRunResult"]):
     """A fleet run one step at a time (``Simulation(options)`` of a fleet gives one): for a
     controller of the user's (``observe``, then ``step`` with inputs by truck id), or to the end
     (``run``). Trucks appear as they depart and go as they arrive: ``truck_ids`` and
@@ -141,9 +141,7 @@ class FleetSimulation(Simulation):
         observing: bool = True,
         before_loop: Callable[[], None] | None = None,
     ) -> None:
-        resolved = getattr(self, "_resolved_early", None) or (
-            resolved if isinstance(resolved, Resolved) else resolve(resolved)
-        )
+        resolved = resolved if isinstance(resolved, Resolved) else resolve(resolved)
         self.resolved = resolved
         scenario, params = resolved.scenario, resolved.controllers
         self.duration_s = scenario.duration_s or FLEET_DEFAULT_DURATION_S
@@ -191,21 +189,14 @@ class FleetSimulation(Simulation):
             should_stop=interrupts.requested,
             observing=observing,
         )
-        self._view = None
-        self._loop = None
-        self._result = None
-        self._advance(None, first=True)
+        self._start()
 
     @property
     def truck_ids(self) -> tuple[str, ...]:
         """The fleet's trucks in the network at the current step, in the order they departed."""
         return tuple(self.world.present)
 
-    def observe(self) -> FleetStepView:  # type: ignore[override]  # a fleet's view
-        """What the fleet's trucks see at the current step, before their inputs are applied."""
-        return super().observe()  # type: ignore[return-value]
-
-    def _checked_inputs(self, inputs: Mapping[str | int, float]) -> dict[str, float]:  # type: ignore[override]
+    def _checked_inputs(self, inputs: Mapping[Any, float]) -> dict[str, float]:
         """``inputs`` by truck id, each checked (``ValueError`` before anything moves)."""
         if self.strategy not in FLEET_STRATEGIES:
             raise ValueError("the trucks of a strategy SUMO drives take no inputs")
@@ -226,14 +217,6 @@ class FleetSimulation(Simulation):
             checked[str(vid)] = value
         return checked
 
-    def run(self) -> FleetRunResult:  # type: ignore[override]  # a fleet's result
-        """Drive to the end of the run with the controllers' own inputs; the result."""
-        return super().run()  # type: ignore[return-value]
-
-    def result(self) -> FleetRunResult:  # type: ignore[override]  # a fleet's result
-        """The run's result: the run so far ends here if it had not (``interrupted``)."""
-        return super().result()  # type: ignore[return-value]
-
     def close(self) -> None:
         """End SUMO (and simpla) and free what the run holds (the result stays)."""
         if self._closed:
@@ -248,7 +231,7 @@ class FleetSimulation(Simulation):
             self.world.close()
             self._scratch.cleanup()
 
-    def _finish(self, result: FleetResult) -> FleetRunResult:  # type: ignore[override]
+    def _finish(self, result: FleetResult) -> FleetRunResult:
         vehicles_max = result.summary.pop("vehicles_max", None)
         self.close()
         summary = fleet_summary(self.resolved, result, self.world, self.duration_s)

@@ -7,9 +7,9 @@ from __future__ import annotations
 import math
 import tempfile
 import time
-from collections.abc import Callable, Generator, Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Self
+from typing import TYPE_CHECKING, Any
 
 import pandas as pd
 from tqdm import tqdm
@@ -34,6 +34,7 @@ from platoon_traci.run_common import prepare_out_dir, solver_health, sumo_checks
 from platoon_traci.safety_measures import ssm_measures
 from platoon_traci.scenario import SUMO_DRIVEN, ScenarioParams
 from platoon_traci.ssm import SsmParams, read_ssm_output
+from platoon_traci.stepped import SteppedRun
 from platoon_traci.world import World
 
 if TYPE_CHECKING:
@@ -190,7 +191,7 @@ class RunResult:
             write_json_atomic(self.summary, folder / SUMMARY)
 
 
-class Simulation:
+class Simulation(SteppedRun[StepView, RunResult]):
     """One run, one step at a time: for a controller of the user's (``observe``, then
     ``step`` with the inputs that replace the controllers'), or to the end (``run``).
 
@@ -208,27 +209,19 @@ class Simulation:
         prepares its output folder there, so that a run that cannot start writes nothing).
     """
 
-    # What the step loop yields, returns and makes: the one platoon's, or a fleet's
-    # (``fleet_run.FleetSimulation``).
-    _steps: Generator[Any, Any, Any]
-    _view: Any
-    _loop: Any
-    _result: Any
     _resolved_early: Resolved | None = None
 
     def __new__(cls, resolved: Resolved | RunOptions, **kwargs: Any) -> Simulation:
-        """A fleet's options make a ``fleet_run.FleetSimulation``."""
-        if cls is Simulation:
-            early = resolved if isinstance(resolved, Resolved) else resolve(resolved)
-            if early.scenario.fleet:
-                from platoon_traci.fleet_run import FleetSimulation
+        """A fleet's options make a ``fleet_run.FleetSimulation`` (the same methods, trucks
+        by their SUMO ids)."""
+        early = resolved if isinstance(resolved, Resolved) else resolve(resolved)
+        if early.scenario.fleet:
+            from platoon_traci.fleet_run import FleetSimulation
 
-                instance: Simulation = super().__new__(FleetSimulation)
-            else:
-                instance = super().__new__(cls)
-            instance._resolved_early = early  # resolved once
-            return instance
-        return super().__new__(cls)
+            return FleetSimulation(early, **kwargs)  # type: ignore[return-value]
+        instance = super().__new__(cls)
+        instance._resolved_early = early  # resolved once
+        return instance
 
     def __init__(
         self,
@@ -300,47 +293,17 @@ class Simulation:
             should_stop=interrupts.requested,
             observing=observing,
         )
-        self._view = None
-        self._loop = None
-        self._result = None
         self._closed = False
-        self._advance(None, first=True)
+        self._start()
 
     @property
     def truck_ids(self) -> tuple[str, ...]:
         """The trucks' ids, the leader first (``truck0``, ``truck1``, ...)."""
         return tuple(self.world.vehicle_ids[1:])
 
-    @property
-    def done(self) -> bool:
-        """The trip has ended (its duration, the route's end or an interruption)."""
-        return self._loop is not None
-
-    def observe(self) -> StepView:
-        """What the trucks see at the current step, before their inputs are applied."""
-        if self._view is None:
-            raise RuntimeError(
-                "nothing to observe: the run has ended" if self.done else "observing is off"
-            )
-        return self._view
-
-    def step(self, inputs: Mapping[str | int, float] | None = None) -> bool:
-        """Apply this step's inputs and advance the world by one step; False once the trip
-        has ended.
-
-        ``inputs``: accelerations u [m/s^2] that replace the controllers' for this step, by
-        truck id (``"truck0"``) or index (0: the leader); the others keep their controllers'.
-        The actuator lag, the engine's power and the safety layer act on them as on any
-        controller's (overrides of the safety layer are events)."""
-        if self.done:
-            return False
-        by_index = self._checked_inputs(inputs) if inputs else None
-        with interrupts.deferred():
-            self._advance(by_index)
-        return not self.done
-
     def _checked_inputs(self, inputs: Mapping[str | int, float]) -> dict[int, float]:
-        """``inputs`` by truck index, each checked (``ValueError`` before anything moves)."""
+        """``inputs`` by truck id (``"truck0"``) or index (0: the leader), each checked
+        (``ValueError`` before anything moves)."""
         if self.platoon is None:
             raise ValueError("the trucks of a strategy SUMO drives take no inputs")
         index = {vid: k for k, vid in enumerate(self.truck_ids)}
@@ -355,30 +318,6 @@ class Simulation:
             checked[k] = value
         return checked
 
-    def _advance(self, inputs: dict[int, float] | None, first: bool = False) -> None:
-        try:
-            self._view = next(self._steps) if first else self._steps.send(inputs)
-        except StopIteration as finished:
-            self._loop, self._view = finished.value, None
-        except BaseException:
-            self.close()
-            raise
-
-    def run(self) -> RunResult:
-        """Drive to the end of the trip with the controllers' own inputs; the result."""
-        with interrupts.deferred():
-            while not self.done:
-                self._advance(None)
-        return self.result()
-
-    def result(self) -> RunResult:
-        """The run's result: the trip so far ends here if it had not (``interrupted``)."""
-        if self._result is None:
-            if self._loop is None:
-                raise RuntimeError("the trip has not ended: step() until done, or run()")
-            self._result = self._finish(self._loop)
-        return self._result
-
     def close(self) -> None:
         """End SUMO and free what the run holds (the result stays)."""
         if self._closed:
@@ -387,12 +326,6 @@ class Simulation:
         self._bar.close()
         self.world.close()
         self._ssm_dir.cleanup()
-
-    def __enter__(self) -> Self:
-        return self
-
-    def __exit__(self, *exc_info: object) -> None:
-        self.close()
 
     def _finish(self, result: LoopResult) -> RunResult:
         scenario, params = self.resolved.scenario, self.resolved.controllers
