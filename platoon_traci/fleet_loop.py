@@ -53,6 +53,7 @@ from platoon_traci import following
 from platoon_traci.actuation import Actuation, Ahead, at_junction, lowered_by_sumo
 from platoon_traci.fleet_world import FleetWorld
 from platoon_traci.records import EventLog
+from platoon_traci.stepped import to_the_end
 
 TIME_GAP_MIN_SPEED_MPS = 5.0
 """Time gaps and TTCs are counted above this speed [m/s] (in queues they mean nothing)."""
@@ -201,12 +202,7 @@ class _Columns:
 def run_fleet(*args: Any, **kwargs: Any) -> FleetResult:
     """Drive ``world`` for ``n_steps`` (the arguments of ``fleet_steps``) and return what the
     loop recorded."""
-    steps = fleet_steps(*args, **kwargs)
-    try:
-        while True:
-            next(steps)
-    except StopIteration as done:
-        return done.value
+    return to_the_end(fleet_steps(*args, **kwargs))
 
 
 def fleet_steps(

@@ -12,7 +12,6 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
-from tqdm import tqdm
 
 from controllers.fleet import FLEET_STRATEGIES
 from controllers.formation import FOLLOWER, JOINER, LEADER, SOLO, Role
@@ -31,7 +30,7 @@ from platoon_traci.options import Resolved, RunOptions, resolve
 from platoon_traci.provenance import code_summary
 from platoon_traci.run_common import prepare_out_dir, solver_health, sumo_checks, v2v_summary
 from platoon_traci.scenario import SUMO_DRIVEN, SUMO_STRATEGY
-from platoon_traci.stepped import SteppedRun
+from platoon_traci.stepped import SteppedRun, progress_bar
 from platoon_traci.strategies import REGISTRY
 
 FLEET_DEFAULT_DURATION_S = 3600.0
@@ -167,14 +166,7 @@ class FleetSimulation(SteppedRun[FleetStepView, "FleetRunResult"]):
         except BaseException:
             self.close()
             raise
-        self._bar = tqdm(
-            total=n_steps,
-            unit="step",
-            desc=f"fleet {strategy}",
-            leave=False,
-            disable=True if quiet else None,
-            mininterval=0.5,
-        )
+        self._bar = progress_bar(n_steps, f"fleet {strategy}", quiet)
         # A signal ends the loop at the next step (``should_stop``); the steps so far are
         # written, as in the one platoon's run.
         self._steps = fleet_steps(

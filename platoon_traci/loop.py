@@ -53,6 +53,7 @@ from platoon_traci.actuation import (
 from platoon_traci.cycle import DriveCycle
 from platoon_traci.lanes import LaneChangeParams
 from platoon_traci.records import EventLog, Recorder
+from platoon_traci.stepped import to_the_end
 from platoon_traci.world import HDV_DECEL_MPS2, SideView, VehicleSnapshot, World
 
 GAP_CROSS_CHECK_TOL_M = 0.05
@@ -143,12 +144,7 @@ StepOverrides = Mapping[int, float]
 def run_loop(*args: Any, **kwargs: Any) -> LoopResult:
     """Drive ``world`` for ``n_steps`` (the arguments of ``loop_steps``) and return what the
     loop recorded."""
-    steps = loop_steps(*args, **kwargs)
-    try:
-        while True:
-            next(steps)
-    except StopIteration as done:
-        return done.value
+    return to_the_end(loop_steps(*args, **kwargs))
 
 
 def loop_steps(

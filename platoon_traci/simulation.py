@@ -12,7 +12,6 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import pandas as pd
-from tqdm import tqdm
 
 from controllers.platoon import PlatoonParams, build_platoon
 from outputs.names import EVENTS, OUTPUTS, SUMMARY, TRAJECTORIES
@@ -34,7 +33,7 @@ from platoon_traci.run_common import prepare_out_dir, solver_health, sumo_checks
 from platoon_traci.safety_measures import ssm_measures
 from platoon_traci.scenario import SUMO_DRIVEN, ScenarioParams
 from platoon_traci.ssm import SsmParams, read_ssm_output
-from platoon_traci.stepped import SteppedRun
+from platoon_traci.stepped import SteppedRun, progress_bar
 from platoon_traci.world import World
 
 if TYPE_CHECKING:
@@ -273,14 +272,7 @@ class Simulation(SteppedRun[StepView, RunResult]):
             self.world.close()
             self._ssm_dir.cleanup()
             raise
-        self._bar = tqdm(
-            total=n_steps,
-            unit="step",
-            desc=f"{scenario.strategy}",
-            leave=False,
-            disable=True if quiet else None,
-            mininterval=0.5,
-        )
+        self._bar = progress_bar(n_steps, scenario.strategy, quiet)
         self._steps = loop_steps(
             self.world,
             self.platoon,

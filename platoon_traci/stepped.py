@@ -8,10 +8,35 @@ from __future__ import annotations
 from collections.abc import Generator, Mapping
 from typing import Any, Generic, Self, TypeVar
 
+from tqdm import tqdm
+
 from platoon_traci import interrupts
 
 ViewT = TypeVar("ViewT")
 ResultT = TypeVar("ResultT")
+LoopResultT = TypeVar("LoopResultT")
+
+
+def to_the_end(steps: Generator[Any, Any, LoopResultT]) -> LoopResultT:
+    """Run a step loop's generator to its end with the controllers' own inputs; what the loop
+    returns."""
+    try:
+        while True:
+            next(steps)
+    except StopIteration as done:
+        return done.value
+
+
+def progress_bar(total_steps: int, label: str, quiet: bool) -> tqdm:
+    """The progress bar of a run's steps (on a terminal, off when ``quiet``)."""
+    return tqdm(
+        total=total_steps,
+        unit="step",
+        desc=label,
+        leave=False,
+        disable=True if quiet else None,
+        mininterval=0.5,
+    )
 
 
 class SteppedRun(Generic[ViewT, ResultT]):
