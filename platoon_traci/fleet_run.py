@@ -4,6 +4,7 @@ and its files (trajectories, trucks.csv, events.csv, summary.json; docs/outputs.
 from __future__ import annotations
 
 import math
+import os
 import tempfile
 from collections.abc import Callable, Mapping
 from dataclasses import replace
@@ -29,13 +30,17 @@ from platoon_traci.fleet_world import FleetSetup, FleetWorld
 from platoon_traci.options import Resolved, RunOptions, resolve
 from platoon_traci.provenance import code_summary
 from platoon_traci.run_common import prepare_out_dir, solver_health, sumo_checks, v2v_summary
+from platoon_traci.safety_measures import ssm_measures
 from platoon_traci.scenario import SUMO_DRIVEN, SUMO_STRATEGY
+from platoon_traci.ssm import SSM, read_ssm_output, with_ssm_devices
 from platoon_traci.stepped import SteppedRun, progress_bar
 from platoon_traci.strategies import REGISTRY
 
 FLEET_DEFAULT_DURATION_S = 3600.0
 """A fleet run's simulated time when ``--duration`` is not given [s]: the corridor's hour."""
 SIMPLA_ROLES = {"leader": LEADER, "follower": FOLLOWER, "catchup": JOINER, "solo": SOLO}
+SSM_FILE = "ssm.xml"
+"""Where the fleet trucks' SSM devices write, in the run's scratch folder."""
 MODEL_TYPES_FILE = "model_vtypes.rou.xml"
 """The fleet's vTypes with SUMO's model of ``acc`` or ``cacc`` (``write_model_vtypes``)."""
 
@@ -225,18 +230,51 @@ class FleetSimulation(SteppedRun[FleetStepView, "FleetRunResult"]):
 
     def _finish(self, result: FleetResult) -> FleetRunResult:
         vehicles_max = result.summary.pop("vehicles_max", None)
-        self.close()
+        self._bar.close()
+        self.world.close()
+        try:
+            # SUMO has finished the SSM file now that the simulation is closed.
+            report = read_ssm_output(os.path.join(self._scratch.name, SSM_FILE), SSM)
+        finally:
+            self.close()
+        scenario = self.resolved.scenario
+        trucks = list(result.trucks["truck_id"])
+        offset = scenario.step_length_s - scenario.begin_s
+        ssm, ttc_events = ssm_measures(report, trucks, result.events.rows, offset)
+        result.events.extend(ttc_events)
         summary = fleet_summary(self.resolved, result, self.world, self.duration_s)
+        summary["ssm"] = {**ssm, **_fleet_ssm_extremes(ssm)}
         summary["sumo_vehicles_max"] = vehicles_max
         return FleetRunResult(summary, result)
 
 
+def _fleet_ssm_extremes(ssm: Mapping[str, Any]) -> dict[str, Any]:
+    """The smallest TTC (all, and outside cut-ins) and PET, the largest DRAC over the fleet's
+    trucks, and its conflicts (None where SUMO defined none)."""
+
+    def extreme(key: str, pick: Callable[..., Any]) -> float | None:
+        values = [v for v in ssm[key].values() if v is not None]
+        return pick(values) if values else None
+
+    return {
+        "fleet_min_ttc_s": extreme("min_ttc_s", min),
+        "fleet_min_ttc_outside_cut_ins_s": extreme("min_ttc_outside_cut_ins_s", min),
+        "fleet_max_drac_mps2": extreme("max_drac_mps2", max),
+        "fleet_min_pet_s": extreme("min_pet_s", min),
+        "fleet_conflicts": int(sum(ssm["conflicts"].values())),
+    }
+
+
 def _fleet_setup(scratch: str, resolved: Resolved) -> tuple[FleetSetup, Any]:
     """The fleet's SUMO setup, and simpla's configuration file (None: no simpla); the vType
-    files that simpla and SUMO's ACC and CACC need are written into ``scratch``."""
+    files that simpla and SUMO's ACC and CACC need, the copies of the demand's files whose
+    platoon vTypes get SUMO's SSM device (``ssm.with_ssm_devices``; the device writes
+    ``scratch/SSM_FILE``) are written into ``scratch``."""
     scenario, params = resolved.scenario, resolved.controllers
     strategy = scenario.strategy
-    routes = tuple(scenario.traffic_paths)
+    vtypes, ssm_file = tuple(scenario.platoon_vtypes), os.path.join(scratch, SSM_FILE)
+    routes = with_ssm_devices(tuple(scenario.traffic_paths), vtypes, scratch, ssm_file, SSM)
+    additional = with_ssm_devices(tuple(scenario.additional_paths), vtypes, scratch, ssm_file, SSM)
     simpla_config = None
     if strategy == "simpla":
         from platoon_traci import simpla_baseline as sb
@@ -264,7 +302,7 @@ def _fleet_setup(scratch: str, resolved: Resolved) -> tuple[FleetSetup, Any]:
     setup = FleetSetup(
         scenario.network_path,
         routes,
-        tuple(scenario.additional_paths),
+        additional,
         scenario.step_length_s,
         scenario.begin_s,
         scenario.seed,

@@ -32,16 +32,13 @@ from platoon_traci.records import check_records_fit, run_safety_measures, summar
 from platoon_traci.run_common import prepare_out_dir, solver_health, sumo_checks, v2v_summary
 from platoon_traci.safety_measures import ssm_measures
 from platoon_traci.scenario import SUMO_DRIVEN, ScenarioParams
-from platoon_traci.ssm import SsmParams, read_ssm_output
+from platoon_traci.ssm import SSM, read_ssm_output
 from platoon_traci.stepped import SteppedRun, progress_bar
 from platoon_traci.world import World
 
 if TYPE_CHECKING:
     from platoon_traci.fleet_run import FleetRunResult
 
-SSM = SsmParams()
-"""The trucks' SSM devices: SUMO's thresholds (TTC 3 s, DRAC 3 m/s^2, PET 2 s, 50 m); conflicts
-with a TTC below 1.5 s are ``ttc`` events."""
 STEEP_GRADE = 0.15
 """A route grade steeper than this (uphill or down) is probably broken elevation data."""
 

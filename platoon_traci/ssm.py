@@ -413,3 +413,46 @@ def _conflict(element: ElementTree.Element, path: str) -> SsmConflict:
         max_drac=_extremum(element.find("maxDRAC"), foe, path),
         pet=_extremum(element.find("PET"), foe, path),
     )
+
+
+def with_ssm_devices(
+    paths: tuple[str, ...],
+    vtypes: tuple[str, ...],
+    folder: str | os.PathLike[str],
+    output_path: str | os.PathLike[str],
+    params: SsmParams | None = None,
+) -> tuple[str, ...]:
+    """``paths`` (route or additional files) with every vType of ``vtypes`` given the SSM
+    device (``ssm_device_params``): a file that defines one of them is copied into ``folder``
+    with the parameters added to those vTypes (a parameter they set already is kept); the
+    others are returned as they are. Every vehicle of those vTypes gets the device when SUMO
+    inserts it (a fleet's trucks, whose ids are known only then)."""
+    pairs = ssm_device_params(output_path, params)
+    wanted = set(vtypes)
+    out = []
+    for index, path in enumerate(paths):
+        opener = gzip.open if str(path).endswith(".gz") else open
+        with opener(path, "rb") as stream:
+            tree = ElementTree.parse(stream)
+        changed = False
+        for vtype in tree.getroot().iter("vType"):
+            if vtype.get("id") not in wanted:
+                continue
+            present = {p.get("key") for p in vtype.findall("param")}
+            for key, value in pairs:
+                if key not in present:
+                    ElementTree.SubElement(vtype, "param", key=key, value=value)
+            changed = True
+        if not changed:
+            out.append(str(path))
+            continue
+        copy = os.path.join(os.fspath(folder), f"ssm{index}_{os.path.basename(str(path))}")
+        copy = copy.removesuffix(".gz")
+        tree.write(copy, encoding="utf-8", xml_declaration=True)
+        out.append(copy)
+    return tuple(out)
+
+
+SSM = SsmParams()
+"""The trucks' SSM devices in every run, the one platoon's and a fleet's: SUMO's thresholds
+(TTC 3 s, DRAC 3 m/s^2, PET 2 s, 50 m); conflicts with a TTC below 1.5 s are ``ttc`` events."""

@@ -237,6 +237,37 @@ def test_a_stepped_fleet_refuses_inputs_it_cannot_take_before_anything_moves(roa
             simulation.step({"tail": 0.0})
 
 
+@pytest.mark.parametrize("strategy", ["eco", "sumo"])
+def test_sumos_ssm_device_measures_the_fleets_trucks_whatever_drives_them(tmp_path, strategy):
+    # One lane; a truck at 20 m/s toward a car parked 400 m ahead: one conflict of the truck
+    # as it stops behind the car, its TTC under SUMO's 3 s (Krauss brakes late: 0.64 s; the
+    # Eco-NMPC behind the stop point: 2.78 s).
+    edges = "".join(edge(f"s{i}", f"n{i}", f"n{i + 1}", 1) for i in range(3))
+    net = build_network(tmp_path, "single", line_nodes(4, {}), edges)
+    path = tmp_path / "parked.rou.xml"
+    path.write_text(
+        f'<routes>{TRUCK_TYPE}<vType id="parked" length="5" sigma="0"/>'
+        '<route id="one" edges="s0 s1 s2"/>'
+        '<vehicle id="car" type="parked" route="one" depart="0" departPos="800" departSpeed="0">'
+        '<stop lane="s0_0" endPos="805" duration="1000"/></vehicle>'
+        '<vehicle id="truck" type="fleet_truck" route="one" depart="0" departPos="400" '
+        'departSpeed="20"/></routes>'
+    )
+    options = RunOptions(
+        net=str(net),
+        traffic=(str(path),),
+        platoon_vtypes="fleet_truck",
+        duration=40.0,
+        strategy=strategy,
+    )
+    summary = run(options).summary
+    ssm = summary["ssm"]
+    assert ssm["conflicts"] == {"truck": 1} and ssm["fleet_conflicts"] == 1
+    assert 0.0 < ssm["min_ttc_s"]["truck"] <= 3.0
+    assert ssm["fleet_min_ttc_s"] == ssm["min_ttc_s"]["truck"]
+    assert summary["safety"]["collisions"] == 0
+
+
 def test_a_fleets_fuel_is_the_integral_of_the_rate_it_logged(road):
     # Recorded at every step, each truck's fuel (trucks.csv, the summary) is the sum of its
     # logged fuel rate times the step length, as in the one platoon.

@@ -438,3 +438,25 @@ def test_no_conflict_gives_none_and_zero(tmp_path):
     assert summary["max_drac_mps2"] == {"ego": None, "lead": None}
     assert summary["min_pet_s"] == {"ego": None, "lead": None}
     assert summary["conflicts"] == {"ego": 0, "lead": 0}
+
+
+def test_with_ssm_devices_copies_only_the_files_that_define_the_vtypes(tmp_path):
+    from platoon_traci.ssm import with_ssm_devices
+
+    trucks = tmp_path / "trucks.rou.xml"
+    trucks.write_text(
+        '<routes><vType id="lorry" length="16.5"><param key="device.ssm.range" value="80"/>'
+        '</vType><vType id="car"/></routes>'
+    )
+    cars = tmp_path / "cars.rou.xml"
+    cars.write_text('<routes><vType id="car"/></routes>')
+    out = tmp_path / "out"
+    out.mkdir()
+    paths = with_ssm_devices((str(trucks), str(cars)), ("lorry",), out, "ssm.xml")
+    assert paths[1] == str(cars) and paths[0].startswith(str(out))
+    copy = ElementTree.parse(paths[0]).getroot()
+    lorry = {p.get("key"): p.get("value") for p in copy.find("vType[@id='lorry']")}
+    expected = dict(ssm_device_params("ssm.xml"))
+    assert lorry.pop("device.ssm.range") == "80"  # the demand's own setting is kept
+    assert lorry == {k: v for k, v in expected.items() if k != "device.ssm.range"}
+    assert copy.find("vType[@id='car']").findall("param") == []
