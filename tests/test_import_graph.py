@@ -169,6 +169,7 @@ def test_the_simulation_never_imports_sumo_outside_its_world():
             assert "libsumo" not in text and "import traci" not in text, name
 
 
+@pytest.mark.slow  # several seconds
 def test_the_run_command_loads_no_dask():
     """`platoon run` starts without the sweep engine's cluster (Dask takes seconds)."""
     import subprocess

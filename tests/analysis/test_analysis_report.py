@@ -20,6 +20,7 @@ def sweep_csv(tmp_path):
     return path
 
 
+@pytest.mark.slow  # several seconds
 def test_report_has_the_tables_the_figures_and_the_json(tmp_path, paper_runs, sweep_csv):
     sensitivity = tmp_path / "sensitivity.csv"
     pd.DataFrame(

@@ -290,6 +290,7 @@ def test_a_space_time_line_changes_colour_where_the_truck_joins_a_platoon():
     assert sorted(len(piece) for piece in platoons[7]) == [3, 6]
 
 
+@pytest.mark.slow  # several seconds
 def test_the_report_shows_the_means_the_pairs_the_sizes_and_writes_the_figures(study, tmp_path):
     root, runs = study
     out = tmp_path / "out"
@@ -362,6 +363,7 @@ def test_a_folder_outside_the_grid_is_refused():
             CorridorRun.from_folder(folder)
 
 
+@pytest.mark.slow  # several seconds
 def test_platoon_report_rebuilds_a_corridor_study_from_its_folder(study, tmp_path, capsys):
     root, runs = study
     assert not is_corridor_study(root)  # the study's table is written with the report

@@ -55,6 +55,7 @@ def test_savings_table_without_baselines_is_empty(paper_runs):
     assert tables.savings_table(paper_runs(strategies=("eco",))).empty
 
 
+@pytest.mark.slow  # several seconds
 def test_report_shows_every_strategy_beside_the_paper_tables_unchanged(
     tmp_path, runs_with_extras, paper_runs
 ):

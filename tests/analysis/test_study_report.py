@@ -103,6 +103,7 @@ def test_checks_count_what_holds(study):
     assert checks["Eco-DMPC burns less than DMPC (per 100 km)"]["holds"] is True
 
 
+@pytest.mark.slow  # several seconds
 def test_report_files_findings_and_rebuild(study):
     root, index = study
     out = root / "report"

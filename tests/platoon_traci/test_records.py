@@ -94,6 +94,7 @@ def test_huge_duration_is_refused_on_one_line(tmp_path, capsys):
     assert not out.exists()
 
 
+@pytest.mark.slow  # several seconds
 def test_a_duration_beyond_the_cycle_says_what_the_hdv_did(tmp_path, capsys):
     assert (
         main(["run", "--world", "ideal", "--quiet", "--duration", "605", "--out", str(tmp_path)])

@@ -177,6 +177,7 @@ def test_the_option_reaches_the_controllers(tmp_path, capsys):
         ["--gap-noise-std", "0.5", "--speed-noise-std", "0.3"],
     ],
 )
+@pytest.mark.slow  # several seconds
 def test_a_faulty_channel_or_noisy_sensors_cause_no_collision_and_are_counted(tmp_path, options):
     """US06 on the ideal road with a lossy, delayed channel or noisy sensors: the safety layer
     and the controllers keep every truck clear; the summary counts the channel's messages."""

@@ -91,6 +91,7 @@ def test_duplicates_collapse_to_one_case():
     assert len(cases) == 1
 
 
+@pytest.mark.slow  # several seconds
 def test_ids_are_independent_of_the_process():
     """The id of a fixed case is the same in another process (no hash randomisation, no dict
     order, no floating-point formatting dependence)."""

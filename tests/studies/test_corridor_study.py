@@ -206,6 +206,7 @@ class FakeEngine:
         return SimpleNamespace(table=table)
 
 
+@pytest.mark.slow  # several seconds
 def test_the_study_writes_its_report_tables_and_docs(tmp_path, monkeypatch, capsys):
     engine = FakeEngine()
     monkeypatch.setattr(cli, "_engine", lambda args: engine)
