@@ -34,6 +34,7 @@ from platoon_traci.sumo_world import (
     SPEED_MODE_CONTROLLED,
     SPEED_MODE_OWN_SIGNALS,
     VIEW_ID,
+    Screenshots,
     common_sumo_options,
     start_sumo,
     sumo_api_errors,
@@ -177,6 +178,7 @@ class FleetWorld:
         self._tracking = ""
         self.api = self._start()
         self._start_time = self.api.simulation.getTime()
+        self._screenshots = Screenshots(self.api, setup.gui_view) if setup.gui else None
         self.read_signals = self.api.trafficlight.getIDCount() > 0
         """The network has traffic lights: every snapshot reads the next one of every truck."""
         self._speed_mode = SPEED_MODE_OWN_SIGNALS if setup.own_signals else SPEED_MODE_CONTROLLED
@@ -418,6 +420,8 @@ class FleetWorld:
         arrived in it."""
         api = self.api
         api.simulationStep()
+        if self._screenshots is not None:
+            self._screenshots.update(self.time_s())
         for collision in api.simulation.getCollisions():
             pair = (collision.collider, collision.victim)
             if pair not in self._collision_pairs:

@@ -53,7 +53,6 @@ RUN_STRATEGIES = tuple(REGISTRY)
 FLEET_RUN_STRATEGIES = strategies_in(FLEET)
 """A fleet's strategies (``platoon_traci.strategies``)."""
 _NO_HDV = "a fleet has no HDV: its trucks are the demand's vehicles of --platoon-vtypes"
-_NOT_YET = "not yet in a fleet, whose {}: docs/choices.md"
 _OWN_ROUTES = "a fleet's trucks drive their own routes, the demand's"
 RUN_KIND_REFUSALS: dict[str, tuple[tuple[str, str], ...]] = {
     "trucks": ((FLEET, _NO_HDV),),
@@ -61,7 +60,6 @@ RUN_KIND_REFUSALS: dict[str, tuple[tuple[str, str], ...]] = {
     "leader_gap": ((FLEET, _NO_HDV),),
     "lane": ((FLEET, "a fleet's trucks depart on the demand's lanes"),),
     "no_hdv_preview": ((FLEET, _NO_HDV),),
-    "screenshot_every": ((FLEET, _NOT_YET.format("GUI follows a truck without screenshots")),),
     "route_edges": ((FLEET, _OWN_ROUTES),),
     "route_from": ((FLEET, _OWN_ROUTES),),
     "route_to": ((FLEET, _OWN_ROUTES),),

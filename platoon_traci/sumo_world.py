@@ -882,6 +882,29 @@ VIEW_MIN_WIDTH_M = 160.0
 """Narrowest view [m]: the HDV and four trucks at 5 m gaps span about 90 m."""
 
 
+class Screenshots:
+    """Screenshots of sumo-gui's view at a fixed interval of simulated time
+    (``GuiParams.screenshot_every_s``; none when it is None), ``frame_0000.png``, ... in
+    ``GuiParams.screenshot_dir``: for the one platoon's view and a fleet's alike."""
+
+    def __init__(self, api, view: GuiParams) -> None:
+        self.api, self.view = api, view
+        self._next_shot = 0.0
+        self.taken = 0
+        if view.screenshot_every_s is not None:
+            Path(view.screenshot_dir).mkdir(parents=True, exist_ok=True)
+
+    def update(self, time_s: float) -> None:
+        """Take the screenshot that is due at ``time_s`` [s], if one is."""
+        every = self.view.screenshot_every_s
+        if every is not None and time_s + 1e-9 >= self._next_shot:
+            width_px, height_px = self.view.screenshot_size
+            name = Path(self.view.screenshot_dir) / f"frame_{self.taken:04d}.png"
+            self.api.gui.screenshot(VIEW_ID, str(name), width_px, height_px)
+            self.taken += 1
+            self._next_shot += every
+
+
 class PlatoonView:
     """sumo-gui follows the leader, zoomed so that the HDV and every truck are in view (wider
     as they spread), and takes screenshots at a fixed interval of simulated time."""
@@ -897,10 +920,7 @@ class PlatoonView:
         (x0, _), (x1, _) = api.gui.getBoundary(VIEW_ID)
         self._width_at_100 = max(x1 - x0, 1.0)
         self._width = 0.0
-        self._next_shot = 0.0
-        self._shots = 0
-        if self.view.screenshot_every_s is not None:
-            Path(self.view.screenshot_dir).mkdir(parents=True, exist_ok=True)
+        self.screenshots = Screenshots(api, self.view)
 
     def update(self, time_s: float, results: dict, tc) -> None:
         xs = [results[v][tc.VAR_POSITION][0] for v in self.ids]
@@ -910,10 +930,4 @@ class PlatoonView:
         if abs(width - self._width) > 0.1 * self._width:  # widen or narrow by steps
             self._width = width
             self.api.gui.setZoom(VIEW_ID, 100.0 * self._width_at_100 / width)
-        every = self.view.screenshot_every_s
-        if every is not None and time_s + 1e-9 >= self._next_shot:
-            width_px, height_px = self.view.screenshot_size
-            name = Path(self.view.screenshot_dir) / f"frame_{self._shots:04d}.png"
-            self.api.gui.screenshot(VIEW_ID, str(name), width_px, height_px)
-            self._shots += 1
-            self._next_shot += every
+        self.screenshots.update(time_s)

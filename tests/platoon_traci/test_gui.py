@@ -71,3 +71,36 @@ def test_screenshots_need_the_gui(tmp_path):
 
     code = main([*RUN, "--screenshot-every", "5", str(tmp_path), "--out", str(tmp_path / "o")])
     assert code == 2
+
+
+@needs_a_display
+def test_a_fleet_takes_screenshots_of_the_truck_it_follows(tmp_path):
+    shots = tmp_path / "shots"
+    display = [] if DISPLAY else ["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24"]
+    done = subprocess.run(
+        [
+            *display,
+            PLATOON,
+            "run",
+            "--quiet",
+            "--scenario",
+            "corridor",
+            "--duration",
+            "25",
+            "--gui",
+            "--gui-delay",
+            "0",
+            "--screenshot-every",
+            "10",
+            str(shots),
+            "--out",
+            str(tmp_path / "fleet"),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert done.returncode == 0, done.stderr
+    pictures = sorted(shots.glob("frame_*.png"))
+    assert [p.name for p in pictures] == ["frame_0000.png", "frame_0001.png", "frame_0002.png"]
+    assert all(p.stat().st_size > 1000 for p in pictures)
