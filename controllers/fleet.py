@@ -58,9 +58,8 @@ from controllers.formation import (
 from controllers.fuel import drag_coefficient
 from controllers.idm import IdmDriver
 from controllers.interface import Command, Controller, Observation, Plan
-from controllers.params import EcoNmpcParams
 from controllers.partner_link import PartnerLink
-from controllers.platoon import PlatoonParams, TruckMeasurement
+from controllers.platoon import PlatoonParams, TruckMeasurement, eco_leader
 from controllers.predictors import AheadState, Predictor
 from controllers.road import RoadProfile
 from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE, SafeGapModel
@@ -85,22 +84,6 @@ class FleetDesign:
     free_road_at_desired_gap: bool = False
     """On a free road the virtual vehicle ahead is at the leader's desired gap (a gap-keeping
     law then holds the free speed); False: in the middle of the Eco-NMPC's band."""
-
-
-def _eco_nmpc(
-    design: EcoNmpcParams, params: PlatoonParams, road, safe_gap, stream: tuple[int, ...]
-) -> EcoNmpcLeader:
-    return EcoNmpcLeader(
-        design,
-        params.vehicle,
-        params.fuel,
-        road=road,
-        unconnected=params.unconnected,
-        solver_faults=params.solver_faults,
-        fault_stream=stream,
-        time_gap_s=params.hdv_time_gap_s,
-        safe_gap_rows=safe_gap is not None,
-    )
 
 
 def _unconnected_dmpc(
@@ -129,13 +112,13 @@ def _free_idm(
 
 
 FLEET_DESIGNS: dict[str, FleetDesign] = {
-    "eco": FleetDesign(lambda p, road, safe, n, s: _eco_nmpc(p.eco_leader(), p, road, safe, s)),
+    "eco": FleetDesign(lambda p, road, safe, n, s: eco_leader(p, p.eco_leader(), road, safe, s)),
     "eco-plus": FleetDesign(
-        lambda p, road, safe, n, s: _eco_nmpc(p.eco_plus_leader(n), p, road, safe, s),
+        lambda p, road, safe, n, s: eco_leader(p, p.eco_plus_leader(n), road, safe, s),
         sized=lambda p: p.eco_plus.follower_fuel,
     ),
     "eco-traffic": FleetDesign(
-        lambda p, road, safe, n, s: _eco_nmpc(p.eco_traffic_leader(n), p, road, safe, s),
+        lambda p, road, safe, n, s: eco_leader(p, p.eco_traffic_leader(n), road, safe, s),
         sized=lambda p: p.eco_traffic.follower_fuel,
     ),
     "dmpc": FleetDesign(_unconnected_dmpc, free_road_at_desired_gap=True),

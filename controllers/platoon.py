@@ -677,7 +677,15 @@ def _platoon(
     )
 
 
-def _eco_leader(params: PlatoonParams, design: EcoNmpcParams, road, safe_gap) -> EcoNmpcLeader:
+def eco_leader(
+    params: PlatoonParams,
+    design: EcoNmpcParams,
+    road,
+    safe_gap,
+    fault_stream: tuple[int, ...] = (0, 0),
+) -> EcoNmpcLeader:
+    """The Eco-NMPC of ``design`` as a leader drives it (the one platoon's, a fleet's leaders
+    and solo trucks); ``fault_stream``: its solver faults' stream."""
     return EcoNmpcLeader(
         design,
         params.vehicle,
@@ -685,20 +693,20 @@ def _eco_leader(params: PlatoonParams, design: EcoNmpcParams, road, safe_gap) ->
         road=road,
         unconnected=params.unconnected,
         solver_faults=params.solver_faults,
-        fault_stream=(0, 0),
+        fault_stream=fault_stream,
         time_gap_s=params.hdv_time_gap_s,
         safe_gap_rows=safe_gap is not None,
     )
 
 
 def _eco(params: PlatoonParams, n_trucks: int, road, safe_gap, step_s) -> PlatoonController:
-    leader = _eco_leader(params, params.eco_leader(), road, safe_gap)
+    leader = eco_leader(params, params.eco_leader(), road, safe_gap)
     followers = _dmpc_followers(params, n_trucks - 1, road)
     return _platoon(params, [TruckControl(leader, leader), *followers], safe_gap, step_s)
 
 
 def _eco_plus(params: PlatoonParams, n_trucks: int, road, safe_gap, step_s) -> PlatoonController:
-    leader = _eco_leader(params, params.eco_plus_leader(n_trucks - 1), road, safe_gap)
+    leader = eco_leader(params, params.eco_plus_leader(n_trucks - 1), road, safe_gap)
     followers = _dmpc_followers(params, n_trucks - 1, road)
     return _platoon(params, [TruckControl(leader, leader), *followers], safe_gap, step_s)
 
@@ -708,7 +716,7 @@ ECO_TRAFFIC = "eco-traffic"
 
 
 def _eco_traffic(params: PlatoonParams, n_trucks: int, road, safe_gap, step_s) -> PlatoonController:
-    leader = _eco_leader(params, params.eco_traffic_leader(n_trucks - 1), road, safe_gap)
+    leader = eco_leader(params, params.eco_traffic_leader(n_trucks - 1), road, safe_gap)
     followers = _dmpc_followers(params, n_trucks - 1, road)
     trucks = [TruckControl(leader, leader), *followers]
     return _platoon(params, trucks, safe_gap, step_s, params.eco_traffic.cut_in_ramp)
