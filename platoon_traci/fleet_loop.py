@@ -351,7 +351,8 @@ def fleet_steps(
                     events.add(t, vid, "red_light", f"passed {passed} on red")
                     state[vid].red_light_entries += 1
         sensing = fleet is not None and fleet.senses_every_step
-        if fleet is not None and (scheduled or sensing):
+        measurements: dict[str, TruckMeasurement] = {}
+        if fleet is not None and (scheduled or sensing or observing):
             measurements = {
                 vid: _measurement(
                     snaps[vid],
@@ -378,21 +379,8 @@ def fleet_steps(
 
         view = None
         if observing:
-            view = FleetStepView(
-                t,
-                step,
-                _truck_views(
-                    present,
-                    snaps,
-                    state,
-                    roles,
-                    no_role,
-                    controlled,
-                    formation.sensor_range_m,
-                    stops,
-                    policy,
-                ),
-            )
+            seen = _truck_views(present, snaps, state, roles, no_role, measurements)
+            view = FleetStepView(t, step, seen)
         overrides = yield view
         if overrides:
             for vid, u_mps2 in overrides.items():
@@ -603,29 +591,15 @@ def _stop_line(vid: str, snaps, stops: Mapping[str, float], policy: _Spacing) ->
 
 
 def _truck_views(
-    present,
-    snaps,
-    state,
-    roles,
-    no_role: Role,
-    controlled: bool,
-    sensor_range_m: float,
-    stops,
-    policy,
+    present, snaps, state, roles, no_role: Role, measurements: Mapping[str, TruckMeasurement]
 ) -> dict[str, FleetTruckView]:
-    """Every truck's ``FleetTruckView`` at this step."""
+    """Every truck's ``FleetTruckView`` at this step; ``measurements``: those of the trucks the
+    loop drives."""
     views = {}
     for vid in present:
-        s, truck, role = snaps[vid], state[vid], roles.get(vid, no_role)
-        driven = controlled and not truck.sumo_driven
-        measured = None
-        if driven:
-            measured = _measurement(
-                s, truck, role, sensor_range_m, _stop_line(vid, snaps, stops, policy)
-            )
-        views[vid] = FleetTruckView(
-            role, measured, s.route_pos_m, truck.held_u if driven else math.nan
-        )
+        measured = measurements.get(vid)
+        held = state[vid].held_u if measured is not None else math.nan
+        views[vid] = FleetTruckView(roles.get(vid, no_role), measured, snaps[vid].route_pos_m, held)
     return views
 
 
