@@ -49,3 +49,30 @@ def line_nodes(count: int, ramps: dict[str, float] | None = None) -> str:
 
 def edge(edge_id: str, start: str, end: str, lanes: int, extra: str = "") -> str:
     return f'<edge id="{edge_id}" from="{start}" to="{end}" numLanes="{lanes}" speed="30" {extra}/>'
+
+
+def static_program(
+    folder: Path, net: Path, tls_id: str, phases: tuple[tuple[int, str], ...]
+) -> Path:
+    """An additional file with a fixed-time program of light ``tls_id`` of ``net``: each phase
+    (duration [s], one state letter for every link of the light), in order."""
+    import sumolib
+
+    links = (
+        max(
+            c[2]
+            for c in sumolib.net.readNet(str(net), withPrograms=True)
+            .getTLS(tls_id)
+            .getConnections()
+        )
+        + 1
+    )
+    states = "".join(
+        f'<phase duration="{duration}" state="{letter * links}"/>' for duration, letter in phases
+    )
+    program = folder / "signal.tll.xml"
+    program.write_text(
+        f'<additional><tlLogic id="{tls_id}" type="static" programID="test" offset="0">{states}'
+        "</tlLogic></additional>"
+    )
+    return program

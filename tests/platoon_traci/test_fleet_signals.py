@@ -5,11 +5,10 @@ SUMO lets it drive (the lane's limit times its speed factor)."""
 from __future__ import annotations
 
 import pytest
-import sumolib
 
 from platoon_traci.options import RunOptions
 from platoon_traci.simulation import run
-from tests.platoon_traci.networks import build_network
+from tests.platoon_traci.networks import build_network, static_program
 
 pytestmark = [pytest.mark.sumo, pytest.mark.slow]
 
@@ -36,22 +35,8 @@ def fleet_at_a_light(tmp_path_factory):
         '<edge id="bs" from="b" to="s" numLanes="1" speed="14"/>'
     )
     net = build_network(folder, "signal", nodes, edges)
-    links = (
-        max(
-            c[2]
-            for c in sumolib.net.readNet(str(net), withPrograms=True).getTLS("b").getConnections()
-        )
-        + 1
-    )
-    phases = "".join(
-        f'<phase duration="{duration}" state="{state * links}"/>'
-        for duration, state in ((GREEN_S, "G"), (YELLOW_S, "y"), (RED_S, "r"), (300, "G"))
-    )
-    program = folder / "signal.tll.xml"
-    program.write_text(
-        f'<additional><tlLogic id="b" type="static" programID="test" offset="0">{phases}'
-        "</tlLogic></additional>"
-    )
+    phases = ((GREEN_S, "G"), (YELLOW_S, "y"), (RED_S, "r"), (300, "G"))
+    program = static_program(folder, net, "b", phases)
     trucks = "".join(
         f'<vehicle id="truck{k}" type="fleet_truck" route="through" depart="{5 * k}" '
         'departSpeed="15"/>'

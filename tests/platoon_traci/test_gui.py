@@ -26,28 +26,20 @@ PLATOON = str(Path(sys.executable).with_name("platoon"))
 RUN = ["run", "--quiet", "--duration", "40", "--strategy", "eco"]
 
 
+def run_with_screenshots(arguments: list[str], every_s: int, shots: Path):
+    """`platoon ARGUMENTS` in sumo-gui (on a virtual display where there is none), with a
+    screenshot every ``every_s`` simulated seconds into ``shots``."""
+    display = [] if DISPLAY else ["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24"]
+    gui = ["--gui", "--gui-delay", "0", "--screenshot-every", str(every_s), str(shots)]
+    return subprocess.run(
+        [*display, PLATOON, *arguments, *gui], capture_output=True, text=True, timeout=300
+    )
+
+
 @needs_a_display
 def test_gui_and_headless_runs_give_the_same_trajectories(tmp_path):
     shots = tmp_path / "shots"
-    display = [] if DISPLAY else ["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24"]
-    gui = subprocess.run(
-        [
-            *display,
-            PLATOON,
-            *RUN,
-            "--gui",
-            "--gui-delay",
-            "0",
-            "--screenshot-every",
-            "20",
-            str(shots),
-            "--out",
-            str(tmp_path / "gui"),
-        ],
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
+    gui = run_with_screenshots([*RUN, "--out", str(tmp_path / "gui")], 20, shots)
     assert gui.returncode == 0, gui.stderr
     headless = subprocess.run(
         [PLATOON, *RUN, "--out", str(tmp_path / "headless")],
@@ -76,30 +68,8 @@ def test_screenshots_need_the_gui(tmp_path):
 @needs_a_display
 def test_a_fleet_takes_screenshots_of_the_truck_it_follows(tmp_path):
     shots = tmp_path / "shots"
-    display = [] if DISPLAY else ["xvfb-run", "-a", "-s", "-screen 0 1600x1000x24"]
-    done = subprocess.run(
-        [
-            *display,
-            PLATOON,
-            "run",
-            "--quiet",
-            "--scenario",
-            "corridor",
-            "--duration",
-            "25",
-            "--gui",
-            "--gui-delay",
-            "0",
-            "--screenshot-every",
-            "10",
-            str(shots),
-            "--out",
-            str(tmp_path / "fleet"),
-        ],
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
+    fleet = ["run", "--quiet", "--scenario", "corridor", "--duration", "25"]
+    done = run_with_screenshots([*fleet, "--out", str(tmp_path / "fleet")], 10, shots)
     assert done.returncode == 0, done.stderr
     pictures = sorted(shots.glob("frame_*.png"))
     assert [p.name for p in pictures] == ["frame_0000.png", "frame_0001.png", "frame_0002.png"]

@@ -8,7 +8,7 @@ import json
 import pandas as pd
 import pytest
 import sumolib
-from networks import build_network
+from networks import build_network, static_program
 
 from studies.cli import main
 
@@ -38,16 +38,8 @@ def signal_road(tmp_path_factory) -> tuple[str, str, float]:
     )
     net_path = build_network(folder, "signal", nodes, edges)
     net = sumolib.net.readNet(str(net_path), withPrograms=True)
-    links = max(c[2] for c in net.getTLS("b").getConnections()) + 1
-    phases = "".join(
-        f'<phase duration="{duration}" state="{state * links}"/>'
-        for duration, state in ((GREEN_S, "G"), (YELLOW_S, "y"), (RED_S, "r"), (300, "G"))
-    )
-    program = folder / "signal.tll.xml"
-    program.write_text(
-        f'<additional><tlLogic id="b" type="static" programID="test" offset="0">{phases}'
-        "</tlLogic></additional>"
-    )
+    phases = ((GREEN_S, "G"), (YELLOW_S, "y"), (RED_S, "r"), (300, "G"))
+    program = static_program(folder, net_path, "b", phases)
     stop_line = net.getEdge("ab").getLane(0).getLength()
     return str(net_path), str(program), stop_line
 
