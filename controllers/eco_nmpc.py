@@ -559,6 +559,8 @@ class EcoNmpcLeader:
         predecessor_speed = interval_mean_speed(forecast)
         grade, speed_limit, own_speed = self._road_ahead(observation)
         speed_max = np.minimum(p.speed_max_mps, speed_limit)
+        if observation.speed_cap_mps is not None:
+            speed_max = np.minimum(speed_max, observation.speed_cap_mps[:T])
         accel_max = self._accel_max
         if self._power_limited:
             engine = accel_at_power_mps2(

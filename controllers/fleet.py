@@ -14,7 +14,7 @@ Each truck owns its controllers for the whole trip, built once when it enters (s
   safe gap to the target all the way;
 * a follower or a joiner with a vehicle of the traffic between it and its V2V predecessor (a
   cut-in) eco-drives behind that vehicle, as a solo truck would, until it is gone;
-* a truck that stops at a red light its predecessor passes (``SafetyParams.stop_for_signals``)
+* a truck that stops at a red light its predecessor passes (``SignalParams.knowledge``)
   plans the stop behind the stop line, a standing obstacle, as a solo truck.
 
 What drives a leader or a solo truck is the strategy's (``FLEET_DESIGNS``): eco's Eco-NMPC,
@@ -59,11 +59,12 @@ from controllers.fuel import drag_coefficient
 from controllers.idm import IdmDriver
 from controllers.interface import Command, Controller, Observation, Plan
 from controllers.partner_link import PartnerLink
-from controllers.platoon import PlatoonParams, TruckMeasurement, eco_leader
+from controllers.platoon import PlatoonParams, TruckMeasurement, eco_leader, speed_cap_at_steps
 from controllers.predictors import AheadState, Predictor
 from controllers.road import RoadProfile
 from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE, SafeGapModel
 from controllers.sensors import SensorNoise
+from controllers.signal_approach import capped_target
 from controllers.v2v import V2VChannel
 
 
@@ -398,6 +399,16 @@ class FleetTruckControl:
             self._virtual_time_s = math.nan
         if not m.ahead_id or m.stop_point or free:
             self._cut_in_ahead = ""  # the next vehicle ahead is new
+        cap = speed_cap_at_steps(m.signal_approach, self.sample_time_s, self.horizon_steps)
+        if cap is not None and not m.stop_point:
+            # Approaching a light: the band neither draws the truck past its cap (a virtual
+            # vehicle at the cap, in the middle of the band) nor up to a vehicle it lags.
+            width = p.eco.gap_max_m - p.eco.gap_min_m
+            policy = p.unconnected.standstill_gap_m + p.unconnected.time_gap_s * m.speed_mps
+            gap, speed, forecast = capped_target(
+                gap, speed, forecast, cap, policy + offset + 0.5 * width
+            )
+            offset = max(offset, gap - policy - width)
         return Observation(
             gap_m=gap,
             speed_mps=m.speed_mps,
@@ -408,6 +419,7 @@ class FleetTruckControl:
             route_position_m=m.route_position_m,
             safe_gap=safe,
             gap_offset_m=offset,
+            speed_cap_mps=cap,
         )
 
     def _cut_in_offset_m(self, time_s: float, m: TruckMeasurement) -> float:

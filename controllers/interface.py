@@ -99,6 +99,10 @@ class Observation:
     safe_gap: SafeGap | None = None
     """The safe gap the plan must keep to the predecessor at every stage (``controllers.safety``:
     the assumptions toward what it is); None: the plan keeps none (the paper's controllers)."""
+    speed_cap_mps: np.ndarray | None = None
+    """A cap on the truck's own speed at steps k+1..k+T [m/s] (inf: none), its eco-approach to
+    a light (``controllers.signal_approach``); the Eco-NMPC keeps it like a speed limit, the
+    other controllers ignore it. None: no cap."""
 
     def predecessor_speed_profile(self, horizon_steps: int) -> np.ndarray:
         """Predecessor speeds at k..k+N [m/s]: its V2V plan, else the HDV preview.

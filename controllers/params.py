@@ -368,10 +368,6 @@ class SafetyParams:
     """When traffic holds the HDV back, its forecast has it catch up with its cycle at its SUMO
     accel (how the HDV is driven); False: it holds its measured speed over the horizon (what
     a truck can know: nothing says when the traffic ahead of the HDV will let it go)."""
-    stop_for_signals: bool = False
-    """A red light ahead (or a yellow one the truck can stop for) is a stop point the truck
-    follows, so that its controller plans the stop; False: SUMO's own red-light check stops
-    it (the paper has no signals)."""
 
     def __post_init__(self) -> None:
         _require_finite(self)
@@ -397,7 +393,7 @@ SAFETY_MODELS: dict[str, dict[str, object]] = {
         "safety.plan_margin_s": 0.3,
         "safety.brake_limited": True,
         "safety.replan_on_events": True,
-        "safety.stop_for_signals": True,
+        "signals.knowledge": "reactive",
         "safety.trust_hdv_recovery": False,
         # The plans may brake as hard as the model assumes the truck can (its emergency
         # braking); Table II's -3 and -4 m/s^2 would leave the rest to the safety layer.

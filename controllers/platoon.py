@@ -45,6 +45,7 @@ from controllers.predictors import AheadState, Predictor, PredictorParams
 from controllers.road import RoadProfile
 from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE, SafeGap, SafeGapModel
 from controllers.sensors import SensorNoise, SensorNoiseParams
+from controllers.signal_approach import APPROACH, Approach, SignalParams
 from controllers.v2v import HDV_STREAM, V2VChannel, V2VParams
 
 
@@ -70,6 +71,18 @@ class TruckMeasurement:
     ahead_id: str = ""
     """Which vehicle (or stop point) the truck follows: a new one restarts the estimator's and
     the predictor's knowledge of it."""
+    signal_approach: Approach | None = None
+    """How the truck meets the next light by its SPaT (``controllers.signal_approach``): an
+    ``approach`` caps a leader's planned speeds (``Observation.speed_cap_mps``)."""
+
+
+def speed_cap_at_steps(
+    approach: Approach | None, sample_time_s: float, steps: int
+) -> np.ndarray | None:
+    """An approach's speed cap at a plan's steps k+1..k+``steps`` (None: no cap)."""
+    if approach is None or approach.kind != APPROACH:
+        return None
+    return approach.speed_cap_mps(sample_time_s * np.arange(1, steps + 1))
 
 
 DRAG_REFERENCE_SPEED_MPS = 25.0
@@ -384,6 +397,12 @@ class PlatoonController:
                 route_position_m=m.route_position_m,
                 safe_gap=self._safe_gap(i, m),
                 gap_offset_m=offset,
+                # The leader plans the light for the platoon; followers follow it.
+                speed_cap_mps=(
+                    speed_cap_at_steps(m.signal_approach, self.sample_time_s, horizon)
+                    if i == 0
+                    else None
+                ),
             )
             predictor = self.predictors[i]
             if plan is not None:
@@ -441,6 +460,9 @@ class PlatoonParams:
     the HDV by default)."""
     estimator: EstimatorParams = field(default_factory=EstimatorParams)
     """The state estimator between the sensors and the controllers (none by default)."""
+    signals: SignalParams = field(default_factory=SignalParams)
+    """How the trucks know and meet traffic lights (SUMO's own check by default: the paper has
+    none; ``controllers.signal_approach``)."""
     formation: FormationParams = field(default_factory=FormationParams)
     """How a fleet of trucks from the user's demand forms and dissolves platoons
     (``controllers.formation``; unused by the one-platoon scenarios)."""

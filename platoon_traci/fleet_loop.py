@@ -47,6 +47,7 @@ from controllers.fuel import drag_coefficient, fuel_rate
 from controllers.interface import STATUS_FALLBACK
 from controllers.platoon import PlatoonParams, TruckMeasurement
 from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE
+from controllers.signal_approach import Approach
 from controllers.solver_faults import SOLVE_COLUMNS, SolverTally
 from controllers.v2v import ChannelCounts
 from platoon_traci import following
@@ -104,6 +105,10 @@ TRUCK_COLUMNS = {
     "sumo_lane_change_steps": "steps SUMO drove it to leave a lane that ends (an on-ramp's "
     "acceleration lane) [-]",
     "red_light_entries": "times it entered a junction on red (``red_light`` events) [-]",
+    "stops": "times it halted (below 0.1 m/s after moving faster than 1 m/s) [-]",
+    "light_stops": "... of which before a red or yellow light, within 150 m of its stop line "
+    "(``red_light_stop`` events) [-]",
+    "stopped_s": "time it spent halted (below 0.1 m/s) [s]",
     "route": "its first and last edge",
     **SOLVE_COLUMNS,
 }
@@ -172,6 +177,11 @@ class _Truck:
     """SUMO drives it until it has left a lane that ends (``sumo_lane_change_m``)."""
     sumo_lane_change_steps: int = 0
     red_light_entries: int = 0
+    stops: int = 0
+    light_stops: int = 0
+    stopped_s: float = 0.0
+    signal_split: bool = False
+    """It stops at a light its V2V predecessor passed (``signal_split``)."""
 
 
 @dataclass
@@ -234,12 +244,16 @@ def fleet_steps(
     real_fuel = actuation.fuel
     safety = params.safety
     safe_gaps = actuation.safe_gaps
-    # Red lights planned as in the one platoon (``SafetyParams.stop_for_signals``).
-    signal_stops = None
-    if controlled and safety.stop_for_signals and world.read_signals:
-        signal_stops = following.SignalStops(params.vehicle.max_brake_decel_mps2)
+    # Red lights planned as in the one platoon (``SignalParams.knowledge``).
+    signal_planner = None
+    if controlled and params.signals.reads_signals and world.read_signals:
+        spat = world.spat(params.signals.timing_horizon_s) if params.signals.spat else None
+        signal_planner = following.SignalPlanner(
+            params.signals, params.vehicle.max_brake_decel_mps2, spat
+        )
     toward_stop = safe_gaps.toward(STOP_POINT)
     red_lights = following.RedLights()
+    light_stops = following.LightStops()
     policy = _Spacing.of(params)
     manager = PlatoonManager(
         formation,
@@ -281,8 +295,9 @@ def fleet_steps(
             if fleet is not None:
                 fleet.remove(vid)
             red_lights.forget(vid)
-            if signal_stops is not None:
-                signal_stops.forget(vid)
+            light_stops.forget(vid)
+            if signal_planner is not None:
+                signal_planner.forget(vid)
         snaps = world.snapshot()
         for vid in world.entered:
             road = world.road_of(vid)
@@ -337,19 +352,31 @@ def fleet_steps(
                     world.ignore(vid, roles.get(vid, no_role).v2v_predecessor or "")
                     truck.plant_accel, truck.commanded = s.accel_mps2, None
                 truck.sumo_driven = merging
-        stops: dict[str, float] = {}
-        if signal_stops is not None:
-            stops = {
-                vid: signal_stops.stop_m(vid, snaps[vid], toward_stop)
-                for vid in present
-                if not state[vid].sumo_driven
-            }
+        decisions: dict[str, following.SignalDecision] = {}
+        if signal_planner is not None:
+            free_speed = formation.free_road_speed_mps
+            for vid in present:
+                truck, s = state[vid], snaps[vid]
+                if not truck.sumo_driven:
+                    speed_max = min(free_speed, float(truck.road.speed_limit_at(s.route_pos_m)))
+                    decisions[vid] = signal_planner.decide(vid, s, toward_stop, speed_max)
+        stops = {vid: d.stop_m for vid, d in decisions.items()}
         if world.read_signals:
             for vid in present:
                 passed = red_lights.entered_on_red(vid, snaps[vid])
                 if passed:
                     events.add(t, vid, "red_light", f"passed {passed} on red")
                     state[vid].red_light_entries += 1
+        for vid in present:
+            s = snaps[vid]
+            stopped = light_stops.update(vid, s)
+            if stopped == following.STOPPED_AT_LIGHT:
+                events.add(t, vid, "red_light_stop", f"at {s.signal_id}")
+            truck = state[vid]
+            truck.stops += bool(stopped)
+            truck.light_stops += stopped == following.STOPPED_AT_LIGHT
+            if s.speed_mps < following.HALTED_MPS:
+                truck.stopped_s += dt
         sensing = fleet is not None and fleet.senses_every_step
         measurements: dict[str, TruckMeasurement] = {}
         if fleet is not None and (scheduled or sensing or observing):
@@ -360,10 +387,12 @@ def fleet_steps(
                     roles[vid],
                     formation.sensor_range_m,
                     _stop_line(vid, snaps, stops, policy),
+                    decisions.get(vid, following.NO_DECISION).approach,
                 )
                 for vid in present
                 if not state[vid].sumo_driven
             }
+            _signal_splits(t, measurements, roles, state, events)
             if sensing:
                 fleet.sense(measurements)
         if fleet is not None and scheduled:
@@ -419,7 +448,7 @@ def fleet_steps(
                 speed_limit_mps=float(road.speed_limit_at(pos)),
                 ahead=_ahead(s, roles.get(vid, no_role), next_speed),
                 lane_end_m=s.lane_end_m,
-                signal_stop_m=stops.get(vid, math.inf),
+                signal_stop_m=decisions.get(vid, following.NO_DECISION).bound_m,
             )
             truck.plant_accel = acted.accel_mps2
             if acted.overridden:
@@ -590,6 +619,24 @@ def _stop_line(vid: str, snaps, stops: Mapping[str, float], policy: _Spacing) ->
     return stop if first else math.inf
 
 
+def _signal_splits(t: float, measurements, roles, state, events: EventLog) -> None:
+    """``signal_split``: a truck behind its V2V predecessor stops at a light its predecessor
+    passes (it follows the stop line); ``signal_rejoin``: it follows its predecessor again."""
+    for vid, m in measurements.items():
+        truck, role = state[vid], roles[vid]
+        at_line = m.stop_point and m.ahead_id.startswith("signal:")
+        if at_line and role.v2v_predecessor and not truck.signal_split:
+            truck.signal_split = True
+            detail = (
+                f"stops at {m.ahead_id.removeprefix('signal:')} ({role.v2v_predecessor} passed)"
+            )
+            events.add(t, vid, "signal_split", detail)
+        elif truck.signal_split and not at_line:
+            truck.signal_split = False
+            if m.connected:
+                events.add(t, vid, "signal_rejoin", f"{role.v2v_predecessor} at {m.gap_m:.1f} m")
+
+
 def _truck_views(
     present, snaps, state, roles, no_role: Role, measurements: Mapping[str, TruckMeasurement]
 ) -> dict[str, FleetTruckView]:
@@ -604,7 +651,12 @@ def _truck_views(
 
 
 def _measurement(
-    snap, truck: _Truck, role: Role, sensor_range_m: float, stop_line_m: float = math.inf
+    snap,
+    truck: _Truck,
+    role: Role,
+    sensor_range_m: float,
+    stop_line_m: float = math.inf,
+    approach: Approach | None = None,
 ) -> TruckMeasurement:
     """What the truck's sensors report at a control instant: the vehicle ahead within their
     range, or the stop line of a red light it stops at (``_stop_line``)."""
@@ -618,6 +670,7 @@ def _measurement(
             route_position_m=snap.route_pos_m,
             stop_point=True,
             ahead_id=f"signal:{snap.signal_id}",
+            signal_approach=approach,
         )
     in_range = bool(snap.leader_id) and snap.leader_gap_m <= sensor_range_m
     connected = in_range and role.v2v_predecessor == snap.leader_id
@@ -629,6 +682,7 @@ def _measurement(
         connected=connected,
         route_position_m=snap.route_pos_m,
         ahead_id=snap.leader_id if in_range else "",
+        signal_approach=approach,
     )
 
 
@@ -706,6 +760,9 @@ def _truck_table(trucks, solves: SolverTally) -> pd.DataFrame:
                 "sumo_override_steps": t.sumo_steps,
                 "sumo_lane_change_steps": t.sumo_lane_change_steps,
                 "red_light_entries": t.red_light_entries,
+                "stops": t.stops,
+                "light_stops": t.light_stops,
+                "stopped_s": t.stopped_s,
                 "route": f"{t.route[0]}..{t.route[-1]}",
                 **solves.columns(vid),
             }

@@ -313,7 +313,7 @@ def _fleet_setup(scratch: str, resolved: Resolved) -> tuple[FleetSetup, Any]:
         gui_view=scenario.gui_view,
         gui_track=scenario.gui_track,
         truck_decel_mps2=params.vehicle.max_brake_decel_mps2,
-        own_signals=strategy in FLEET_STRATEGIES and params.safety.stop_for_signals,
+        own_signals=strategy in FLEET_STRATEGIES and params.signals.reads_signals,
         **sumo_checks(params, scenario.step_length_s, strategy),
     )
     return setup, simpla_config
@@ -362,6 +362,13 @@ def write_model_vtypes(
         copies[f"{vtype}_{strategy}"] = {**attributes, **model}
     path = sb.write_vtype_file(Path(folder) / MODEL_TYPES_FILE, copies)
     return path, tuple((vtype, f"{vtype}_{strategy}") for vtype in vtype_ids)
+
+
+def _stopped_share(trucks: pd.DataFrame, end_s: float) -> float:
+    """The trucks' time halted over their time in the network (to ``end_s`` for those still
+    in it) [-]."""
+    in_network = trucks["travel_time_s"].astype(float).fillna(end_s - trucks["depart_s"]).sum()
+    return float(trucks["stopped_s"].sum()) / float(in_network) if in_network > 0 else math.nan
 
 
 def fleet_summary(
@@ -422,6 +429,12 @@ def fleet_summary(
                 "travel_time_s_mean": float(arrived["travel_time_s"].mean())
                 if len(arrived)
                 else math.nan,
+                "stops": int(trucks["stops"].sum()),
+                "light_stops": int(trucks["light_stops"].sum()),
+                "stops_per_truck_km": 1e3 * float(trucks["stops"].sum()) / distance
+                if distance > 0
+                else math.nan,
+                "stopped_share": _stopped_share(trucks, result.steps * scenario.step_length_s),
             },
             "platoons": {
                 "platooned_share": share("platooned_m"),

@@ -29,6 +29,7 @@ from controllers.road import RoadProfile
 from platoon_traci.cycle import InputError
 from platoon_traci.network import RoutePlan, plan_route, read_network
 from platoon_traci.scenario import GuiParams
+from platoon_traci.spat import SpatReader
 from platoon_traci.sumo_world import (
     CONTROLLED_TRUCK_ACCEL_CAP_MPS2,
     SPEED_MODE_CONTROLLED,
@@ -99,7 +100,7 @@ class FleetSetup:
     """A controlled truck's SUMO minGap [m]; None: its vType's."""
     own_signals: bool = False
     """The controlled trucks' controllers and safety layer stop them at red lights
-    (``SafetyParams.stop_for_signals``): SUMO's own red-light check is off for them while the
+    (``SignalParams.knowledge``): SUMO's own red-light check is off for them while the
     loop drives them (speed mode ``SPEED_MODE_OWN_SIGNALS``), so that one owner decides."""
 
 
@@ -210,6 +211,10 @@ class FleetWorld:
         return api
 
     # --- trucks entering and leaving ------------------------------------------------------
+
+    def spat(self, horizon_s: float) -> SpatReader | None:
+        """The SPaT of the network's lights (None where it has none)."""
+        return SpatReader(self.api, horizon_s) if self.read_signals else None
 
     def time_s(self) -> float:
         return self.api.simulation.getTime() - self._start_time

@@ -16,7 +16,7 @@ Pure logic on the world's snapshots (no SUMO calls), so that it can be tested on
 - ``signal``: a red or yellow light ahead that the truck stops at (``SignalStops``), within
   the same distance and not covered by a vehicle before its stop
   line: the truck follows the stop line as a standing obstacle, so that its controller plans
-  the stop (``SafetyParams.stop_for_signals``; otherwise SUMO's own check stops it).
+  the stop (``SignalParams.knowledge``; otherwise SUMO's own check stops it).
 """
 
 from __future__ import annotations
@@ -29,7 +29,14 @@ from typing import Protocol
 import numpy as np
 
 from controllers.safety import SafeGap
-from platoon_traci.world import VehicleSnapshot
+from controllers.signal_approach import (
+    STOP,
+    Approach,
+    SignalParams,
+    line_closed_on_arrival,
+    plan_approach,
+)
+from platoon_traci.world import SpatSource, VehicleSnapshot
 
 PLATOON = "platoon"
 FOREIGN = "foreign"
@@ -132,6 +139,120 @@ class SignalStops:
     def forget(self, truck: Hashable) -> None:
         """``truck`` has left the network."""
         self._decided.pop(truck, None)
+
+
+@dataclass(frozen=True)
+class SignalDecision:
+    """What one truck does at the next light at this step."""
+
+    stop_m: float = math.inf
+    """Distance to the stop line it stops at [m] (inf: it does not), which it follows as a
+    standing obstacle."""
+    bound_m: float = math.inf
+    """Distance to the stop line the safety layer keeps it able to stop before [m] (inf:
+    none): the line it stops at, or, on an approach, the line where at its present speed it
+    would cross before the light opens (``line_closed_on_arrival``)."""
+    approach: Approach | None = None
+    """Its plan for the light by SPaT (None: reactive, or no light within range)."""
+
+
+NO_DECISION = SignalDecision()
+
+
+class SignalPlanner:
+    """Each truck's decision at the next light (``SignalDecision``): reactive
+    (``SignalStops``), or by SPaT within its range (``controllers.signal_approach``), reactive
+    beyond it, where no window is known, and in a world without SPaT (``spat`` None)."""
+
+    def __init__(
+        self, params: SignalParams, brake_decel_mps2: float, spat: SpatSource | None = None
+    ) -> None:
+        self.params = params
+        self._brake_decel = brake_decel_mps2
+        self._reactive = SignalStops(brake_decel_mps2)
+        self._spat = spat if params.spat else None
+
+    def decide(
+        self, truck: Hashable, snap: SignalView, safe_gap: SafeGap, speed_max_mps: float
+    ) -> SignalDecision:
+        """``truck``'s decision (its index or id); ``speed_max_mps``: the fastest it may drive
+        to the light (the road's limit, its own top speed)."""
+        reactive = self._reactive.stop_m(truck, snap, safe_gap)
+        spat = self._spat
+        distance = snap.signal_m
+        if spat is None or not snap.signal_id or not distance <= self.params.range_m:
+            return SignalDecision(reactive, reactive) if reactive < math.inf else NO_DECISION
+        timing = spat.timing(snap.signal_id)
+        if timing is None:
+            return SignalDecision(reactive, reactive) if reactive < math.inf else NO_DECISION
+        v = max(snap.speed_mps, 0.0)
+        can_stop = distance >= v * v / (2.0 * self._brake_decel)
+        halted = spat.queued(snap.signal_id) - (v < HALTED_MPS)  # not itself
+        approach = plan_approach(
+            distance, v, timing, self.params, speed_max_mps, max(halted, 0), can_stop
+        )
+        if approach is None:
+            return SignalDecision(reactive, reactive, None)
+        if approach.kind == STOP:
+            return SignalDecision(distance, distance, approach)
+        closed = line_closed_on_arrival(distance, v, timing) and can_stop
+        return SignalDecision(math.inf, distance if closed else math.inf, approach)
+
+    def forget(self, truck: Hashable) -> None:
+        """``truck`` has left the network."""
+        self._reactive.forget(truck)
+
+
+HALTED_MPS = 0.1
+"""SUMO's halting speed [m/s]: a truck this slow at a light counts in its queue."""
+
+
+MOVING_AGAIN_MPS = 1.0
+"""A halted truck has moved off once faster than this [m/s]: a queue's creeping is one stop."""
+AT_LIGHT_M = 150.0
+"""A truck halting within this of a red or yellow light's stop line stops for that light [m]
+(in the queue before it, or at the line)."""
+
+
+STOPPED = "stopped"
+STOPPED_AT_LIGHT = "stopped_at_light"
+
+
+class LightStops:
+    """Counts every truck's stops (halting below SUMO's 0.1 m/s after moving faster than
+    ``MOVING_AGAIN_MPS``) and which of them are at a light: its next stop line red or yellow
+    within ``AT_LIGHT_M``. A truck departing at a stand has not stopped."""
+
+    def __init__(self) -> None:
+        self._halted: dict[Hashable, bool] = {}
+        self.stops: dict[Hashable, int] = {}
+        """Stops of each truck."""
+        self.light_stops: dict[Hashable, int] = {}
+        """... of which at a light."""
+
+    def update(self, truck: Hashable, snap: SignalView) -> str:
+        """``STOPPED`` if ``truck`` halted at this step, ``STOPPED_AT_LIGHT`` if for a light,
+        else ""."""
+        v = snap.speed_mps
+        halted = self._halted.get(truck)
+        if halted is None:  # first seen: a truck departing at a stand has not stopped
+            self._halted[truck] = v < HALTED_MPS
+            return ""
+        if halted:
+            self._halted[truck] = v <= MOVING_AGAIN_MPS
+            return ""
+        if v >= HALTED_MPS:
+            return ""
+        self._halted[truck] = True
+        self.stops[truck] = self.stops.get(truck, 0) + 1
+        if snap.signal_state in STOP_STATES and snap.signal_m <= AT_LIGHT_M:
+            self.light_stops[truck] = self.light_stops.get(truck, 0) + 1
+            return STOPPED_AT_LIGHT
+        return STOPPED
+
+    def forget(self, truck: Hashable) -> None:
+        """``truck`` has left the network (its counts stay)."""
+        self._halted.pop(truck, None)
 
 
 PASSED_LINE_JUMP_M = 1.0

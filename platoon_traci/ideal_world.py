@@ -74,6 +74,9 @@ class IdealRoad:
     def side_view(self, index: int, direction: int) -> SideView:
         return SideView(False)
 
+    def spat(self, horizon_s: float) -> None:
+        return None  # no lights
+
     def change_lane(self, index: int, direction: int, sumo_checks_gaps: bool) -> None:
         raise ValueError("the ideal road has a single lane")
 

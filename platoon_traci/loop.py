@@ -94,6 +94,9 @@ class LoopResult:
     (``SafetyParams.brake_limited``)."""
     solves: SolverTally = field(default_factory=SolverTally)
     """Which solver answered each truck's commands (``Command.solved_by``)."""
+    stops: dict[str, int] = field(default_factory=dict)
+    """Each truck's stops, and of these at a light (``following.LightStops``)."""
+    light_stops: dict[str, int] = field(default_factory=dict)
 
 
 def steps_per_control(sample_time_s: float, step_length_s: float) -> int:
@@ -187,10 +190,15 @@ def loop_steps(
     safety = params.safety
     safe_gaps = actuation.safe_gaps
     replanning = safety.replan_on_events and platoon is not None
-    signal_stops = None
-    if safety.stop_for_signals:
-        signal_stops = following.SignalStops(params.vehicle.max_brake_decel_mps2)
+    signal_planner = None
+    if params.signals.reads_signals:
+        spat = world.spat(params.signals.timing_horizon_s) if params.signals.spat else None
+        signal_planner = following.SignalPlanner(
+            params.signals, params.vehicle.max_brake_decel_mps2, spat
+        )
+    top_speed = params.eco.speed_max_mps
     red_lights = following.RedLights()
+    light_stops = following.LightStops()
     truck_decel = params.vehicle.max_brake_decel_mps2
     recovery = HDV_RECOVERY_ACCEL_MPS2 if safety.trust_hdv_recovery else 0.0
     member_decel = [HDV_DECEL_MPS2] + [truck_decel] * n_trucks
@@ -200,6 +208,9 @@ def loop_steps(
     # One speed limit along the whole route needs no lookup per truck and step.
     one_limit = road.single_speed_limit_mps
     trucks = frozenset(ids[1:])
+
+    def limit_at(pos_m: float) -> float:
+        return one_limit if one_limit is not None else float(road.speed_limit_at(pos_m))
 
     held_u = [0.0] * n_trucks
     plant_accel = [0.0] * n_trucks
@@ -239,10 +250,17 @@ def loop_steps(
         previous_lanes = [(s.edge_id, s.lane_index) for s in snaps]
 
         stops = None
-        if signal_stops is not None:
+        decisions = [following.NO_DECISION] * n_trucks
+        if signal_planner is not None:
             toward_stop = safe_gaps.toward(STOP_POINT)
+            decisions = [
+                signal_planner.decide(
+                    k, snaps[k + 1], toward_stop, min(top_speed, limit_at(snaps[k + 1].pos_m))
+                )
+                for k in range(n_trucks)
+            ]
             stops = [hdv.signal_m if following.stops_for_signal(hdv, HDV_DECEL_MPS2) else math.inf]
-            stops += [signal_stops.stop_m(k, snaps[k + 1], toward_stop) for k in range(n_trucks)]
+            stops += [d.stop_m for d in decisions]
         followed = following.identify(
             ids,
             snaps,
@@ -263,16 +281,20 @@ def loop_steps(
                 events.add(t, vid, "cut_out", f"{previous_followed[k]} left")
             if f.mode == following.SIGNAL and previous_modes[k] == following.PLATOON:
                 split[k] = True
-                events.add(t, vid, "split", f"stops at {snaps[k + 1].signal_id} ({ids[k]} passed)")
+                detail = f"stops at {snaps[k + 1].signal_id} ({ids[k]} passed)"
+                events.add(t, vid, "signal_split", detail)
             elif f.mode == following.PLATOON and split[k]:
                 split[k] = False
-                events.add(t, vid, "rejoin", f"{ids[k]} at {f.gap_m:.1f} m")
+                events.add(t, vid, "signal_rejoin", f"{ids[k]} at {f.gap_m:.1f} m")
             previous_modes[k], previous_followed[k] = f.mode, f.vehicle_id
-        if signal_stops is not None:
+        if signal_planner is not None:
             for k, snap in enumerate(snaps[1:]):
                 passed = red_lights.entered_on_red(k, snap)
                 if passed:
                     events.add(t, ids[k + 1], "red_light", f"passed {passed} on red")
+        for k, snap in enumerate(snaps[1:]):
+            if light_stops.update(ids[k + 1], snap) == following.STOPPED_AT_LIGHT:
+                events.add(t, ids[k + 1], "red_light_stop", f"at {snap.signal_id}")
         gaps = [_actual_gap(snaps, i, ids, members) for i in range(len(snaps))]
         mismatches += sum(
             1
@@ -331,7 +353,7 @@ def loop_steps(
         scheduled = step % period == 0
         measurements = None
         if platoon is not None and platoon.senses_every_step:
-            measurements = _measurements(followed, snaps, accel)
+            measurements = _measurements(followed, snaps, accel, decisions)
             platoon.sense(measurements)
         if platoon is not None and (scheduled or replan_from is not None):
             # Off the schedule, the overridden truck and those behind it plan again from what
@@ -340,12 +362,12 @@ def loop_steps(
             replans += not scheduled
             replan_from = None
             if measurements is None:
-                measurements = _measurements(followed, snaps, accel)
+                measurements = _measurements(followed, snaps, accel, decisions)
             if scheduled and platoon.hears_hdv:
                 platoon.broadcast_hdv(t, hdv.speed_mps, hdv.accel_mps2)
             preview = cycle.preview_behind(t, hdv.speed_mps, horizon, sample_time, recovery)
             shape = None
-            if signal_stops is not None:
+            if signal_planner is not None:
 
                 def shape(forecast, hdv=hdv):
                     return following.stopping_for_signal(forecast, hdv, sample_time, HDV_DECEL_MPS2)
@@ -368,7 +390,7 @@ def loop_steps(
         view = None
         if observing:
             if measurements is None:
-                measurements = _measurements(followed, snaps, accel)
+                measurements = _measurements(followed, snaps, accel, decisions)
             view = StepView(t, step, tuple(snaps), tuple(measurements), tuple(held_u))
         overrides = yield view
         if overrides:  # checked by the caller (Simulation.step)
@@ -380,7 +402,7 @@ def loop_steps(
         cycle_now, hdv_next = cycle_speeds[step], cycle_speeds[step + 1]
         on_cycle = abs(hdv.speed_mps - cycle_now) <= OVERRIDE_TOL_MPS
         hdv_announced = hdv_next if on_cycle else None
-        if signal_stops is not None and following.stops_for_signal(hdv, HDV_DECEL_MPS2):
+        if signal_planner is not None and following.stops_for_signal(hdv, HDV_DECEL_MPS2):
             hdv_announced = None  # SUMO's red-light check decides its next speed
         next_speeds: list[float] | None = None
         if controlled:
@@ -391,7 +413,7 @@ def loop_steps(
                 engine_limit = actuation.engine_limit_mps2(
                     me.speed_mps, k, gaps[k + 1] if behind_truck else math.inf, grades[k + 1]
                 )
-                limit = one_limit if one_limit is not None else float(road.speed_limit_at(me.pos_m))
+                limit = limit_at(me.pos_m)
                 acted = actuation.step(
                     me.speed_mps,
                     plant_accel[k],
@@ -400,7 +422,7 @@ def loop_steps(
                     speed_limit_mps=limit,
                     ahead=_ahead(snaps, k + 1, ids, members, next_speeds, hdv_announced),
                     lane_end_m=me.lane_end_m,
-                    signal_stop_m=math.inf if stops is None else stops[k + 1],
+                    signal_stop_m=decisions[k].bound_m,
                 )
                 plant_accel[k] = acted.accel_mps2
                 if acted.overridden:
@@ -489,10 +511,12 @@ def loop_steps(
         replans=replans,
         brake_limited_steps=brake_limited_steps,
         solves=solves,
+        stops={vid: light_stops.stops.get(vid, 0) for vid in ids[1:]},
+        light_stops={vid: light_stops.light_stops.get(vid, 0) for vid in ids[1:]},
     )
 
 
-def _measurements(followed, snaps, accel) -> list[TruckMeasurement]:
+def _measurements(followed, snaps, accel, decisions) -> list[TruckMeasurement]:
     """What each truck's sensors report of itself and of what it follows (exact: the sensor
     noise is the controllers' side, ``PlatoonController``)."""
     return [
@@ -505,6 +529,7 @@ def _measurements(followed, snaps, accel) -> list[TruckMeasurement]:
             route_position_m=snaps[k + 1].pos_m,
             stop_point=f.mode in following.STOP_MODES,
             ahead_id=f"{f.mode}:{f.vehicle_id}",
+            signal_approach=decisions[k].approach,
         )
         for k, f in enumerate(followed)
     ]

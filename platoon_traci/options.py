@@ -31,6 +31,7 @@ from controllers.params import (
 from controllers.platoon import PlatoonParams
 from controllers.predictors import PREDICTORS, ROAD_PREDICTOR
 from controllers.sensors import SensorNoiseParams
+from controllers.signal_approach import SIGNAL_KNOWLEDGE
 from controllers.v2v import V2VParams
 from platoon_traci.cycle import DriveCycle, InputError
 from platoon_traci.loop import steps_per_control
@@ -208,6 +209,16 @@ class RunOptions:
         "2 m at standstill, 2 s behind vehicles without V2V, kept in the plans, signals "
         "planned); default: paper on the paper's highway, road on every other scenario",
         choices=tuple(SAFETY_MODELS),
+    )
+    signals: str | None = option(
+        None,
+        "what the trucks know of traffic lights: 'none' (SUMO's own red-light check stops "
+        "them), 'reactive' (a red or yellow light ahead is a stop their controllers plan, "
+        "once it shows), 'spat' (each light's phases and time to each switch within "
+        "signals.range_m, 300 m: leaders and solo trucks plan to arrive on green, a truck "
+        "the green cannot take stops early; docs/signals.md); default: the safe-gap model's "
+        "(none for paper, reactive for road)",
+        choices=SIGNAL_KNOWLEDGE,
     )
     predictor: str | None = option(
         None,
@@ -907,7 +918,10 @@ def _spacing_and_safety(options: RunOptions) -> list[tuple[str, str, Any]]:
         ("--time-gap", "spacing.time_gap_s", options.time_gap),
         ("--standstill-gap", "spacing.standstill_gap_m", options.standstill_gap),
     ]
-    return assignments + [("--safety-model", path, v) for path, v in SAFETY_MODELS[model].items()]
+    assignments += [("--safety-model", path, v) for path, v in SAFETY_MODELS[model].items()]
+    if options.signals is not None:
+        assignments.append(("--signals", "signals.knowledge", options.signals))
+    return assignments
 
 
 def _knowledge(options: RunOptions) -> list[tuple[str, str, Any]]:

@@ -48,6 +48,7 @@ from platoon_traci import sumo_messages
 from platoon_traci.cycle import InputError
 from platoon_traci.network import RoutePlan
 from platoon_traci.scenario import GuiParams, SumoCarFollowing
+from platoon_traci.spat import SpatReader
 from platoon_traci.ssm import SsmParams, ssm_param_elements
 from platoon_traci.sumo_messages import Captured, capturing_stderr
 from platoon_traci.world import HDV_DECEL_MPS2, Neighbor, SideView, VehicleSnapshot
@@ -178,7 +179,7 @@ class SumoSetup:
     """The SSM devices' thresholds (None: SUMO's)."""
     own_signals: bool = False
     """The controlled trucks' controllers and safety layer stop them at red lights
-    (``SafetyParams.stop_for_signals``): SUMO's own red-light check is off for them (speed mode
+    (``SignalParams.knowledge``): SUMO's own red-light check is off for them (speed mode
     ``SPEED_MODE_OWN_SIGNALS``), so that one owner decides."""
     vehicle_id_prefix: str = ""
     """Put before the platoon's names (``hdv``, ``truck0``, ...) to make the ids SUMO knows them
@@ -766,6 +767,12 @@ class SumoWorld:
                 )
             )
         return out
+
+    def spat(self, horizon_s: float) -> SpatReader | None:
+        """The SPaT of the network's lights (None where it has none or signals are not read)."""
+        if not self.setup.read_signals or self.api.trafficlight.getIDCount() == 0:
+            return None
+        return SpatReader(self.api, horizon_s)
 
     def side_view(self, index: int, direction: int) -> SideView:
         """The closest vehicles ahead and behind in the lane one step to the left (+1) or

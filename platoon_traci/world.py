@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from typing import Protocol
 
 from controllers.road import RoadProfile
+from controllers.signal_approach import SignalTiming
 
 HDV_DECEL_MPS2 = 5.0
 """Deceleration of the HDV [m/s^2]: its SUMO decel, and what the trucks assume it may brake
@@ -78,6 +79,18 @@ class SideView:
     follower: Neighbor | None = None
 
 
+class SpatSource(Protocol):
+    """Where the trucks' SPaT comes from (``platoon_traci.spat.SpatReader``)."""
+
+    def timing(self, signal_id: str) -> SignalTiming | None:
+        """The green windows of link ``signal_id`` ("<tls>:<link index>") from now."""
+        ...
+
+    def queued(self, signal_id: str) -> int:
+        """Vehicles halted before link ``signal_id``'s stop line."""
+        ...
+
+
 class World(Protocol):
     """A road with one HDV (index 0 of every list) and the trucks behind it."""
 
@@ -110,6 +123,10 @@ class World(Protocol):
 
     def advance(self) -> None:
         """Run one simulation step."""
+        ...
+
+    def spat(self, horizon_s: float) -> SpatSource | None:
+        """The SPaT of the world's lights, read ``horizon_s`` ahead (None: it has none)."""
         ...
 
     def take_incidents(self) -> list[tuple[str, str, str]]:

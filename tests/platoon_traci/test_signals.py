@@ -92,10 +92,10 @@ def test_the_platoon_stops_for_red_at_the_standstill_gap(tmp_path, signal_road):
         still = frame[red_phase & (frame["vehicle_id"] == vid) & (frame["speed_mps"] < 0.01)]
         assert still["gap_m"].min() >= 2.0
         assert still["gap_m"].median() == pytest.approx(3.0, abs=0.5)
-    splits = events[events["kind"] == "split"]
+    splits = events[events["kind"] == "signal_split"]
     assert list(splits["vehicle_id"]) == ["truck0"]
     assert "hdv passed" in splits["detail"].iloc[0]
-    rejoin = events[(events["kind"] == "rejoin") & (events["vehicle_id"] == "truck0")]
+    rejoin = events[(events["kind"] == "signal_rejoin") & (events["vehicle_id"] == "truck0")]
     assert len(rejoin) == 1 and rejoin["time_s"].iloc[0] >= GREEN_S + YELLOW_S + RED_S
     # The stop was the controller's: neither the safety layer nor SUMO had to brake it.
     assert summary["safety_overrides"] == 0 and summary["sumo_overrides"] == 0

@@ -42,7 +42,7 @@ def test_every_other_road_gets_the_time_gap_policy_and_the_road_model(argv):
     road = SAFETY_MODELS["road"]
     assert params.safety.min_gap_m == road["safety.min_gap_m"] == 2.0
     assert params.safety.in_plans and params.safety.lag_and_latency
-    assert params.safety.stop_for_signals and params.safety.replan_on_events
+    assert params.signals.knowledge == "reactive" and params.safety.replan_on_events
     assert params.unconnected.time_gap_s == 2.0
     # Between trucks d0 + h v; behind the HDV (a car) the time gap kept behind traffic.
     assert (params.platoon_gap_m, params.platoon_time_gap_s) == (3.0, 0.6)
