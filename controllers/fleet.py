@@ -64,7 +64,7 @@ from controllers.predictors import AheadState, Predictor
 from controllers.road import RoadProfile
 from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE, SafeGapModel
 from controllers.sensors import SensorNoise
-from controllers.signal_approach import capped_target
+from controllers.signal_approach import capped_following
 from controllers.v2v import V2VChannel
 
 
@@ -400,15 +400,18 @@ class FleetTruckControl:
         if not m.ahead_id or m.stop_point or free:
             self._cut_in_ahead = ""  # the next vehicle ahead is new
         cap = speed_cap_at_steps(m.signal_approach, self.sample_time_s, self.horizon_steps)
-        if cap is not None and not m.stop_point:
-            # Approaching a light: the band neither draws the truck past its cap (a virtual
-            # vehicle at the cap, in the middle of the band) nor up to a vehicle it lags.
-            width = p.eco.gap_max_m - p.eco.gap_min_m
-            policy = p.unconnected.standstill_gap_m + p.unconnected.time_gap_s * m.speed_mps
-            gap, speed, forecast = capped_target(
-                gap, speed, forecast, cap, policy + offset + 0.5 * width
+        if not m.stop_point:
+            # Approaching a light: the band neither draws the truck past its cap nor up to a
+            # vehicle it lags.
+            gap, speed, forecast, offset = capped_following(
+                gap,
+                speed,
+                forecast,
+                cap,
+                p.unconnected.standstill_gap_m + p.unconnected.time_gap_s * m.speed_mps,
+                offset,
+                p.eco.gap_max_m - p.eco.gap_min_m,
             )
-            offset = max(offset, gap - policy - width)
         return Observation(
             gap_m=gap,
             speed_mps=m.speed_mps,

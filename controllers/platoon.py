@@ -45,7 +45,7 @@ from controllers.predictors import AheadState, Predictor, PredictorParams
 from controllers.road import RoadProfile
 from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE, SafeGap, SafeGapModel
 from controllers.sensors import SensorNoise, SensorNoiseParams
-from controllers.signal_approach import APPROACH, Approach, SignalParams
+from controllers.signal_approach import APPROACH, Approach, SignalParams, capped_following
 from controllers.v2v import HDV_STREAM, V2VChannel, V2VParams
 
 
@@ -136,6 +136,8 @@ class PlatoonController:
         estimator: EstimatorParams | None = None,
         step_s: float = 0.1,
         ramp_cut_ins: bool = False,
+        leader_band_m: tuple[float, float] = (EcoNmpcParams().gap_min_m, EcoNmpcParams().gap_max_m),
+        leader_time_gap_s: float = 0.0,
     ) -> None:
         if not trucks:
             raise ValueError("a platoon needs at least one truck")
@@ -143,6 +145,12 @@ class PlatoonController:
         """Followers ramp their gap at a cut-in and a cut-out as at a V2V degradation
         (``EcoTrafficParams.cut_in_ramp``); False: a follower aims at the new policy's gap at
         once."""
+        self.leader_band_m = leader_band_m
+        """The leader's gap band behind the HDV [m] (eq. 14's gap_min, gap_max): its width is
+        what a leader approaching a light under a speed cap is not drawn through
+        (``capped_following``)."""
+        self.leader_time_gap_s = leader_time_gap_s
+        """h of the leader's spacing behind the HDV [s] (``PlatoonParams.hdv_time_gap_s``)."""
         self.trucks = [t if isinstance(t, TruckControl) else TruckControl(t, t) for t in trucks]
         periods = {c.sample_time_s for t in self.trucks for c in (t.connected, t.unconnected)}
         if len(periods) != 1:
@@ -277,6 +285,13 @@ class PlatoonController:
             self.channel_events.append((time_s, index, kind, detail))
         return degraded
 
+    def _leader_policy_gap_m(self, m: TruckMeasurement) -> float:
+        """The gap at the bottom of the leader's band [m]: eq. 14's gap_min plus the platoon's
+        time gap behind the HDV, the unconnected policy's behind anything else."""
+        if m.connected:
+            return self.leader_band_m[0] + self.leader_time_gap_s * m.speed_mps
+        return self.unconnected.standstill_gap_m + self.unconnected.time_gap_s * m.speed_mps
+
     def spacing_error_m(self, index: int, m: TruckMeasurement) -> float:
         """Truck ``index``'s spacing error under the policy that applies to it [m]."""
         return spacing_error_m(
@@ -388,6 +403,10 @@ class PlatoonController:
                 time_s, m.predecessor_speed_mps, ahead_accel[i], broadcast_accel, m.ahead_id
             )
             controller = self._switch(i, m)
+            # The leader plans the light for the platoon; followers follow it.
+            cap = None
+            if i == 0 and not m.stop_point:
+                cap = speed_cap_at_steps(m.signal_approach, self.sample_time_s, horizon)
             common: dict[str, Any] = dict(
                 gap_m=m.gap_m,
                 speed_mps=m.speed_mps,
@@ -397,12 +416,7 @@ class PlatoonController:
                 route_position_m=m.route_position_m,
                 safe_gap=self._safe_gap(i, m),
                 gap_offset_m=offset,
-                # The leader plans the light for the platoon; followers follow it.
-                speed_cap_mps=(
-                    speed_cap_at_steps(m.signal_approach, self.sample_time_s, horizon)
-                    if i == 0
-                    else None
-                ),
+                speed_cap_mps=cap,
             )
             predictor = self.predictors[i]
             if plan is not None:
@@ -422,6 +436,17 @@ class PlatoonController:
                 )
                 if behind_hdv and shape_hdv_forecast is not None:
                     forecast = shape_hdv_forecast(forecast)
+                if cap is not None:
+                    gap, speed, forecast, common["gap_offset_m"] = capped_following(
+                        m.gap_m,
+                        m.predecessor_speed_mps,
+                        forecast,
+                        cap,
+                        self._leader_policy_gap_m(m),
+                        offset,
+                        self.leader_band_m[1] - self.leader_band_m[0],
+                    )
+                    common.update(gap_m=gap, predecessor_speed_mps=speed)
                 observation = Observation(**common, preview_speed_mps=forecast)
             command = controller.step(observation)
             commands.append(command)
@@ -696,6 +721,8 @@ def _platoon(
         estimator=params.estimator,
         step_s=step_s,
         ramp_cut_ins=ramp_cut_ins,
+        leader_band_m=(params.eco.gap_min_m, params.eco.gap_max_m),
+        leader_time_gap_s=params.hdv_time_gap_s,
     )
 
 

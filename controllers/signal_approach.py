@@ -4,9 +4,9 @@ A truck that knows when the light ahead opens and closes for its lane (``SignalT
 green windows) decides at every control instant, over the whole range at which SPaT reaches it,
 how to meet the light (``plan_approach``):
 
-- ``pass``: at its fastest (``earliest_arrival_s``) it crosses the stop line in a green window
-  that is open by then; nothing in its plan changes.
-- ``approach``: it would be early for the first window it can make. Its plan gets a speed cap
+- ``pass``: the light is green now and at its fastest (``earliest_arrival_s``) the truck
+  crosses the stop line before it turns red; nothing in its plan changes.
+- ``approach``: the first window it can make opens later. Its plan gets a speed cap
   over the horizon (``Approach.speed_cap_mps``, the advisory speed of GLOSA as a profile): from
   its speed now down at ``approach_decel_mps2`` to a floor, then the floor, so that a truck
   that drives at the cap reaches the stop line when the window opens (plus the time the queue
@@ -225,11 +225,12 @@ def plan_approach(
     for window in timing.windows:
         if fastest_s > window.closes_in_s - margin:
             continue  # too late for this one
-        # A queue halted at a green light is moving off already (SUMO counts it as halted
-        # for a step or two): only a window to come waits for it.
-        opens_s = window.opens_in_s + queue_s + margin if window.opens_in_s > 0 else 0.0
-        if opens_s <= fastest_s:
-            return Approach(PASS, fastest_s)
+        if window.opens_in_s <= 0.0:
+            return Approach(PASS, fastest_s)  # open now, and open when it gets there
+        # A window to come: never there before it opens (plus the queue's moving off and the
+        # margin), however fast the truck's controller would accelerate; a truck that cannot
+        # be early is capped at the mean speed that arrives then, no lower than its speed.
+        opens_s = window.opens_in_s + queue_s + margin
         cap = arrival_cap(
             distance_m,
             speed_mps,
@@ -272,6 +273,28 @@ def capped_target(
     capped = np.minimum(forecast_mps[1:], cap_mps[:steps])
     speed = min(speed_mps, float(capped[0]))
     return min(gap_m, kept_gap_m), speed, np.concatenate([[speed], capped])
+
+
+def capped_following(
+    gap_m: float,
+    speed_mps: float,
+    forecast_mps: np.ndarray,
+    cap_mps: np.ndarray | None,
+    policy_gap_m: float,
+    offset_m: float,
+    band_width_m: float,
+) -> tuple[float, float, np.ndarray, float]:
+    """(gap, speed, forecast, gap offset) a capped truck's plan follows: behind a faster one,
+    a virtual vehicle at the cap in the middle of the band (``capped_target``); the offset
+    raised so that the band's upper bound does not draw the truck up to a vehicle it lags
+    (the gap it has counts as the band's top). ``policy_gap_m``: the spacing policy's gap at
+    the truck's speed [m]; ``offset_m``: the offset it has (``Observation.gap_offset_m``);
+    ``band_width_m``: the band's width [m]. Unchanged without a cap."""
+    if cap_mps is None:
+        return gap_m, speed_mps, forecast_mps, offset_m
+    middle = policy_gap_m + offset_m + 0.5 * band_width_m
+    gap, speed, forecast = capped_target(gap_m, speed_mps, forecast_mps, cap_mps, middle)
+    return gap, speed, forecast, max(offset_m, gap - policy_gap_m - band_width_m)
 
 
 CAP_TOL_MPS = 0.01

@@ -946,9 +946,7 @@ def controllers_of(options: RunOptions) -> PlatoonParams:
     assignments: list[tuple[str, str, Any]] = [("--tau", "vehicle.tau_s", options.tau)]
     shipped = SCENARIOS.get(options.scenario or "")
     if shipped is not None:
-        assignments += [
-            ("--scenario", f"vehicle.{name}", v) for name, v in shipped.vehicle_overrides.items()
-        ]
+        assignments += [("--scenario", path, v) for path, v in shipped.param_overrides.items()]
     assignments += _spacing_and_safety(options)
     assignments += _knowledge(options)
     if options.max_power is not None:

@@ -21,8 +21,10 @@ class ShippedScenario:
     network: str
     route_edges: tuple[str, ...]
     traffic: tuple[str, ...]
-    vehicle_overrides: dict[str, float] = field(default_factory=dict)
-    """``VehicleParams`` fields this scenario sets (e.g. the engine's power on hills)."""
+    param_overrides: dict[str, float] = field(default_factory=dict)
+    """The controllers' parameters this scenario sets, as ``PlatoonParams`` field paths (the
+    engine's power on hills, the platoon policy's thresholds on city streets); ``--param``
+    overrides them."""
     laboratory: bool = False
     """The paper's scenario: the paper's constant spacing d_s and its laboratory safe-gap model
     (``SAFETY_PRESETS["paper"]``). Every other scenario, and a user's own network, defaults to
@@ -67,7 +69,7 @@ SCENARIOS: dict[str, ShippedScenario] = {
         _scenario_file("hilly", "hilly.net.xml"),
         tuple(f"g{i}" for i in range(12)),
         (),
-        vehicle_overrides={"max_power_kw": 343.0},
+        param_overrides={"vehicle.max_power_kw": 343.0},
     ),
     "arterial": ShippedScenario(
         "arterial",
@@ -77,6 +79,12 @@ SCENARIOS: dict[str, ShippedScenario] = {
         _scenario_file("arterial", "arterial.net.xml"),
         tuple(f"a{i}" for i in range(12)),
         (_scenario_file("arterial", "demand.rou.xml"),),
+        # City blocks of 400 m: three blocks of shared route make a platoon worth forming
+        # (a motorway's 5 km would be the whole arterial; docs/choices.md).
+        param_overrides={
+            "formation.min_shared_route_m": 1200.0,
+            "formation.split_before_exit_m": 400.0,
+        },
     ),
     "corridor": ShippedScenario(
         "corridor",
@@ -89,7 +97,7 @@ SCENARIOS: dict[str, ShippedScenario] = {
             _scenario_file("corridor", "demand.rou.xml"),
             _scenario_file("corridor", "trucks.rou.xml"),
         ),
-        vehicle_overrides={"max_power_kw": 343.0},
+        param_overrides={"vehicle.max_power_kw": 343.0},
         platoon_vtypes=("fleet_truck",),
     ),
 }
