@@ -679,7 +679,7 @@ MIN_SEEDS_FOR_CLAIMS = 5
 rests on the normality of very few draws."""
 
 
-def _preliminary(table: pd.DataFrame, n_seeds: int) -> str:
+def preliminary_note(table: pd.DataFrame, n_seeds: int) -> str:
     """The stamp's warning line when the report rests on too few seeds ("" otherwise)."""
     if n_seeds >= MIN_SEEDS_FOR_CLAIMS:
         return ""
@@ -755,7 +755,7 @@ def build_corridor_report(
     formation["largest platoon"] = [_largest(per_seed(table, v, "max_size")) for v in platooning]
     text = f"""# The corridor: platoons that form, against trucks alone
 
-{stamp}{_preliminary(table, n_seeds)}
+{stamp}{preliminary_note(table, n_seeds)}
 A fleet of trucks drives the demand's own routes (fleet mode). {_where(table, runs)}
 Run folders: `seed<seed>/<variant>/`; the numbers per run are in `{CORRIDOR_CSV}`.
 

@@ -22,6 +22,7 @@ from analysis import (
     predictors_report,
     robustness_report,
     safety_report,
+    signals_report,
     study_report,
     sweep_report,
     traffic_report,
@@ -30,7 +31,7 @@ from analysis.explanations import differences_notes
 from analysis.report import build_report
 from analysis.runs import RunFormatError, load_run, run_folders, runs_by_strategy
 from analysis.sweeps import is_sweep
-from outputs.names import COMPARISON, CORRIDOR_CSV, FIGURES_DIR, STUDY_JSON
+from outputs.names import COMPARISON, CORRIDOR_CSV, FIGURES_DIR, SIGNALS_CSV, STUDY_JSON
 
 
 @dataclass(frozen=True)
@@ -189,6 +190,13 @@ REPORT_KINDS: tuple[ReportKind, ...] = (
         _single(corridor_report.is_corridor_study),
         lambda r: corridor_report.rebuild_corridor_report(r.folders[0], r.out, r.stamp),
         (FIGURES,),
+    ),
+    ReportKind(
+        "signals",
+        f"a signals study's {SIGNALS_CSV} and results.parquet",
+        _single(signals_report.is_signals_study),
+        lambda r: signals_report.rebuild_signals_report(r.folders[0], r.out, r.stamp),
+        (),
     ),
     ReportKind(
         "sweep",

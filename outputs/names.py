@@ -59,6 +59,11 @@ CORRIDOR_MD = "corridor.md"
 """The corridor study's published report, ``docs/corridor.md``."""
 CORRIDOR_SPACE_TIME_PNG = "corridor_space_time_{variant}.png"
 """The corridor study's space-time figure of a variant's run of the first seed."""
+SIGNALS_CSV = "signals.csv"
+"""The signals study's runs (`platoon signals`): one row per part, variant and seed, the numbers
+of its summary.json."""
+SIGNALS_MD = "signals.md"
+"""The signals study's published report, ``docs/signals.md``."""
 
 # Reports.
 REPORT = "report.md"

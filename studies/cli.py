@@ -30,6 +30,9 @@ from studies import simulation_cli
 from studies.corridor import DURATION_S as CORRIDOR_DURATION_S
 from studies.corridor import SEEDS as CORRIDOR_SEEDS
 from studies.corridor import corridor_study
+from studies.signals import DURATION_S as SIGNALS_DURATION_S
+from studies.signals import SEEDS as SIGNALS_SEEDS
+from studies.signals import signals_study
 from studies.simulation_cli import (
     add_engine_arguments,
     add_scenario_arguments,
@@ -316,6 +319,26 @@ def cmd_corridor(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_signals(args: argparse.Namespace) -> int:
+    base, out = _base(args, checked=False), Path(args.out)
+    seeds = parse_seeds(args.seeds, SIGNALS_SEEDS[0])
+    docs = Path(args.docs) if args.docs else None
+    with _engine(args) as engine:
+        written = signals_study(
+            base,
+            out,
+            engine,
+            docs,
+            _command(args),
+            _echo(args),
+            seeds,
+            one_platoon=not args.no_one_platoon,
+            one_platoon_duration_s=args.one_platoon_duration,
+        )
+    print("wrote " + ", ".join(str(p) for p in written) + f" (runs under {out})")
+    return 0
+
+
 def cmd_traffic(args: argparse.Namespace) -> int:
     from studies.traffic import STRATEGIES, parse_scenarios, require_candidate, traffic_study
 
@@ -544,6 +567,34 @@ def build_parser() -> argparse.ArgumentParser:
     corridor.add_argument(
         "--docs", default=None, help="also publish DOCS/corridor.md and DOCS/figures/corridor/"
     )
+
+    signals = study_command(
+        "signals",
+        "issue 36, signals ahead: on the shipped arterial (11 fixed-time lights), for each seed, "
+        "a fleet of the demand's lorries (eco and eco-traffic, each reactive and with SPaT, "
+        "idm, sumo: SUMO's Krauss) into OUT/fleet/seed<seed>/<variant>/, and the one platoon "
+        "behind the HDV on UDDS (eco-traffic reactive and with SPaT) into "
+        "OUT/one-platoon/seed<seed>/<variant>/; OUT/report.md (paired by seed, with confidence "
+        "intervals, the issue's goals met or missed), OUT/signals.csv, and DOCS/signals.md",
+        cmd_signals,
+        "runs/signals",
+    )
+    signals.set_defaults(duration=SIGNALS_DURATION_S)
+    add_seeds_argument(signals, SIGNALS_SEEDS)
+    signals.add_argument(
+        "--no-one-platoon",
+        action="store_true",
+        help="run the fleet only, not the one platoon behind the HDV",
+    )
+    signals.add_argument(
+        "--one-platoon-duration",
+        type=float,
+        default=None,
+        metavar="S",
+        help="simulated time of the one platoon's runs [s] (default: the whole UDDS cycle; "
+        "--duration is the fleet's)",
+    )
+    signals.add_argument("--docs", default=None, help="also publish DOCS/signals.md")
 
     traffic = study_command(
         "traffic",

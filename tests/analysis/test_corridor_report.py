@@ -408,12 +408,12 @@ def test_no_trajectories_no_split(tmp_path):
 
 
 def test_a_report_on_fewer_than_five_seeds_is_marked_preliminary():
-    from analysis.corridor_report import _preliminary
+    from analysis.corridor_report import preliminary_note
 
     two_seeds = pd.DataFrame({"variant": ["platoon", "platoon", "simpla"], "seed": [42, 43, 42]})
-    assert _preliminary(two_seeds, 2) == (
+    assert preliminary_note(two_seeds, 2) == (
         "> **Preliminary**: 2 seeds (simpla: 1 seed), fewer than the 5 a claim needs: the "
         "intervals below say little. Rerun with `--seeds 5` or more.\n"
     )
     five_seeds = pd.DataFrame({"variant": ["platoon"] * 5, "seed": [42, 43, 44, 45, 46]})
-    assert _preliminary(five_seeds, 5) == ""
+    assert preliminary_note(five_seeds, 5) == ""
