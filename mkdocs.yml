@@ -82,6 +82,7 @@ nav:
       - Robustness: robustness.md
       - Winning in traffic (eco-traffic): traffic.md
       - Fleets on the corridor: corridor.md
+      - Signals ahead (SPaT): signals.md
   - Design choices: choices.md
   - Project:
       - Contributing: contributing.md
