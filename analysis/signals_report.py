@@ -69,6 +69,8 @@ class SignalsVariant:
     """What it is, for the report."""
     twin: str | None = None
     """A SPaT variant's reactive twin: the same strategy with ``--signals reactive``."""
+    platooning: bool = True
+    """Trucks form platoons where the strategy does (False: ``--no-platooning``)."""
 
     def __post_init__(self) -> None:
         if self.part not in PARTS:
@@ -102,6 +104,23 @@ FLEET_VARIANTS = (
         SPAT,
         "the Eco-NMPC leaders for traffic, DMPC followers, SPaT",
         "eco-traffic-reactive",
+    ),
+    SignalsVariant(
+        FLEET,
+        "eco-traffic-solo-reactive",
+        "eco-traffic",
+        REACTIVE,
+        "the Eco-NMPC for traffic on every truck, no platoons, reactive",
+        platooning=False,
+    ),
+    SignalsVariant(
+        FLEET,
+        "eco-traffic-solo-spat",
+        "eco-traffic",
+        SPAT,
+        "the Eco-NMPC for traffic on every truck, no platoons, SPaT",
+        "eco-traffic-solo-reactive",
+        platooning=False,
     ),
     SignalsVariant(FLEET, "idm", "idm", REACTIVE, "the IDM per truck, no platoons, reactive"),
     SignalsVariant(

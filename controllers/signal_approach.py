@@ -48,9 +48,12 @@ class SignalParams:
     for, once it shows red or yellow (``platoon_traci.following.SignalStops``); ``spat``: the
     lights' phases and the time to each switch reach the truck within ``range_m``
     (``plan_approach``), reactive beyond it."""
-    range_m: float = 300.0
+    range_m: float = 500.0
     """Distance to the stop line within which a truck receives the light's SPaT [m]. OPEN
-    CHOICE: the range of a roadside unit's DSRC/C-V2X broadcast (a few hundred metres)."""
+    CHOICE: within a roadside unit's ITS-G5 or C-V2X broadcast (300 m to 1 km; a cellular
+    service has no limit), and beyond the 400 m between lights of a city grid, so that a truck
+    knows the next light as soon as it has passed one: on the shipped arterial 300 m left half
+    of eco-traffic's saving (docs/choices.md)."""
     min_approach_speed_mps: float = 3.0
     """An approach slower than this is planned as a stop at the line instead [m/s]. OPEN
     CHOICE: walking pace; slower, the truck crawls for tens of seconds behind a stop line

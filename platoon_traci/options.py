@@ -215,7 +215,7 @@ class RunOptions:
         "what the trucks know of traffic lights: 'none' (SUMO's own red-light check stops "
         "them), 'reactive' (a red or yellow light ahead is a stop their controllers plan, "
         "once it shows), 'spat' (each light's phases and time to each switch within "
-        "signals.range_m, 300 m: leaders and solo trucks plan to arrive on green, a truck "
+        "signals.range_m, 500 m: leaders and solo trucks plan to arrive on green, a truck "
         "the green cannot take stops early; docs/signals.md); default: the safe-gap model's "
         "(none for paper, reactive for road)",
         choices=SIGNAL_KNOWLEDGE,
@@ -863,6 +863,11 @@ def _fleet_of(options: RunOptions, shipped_vtypes: tuple[str, ...]) -> tuple[str
         refused_because = dict(refusals).get(kind)
         if refused_because and getattr(o, name) != getattr(defaults, name):
             raise InputError(f"{flag_of(name)}{needs[kind]}: {refused_because}")
+    if o.signals is not None and REGISTRY[o.strategy].driver != CONTROLLERS:
+        raise InputError(
+            f"--signals: --strategy {o.strategy} is driven by SUMO, whose drivers see the "
+            "lights themselves (the option is for the strategies our controllers drive)"
+        )
     if o.no_platooning and not _platoons_in_fleets(o.strategy):
         raise InputError(
             f"--no-platooning: --strategy {o.strategy} never forms platoons (those that do and "

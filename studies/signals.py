@@ -70,6 +70,8 @@ def variant_options(variant: SignalsVariant) -> dict[str, Any]:
         options["signals"] = variant.signals
     if variant.part == FLEET:
         options["platoon_vtypes"] = FLEET_VTYPES
+        if not variant.platooning:
+            options["no_platooning"] = True
     else:
         options["cycle"] = CYCLE
     return options

@@ -22,6 +22,7 @@ from studies.signals import (
     reduced_note,
     signals_cases,
     signals_study,
+    variant_options,
 )
 
 
@@ -52,11 +53,11 @@ def test_the_defaults_are_the_studys_fleet_duration_and_the_whole_cycle():
     cases = signals_cases({}, seeds=(42,))
     durations = {run.part: case.options.get("duration") for run, case in cases}
     assert durations == {FLEET: DURATION_S, ONE_PLATOON: None}
-    assert [run.part for run, _ in signals_cases({}, (42,), one_platoon=False)] == [FLEET] * 6
+    assert [run.part for run, _ in signals_cases({}, (42,), one_platoon=False)] == [FLEET] * 8
 
 
 def test_signals_are_given_exactly_to_the_variants_our_controllers_drive():
-    # SUMO's Krauss reads no light of ours: `run` would ignore --signals for it.
+    # SUMO's Krauss reads no light of ours: `run` refuses --signals for it.
     for variant in VARIANTS:
         driven = REGISTRY[variant.strategy].driver == CONTROLLERS
         assert (variant.signals is not None) == driven, variant
@@ -65,9 +66,13 @@ def test_signals_are_given_exactly_to_the_variants_our_controllers_drive():
         "eco-spat",
         "eco-traffic-reactive",
         "eco-traffic-spat",
+        "eco-traffic-solo-reactive",
+        "eco-traffic-solo-spat",
         "idm",
         "sumo",
     ]
+    solo = [v for v in FLEET_VARIANTS if not v.platooning]
+    assert all(variant_options(v)["no_platooning"] for v in solo) and len(solo) == 2
 
 
 @pytest.mark.parametrize(
