@@ -45,7 +45,7 @@ from controllers.predictors import AheadState, Predictor, PredictorParams
 from controllers.road import RoadProfile
 from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE, SafeGap, SafeGapModel
 from controllers.sensors import SensorNoise, SensorNoiseParams
-from controllers.signal_approach import APPROACH, Approach, SignalParams, capped_following
+from controllers.signal_approach import APPROACH, STOP, Approach, SignalParams, capped_following
 from controllers.v2v import HDV_STREAM, V2VChannel, V2VParams
 
 
@@ -80,7 +80,7 @@ def speed_cap_at_steps(
     approach: Approach | None, sample_time_s: float, steps: int
 ) -> np.ndarray | None:
     """An approach's speed cap at a plan's steps k+1..k+``steps`` (None: no cap)."""
-    if approach is None or approach.kind != APPROACH:
+    if approach is None or approach.kind not in (APPROACH, STOP):
         return None
     return approach.speed_cap_mps(sample_time_s * np.arange(1, steps + 1))
 

@@ -17,7 +17,8 @@ how to meet the light (``plan_approach``):
   the window opens and open after it.
 - ``stop``: the cap would have to fall below ``min_approach_speed_mps`` or brake harder than
   ``max_approach_decel_mps2``: the stop line is a standing obstacle, as a reactive truck treats
-  a red light, planned as soon as SPaT says so.
+  a red light, planned as soon as SPaT says so; until it is near enough to be followed, a cap
+  down to a stand before it at one deceleration (``stop_approach``) makes the stop a coast.
 
 The stop line bounds the safety layer only where the truck, at its present speed, would cross
 it before the light opens (``line_closed_on_arrival``). Pure functions, no SUMO.
@@ -153,12 +154,28 @@ class Approach:
     """``approach``: the cap's floor [m/s]."""
 
     def speed_cap_mps(self, times_s: np.ndarray) -> np.ndarray:
-        """The cap at ``times_s`` from now [m/s]; inf once the stop line is crossed (and for
-        ``pass`` and ``stop``)."""
+        """The cap at ``times_s`` from now [m/s]: an approach's, inf once the stop line is
+        crossed; a stop's, down to a stand at the line at one deceleration; inf for ``pass``."""
+        if self.kind == STOP:
+            return np.maximum(0.0, self.speed_mps - self.decel_mps2 * times_s)
         if self.kind != APPROACH:
             return np.full(times_s.shape, math.inf)
         cap = np.maximum(self.floor_mps, self.speed_mps - self.decel_mps2 * times_s)
         return np.where(times_s < self.arrive_in_s, cap, math.inf)
+
+
+STOP_SHORT_M = 5.0
+"""A stop's cap brings the truck to a stand this far before the line [m] (the standstill gap
+toward a stop point), where it then follows the line itself."""
+
+
+def stop_approach(distance_m: float, speed_mps: float) -> Approach:
+    """A stop planned by SPaT: a cap from the truck's speed down to a stand ``STOP_SHORT_M``
+    before the line at one deceleration, v^2 / (2 d), so that a stop seen far ahead is a long
+    coast, not a late brake (within the stop's reach the line itself is followed)."""
+    v = max(speed_mps, 0.0)
+    room = max(distance_m - STOP_SHORT_M, 1.0)
+    return Approach(STOP, math.inf, v, v * v / (2.0 * room), 0.0)
 
 
 def earliest_arrival_s(
@@ -242,7 +259,7 @@ def plan_approach(
             params.approach_decel_mps2,
         )
         if cap is None or cap[0] > params.max_approach_decel_mps2:
-            return Approach(STOP, math.inf)
+            return stop_approach(distance_m, speed_mps)
         decel, floor = cap
         return Approach(APPROACH, opens_s, max(speed_mps, 0.0), decel, floor)
     return None

@@ -180,8 +180,6 @@ class _Truck:
     stops: int = 0
     light_stops: int = 0
     stopped_s: float = 0.0
-    signal_split: bool = False
-    """It stops at a light its V2V predecessor passed (``signal_split``)."""
 
 
 @dataclass
@@ -254,6 +252,7 @@ def fleet_steps(
     toward_stop = safe_gaps.toward(STOP_POINT)
     red_lights = following.RedLights()
     light_stops = following.LightStops()
+    signal_splits = following.SignalSplits()
     policy = _Spacing.of(params)
     manager = PlatoonManager(
         formation,
@@ -296,6 +295,7 @@ def fleet_steps(
                 fleet.remove(vid)
             red_lights.forget(vid)
             light_stops.forget(vid)
+            signal_splits.forget(vid)
             if signal_planner is not None:
                 signal_planner.forget(vid)
         snaps = world.snapshot()
@@ -392,7 +392,7 @@ def fleet_steps(
                 for vid in present
                 if not state[vid].sumo_driven
             }
-            _signal_splits(t, measurements, roles, state, events)
+            _signal_splits(t, measurements, roles, snaps, decisions, signal_splits, events)
             if sensing:
                 fleet.sense(measurements)
         if fleet is not None and scheduled:
@@ -619,22 +619,26 @@ def _stop_line(vid: str, snaps, stops: Mapping[str, float], policy: _Spacing) ->
     return stop if first else math.inf
 
 
-def _signal_splits(t: float, measurements, roles, state, events: EventLog) -> None:
-    """``signal_split``: a truck behind its V2V predecessor stops at a light its predecessor
-    passes (it follows the stop line); ``signal_rejoin``: it follows its predecessor again."""
+def _signal_splits(
+    t: float, measurements, roles, snaps, decisions, splits: following.SignalSplits, events
+) -> None:
+    """``signal_split`` and ``signal_rejoin`` of the trucks behind a V2V predecessor
+    (``following.SignalSplits``)."""
     for vid, m in measurements.items():
-        truck, role = state[vid], roles[vid]
-        at_line = m.stop_point and m.ahead_id.startswith("signal:")
-        if at_line and role.v2v_predecessor and not truck.signal_split:
-            truck.signal_split = True
-            detail = (
-                f"stops at {m.ahead_id.removeprefix('signal:')} ({role.v2v_predecessor} passed)"
-            )
-            events.add(t, vid, "signal_split", detail)
-        elif truck.signal_split and not at_line:
-            truck.signal_split = False
-            if m.connected:
-                events.add(t, vid, "signal_rejoin", f"{role.v2v_predecessor} at {m.gap_m:.1f} m")
+        partner = roles[vid].v2v_predecessor
+        ahead = snaps.get(partner) if partner else None
+        me = snaps[vid]
+        kind = splits.update(
+            vid,
+            decisions.get(vid, following.NO_DECISION),
+            me.signal_id,
+            None if ahead is None else ahead.signal_id,
+            m.connected,
+        )
+        if kind == following.SIGNAL_SPLIT:
+            events.add(t, vid, kind, f"waits at {me.signal_id} ({partner} passed)")
+        elif kind == following.SIGNAL_REJOIN:
+            events.add(t, vid, kind, f"{partner} at {m.gap_m:.1f} m")
 
 
 def _truck_views(

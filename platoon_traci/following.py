@@ -30,6 +30,7 @@ import numpy as np
 
 from controllers.safety import SafeGap
 from controllers.signal_approach import (
+    APPROACH,
     STOP,
     Approach,
     SignalParams,
@@ -201,6 +202,48 @@ class SignalPlanner:
     def forget(self, truck: Hashable) -> None:
         """``truck`` has left the network."""
         self._reactive.forget(truck)
+
+
+SIGNAL_SPLIT = "signal_split"
+SIGNAL_REJOIN = "signal_rejoin"
+
+
+class SignalSplits:
+    """Notices a truck that lets its V2V partner go at a light (``signal_split``): it waits
+    there (it stops at the line, or by SPaT plans to arrive in a later window) while its
+    partner's next light is no longer that one (the partner passed it). After the light the
+    truck rejoins (``signal_rejoin``) once it follows its partner again."""
+
+    def __init__(self) -> None:
+        self._split_at: dict[Hashable, str] = {}
+
+    def update(
+        self,
+        truck: Hashable,
+        decision: SignalDecision,
+        signal_id: str,
+        partner_signal_id: str | None,
+        follows_partner: bool,
+    ) -> str:
+        """``SIGNAL_SPLIT``, ``SIGNAL_REJOIN`` or "" for ``truck`` at this step.
+        ``partner_signal_id``: its partner's next light (None: it has no partner)."""
+        split_at = self._split_at.get(truck)
+        if split_at is None:
+            waits = math.isfinite(decision.stop_m) or (
+                decision.approach is not None and decision.approach.kind == APPROACH
+            )
+            if waits and signal_id and partner_signal_id is not None:
+                if partner_signal_id != signal_id:
+                    self._split_at[truck] = signal_id
+                    return SIGNAL_SPLIT
+            return ""
+        if signal_id != split_at and follows_partner:
+            del self._split_at[truck]
+            return SIGNAL_REJOIN
+        return ""
+
+    def forget(self, truck: Hashable) -> None:
+        self._split_at.pop(truck, None)
 
 
 HALTED_MPS = 0.1

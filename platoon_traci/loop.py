@@ -199,6 +199,7 @@ def loop_steps(
     top_speed = params.eco.speed_max_mps
     red_lights = following.RedLights()
     light_stops = following.LightStops()
+    signal_splits = following.SignalSplits()
     truck_decel = params.vehicle.max_brake_decel_mps2
     recovery = HDV_RECOVERY_ACCEL_MPS2 if safety.trust_hdv_recovery else 0.0
     member_decel = [HDV_DECEL_MPS2] + [truck_decel] * n_trucks
@@ -228,7 +229,6 @@ def loop_steps(
     # Each truck's newest plan: when it was made, the plan, what the truck followed then.
     planned: list[tuple[float, Plan, tuple[str, str]] | None] = [None] * n_trucks
     plan_samples = np.arange(2.0)
-    split = [False] * n_trucks
     foreign_steps = [0] * n_trucks
     truncated = interrupted = False
     step = 0
@@ -279,13 +279,14 @@ def loop_steps(
                     events.add(t, vid, "cut_in", f"{f.vehicle_id} at {f.gap_m:.1f} m")
             elif previous_modes[k] == following.FOREIGN:
                 events.add(t, vid, "cut_out", f"{previous_followed[k]} left")
-            if f.mode == following.SIGNAL and previous_modes[k] == following.PLATOON:
-                split[k] = True
-                detail = f"stops at {snaps[k + 1].signal_id} ({ids[k]} passed)"
-                events.add(t, vid, "signal_split", detail)
-            elif f.mode == following.PLATOON and split[k]:
-                split[k] = False
-                events.add(t, vid, "signal_rejoin", f"{ids[k]} at {f.gap_m:.1f} m")
+            me = snaps[k + 1]
+            kind = signal_splits.update(
+                k, decisions[k], me.signal_id, snaps[k].signal_id, f.mode == following.PLATOON
+            )
+            if kind == following.SIGNAL_SPLIT:
+                events.add(t, vid, kind, f"waits at {me.signal_id} ({ids[k]} passed)")
+            elif kind == following.SIGNAL_REJOIN:
+                events.add(t, vid, kind, f"{ids[k]} at {f.gap_m:.1f} m")
             previous_modes[k], previous_followed[k] = f.mode, f.vehicle_id
         if signal_planner is not None:
             for k, snap in enumerate(snaps[1:]):

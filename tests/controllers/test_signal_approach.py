@@ -72,7 +72,11 @@ def test_a_cap_decelerates_harder_only_where_it_must():
     # 120 m at 15 m/s with 31 s to go would need (15 - 3)^2 / (2 (120 - 93)) = 2.67 m/s^2,
     # above the 1.5 m/s^2 allowed: a stop is planned.
     red_for_30 = SignalTiming((GreenWindow(30.0, 60.0),))
-    assert plan_approach(120.0, 15.0, red_for_30, PARAMS, 15.0) == Approach(STOP, math.inf)
+    stop = plan_approach(120.0, 15.0, red_for_30, PARAMS, 15.0)
+    assert stop == Approach(STOP, math.inf, 15.0, 225.0 / 230.0, 0.0)
+    # Its cap: from 15 m/s to a stand 5 m before the line at v^2 / (2 (120 - 5)), for good.
+    cap = stop.speed_cap_mps(np.array([0.0, 10.0, 100.0]))
+    assert cap.tolist() == [15.0, pytest.approx(15.0 - 2250.0 / 230.0), 0.0]
 
 
 def test_a_truck_that_makes_the_green_passes_and_one_that_does_not_waits_for_the_next():

@@ -105,3 +105,62 @@ def test_the_platoon_stops_for_red_at_the_standstill_gap(tmp_path, signal_road):
     assert set(ssm["min_ttc_s"]) == {"truck0", "truck1", "truck2", "truck3"}
     assert all(ttc is None or ttc >= 1.5 for ttc in ssm["min_ttc_s"].values())
     assert ssm["thresholds"]["ttc_s"] == 3.0
+
+
+def _run(
+    tmp_path, signal_road, strategy: str, signals: str
+) -> tuple[dict, pd.DataFrame, pd.DataFrame]:
+    net, program, _ = signal_road
+    out = tmp_path / signals
+    argv = [
+        "run",
+        "--net",
+        net,
+        "--route-edges",
+        "ab bc",
+        "--additional",
+        program,
+        "--no-traffic",
+        "--strategy",
+        strategy,
+        "--leader-gap",
+        "600",
+        "--cycle",
+        _cycle(tmp_path / "cycle.csv"),
+        "--duration",
+        "200",
+        "--signals",
+        signals,
+        "--out",
+        str(out),
+        "--quiet",
+    ]
+    assert main(argv) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    return summary, pd.read_csv(out / "events.csv"), pd.read_csv(out / "trajectories.csv")
+
+
+def test_with_spat_the_platoon_lets_the_hdv_go_early_and_arrives_on_green(tmp_path, signal_road):
+    # The HDV passes on green; the light then stays red for 80 s while the platoon, 600 m
+    # behind, is still 370 m away. Reactive, the leader follows the HDV until the light turns
+    # yellow, brakes at up to 4.2 m/s^2 and the platoon waits at the line; with SPaT (500 m
+    # range) it lets the HDV go while the light is still green, slows down under its cap and
+    # crosses the line moving, after the red: no truck stops, none brakes hard.
+    reactive, reactive_events, _ = _run(tmp_path, signal_road, "eco-traffic", "reactive")
+    spat, events, frame = _run(tmp_path, signal_road, "eco-traffic", "spat")
+    assert reactive["red_light_stops"] == 4 and spat["red_light_stops"] == 0
+    assert spat["stops"] == {"truck0": 0, "truck1": 0, "truck2": 0, "truck3": 0}
+    assert spat["red_light_entries"] == 0 and spat["collisions"] == 0
+    assert spat["safety_overrides"] == 0 and spat["sumo_overrides"] == 0
+    split = events[events["kind"] == "signal_split"]
+    assert list(split["vehicle_id"]) == ["truck0"] and "hdv passed" in split["detail"].iloc[0]
+    reactive_split = reactive_events[reactive_events["kind"] == "signal_split"]
+    assert split["time_s"].iloc[0] < GREEN_S <= reactive_split["time_s"].iloc[0]
+    rejoin = events[events["kind"] == "signal_rejoin"]
+    assert list(rejoin["vehicle_id"]) == ["truck0"]
+    assert rejoin["time_s"].iloc[0] >= GREEN_S + YELLOW_S + RED_S
+    trucks = frame[frame["vehicle_id"] != "hdv"]
+    assert trucks["accel_mps2"].min() >= -1.6  # the cap's 1 m/s^2, and the lag's overshoot
+    # Less fuel for every truck (measured 4.0-4.9 % less).
+    for truck, litres in spat["fuel_l"].items():
+        assert litres < 0.97 * reactive["fuel_l"][truck], truck
