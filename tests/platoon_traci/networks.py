@@ -52,10 +52,16 @@ def edge(edge_id: str, start: str, end: str, lanes: int, extra: str = "") -> str
 
 
 def static_program(
-    folder: Path, net: Path, tls_id: str, phases: tuple[tuple[int, str], ...]
+    folder: Path,
+    net: Path,
+    tls_id: str,
+    phases: tuple[tuple[int, str], ...],
+    logic_type: str = "static",
 ) -> Path:
     """An additional file with a fixed-time program of light ``tls_id`` of ``net``: each phase
-    (duration [s], one state letter for every link of the light), in order."""
+    (duration [s], one state letter for every link of the light), in order. ``logic_type``
+    ``actuated``: SUMO's actuated program instead, each phase between 5 s and twice its
+    duration (SUMO places its own detectors)."""
     import sumolib
 
     links = (
@@ -67,12 +73,16 @@ def static_program(
         )
         + 1
     )
+    limits = (
+        (lambda d: f' minDur="5" maxDur="{2 * d}"') if logic_type == "actuated" else (lambda d: "")
+    )
     states = "".join(
-        f'<phase duration="{duration}" state="{letter * links}"/>' for duration, letter in phases
+        f'<phase duration="{duration}"{limits(duration)} state="{letter * links}"/>'
+        for duration, letter in phases
     )
     program = folder / "signal.tll.xml"
     program.write_text(
-        f'<additional><tlLogic id="{tls_id}" type="static" programID="test" offset="0">{states}'
-        "</tlLogic></additional>"
+        f'<additional><tlLogic id="{tls_id}" type="{logic_type}" programID="test" offset="0">'
+        f"{states}</tlLogic></additional>"
     )
     return program

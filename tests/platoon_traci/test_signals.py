@@ -4,6 +4,7 @@ gap, never enter on red, split from the HDV that passed and rejoin it after the 
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pandas as pd
 import pytest
@@ -50,9 +51,13 @@ def _cycle(path) -> str:
     return str(path)
 
 
-def test_the_platoon_stops_for_red_at_the_standstill_gap(tmp_path, signal_road):
-    net, program, stop_line = signal_road
-    out = tmp_path / "run"
+def _run(
+    tmp_path, signal_road, strategy: str, signals: str | None = None
+) -> tuple[dict, pd.DataFrame, pd.DataFrame]:
+    """One run of the platoon on the signal road (``signals`` None: the default, reactive):
+    its summary, events and trajectories."""
+    net, program, _ = signal_road
+    out = tmp_path / (signals or "default")
     argv = [
         "run",
         "--net",
@@ -63,21 +68,26 @@ def test_the_platoon_stops_for_red_at_the_standstill_gap(tmp_path, signal_road):
         program,
         "--no-traffic",
         "--strategy",
-        "dmpc",
+        strategy,
         "--leader-gap",
         "600",
         "--cycle",
         _cycle(tmp_path / "cycle.csv"),
         "--duration",
         "200",
+        *(["--signals", signals] if signals else []),
         "--out",
         str(out),
         "--quiet",
     ]
     assert main(argv) == 0
     summary = json.loads((out / "summary.json").read_text())
-    events = pd.read_csv(out / "events.csv")
-    frame = pd.read_csv(out / "trajectories.csv")
+    return summary, pd.read_csv(out / "events.csv"), pd.read_csv(out / "trajectories.csv")
+
+
+def test_the_platoon_stops_for_red_at_the_standstill_gap(tmp_path, signal_road):
+    stop_line = signal_road[2]
+    summary, events, frame = _run(tmp_path, signal_road, "dmpc")
     assert summary["red_light_entries"] == 0 and summary["collisions"] == 0
     # The lead truck stopped for the red light the HDV had passed on green ...
     red_phase = (frame["time_s"] > GREEN_S + YELLOW_S + 10) & (
@@ -107,39 +117,6 @@ def test_the_platoon_stops_for_red_at_the_standstill_gap(tmp_path, signal_road):
     assert ssm["thresholds"]["ttc_s"] == 3.0
 
 
-def _run(
-    tmp_path, signal_road, strategy: str, signals: str
-) -> tuple[dict, pd.DataFrame, pd.DataFrame]:
-    net, program, _ = signal_road
-    out = tmp_path / signals
-    argv = [
-        "run",
-        "--net",
-        net,
-        "--route-edges",
-        "ab bc",
-        "--additional",
-        program,
-        "--no-traffic",
-        "--strategy",
-        strategy,
-        "--leader-gap",
-        "600",
-        "--cycle",
-        _cycle(tmp_path / "cycle.csv"),
-        "--duration",
-        "200",
-        "--signals",
-        signals,
-        "--out",
-        str(out),
-        "--quiet",
-    ]
-    assert main(argv) == 0
-    summary = json.loads((out / "summary.json").read_text())
-    return summary, pd.read_csv(out / "events.csv"), pd.read_csv(out / "trajectories.csv")
-
-
 def test_with_spat_the_platoon_lets_the_hdv_go_early_and_arrives_on_green(tmp_path, signal_road):
     # The HDV passes on green; the light then stays red for 80 s while the platoon, 600 m
     # behind, is still 370 m away. Reactive, the leader follows the HDV until the light turns
@@ -164,3 +141,28 @@ def test_with_spat_the_platoon_lets_the_hdv_go_early_and_arrives_on_green(tmp_pa
     # Less fuel for every truck (measured 4.0-4.9 % less).
     for truck, litres in spat["fuel_l"].items():
         assert litres < 0.97 * reactive["fuel_l"][truck], truck
+
+
+def test_an_actuated_light_is_read_as_an_estimate_and_still_never_entered_on_red(
+    tmp_path, signal_road
+):
+    import libsumo
+
+    from platoon_traci.spat import SpatReader
+    from platoon_traci.sumo_world import sumo_binary
+
+    net = signal_road[0]
+    phases = ((GREEN_S, "G"), (YELLOW_S, "y"), (RED_S, "r"), (300, "G"))
+    actuated = static_program(tmp_path, Path(net), "b", phases, logic_type="actuated")
+    libsumo.start([sumo_binary(), "-n", net, "-a", str(actuated), "--no-step-log", "true"])
+    try:
+        timing = SpatReader(libsumo, horizon_s=200.0).timing("b:0")
+    finally:
+        libsumo.close()
+    # Its windows assume every phase lasts its configured duration: an estimate, so named.
+    assert timing is not None and timing.estimated
+    assert timing.windows[0].opens_in_s == 0.0
+    # SPaT that may be wrong: where the light stays red longer than estimated, the line still
+    # bounds the truck (it would cross before the light opens) and the reactive rule stops it.
+    summary, _, _ = _run(tmp_path, (net, str(actuated), signal_road[2]), "eco-traffic", "spat")
+    assert summary["red_light_entries"] == 0 and summary["collisions"] == 0
