@@ -54,6 +54,7 @@ from platoon_traci import following
 from platoon_traci.actuation import Actuation, Ahead, at_junction, lowered_by_sumo
 from platoon_traci.fleet_world import FleetWorld
 from platoon_traci.records import EventLog
+from platoon_traci.safety_measures import SafetyMeasureParams
 from platoon_traci.stepped import to_the_end
 
 TIME_GAP_MIN_SPEED_MPS = 5.0
@@ -109,6 +110,16 @@ TRUCK_COLUMNS = {
     "light_stops": "... of which before a red or yellow light, within 150 m of its stop line "
     "(``red_light_stop`` events) [-]",
     "stopped_s": "time it spent halted (below 0.1 m/s) [s]",
+    "cut_ins": "vehicles other than its V2V predecessor that appeared ahead in its lane nearer "
+    "than the time gap without V2V (``cut_in`` events) [-]",
+    "min_standstill_gap_m": "smallest gap to the vehicle ahead while halted (below 0.1 m/s) [m]",
+    "min_standstill_gap_outside_cut_ins_m": "the same outside the 10 s after a cut-in ahead of "
+    "it or of its V2V predecessor [m]",
+    "moving_close_s": "time it moved with less than 2 m to the vehicle ahead, outside those "
+    "windows [s]",
+    "safety_overrides": "episodes in which the safety layer lowered its speed "
+    "(``safety_override`` events) [-]",
+    "safety_overrides_outside_cut_ins": "... of which outside those windows [-]",
     "route": "its first and last edge",
     **SOLVE_COLUMNS,
 }
@@ -180,6 +191,17 @@ class _Truck:
     stops: int = 0
     light_stops: int = 0
     stopped_s: float = 0.0
+    leader_id: str = ""
+    """The vehicle ahead in its lane at the previous step, and the lane."""
+    lane: tuple[str, int] = ("", -1)
+    cut_in_s: float = -math.inf
+    """When the latest vehicle cut in ahead of it [s]."""
+    cut_ins: int = 0
+    min_standstill_gap_m: float = math.inf
+    min_standstill_gap_outside_cut_ins_m: float = math.inf
+    moving_close_s: float = 0.0
+    safety_overrides: int = 0
+    safety_overrides_outside_cut_ins: int = 0
 
 
 @dataclass
@@ -250,6 +272,7 @@ def fleet_steps(
             params.signals, params.vehicle.max_brake_decel_mps2, spat
         )
     toward_stop = safe_gaps.toward(STOP_POINT)
+    measures = SafetyMeasureParams()
     red_lights = following.RedLights()
     light_stops = following.LightStops()
     signal_splits = following.SignalSplits()
@@ -454,6 +477,10 @@ def fleet_steps(
             if acted.overridden:
                 if not truck.overridden:
                     events.add(t, vid, "safety_override", acted.cause_text())
+                    truck.safety_overrides += 1
+                    truck.safety_overrides_outside_cut_ins += not _after_cut_in(
+                        t, vid, roles.get(vid, no_role), state, measures
+                    )
                 brake_limited += acted.brake_limited
                 truck.safety_steps += 1
                 safety_steps += 1
@@ -477,6 +504,7 @@ def fleet_steps(
                     truck.following_m += travelled
             elif role.role == JOINER:
                 truck.catch_up_s += dt
+            _gap_measures(t, dt, vid, s, role, truck, state, policy, measures, events)
             if s.leader_id and s.speed_mps > TIME_GAP_MIN_SPEED_MPS:
                 time_gap = s.leader_gap_m / s.speed_mps
                 truck.min_time_gap_s = min(truck.min_time_gap_s, time_gap)
@@ -617,6 +645,53 @@ def _stop_line(vid: str, snaps, stops: Mapping[str, float], policy: _Spacing) ->
         policy.platoon_time_gap_s,
     )
     return stop if first else math.inf
+
+
+def _after_cut_in(
+    t: float, vid: str, role: Role, state: Mapping[str, _Truck], measures: SafetyMeasureParams
+) -> bool:
+    """Within ``measures.cut_in_window_s`` after a cut-in ahead of the truck or of its V2V
+    predecessor (the one platoon's rule, ``safety_measures``)."""
+    window = measures.cut_in_window_s
+    partner = state.get(role.v2v_predecessor or "")
+    latest = max(state[vid].cut_in_s, partner.cut_in_s if partner is not None else -math.inf)
+    return t - latest < window - 1e-9
+
+
+def _gap_measures(
+    t: float,
+    dt: float,
+    vid: str,
+    s,
+    role: Role,
+    truck: _Truck,
+    state: Mapping[str, _Truck],
+    policy: _Spacing,
+    measures: SafetyMeasureParams,
+    events: EventLog,
+) -> None:
+    """A truck's cut-ins (``cut_in``: a vehicle other than its V2V predecessor appears ahead in
+    its lane, nearer than the time gap without V2V, while the truck stays in its lane) and its
+    standstill and close gaps at this step (docs/outputs.md, trucks.csv)."""
+    lane = (s.edge_id, s.lane_index)
+    if s.leader_id and s.leader_id != truck.leader_id and lane == truck.lane:
+        kept = policy.standstill_gap_m + policy.time_gap_s * s.speed_mps
+        if s.leader_id != role.v2v_predecessor and s.leader_gap_m < kept:
+            events.add(t, vid, "cut_in", f"{s.leader_id} at {s.leader_gap_m:.1f} m")
+            truck.cut_in_s = t
+            truck.cut_ins += 1
+    truck.leader_id, truck.lane = s.leader_id, lane
+    if not s.leader_id:
+        return
+    after = _after_cut_in(t, vid, role, state, measures)
+    if s.speed_mps < measures.standstill_speed_mps:
+        truck.min_standstill_gap_m = min(truck.min_standstill_gap_m, s.leader_gap_m)
+        if not after:
+            truck.min_standstill_gap_outside_cut_ins_m = min(
+                truck.min_standstill_gap_outside_cut_ins_m, s.leader_gap_m
+            )
+    elif s.leader_gap_m < measures.close_gap_m and not after:
+        truck.moving_close_s += dt
 
 
 def _signal_splits(
@@ -767,6 +842,14 @@ def _truck_table(trucks, solves: SolverTally) -> pd.DataFrame:
                 "stops": t.stops,
                 "light_stops": t.light_stops,
                 "stopped_s": t.stopped_s,
+                "cut_ins": t.cut_ins,
+                "min_standstill_gap_m": _finite(t.min_standstill_gap_m),
+                "min_standstill_gap_outside_cut_ins_m": _finite(
+                    t.min_standstill_gap_outside_cut_ins_m
+                ),
+                "moving_close_s": t.moving_close_s,
+                "safety_overrides": t.safety_overrides,
+                "safety_overrides_outside_cut_ins": t.safety_overrides_outside_cut_ins,
                 "route": f"{t.route[0]}..{t.route[-1]}",
                 **solves.columns(vid),
             }

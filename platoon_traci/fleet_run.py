@@ -30,7 +30,7 @@ from platoon_traci.fleet_world import FleetSetup, FleetWorld
 from platoon_traci.options import Resolved, RunOptions, resolve
 from platoon_traci.provenance import code_summary
 from platoon_traci.run_common import prepare_out_dir, solver_health, sumo_checks, v2v_summary
-from platoon_traci.safety_measures import ssm_measures
+from platoon_traci.safety_measures import SafetyMeasureParams, ssm_measures
 from platoon_traci.scenario import SUMO_DRIVEN, SUMO_STRATEGY
 from platoon_traci.ssm import SSM, read_ssm_output, with_ssm_devices
 from platoon_traci.stepped import SteppedRun, progress_bar
@@ -364,11 +364,15 @@ def write_model_vtypes(
     return path, tuple((vtype, f"{vtype}_{strategy}") for vtype in vtype_ids)
 
 
-def _stopped_share(trucks: pd.DataFrame, end_s: float) -> float:
-    """The trucks' time halted over their time in the network (to ``end_s`` for those still
-    in it) [-]."""
-    in_network = trucks["travel_time_s"].astype(float).fillna(end_s - trucks["depart_s"]).sum()
-    return float(trucks["stopped_s"].sum()) / float(in_network) if in_network > 0 else math.nan
+def _time_in_network_s(trucks: pd.DataFrame, end_s: float) -> float:
+    """The trucks' time in the network, summed (to ``end_s`` for those still in it) [s]."""
+    return float(trucks["travel_time_s"].astype(float).fillna(end_s - trucks["depart_s"]).sum())
+
+
+def _per_truck_time(value: float, trucks: pd.DataFrame, end_s: float, per_s: float = 1.0) -> float:
+    """``value`` per ``per_s`` of the trucks' time in the network (NaN without any)."""
+    in_network = _time_in_network_s(trucks, end_s)
+    return value * per_s / in_network if in_network > 0 else math.nan
 
 
 def fleet_summary(
@@ -395,6 +399,7 @@ def fleet_summary(
         return float(np.nanmin(values)) if values.notna().any() else None
 
     loop = result.summary
+    end_s = result.steps * scenario.step_length_s
     return jsonable(
         {
             "config": {
@@ -434,7 +439,7 @@ def fleet_summary(
                 "stops_per_truck_km": 1e3 * float(trucks["stops"].sum()) / distance
                 if distance > 0
                 else math.nan,
-                "stopped_share": _stopped_share(trucks, result.steps * scenario.step_length_s),
+                "stopped_share": _per_truck_time(float(trucks["stopped_s"].sum()), trucks, end_s),
             },
             "platoons": {
                 "platooned_share": share("platooned_m"),
@@ -461,6 +466,22 @@ def fleet_summary(
                 **_override_shares(loop),
                 "red_light_entries": events.count("red_light"),
                 "brake_limited_steps": loop["brake_limited_steps"],
+                "cut_ins": int(trucks["cut_ins"].sum()),
+                "min_standstill_gap_m": finite_min("min_standstill_gap_m"),
+                "min_standstill_gap_outside_cut_ins_m": finite_min(
+                    "min_standstill_gap_outside_cut_ins_m"
+                ),
+                "moving_close_s": float(trucks["moving_close_s"].sum()),
+                "safety_overrides": int(trucks["safety_overrides"].sum()),
+                "safety_overrides_per_truck_10min": _per_truck_time(
+                    float(trucks["safety_overrides"].sum()),
+                    trucks,
+                    end_s,
+                    SafetyMeasureParams().overrides_per_s,
+                ),
+                "safety_overrides_outside_cut_ins": int(
+                    trucks["safety_overrides_outside_cut_ins"].sum()
+                ),
             },
             "v2v": v2v_summary(result.channel, None, events),
             "solver": {

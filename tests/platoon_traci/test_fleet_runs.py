@@ -125,7 +125,12 @@ def test_the_summary_counts_what_the_events_say(three):
     assert 0.3 < platoons["platooned_share"] <= 1.0
     trucks = three.trucks
     assert trucks["catch_up_s"].sum() == pytest.approx(platoons["catch_up_time_s"])
-    assert three.summary["safety"]["collisions"] == 0
+    safety = three.summary["safety"]
+    assert safety["collisions"] == 0
+    assert trucks["cut_ins"].sum() == len(events_of(three, "cut_in")) == safety["cut_ins"]
+    overrides = len(events_of(three, "safety_override"))
+    assert trucks["safety_overrides"].sum() == overrides == safety["safety_overrides"]
+    assert safety["safety_overrides_outside_cut_ins"] <= overrides
 
 
 def test_trucks_csv_and_the_summary_count_which_solver_answered(three):
