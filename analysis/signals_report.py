@@ -30,7 +30,14 @@ from analysis.confidence import (
     paired_values,
     t_interval,
 )
-from analysis.corridor_report import per_seed, preliminary_note, read_fleet_summary, variant_means
+from analysis.corridor_report import (
+    DECOMPOSITION_COLUMNS,
+    fuel_decomposition,
+    per_seed,
+    preliminary_note,
+    read_fleet_summary,
+    variant_means,
+)
 from analysis.runs import RunFormatError, fuel_numbers, load_run, safety_metrics
 from analysis.sweeps import read_results
 from analysis.tables import improvement_pct, markdown_table
@@ -250,6 +257,7 @@ def fleet_row(folder: Path, variant: SignalsVariant) -> dict[str, Any]:
     row["platooned_share"] = number(summary["platoons"].get("platooned_share"))
     row["ssm_min_ttc_s"] = number((summary.get("ssm") or {}).get("fleet_min_ttc_s"))
     row["light_stops_per_truck_km"] = _per_km(row["light_stops"], row["truck_km"])
+    row.update(fuel_decomposition(folder))
     row.update(_common(summary))
     row["truncated"] = False  # a fleet has no cycle to run out of
     return row
@@ -262,6 +270,7 @@ def _common(summary: Mapping[str, Any]) -> dict[str, Any]:
         "duration_s": number(summary.get("duration_s")),
         "interrupted": bool(summary.get("interrupted", False)),
         "signals_range_m": number(signals_params(summary).get("range_m")),
+        "code_fingerprint": str((summary.get("code") or {}).get("fingerprint", "")),
     }
 
 
@@ -737,6 +746,15 @@ def _spat_range(table: pd.DataFrame) -> str:
     return f", within {' or '.join(f'{r:g}' for r in ranges)} m" if ranges else ""
 
 
+def _fingerprints(table: pd.DataFrame) -> str:
+    """Which code made the runs (their summaries' ``code.fingerprint``), so that a report
+    rebuilt later still says what it reports on."""
+    prints = sorted({p for p in table.get("code_fingerprint", pd.Series(dtype=str)) if p})
+    if not prints:
+        return ""
+    return f"The runs' code fingerprint: {', '.join(f'`{p}`' for p in prints)}.\n\n"
+
+
 def _fleet_section(table: pd.DataFrame) -> str:
     fleet = part_of(table, FLEET)
     variants = _variants_in(table, FLEET)
@@ -753,6 +771,9 @@ def _fleet_section(table: pd.DataFrame) -> str:
     stop_means = _with_seeds(fleet, variant_means(fleet, STOP_COLUMNS, variants), "stops")
     safety_means = _with_seeds(
         fleet, variant_means(fleet, FLEET_SAFETY_COLUMNS, variants), "min_time_gap_s"
+    )
+    where_means = _with_seeds(
+        fleet, variant_means(fleet, DECOMPOSITION_COLUMNS[:5], variants), "behind_share"
     )
     return f"""## The fleet
 
@@ -788,6 +809,14 @@ Light stops per truck-km, paired by seed:
 Mean travel time of the arrived trucks, paired by seed:
 
 {_pairs_markdown(time, "s", "{:+.1f}")}
+### Where the fuel goes
+
+From the trajectories (one sample a second): the share of the truck-km driven with a vehicle
+within 250 m ahead (the trucks' sensor range), the fuel per 100 km there and on a free road,
+and the mean positive acceleration in each: the speed changes that SPaT can remove are the
+lights'; those behind traffic it cannot (`analysis.corridor_report.fuel_decomposition`).
+
+{markdown_table(where_means)}
 ### Safety
 
 Means over the seeds (docs/outputs.md's fleet `summary.json`): red-light entries (a truck that
@@ -854,10 +883,11 @@ against SUMO's Krauss driving the same trucks and the IDM. Run folders:
 `<part>/seed<seed>/<variant>/`; the numbers per run are in `{SIGNALS_CSV}`, the definitions of
 each in docs/outputs.md.
 
-Tables give the mean over the seeds and, in brackets, its {CONFIDENCE_LABEL} confidence interval
-(Student's t); `seeds` is how many seeds a row rests on. Changes are paired by seed (the same
-traffic): the candidate minus the other, as a share of the other (negative: the candidate has
-less). `–`: no finite value (no interval from one seed).
+{_fingerprints(table)}Tables give the mean over the seeds and, in brackets, its
+{CONFIDENCE_LABEL} confidence interval (Student's t); `seeds` is how many seeds a row rests
+on. Changes are paired by seed (the same traffic): the candidate minus the other, as a share of
+the other (negative: the candidate has less). `–`: no finite value (no interval from one
+seed).
 
 ## Goals
 
