@@ -78,6 +78,9 @@ class SignalsVariant:
     """A SPaT variant's reactive twin: the same strategy with ``--signals reactive``."""
     platooning: bool = True
     """Trucks form platoons where the strategy does (False: ``--no-platooning``)."""
+    actuated: bool = False
+    """The arterial's actuated programs instead of its fixed-time ones (SUMO's detectors
+    extend each green; SPaT then estimates, ``sumo_scenarios/arterial/README.md``)."""
 
     def __post_init__(self) -> None:
         if self.part not in PARTS:
@@ -128,6 +131,23 @@ FLEET_VARIANTS = (
         "the Eco-NMPC for traffic on every truck, no platoons, SPaT",
         "eco-traffic-solo-reactive",
         platooning=False,
+    ),
+    SignalsVariant(
+        FLEET,
+        "eco-traffic-actuated-reactive",
+        "eco-traffic",
+        REACTIVE,
+        "the Eco-NMPC leaders for traffic, DMPC followers, actuated lights, reactive",
+        actuated=True,
+    ),
+    SignalsVariant(
+        FLEET,
+        "eco-traffic-actuated-spat",
+        "eco-traffic",
+        SPAT,
+        "the Eco-NMPC leaders for traffic, DMPC followers, actuated lights, SPaT (estimated)",
+        "eco-traffic-actuated-reactive",
+        actuated=True,
     ),
     SignalsVariant(FLEET, "idm", "idm", REACTIVE, "the IDM per truck, no platoons, reactive"),
     SignalsVariant(

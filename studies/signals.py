@@ -6,9 +6,9 @@ For each seed, two parts (``analysis.signals_report.VARIANTS``), into
 ``<part>/seed<seed>/<variant>/``:
 
 - ``fleet`` (the headline): the demand's lorries as a fleet (``--platoon-vtypes lorry``),
-  ``DURATION_S`` each: eco and eco-traffic, each reactive and with SPaT, the IDM (reactive) and
-  SUMO's Krauss, which reads no light of ours (`run` ignores ``--signals`` for it, so it is not
-  given).
+  ``DURATION_S`` each: eco and eco-traffic, each reactive and with SPaT, eco-traffic without
+  platoons and at the arterial's actuated lights, the IDM (reactive) and SUMO's Krauss, which
+  reads no light of ours (`run` refuses ``--signals`` for it).
 - ``one-platoon``: the one platoon behind the HDV on UDDS, eco-traffic reactive and with SPaT,
   over the whole cycle unless ``one_platoon_duration_s`` (``--no-one-platoon`` skips it).
 
@@ -28,6 +28,7 @@ from outputs.names import REPORT, SIGNALS_MD
 from platoon_sweep.cases import Case, make_case
 from platoon_traci.cycle import InputError
 from studies.specs import TRAFFIC_SEED_COUNT, refuse_own_options, seed_range, with_option
+from sumo_scenarios import paths
 
 if TYPE_CHECKING:
     from analysis.signals_report import SignalsRun, SignalsVariant
@@ -56,8 +57,11 @@ OWN_OPTIONS = (
     ("platoon_vtypes", "--platoon-vtypes"),
     ("cycle", "--cycle"),
     ("no_platooning", "--no-platooning"),
+    ("additional", "--additional"),
 )
 """The `run` options (dest, option) the study sets itself."""
+ACTUATED_PROGRAMS = paths.scenario_dir(SCENARIO) / "arterial.actuated.add.xml"
+"""The arterial's actuated programs (``sumo_scenarios/arterial/make_network.py``)."""
 
 
 def variant_options(variant: SignalsVariant) -> dict[str, Any]:
@@ -72,6 +76,8 @@ def variant_options(variant: SignalsVariant) -> dict[str, Any]:
         options["platoon_vtypes"] = FLEET_VTYPES
         if not variant.platooning:
             options["no_platooning"] = True
+        if variant.actuated:
+            options["additional"] = (str(ACTUATED_PROGRAMS),)
     else:
         options["cycle"] = CYCLE
     return options

@@ -199,6 +199,37 @@ def tll_xml() -> str:
     return _wrap("tlLogics", "tllogic_file", lines)
 
 
+ACTUATED_GREEN_S = {"arterial": (20, 70), "side": (10, 45)}
+"""(minDur, maxDur) of each approach's green in the actuated programs [s]; its fixed-time
+duration is the program's ``duration``, the yellows and all-reds stay fixed."""
+ACTUATED_FILE = "arterial.actuated.add.xml"
+
+
+def actuated_xml() -> str:
+    """The same phases as ``tll_xml``'s, as SUMO's actuated programs (program ``actuated``):
+    each green extended while SUMO's own detectors see a vehicle coming, within
+    ``ACTUATED_GREEN_S``. Loaded as an additional file, the program replaces the fixed one."""
+    lines = []
+    for k in range(1, N_SIGNALS + 1):
+        links = junction_links(k)
+        lines.append(
+            f'    <tlLogic id="J{k}" type="actuated" programID="actuated" '
+            f'offset="{OFFSETS_S[k - 1]}">'
+        )
+        for moving, signal, duration in PHASES:
+            state = "".join(
+                _turn_signal(src, dst, signal) if approach == moving else "r"
+                for approach, src, dst, _, _ in links
+            )
+            limits = ""
+            if signal == "G":
+                low, high = ACTUATED_GREEN_S[str(moving)]
+                limits = f' minDur="{low}" maxDur="{high}"'
+            lines.append(f'        <phase duration="{duration}"{limits} state="{state}"/>')
+        lines.append("    </tlLogic>")
+    return _wrap("additional", "additional_file", lines)
+
+
 def _wrap(root: str, schema: str, lines: list[str]) -> str:
     return (
         '<?xml version="1.0" encoding="UTF-8"?>\n'
@@ -225,6 +256,7 @@ def main() -> int:
         "arterial.edg.xml": edges_xml(),
         "arterial.con.xml": connections_xml(),
         "arterial.tll.xml": tll_xml(),
+        ACTUATED_FILE: actuated_xml(),
     }
     for name, text in files.items():
         (HERE / name).write_text(text)

@@ -50,6 +50,8 @@ FUEL = {  # L/100 km by variant, seeds 42, 43, 44
     "eco-traffic-spat": (34.0, 44.0, 36.0),  # -15, +10, -10 %: mean -5, the interval spans 0
     "eco-traffic-solo-reactive": (38.0, 38.0, 38.0),
     "eco-traffic-solo-spat": (33.0, 33.0, 33.0),
+    "eco-traffic-actuated-reactive": (40.0, 40.0, 40.0),
+    "eco-traffic-actuated-spat": (36.0, 36.0, 36.0),
     "idm": (60.0, 60.0, 60.0),
     "sumo": (50.0, 50.0, 50.0),
 }
@@ -60,6 +62,8 @@ STOPS_PER_KM = {
     "eco-traffic-spat": (0.8, 0.7, 0.9),  # -20 %: missed
     "eco-traffic-solo-reactive": (1.0, 1.0, 1.0),
     "eco-traffic-solo-spat": (0.3, 0.3, 0.3),
+    "eco-traffic-actuated-reactive": (1.0, 1.0, 1.0),
+    "eco-traffic-actuated-spat": (0.4, 0.4, 0.4),
     "idm": (1.5, 1.5, 1.5),
     "sumo": (1.2, 1.2, 1.2),
 }
@@ -254,7 +258,7 @@ def test_where_the_interval_spans_zero_the_seeds_it_would_take_are_given(study):
 def test_each_goal_is_met_or_missed_as_worked_by_hand(study):
     root, runs = study
     results = judge(signals_table(runs, root))
-    assert len(results) == 3 * 7 + 1  # the fleet's 7 goals for three SPaT variants, 1 for one
+    assert len(results) == 4 * 7 + 1  # the fleet's 7 goals for four SPaT variants, 1 for one
     solo = {r.goal.stated: r.met for r in results if r.candidate == "eco-traffic-solo-spat"}
     # 33 against 38 L/100 km in every seed: -13.2 %; against Krauss's 50: -34 %.
     assert solo["fuel per 100 km at least 10 % below the same trucks reactive"]
@@ -262,7 +266,7 @@ def test_each_goal_is_met_or_missed_as_worked_by_hand(study):
     met = {
         (r.goal.stated, r.candidate): r.met
         for r in results
-        if r.candidate != "eco-traffic-solo-spat"
+        if r.candidate not in ("eco-traffic-solo-spat", "eco-traffic-actuated-spat")
     }
     expected = {
         ("fuel per 100 km at least 10 % below the same trucks reactive", "eco-spat"): True,

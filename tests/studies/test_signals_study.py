@@ -5,6 +5,7 @@ reduced configuration, and the study in SUMO on two short seeds."""
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pandas as pd
 import pytest
@@ -53,7 +54,7 @@ def test_the_defaults_are_the_studys_fleet_duration_and_the_whole_cycle():
     cases = signals_cases({}, seeds=(42,))
     durations = {run.part: case.options.get("duration") for run, case in cases}
     assert durations == {FLEET: DURATION_S, ONE_PLATOON: None}
-    assert [run.part for run, _ in signals_cases({}, (42,), one_platoon=False)] == [FLEET] * 8
+    assert [run.part for run, _ in signals_cases({}, (42,), one_platoon=False)] == [FLEET] * 10
 
 
 def test_signals_are_given_exactly_to_the_variants_our_controllers_drive():
@@ -68,9 +69,16 @@ def test_signals_are_given_exactly_to_the_variants_our_controllers_drive():
         "eco-traffic-spat",
         "eco-traffic-solo-reactive",
         "eco-traffic-solo-spat",
+        "eco-traffic-actuated-reactive",
+        "eco-traffic-actuated-spat",
         "idm",
         "sumo",
     ]
+    actuated = [v for v in FLEET_VARIANTS if v.actuated]
+    assert len(actuated) == 2
+    for v in actuated:
+        (program,) = variant_options(v)["additional"]
+        assert program.endswith("arterial.actuated.add.xml") and Path(program).is_file()
     solo = [v for v in FLEET_VARIANTS if not v.platooning]
     assert all(variant_options(v)["no_platooning"] for v in solo) and len(solo) == 2
 
