@@ -147,11 +147,12 @@ class Approach:
     arrive_in_s: float
     """When it plans to cross the stop line [s] (inf for a stop)."""
     speed_mps: float = math.nan
-    """``approach``: the truck's speed when the plan was made [m/s]."""
+    """``approach`` and ``stop``: the truck's speed when the plan was made, where its cap
+    starts [m/s]."""
     decel_mps2: float = 0.0
-    """``approach``: the cap's deceleration [m/s^2]."""
+    """``approach`` and ``stop``: the cap's deceleration [m/s^2]."""
     floor_mps: float = math.nan
-    """``approach``: the cap's floor [m/s]."""
+    """``approach``: the cap's floor; ``stop``: 0 [m/s]."""
 
     def speed_cap_mps(self, times_s: np.ndarray) -> np.ndarray:
         """The cap at ``times_s`` from now [m/s]: an approach's, inf once the stop line is
