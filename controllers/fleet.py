@@ -59,12 +59,12 @@ from controllers.fuel import drag_coefficient
 from controllers.idm import IdmDriver
 from controllers.interface import Command, Controller, Observation, Plan
 from controllers.partner_link import PartnerLink
-from controllers.platoon import PlatoonParams, TruckMeasurement, eco_leader, speed_cap_at_steps
+from controllers.platoon import PlatoonParams, TruckMeasurement, eco_leader
 from controllers.predictors import AheadState, Predictor
 from controllers.road import RoadProfile
 from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE, SafeGapModel
 from controllers.sensors import SensorNoise
-from controllers.signal_approach import capped_following
+from controllers.signal_approach import capped_following, speed_cap_at_steps
 from controllers.v2v import V2VChannel
 
 

@@ -45,7 +45,12 @@ from controllers.predictors import AheadState, Predictor, PredictorParams
 from controllers.road import RoadProfile
 from controllers.safety import PLATOON_TRUCK, STOP_POINT, VEHICLE, SafeGap, SafeGapModel
 from controllers.sensors import SensorNoise, SensorNoiseParams
-from controllers.signal_approach import APPROACH, STOP, Approach, SignalParams, capped_following
+from controllers.signal_approach import (
+    Approach,
+    SignalParams,
+    capped_following,
+    speed_cap_at_steps,
+)
 from controllers.v2v import HDV_STREAM, V2VChannel, V2VParams
 
 
@@ -74,15 +79,6 @@ class TruckMeasurement:
     signal_approach: Approach | None = None
     """How the truck meets the next light by its SPaT (``controllers.signal_approach``): an
     ``approach`` caps a leader's planned speeds (``Observation.speed_cap_mps``)."""
-
-
-def speed_cap_at_steps(
-    approach: Approach | None, sample_time_s: float, steps: int
-) -> np.ndarray | None:
-    """An approach's speed cap at a plan's steps k+1..k+``steps`` (None: no cap)."""
-    if approach is None or approach.kind not in (APPROACH, STOP):
-        return None
-    return approach.speed_cap_mps(sample_time_s * np.arange(1, steps + 1))
 
 
 DRAG_REFERENCE_SPEED_MPS = 25.0

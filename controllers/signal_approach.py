@@ -165,6 +165,16 @@ class Approach:
         return np.where(times_s < self.arrive_in_s, cap, math.inf)
 
 
+def speed_cap_at_steps(
+    approach: Approach | None, sample_time_s: float, steps: int
+) -> np.ndarray | None:
+    """An approach's or a stop's speed cap at a plan's steps k+1..k+``steps`` (None: no cap,
+    for ``pass`` and without a plan for the light)."""
+    if approach is None or approach.kind == PASS:
+        return None
+    return approach.speed_cap_mps(sample_time_s * np.arange(1, steps + 1))
+
+
 STOP_SHORT_M = 5.0
 """A stop's cap brings the truck to a stand this far before the line [m] (the standstill gap
 toward a stop point), where it then follows the line itself."""

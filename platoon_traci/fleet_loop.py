@@ -188,8 +188,6 @@ class _Truck:
     """SUMO drives it until it has left a lane that ends (``sumo_lane_change_m``)."""
     sumo_lane_change_steps: int = 0
     red_light_entries: int = 0
-    stops: int = 0
-    light_stops: int = 0
     stopped_s: float = 0.0
     leader_id: str = ""
     """The vehicle ahead in its lane at the previous step, and the lane."""
@@ -392,14 +390,10 @@ def fleet_steps(
                     state[vid].red_light_entries += 1
         for vid in present:
             s = snaps[vid]
-            stopped = light_stops.update(vid, s)
-            if stopped == following.STOPPED_AT_LIGHT:
+            if light_stops.update(vid, s) == following.STOPPED_AT_LIGHT:
                 events.add(t, vid, "red_light_stop", f"at {s.signal_id}")
-            truck = state[vid]
-            truck.stops += bool(stopped)
-            truck.light_stops += stopped == following.STOPPED_AT_LIGHT
             if s.speed_mps < following.HALTED_MPS:
-                truck.stopped_s += dt
+                state[vid].stopped_s += dt
         sensing = fleet is not None and fleet.senses_every_step
         measurements: dict[str, TruckMeasurement] = {}
         if fleet is not None and (scheduled or sensing or observing):
@@ -549,7 +543,7 @@ def fleet_steps(
     for vid, kind, detail in world.take_incidents():
         events.add(world.time_s(), vid, kind, detail)
     trucks = [*done, *state.items()]
-    trucks_frame = _truck_table(trucks, solves)
+    trucks_frame = _truck_table(trucks, solves, light_stops)
     wall = time.perf_counter() - started
     result = FleetResult(
         records.frame(),
@@ -815,7 +809,7 @@ def _finite(value: float) -> float:
     return value if math.isfinite(value) else math.nan
 
 
-def _truck_table(trucks, solves: SolverTally) -> pd.DataFrame:
+def _truck_table(trucks, solves: SolverTally, light_stops: following.LightStops) -> pd.DataFrame:
     rows = []
     for vid, t in trucks:
         distance = t.pos_m - t.start_pos_m
@@ -839,8 +833,8 @@ def _truck_table(trucks, solves: SolverTally) -> pd.DataFrame:
                 "sumo_override_steps": t.sumo_steps,
                 "sumo_lane_change_steps": t.sumo_lane_change_steps,
                 "red_light_entries": t.red_light_entries,
-                "stops": t.stops,
-                "light_stops": t.light_stops,
+                "stops": light_stops.stops.get(vid, 0),
+                "light_stops": light_stops.light_stops.get(vid, 0),
                 "stopped_s": t.stopped_s,
                 "cut_ins": t.cut_ins,
                 "min_standstill_gap_m": _finite(t.min_standstill_gap_m),

@@ -181,11 +181,11 @@ class SignalPlanner:
         reactive = self._reactive.stop_m(truck, snap, safe_gap)
         spat = self._spat
         distance = snap.signal_m
-        if spat is None or not snap.signal_id or not distance <= self.params.range_m:
-            return SignalDecision(reactive, reactive) if reactive < math.inf else NO_DECISION
-        timing = spat.timing(snap.signal_id)
-        if timing is None:
-            return SignalDecision(reactive, reactive) if reactive < math.inf else NO_DECISION
+        timing = None
+        if spat is not None and snap.signal_id and distance <= self.params.range_m:
+            timing = spat.timing(snap.signal_id)
+        if spat is None or timing is None:  # no SPaT, beyond range, a light without a program
+            return SignalDecision(reactive, reactive)
         v = max(snap.speed_mps, 0.0)
         can_stop = distance >= v * v / (2.0 * self._brake_decel)
         halted = spat.queued(snap.signal_id) - (v < HALTED_MPS)  # not itself
@@ -193,7 +193,7 @@ class SignalPlanner:
             distance, v, timing, self.params, speed_max_mps, max(halted, 0), can_stop
         )
         if approach is None:
-            return SignalDecision(reactive, reactive, None)
+            return SignalDecision(reactive, reactive)
         if approach.kind == STOP:
             return SignalDecision(distance, distance, approach)
         closed = line_closed_on_arrival(distance, v, timing) and can_stop

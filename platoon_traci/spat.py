@@ -24,8 +24,6 @@ vehicle that cannot stop crosses on yellow (SUMO's rule, and the permissive yell
 most road codes); ``SignalParams.green_margin_s`` keeps the crossing before the red."""
 TLS_TYPE_STATIC = 0
 """``traci.constants.TRAFFICLIGHT_TYPE_STATIC``: a fixed-time program."""
-HALTING_SPEED_MPS = 0.1
-"""SUMO's halting threshold: a vehicle slower than this is halted (``getLastStepHaltingNumber``)."""
 
 
 def green_windows(
